@@ -1,0 +1,218 @@
+"""Arm parameters: the E20 set of paper Table 2, loading and validation.
+
+A parameter file is TOML with sections ``[gravity]``, ``[base]`` and one per
+link (``[boom]``, ``[stick]``, ``[tool]``); the shipped default is
+``slopesim/data/e20.toml`` (print it with ``slopesim params``).  Every
+mistake in a file is reported as a ``ValueError`` that names the key and the
+valid range.
+"""
+
+import math
+import tomllib
+from dataclasses import dataclass, field, replace
+from importlib import resources
+from pathlib import Path
+
+import numpy as np
+
+__all__ = [
+    "ArmParams",
+    "LINKS",
+    "PARAM_NAMES",
+    "DEFAULT_PARAMS_FILE",
+    "default_params",
+    "load_params",
+    "params_from_toml",
+    "default_params_text",
+]
+
+LINKS = ("boom", "stick", "tool")
+
+# Order of the runtime parameter vector p of every generated function.
+# Must match derive/geometry.py; the model checks it against generated/manifest.json.
+PARAM_NAMES = ("m1", "m2", "m3", "c1", "c2", "c3", "L1", "L2", "L3",
+               "I1", "I2", "I3", "bx", "bz")
+
+DEFAULT_PARAMS_FILE = "e20.toml"
+
+_SECTION_KEYS = {
+    "gravity": {"g"},
+    "base": {"x", "z"},
+    **{link: {"mass", "length", "com", "inertia", "limits_deg"} for link in LINKS},
+}
+_OPTIONAL = {(link, "inertia") for link in LINKS}
+
+
+@dataclass(frozen=True)
+class ArmParams:
+    """Physical parameters of the planar arm (SI units, limits in radians).
+
+    Attributes
+    ----------
+    mass, length, com, inertia : tuple of float
+        Per link (boom, stick, tool): mass [kg], length [m], CoM distance from
+        the proximal joint [m], rotational inertia about the CoM [kg m^2].
+    base : tuple of float
+        Boom pivot (x, z) in the swing frame [m].
+    g : float
+        Gravity magnitude [m/s^2].
+    limits : tuple of (float, float)
+        Joint limits (lower, upper) [rad] per joint.
+    source : str
+        Where the parameters came from (file path or description).
+    """
+
+    mass: tuple
+    length: tuple
+    com: tuple
+    inertia: tuple
+    base: tuple
+    g: float
+    limits: tuple
+    source: str = field(default="", compare=False)
+
+    def vector(self):
+        """Runtime parameter vector p in the generated functions' order (see PARAM_NAMES)."""
+        return np.array([*self.mass, *self.com, *self.length, *self.inertia, *self.base], dtype=float)
+
+    @property
+    def limits_array(self):
+        """Joint limits as a (3, 2) array [rad]."""
+        return np.array(self.limits, dtype=float)
+
+    def replace(self, **changes):
+        """A copy with some fields changed (validated again)."""
+        new = replace(self, **changes)
+        _validate_values(new)
+        return new
+
+    def as_dict(self):
+        """Plain-dict form (for provenance records)."""
+        return {
+            "mass_kg": list(self.mass), "length_m": list(self.length), "com_m": list(self.com),
+            "inertia_kg_m2": list(self.inertia), "base_m": list(self.base), "g_m_s2": self.g,
+            "limits_deg": [[math.degrees(a), math.degrees(b)] for a, b in self.limits],
+            "source": self.source,
+        }
+
+
+def _number(value, key):
+    if isinstance(value, bool) or not isinstance(value, (int, float)):
+        raise ValueError(f"{key}: expected a number, got {value!r}")
+    value = float(value)
+    if not math.isfinite(value):
+        raise ValueError(f"{key}: must be finite, got {value!r}")
+    return value
+
+
+def _positive(value, key, unit):
+    value = _number(value, key)
+    if value <= 0:
+        raise ValueError(f"{key}: must be > 0 {unit} (valid range (0, inf)), got {value:g}")
+    return value
+
+
+def params_from_toml(data, source="<dict>"):
+    """Build validated :class:`ArmParams` from parsed TOML (a dict)."""
+    if not isinstance(data, dict):
+        raise ValueError(f"{source}: expected a TOML table at the top level")
+    for section in data:
+        if section not in _SECTION_KEYS:
+            raise ValueError(f"unknown section [{section}] in {source} "
+                             f"(valid sections: {', '.join(_SECTION_KEYS)})")
+    for section, keys in _SECTION_KEYS.items():
+        if section not in data:
+            raise ValueError(f"missing section [{section}] in {source}")
+        table = data[section]
+        if not isinstance(table, dict):
+            raise ValueError(f"{section}: expected a table [{section}], got {table!r}")
+        for key in table:
+            if key not in keys:
+                raise ValueError(f"unknown key {section}.{key} in {source} "
+                                 f"(valid keys of [{section}]: {', '.join(sorted(keys))})")
+        for key in sorted(keys):
+            if key not in table and (section, key) not in _OPTIONAL:
+                raise ValueError(f"missing key {section}.{key} in {source}")
+
+    g = _positive(data["gravity"]["g"], "gravity.g", "m/s^2")
+    base = (_number(data["base"]["x"], "base.x"), _number(data["base"]["z"], "base.z"))
+    mass, length, com, inertia, limits = [], [], [], [], []
+    for link in LINKS:
+        t = data[link]
+        m = _positive(t["mass"], f"{link}.mass", "kg")
+        L = _positive(t["length"], f"{link}.length", "m")
+        c = _number(t["com"], f"{link}.com")
+        if not 0.0 <= c <= L:
+            raise ValueError(f"{link}.com: must be within [0, {link}.length] = [0, {L:g}] m, got {c:g}")
+        if "inertia" in t:
+            inertia_k = _positive(t["inertia"], f"{link}.inertia", "kg m^2")
+        else:
+            inertia_k = m * L * L / 12.0  # slender rod about its CoM (Table 2 gives none)
+        lim = t["limits_deg"]
+        if not isinstance(lim, list) or len(lim) != 2:
+            raise ValueError(f"{link}.limits_deg: expected [lower, upper] in degrees, got {lim!r}")
+        lo = _number(lim[0], f"{link}.limits_deg[0]")
+        hi = _number(lim[1], f"{link}.limits_deg[1]")
+        if not -360.0 <= lo < hi <= 360.0:
+            raise ValueError(f"{link}.limits_deg: need -360 <= lower < upper <= 360 deg, got [{lo:g}, {hi:g}]")
+        mass.append(m)
+        length.append(L)
+        com.append(c)
+        inertia.append(inertia_k)
+        limits.append((math.radians(lo), math.radians(hi)))
+    return ArmParams(tuple(mass), tuple(length), tuple(com), tuple(inertia), base, g,
+                     tuple(limits), source=source)
+
+
+def _validate_values(prm):
+    """Validate an ArmParams built in code (e.g. by Monte Carlo perturbation)."""
+    for name in ("mass", "length", "com", "inertia", "limits"):
+        if len(getattr(prm, name)) != 3:
+            raise ValueError(f"{name}: expected 3 values (boom, stick, tool), got {getattr(prm, name)!r}")
+    for k, link in enumerate(LINKS):
+        _positive(prm.mass[k], f"{link}.mass", "kg")
+        L = _positive(prm.length[k], f"{link}.length", "m")
+        c = _number(prm.com[k], f"{link}.com")
+        if not 0.0 <= c <= L:
+            raise ValueError(f"{link}.com: must be within [0, {link}.length] = [0, {L:g}] m, got {c:g}")
+        _positive(prm.inertia[k], f"{link}.inertia", "kg m^2")
+        lo, hi = prm.limits[k]
+        if not lo < hi:
+            raise ValueError(f"{link}.limits: lower must be < upper, got [{lo:g}, {hi:g}] rad")
+    _positive(prm.g, "gravity.g", "m/s^2")
+    for v, key in zip(prm.base, ("base.x", "base.z")):
+        _number(v, key)
+
+
+def default_params_text():
+    """Text of the shipped default parameter file (paper Table 2)."""
+    return resources.files("slopesim.data").joinpath(DEFAULT_PARAMS_FILE).read_text()
+
+
+def default_params():
+    """The E20 parameter set of paper Table 2."""
+    return params_from_toml(tomllib.loads(default_params_text()),
+                            source=f"slopesim/data/{DEFAULT_PARAMS_FILE}")
+
+
+def load_params(path=None):
+    """Load and validate a parameter file; ``None`` gives :func:`default_params`.
+
+    Raises
+    ------
+    ValueError
+        If the file is missing, is not valid TOML, or any key is missing,
+        unknown or out of range (the message names the key and the range).
+    """
+    if path is None:
+        return default_params()
+    path = Path(path)
+    try:
+        text = path.read_text()
+    except OSError as exc:
+        raise ValueError(f"parameter file {path}: cannot be read ({exc.strerror or exc})") from None
+    try:
+        data = tomllib.loads(text)
+    except tomllib.TOMLDecodeError as exc:
+        raise ValueError(f"parameter file {path}: not valid TOML ({exc})") from None
+    return params_from_toml(data, source=str(path))
