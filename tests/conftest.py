@@ -1,0 +1,55 @@
+"""Shared fixtures: seeded RNG, the E20 model on each backend, the independent reference."""
+
+import sys
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+sys.path.insert(0, str(Path(__file__).resolve().parent))
+
+import reference  # noqa: E402  (the independent RNEA formulation)
+
+from slopesim import ArmModel  # noqa: E402
+
+
+@pytest.fixture
+def rng():
+    return np.random.default_rng(20261212)
+
+
+@pytest.fixture(scope="session")
+def arm_casadi():
+    return ArmModel(backend="casadi")
+
+
+@pytest.fixture(scope="session")
+def arm_c():
+    return ArmModel(backend="c")
+
+
+@pytest.fixture(scope="session", params=["casadi", "c"])
+def arm(request):
+    """The E20 model on each backend in turn."""
+    return ArmModel(backend=request.param)
+
+
+@pytest.fixture(scope="session")
+def ref():
+    return reference
+
+
+def random_cases(rng, n):
+    """n random (q, qd, qdd, p, g_s) cases: states within the joint limits, random parameters/attitudes."""
+    q, qd, qdd = reference.random_states(rng, n)
+    p = np.array([reference.random_params(rng) for _ in range(n)])
+    g_s = np.array([reference.random_gravity(rng) for _ in range(n)])
+    return q, qd, qdd, p, g_s
+
+
+def rel_err(a, b):
+    """Max error of a vs reference b, relative to the reference's magnitude per sample."""
+    a, b = np.asarray(a), np.asarray(b)
+    axes = tuple(range(1, b.ndim)) if b.ndim > 1 else None
+    scale = np.max(np.abs(b), axis=axes, keepdims=axes is not None)
+    return float(np.max(np.abs(a - b) / np.maximum(scale, 1e-300)))

@@ -1,0 +1,82 @@
+"""The compiled generated C equals the CasADi Functions; single and batched calls agree."""
+
+import numpy as np
+import pytest
+
+from conftest import random_cases, rel_err
+from slopesim import rotation_from_pitch_roll
+from slopesim.backends import get_backend
+from slopesim.generated import manifest
+
+TOL = 1e-12
+
+
+def _random_inputs(rng, fname, n):
+    info = manifest()["functions"][fname]
+    q, qd, qdd, p, g_s = random_cases(rng, n)
+    pitch = rng.uniform(-0.5, 0.5, n)
+    roll = rng.uniform(-0.5, 0.5, n)
+    R = rotation_from_pitch_roll(pitch, roll)
+    pool = {"q": q, "qd": qd, "tau": qdd * 100.0, "p": p, "g_s": g_s,
+            "R_bw": np.swapaxes(R, 1, 2).reshape(n, 9),  # column-major per sample
+            "swing": rng.uniform(-3, 3, (n, 1)), "g": rng.uniform(9.7, 9.9, (n, 1)),
+            "pitch": pitch[:, None], "roll": roll[:, None]}
+    return [np.ascontiguousarray(pool[name]) for name, _ in info["inputs"]]
+
+
+@pytest.mark.parametrize("fname", sorted(manifest()["functions"]))
+def test_c_equals_casadi(fname, rng):
+    n = 400
+    inputs = _random_inputs(rng, fname, n)
+    out_ca = get_backend("casadi").evaluate(fname, inputs, n)
+    out_c = get_backend("c").evaluate(fname, inputs, n)
+    assert len(out_ca) == len(out_c)
+    for a, b in zip(out_c, out_ca):
+        assert a.shape == b.shape == (n, a.shape[1])
+        assert rel_err(a, b) < TOL
+
+
+def test_single_state_equals_row_of_batch(arm, rng):
+    q, qd, _, p, g_s = random_cases(rng, 5)
+    D, h, G = arm.all_terms(q, qd, g_s, p=p)
+    for k in range(5):
+        Dk, hk, Gk = arm.all_terms(q[k], qd[k], g_s[k], p=p[k])
+        assert Dk.shape == (3, 3) and hk.shape == (3,) and Gk.shape == (3,)
+        np.testing.assert_array_equal(Dk, D[k])
+        np.testing.assert_array_equal(Gk, G[k])
+
+
+def test_shared_vector_broadcasts_over_batch(arm, rng):
+    q, _, _, _, _ = random_cases(rng, 50)
+    g = arm.gravity_vector(0.2)
+    G = arm.gravity_torque(q, g)
+    assert G.shape == (50, 3)
+    np.testing.assert_array_equal(G[7], arm.gravity_torque(q[7], g))
+
+
+def test_output_shapes(arm):
+    q = np.zeros((4, 3))
+    assert arm.inertia_matrix(q).shape == (4, 3, 3)
+    assert arm.com_positions(q).shape == (4, 3, 3)
+    assert arm.com_jacobians(q).shape == (4, 3, 3, 3)
+    tip, J, phi = arm.tool_kinematics(q)
+    assert tip.shape == (4, 2) and J.shape == (4, 2, 3) and phi.shape == (4,)
+    assert arm.kinetic_energy(q, q).shape == (4,)
+    assert np.ndim(arm.kinetic_energy(q[0], q[0])) == 0
+
+
+def test_c_library_is_cached_by_manifest_hash(tmp_path, monkeypatch):
+    from slopesim.cbuild import build_shared_library
+    monkeypatch.setenv("SLOPESIM_CACHE", str(tmp_path))
+    first = build_shared_library()
+    mtime = first.stat().st_mtime_ns
+    assert build_shared_library() == first and first.stat().st_mtime_ns == mtime
+    assert first.parent.parent == tmp_path
+
+
+def test_missing_compiler_is_a_clear_error(tmp_path, monkeypatch):
+    from slopesim.cbuild import build_shared_library
+    monkeypatch.setenv("SLOPESIM_CACHE", str(tmp_path))
+    monkeypatch.setenv("CC", "/nonexistent/cc")
+    with pytest.raises(RuntimeError, match="C compiler"):
+        build_shared_library()

@@ -1,0 +1,74 @@
+"""The command line: `slopesim eval` and `slopesim params`."""
+
+import json
+import subprocess
+import sys
+import tomllib
+
+import numpy as np
+import pytest
+
+from slopesim import ArmModel, default_params_text
+from slopesim.cli import main
+
+
+def run(*args):
+    return subprocess.run([sys.executable, "-m", "slopesim", *args], capture_output=True, text=True)
+
+
+@pytest.mark.parametrize("backend", ["casadi", "c"])
+def test_eval_json(backend):
+    res = run("eval", "--q", "35,-50,10", "--qd", "0.1,-0.05,0.02", "--pitch", "10",
+              "--backend", backend, "--json")
+    assert res.returncode == 0, res.stderr
+    out = json.loads(res.stdout)
+    assert set(out) == {"q_rad", "qd_rad_s", "g_swing", "D", "h", "G", "tool_point", "tool_orientation_rad"}
+    arm = ArmModel()
+    q = np.radians([35.0, -50.0, 10.0])
+    np.testing.assert_allclose(out["q_rad"], q)
+    g_s = arm.gravity_vector(np.radians(10.0))
+    np.testing.assert_allclose(out["g_swing"], g_s, rtol=1e-15)
+    D, h, G = arm.all_terms(q, [0.1, -0.05, 0.02], g_s)
+    np.testing.assert_allclose(out["D"], D, rtol=1e-12)
+    np.testing.assert_allclose(out["h"], h, rtol=1e-12)
+    np.testing.assert_allclose(out["G"], G, rtol=1e-12)
+    assert np.array(out["D"]).shape == (3, 3) and len(out["tool_point"]) == 2
+    assert out["tool_orientation_rad"] == pytest.approx(np.radians(-5.0))
+
+
+def test_eval_text_and_help(capsys):
+    assert main(["eval", "--q", "35,-50,10", "--roll", "3", "--swing", "20"]) == 0
+    text = capsys.readouterr().out
+    assert "G [N m]" in text and "tool point" in text
+    res = run("eval", "--help")
+    assert "DEGREES" in res.stdout and "RAD/S" in res.stdout
+
+
+def test_params_prints_default_toml():
+    res = run("params")
+    assert res.returncode == 0
+    assert res.stdout == default_params_text()
+    tomllib.loads(res.stdout)
+
+
+@pytest.mark.parametrize("args, message", [
+    (["eval", "--q", "35,-50"], "--q: expected three finite comma-separated numbers"),
+    (["eval", "--q", "35,a,10"], "--q: expected three comma-separated numbers"),
+    (["eval", "--q", "35,-50,10", "--pitch", "nan"], "--pitch: must be finite"),
+    (["eval", "--q", "35,-50,10", "--backend", "gpu"], "invalid choice"),
+])
+def test_bad_arguments_exit_nonzero_with_message(args, message):
+    res = run(*args)
+    assert res.returncode != 0
+    assert message in res.stderr
+    assert "Traceback" not in res.stderr
+
+
+def test_bad_params_file_is_a_clean_error(tmp_path):
+    bad = tmp_path / "bad.toml"
+    bad.write_text(default_params_text().replace("com = 0.729", "com = 9.0"))
+    for args in (["eval", "--q", "35,-50,10", "--params", str(bad)], ["params", "--params", str(bad)]):
+        res = run(*args)
+        assert res.returncode == 2
+        assert "boom.com: must be within [0, boom.length]" in res.stderr
+        assert "Traceback" not in res.stderr
