@@ -1,0 +1,127 @@
+"""Writing results: atomic files (temp + rename) with a provenance record."""
+
+import csv
+import hashlib
+import io
+import json
+import os
+import platform
+import subprocess
+import sys
+import tempfile
+from datetime import datetime, timezone
+from pathlib import Path
+
+__all__ = ["atomic_write_bytes", "atomic_write_text", "atomic_write_json", "atomic_write_csv",
+           "provenance", "check_writable_dir"]
+
+
+def atomic_write_bytes(path, data):
+    """Write ``data`` to ``path`` via a temporary file in the same folder and an atomic rename."""
+    path = Path(path)
+    fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", suffix=".tmp", dir=path.parent)
+    try:
+        with os.fdopen(fd, "wb") as fh:
+            fh.write(data)
+            fh.flush()
+            os.fsync(fh.fileno())
+        os.replace(tmp, path)
+    except BaseException:
+        if os.path.exists(tmp):
+            os.unlink(tmp)
+        raise
+
+
+def atomic_write_text(path, text):
+    atomic_write_bytes(path, text.encode())
+
+
+def atomic_write_json(path, obj):
+    atomic_write_text(path, json.dumps(obj, indent=2, sort_keys=False, default=_jsonable) + "\n")
+
+
+def atomic_write_csv(path, header, rows):
+    buf = io.StringIO()
+    w = csv.writer(buf, lineterminator="\n")
+    w.writerow(header)
+    for row in rows:
+        w.writerow([f"{v:.10g}" if isinstance(v, float) else v for v in row])
+    atomic_write_text(path, buf.getvalue())
+
+
+def _jsonable(o):
+    import numpy as np
+    if isinstance(o, np.ndarray):
+        return o.tolist()
+    if isinstance(o, (np.floating, np.integer)):
+        return o.item()
+    raise TypeError(f"not JSON serialisable: {type(o).__name__}")
+
+
+def check_writable_dir(path, name="--out"):
+    """Create ``path`` if needed and check files can be written there (ValueError otherwise)."""
+    path = Path(path)
+    try:
+        path.mkdir(parents=True, exist_ok=True)
+        fd, tmp = tempfile.mkstemp(dir=path, prefix=".probe.")
+        os.close(fd)
+        os.unlink(tmp)
+    except OSError as exc:
+        raise ValueError(f"{name}: cannot write to {path} ({exc.strerror or exc})") from None
+    return path
+
+
+def _git_commit():
+    root = Path(__file__).resolve().parent.parent
+    try:
+        out = subprocess.run(["git", "-C", str(root), "rev-parse", "HEAD"], capture_output=True,
+                             text=True, timeout=5)
+        dirty = subprocess.run(["git", "-C", str(root), "status", "--porcelain", "--untracked-files=no"],
+                               capture_output=True, text=True, timeout=5)
+    except (OSError, subprocess.TimeoutExpired):
+        return None
+    if out.returncode != 0:
+        return None
+    return out.stdout.strip() + ("-dirty" if dirty.stdout.strip() else "")
+
+
+def provenance(params, seeds, extra=None):
+    """Provenance block: versions, git commit, parameter file hash, seeds, machine."""
+    import casadi
+    import numpy
+    import scipy
+
+    from . import __version__
+    from .generated import manifest_hash
+
+    src = params.source
+    param_hash = None
+    if src and Path(src).is_file():
+        param_hash = hashlib.sha256(Path(src).read_bytes()).hexdigest()
+    else:
+        from .params import default_params_text
+        param_hash = hashlib.sha256(default_params_text().encode()).hexdigest()
+    return {
+        "slopesim_version": __version__,
+        "git_commit": _git_commit(),
+        "generated_manifest_sha256": manifest_hash(),
+        "parameter_file": src,
+        "parameter_file_sha256": param_hash,
+        "parameters": params.as_dict(),
+        "seeds": seeds,
+        "versions": {"python": sys.version.split()[0], "numpy": numpy.__version__,
+                     "scipy": scipy.__version__, "casadi": casadi.__version__},
+        "machine": {"platform": platform.platform(), "processor": _cpu_model()},
+        "created_utc": datetime.now(timezone.utc).isoformat(timespec="seconds"),
+        **(extra or {}),
+    }
+
+
+def _cpu_model():
+    try:
+        for line in Path("/proc/cpuinfo").read_text().splitlines():
+            if line.startswith("model name"):
+                return line.split(":", 1)[1].strip()
+    except OSError:
+        pass
+    return platform.processor() or "unknown"

@@ -1,0 +1,622 @@
+"""Computed-torque tracking on a static slope (paper Sec. 2.6, Table 6, Figure 5).
+
+The controller (paper eq. 6) uses an *internal model* (subscript m: its own
+parameter vector ``p_model`` and gravity vector ``g_model``)::
+
+    tau = D_m(q) (qdd_d + Kd e_dot + Kp e) + h_m(q, qd) + G_m(q; g_model),
+    e = q_d - q,
+
+and drives a *plant* (the true arm: ``p_plant`` on gravity ``g_plant``)::
+
+    qdd = D_p(q)^-1 (tau - h_p(q, qd) - G_p(q; g_plant)).
+
+With a perfect model (``p_model == p_plant``, ``g_model == g_plant``) the
+closed loop is e_ddot + Kd e_dot + Kp e = 0 exactly; every deviation from that
+is model mismatch (or integrator error).
+
+The reference is the fifth-order minimum-jerk interpolation between two
+postures (:func:`minimum_jerk`).  The paper's case (:data:`PAPER_Q_START_DEG`
+to :data:`PAPER_Q_END_DEG` in T = 5 s, Kp = 400 I, Kd = 40 I, plant on a 10 deg
+pitch slope, RK45 with rtol 1e-8, atol 1e-10, max step 0.01 s) is the default
+of :func:`simulate_tracking`.  The simulation covers t in [0, T] (the 5 s sweep)
+unless ``t_final`` asks for more, and the error metrics are evaluated on a
+uniform 1 ms grid through ``solve_ivp``'s ``t_eval`` (i.e. RK45's own
+4th-order dense interpolant inside each accepted step).
+
+Table 6 scenarios (:func:`table6_scenarios`, run by :func:`run_scenarios`)
+perturb the *plant*; the internal model keeps the nominal parameters and, except
+for the IMU row and the flat-ground comparison, the true slope gravity.
+
+Example
+-------
+>>> from slopesim import ArmModel
+>>> from slopesim.tracking import run_scenarios
+>>> results = run_scenarios(ArmModel(backend="c"))          # doctest: +SKIP
+>>> results["flat_ground"].metrics["tip_err_max_cm"]         # doctest: +SKIP
+"""
+
+import math
+import time
+from dataclasses import dataclass, field
+
+import numpy as np
+from scipy.integrate import solve_ivp
+
+from ._validate import as_finite_array
+from .attitude import gravity_swing_from_pitch_roll
+from .model import NP, NQ, ArmModel
+from .params import LINKS, ArmParams
+
+__all__ = [
+    "PAPER_Q_START_DEG",
+    "PAPER_Q_END_DEG",
+    "PAPER_T",
+    "PAPER_KP",
+    "PAPER_KD",
+    "PAPER_PITCH_DEG",
+    "SCENARIO_NAMES",
+    "minimum_jerk",
+    "gain_matrix",
+    "computed_torque",
+    "simulate_tracking",
+    "tracking_errors",
+    "tracking_metrics",
+    "perturbed_params",
+    "Scenario",
+    "table6_scenarios",
+    "run_scenarios",
+    "TrackingResult",
+]
+
+PAPER_Q_START_DEG = (20.0, -80.0, 60.0)
+"""Start posture of the paper's sweep [deg] (q1 + q2 + q3 = 0)."""
+PAPER_Q_END_DEG = (45.0, -35.0, -10.0)
+"""End posture of the paper's sweep [deg] (q1 + q2 + q3 = 0)."""
+PAPER_T = 5.0
+"""Duration of the minimum-jerk sweep [s]."""
+PAPER_KP = 400.0
+"""Proportional gain, Kp = 400 I [1/s^2]."""
+PAPER_KD = 40.0
+"""Derivative gain, Kd = 40 I [1/s] (critically damped, omega_n = 20 rad/s)."""
+PAPER_PITCH_DEG = 10.0
+"""Chassis pitch of the plant in Table 6 and Figure 5 [deg]."""
+
+SCENARIO_NAMES = (
+    "nominal",
+    "flat_ground",
+    "mass_plus_5pct",
+    "mass_plus_5pct_payload_plus_2kg",
+    "mass_plus_5pct_payload_plus_2kg_imu_pitch_1deg",
+)
+"""Keys of :func:`table6_scenarios` (Table 6 rows plus the flat-ground model of Table 4 / Figure 5)."""
+
+
+# ---------------------------------------------------------------------- validation
+def _positive_scalar(name, value, unit=""):
+    """A finite float > 0, or ValueError naming ``name``."""
+    if isinstance(value, bool):
+        raise ValueError(f"{name}: expected a number, got {value!r}")
+    arr = as_finite_array(name, value)
+    if arr.ndim != 0:
+        raise ValueError(f"{name}: expected a scalar, got shape {arr.shape}")
+    if not arr > 0:
+        raise ValueError(f"{name}: must be > 0{(' ' + unit) if unit else ''}, got {float(arr):g}")
+    return float(arr)
+
+
+def _vector(name, value, n):
+    """A finite float vector of shape (n,), or ValueError naming ``name``."""
+    arr = as_finite_array(name, value)
+    if arr.shape != (n,):
+        raise ValueError(f"{name}: expected shape ({n},), got {arr.shape}")
+    return arr
+
+
+# ---------------------------------------------------------------------- reference
+def _min_jerk_shape(tau):
+    """s(tau) = 10 tau^3 - 15 tau^4 + 6 tau^5 and its first two tau-derivatives."""
+    t2 = tau * tau
+    s = t2 * tau * (10.0 + tau * (-15.0 + 6.0 * tau))
+    ds = t2 * (30.0 + tau * (-60.0 + 30.0 * tau))
+    dds = tau * (60.0 + tau * (-180.0 + 120.0 * tau))
+    return s, ds, dds
+
+
+def minimum_jerk(t, q_start, q_end, T):
+    """Fifth-order minimum-jerk joint reference, held at the end posture after ``T``.
+
+    q_d(t) = q_start + s(t/T) (q_end - q_start) with
+    s(tau) = 10 tau^3 - 15 tau^4 + 6 tau^5, so position, velocity and
+    acceleration match at both ends (zero velocity and acceleration).  For
+    t > T the reference stays at ``q_end`` (for t < 0 at ``q_start``).  Being a
+    scalar interpolation it preserves every linear constraint satisfied by both
+    end postures, e.g. the constant tool angle q1 + q2 + q3.
+
+    Parameters
+    ----------
+    t : float or array_like, shape (N,)
+        Time [s].
+    q_start, q_end : array_like, shape (n,)
+        End postures (any unit; the outputs use the same one).
+    T : float
+        Duration of the motion [s], > 0.
+
+    Returns
+    -------
+    q_d, qd_d, qdd_d : ndarray
+        Position, velocity [unit/s] and acceleration [unit/s^2]; shape (n,)
+        for scalar ``t``, (N, n) for a 1-D ``t``.
+
+    Raises
+    ------
+    ValueError
+        Non-finite input, ``T <= 0``, or shapes other than the above.
+    """
+    T = _positive_scalar("T", T, "s")
+    t = as_finite_array("t", t)
+    if t.ndim > 1:
+        raise ValueError(f"t: expected a scalar or shape (N,), got {t.shape}")
+    q_start = as_finite_array("q_start", q_start)
+    q_end = as_finite_array("q_end", q_end)
+    if q_start.ndim != 1:
+        raise ValueError(f"q_start: expected shape (n,), got {q_start.shape}")
+    if q_end.shape != q_start.shape:
+        raise ValueError(f"q_end: expected shape {q_start.shape} like q_start, got {q_end.shape}")
+    tau = np.clip(t / T, 0.0, 1.0)
+    s, ds, dds = _min_jerk_shape(tau)
+    dq = q_end - q_start
+    s, ds, dds = (np.asarray(x)[..., None] for x in (s, ds, dds))
+    return q_start + s * dq, (ds / T) * dq, (dds / (T * T)) * dq
+
+
+# ---------------------------------------------------------------------- control law
+def gain_matrix(name, K):
+    """A 3x3 gain matrix from a scalar (K I), a diagonal (3,) or a full (3, 3) array.
+
+    Raises
+    ------
+    ValueError
+        Non-finite entries or another shape; the message names ``name``.
+    """
+    if isinstance(K, bool):
+        raise ValueError(f"{name}: expected a number or array, got {K!r}")
+    K = as_finite_array(name, K)
+    if K.ndim == 0:
+        return float(K) * np.eye(NQ)
+    if K.shape == (NQ,):
+        return np.diag(K)
+    if K.shape == (NQ, NQ):
+        return K.copy()
+    raise ValueError(f"{name}: expected a scalar, shape ({NQ},) or ({NQ}, {NQ}), got {K.shape}")
+
+
+def computed_torque(arm, q, qd, q_d, qd_d, qdd_d, Kp, Kd, g_model, p_model=None):
+    """Computed-torque command of paper eq. 6 from the internal model.
+
+    tau = D_m(q) (qdd_d + Kd (qd_d - qd) + Kp (q_d - q)) + h_m(q, qd) + G_m(q; g_model).
+
+    Parameters
+    ----------
+    arm : ArmModel
+        Evaluates the model terms (its backend; ``p_model`` overrides its parameters).
+    q, qd : array_like, shape (3,) or (N, 3)
+        Measured joint state [rad, rad/s].
+    q_d, qd_d, qdd_d : array_like, same shape as ``q``
+        Reference [rad, rad/s, rad/s^2].
+    Kp, Kd : ndarray, shape (3, 3)
+        Gain matrices (see :func:`gain_matrix`).
+    g_model : array_like, shape (3,)
+        Gravity vector the model believes in, swing frame [m/s^2].
+    p_model : array_like, shape (14,), optional
+        Model parameter vector; default ``arm.p``.
+
+    Returns
+    -------
+    tau : ndarray, same shape as ``q``
+        Joint torques [N m].
+    """
+    D, h, G = arm.all_terms(q, qd, g_model, p_model)
+    v = (np.asarray(qdd_d, dtype=float) + (np.asarray(qd_d) - qd) @ Kd.T
+         + (np.asarray(q_d) - q) @ Kp.T)
+    return np.einsum("...ij,...j->...i", D, v) + h + G
+
+
+# ---------------------------------------------------------------------- results
+@dataclass(frozen=True)
+class TrackingResult:
+    """Time series and metrics of one closed-loop simulation.
+
+    Attributes
+    ----------
+    t : ndarray, shape (N,)
+        Uniform evaluation grid [s].
+    q, qd : ndarray, shape (N, 3)
+        Plant state [rad, rad/s].
+    q_d, qd_d : ndarray, shape (N, 3)
+        Reference [rad, rad/s].
+    errors : dict of ndarray
+        Error time series from :func:`tracking_errors`.
+    metrics : dict of float
+        Summary from :func:`tracking_metrics`.
+    nfev : int
+        Right-hand-side evaluations used by the integrator.
+    wall_time_s : float
+        Wall-clock time of the integration.
+    settings : dict
+        Gains, tolerances, horizon and grid actually used.
+    """
+
+    t: np.ndarray
+    q: np.ndarray
+    qd: np.ndarray
+    q_d: np.ndarray
+    qd_d: np.ndarray
+    errors: dict
+    metrics: dict
+    nfev: int
+    wall_time_s: float
+    settings: dict = field(default_factory=dict)
+
+
+# ---------------------------------------------------------------------- metrics
+def tracking_errors(arm, q, q_d, p_plant=None):
+    """Error time series between the plant posture ``q`` and the reference ``q_d``.
+
+    Parameters
+    ----------
+    arm : ArmModel
+        Provides the tool kinematics.
+    q, q_d : array_like, shape (N, 3)
+        Plant and reference postures [rad].
+    p_plant : array_like, shape (14,), optional
+        Plant parameters: the tool points of both postures use the plant's
+        geometry (default ``arm.p``).
+
+    Returns
+    -------
+    dict of ndarray
+        ``joint`` (N, 3) e = q_d - q [rad]; ``joint_norm`` (N,) Euclidean norm
+        |e| [rad]; ``joint_maxabs`` (N,) max_j |e_j| [rad]; ``tip`` (N,)
+        distance between the tool points of q and q_d in the swing frame [m];
+        ``orientation`` (N,) |(q1 + q2 + q3) - (q1d + q2d + q3d)| [rad].
+    """
+    q = np.atleast_2d(as_finite_array("q", q))
+    q_d = np.atleast_2d(as_finite_array("q_d", q_d))
+    if q.shape != q_d.shape or q.shape[-1] != NQ:
+        raise ValueError(f"q, q_d: expected equal shapes (N, {NQ}), got {q.shape} and {q_d.shape}")
+    e = q_d - q
+    tip, _, phi = arm.tool_kinematics(q, p_plant)
+    tip_d, _, phi_d = arm.tool_kinematics(q_d, p_plant)
+    return {
+        "joint": e,
+        "joint_norm": np.linalg.norm(e, axis=1),
+        "joint_maxabs": np.max(np.abs(e), axis=1),
+        "tip": np.linalg.norm(tip - tip_d, axis=1),
+        "orientation": np.abs(phi - phi_d),
+    }
+
+
+def _rms(x, axis=None):
+    """Root mean square over equally weighted samples of a uniform grid."""
+    return np.sqrt(np.mean(np.square(x), axis=axis))
+
+
+def tracking_metrics(errors):
+    """Max and RMS over time of the error series of :func:`tracking_errors`.
+
+    RMS is sqrt(mean(x^2)) over the (uniform) grid samples, endpoints included.
+    The default joint error (``joint_err_*``) is the Euclidean norm of the
+    3-vector e(t).  Because the paper does not define it, alternatives are
+    reported too: ``joint_err_maxjoint_*`` (max_j |e_j(t)|, then max/RMS over
+    time), ``joint_err_elementwise_*`` (max |e| and RMS over all time samples
+    *and* joints, i.e. ``np.abs(e).max()`` and ``sqrt(mean(e**2))`` on the
+    (N, 3) array) and ``joint_err_per_joint_*`` (max and RMS of each joint).
+
+    Returns
+    -------
+    dict
+        Floats (lists for per-joint entries); units in the key names.
+    """
+    deg, cm = math.degrees(1.0), 100.0
+    e = errors["joint"]
+    m = {
+        "joint_err_max_deg": deg * float(np.max(errors["joint_norm"])),
+        "joint_err_rms_deg": deg * float(_rms(errors["joint_norm"])),
+        "tip_err_max_cm": cm * float(np.max(errors["tip"])),
+        "tip_err_rms_cm": cm * float(_rms(errors["tip"])),
+        "orientation_err_max_deg": deg * float(np.max(errors["orientation"])),
+        "orientation_err_rms_deg": deg * float(_rms(errors["orientation"])),
+        "joint_err_maxjoint_max_deg": deg * float(np.max(errors["joint_maxabs"])),
+        "joint_err_maxjoint_rms_deg": deg * float(_rms(errors["joint_maxabs"])),
+        "joint_err_elementwise_max_deg": deg * float(np.max(np.abs(e))),
+        "joint_err_elementwise_rms_deg": deg * float(_rms(e)),
+        "joint_err_per_joint_max_deg": (deg * np.max(np.abs(e), axis=0)).tolist(),
+        "joint_err_per_joint_rms_deg": (deg * _rms(e, axis=0)).tolist(),
+        "tip_err_final_cm": cm * float(errors["tip"][-1]),
+    }
+    return m
+
+
+# ---------------------------------------------------------------------- simulation
+def simulate_tracking(arm, *, p_plant=None, g_plant=None, p_model=None, g_model=None,
+                      q_start=None, q_end=None, T=PAPER_T, t_final=None,
+                      Kp=PAPER_KP, Kd=PAPER_KD, q0=None, qd0=None,
+                      rtol=1e-8, atol=1e-10, max_step=0.01, dt=1e-3):
+    """Simulate computed-torque tracking of a minimum-jerk sweep (paper Sec. 2.6).
+
+    The plant (true arm: ``p_plant`` on ``g_plant``) is integrated with
+    ``solve_ivp`` RK45 under the eq. 6 torque computed from the internal model
+    (``p_model``, ``g_model``).  Each right-hand-side evaluation makes one
+    ``all_terms`` call (model) and one ``forward_dynamics`` call (plant).
+
+    Parameters
+    ----------
+    arm : ArmModel
+        Backend used for both model and plant ('c' is much faster per call).
+    p_plant, p_model : array_like, shape (14,), optional
+        Plant / internal-model parameter vectors; default ``arm.p`` each.
+    g_plant : array_like, shape (3,), optional
+        True gravity in the swing frame [m/s^2]; default: a
+        :data:`PAPER_PITCH_DEG` = 10 deg pitch slope.
+    g_model : array_like, shape (3,), optional
+        Gravity the model uses; default ``g_plant`` (slope-aware model).
+    q_start, q_end : array_like, shape (3,), optional
+        End postures of the reference [rad]; default the paper's
+        (20, -80, 60) deg and (45, -35, -10) deg.
+    T : float
+        Duration of the minimum-jerk motion [s].
+    t_final : float, optional
+        End of the simulation [s]; default ``T`` (the reference is held at
+        ``q_end`` beyond T if a longer horizon is asked for).
+    Kp, Kd : float or array_like
+        Gains: scalar (times I), diagonal (3,) or (3, 3).
+    q0, qd0 : array_like, shape (3,), optional
+        Initial plant state; default: exactly on the reference at rest
+        (``q_start``, zero velocity).
+    rtol, atol, max_step : float
+        RK45 settings (the paper's 1e-8, 1e-10, 0.01 s by default).
+    dt : float
+        Spacing of the uniform evaluation grid [s] (``t_eval``; RK45 dense
+        interpolation inside each step).
+
+    Returns
+    -------
+    TrackingResult
+
+    Raises
+    ------
+    ValueError
+        Bad shapes, non-finite values or non-positive ``T``, ``t_final``,
+        ``dt``, ``rtol``, ``atol`` or ``max_step``; the message names the argument.
+    RuntimeError
+        If the integrator fails.
+    """
+    if not isinstance(arm, ArmModel):
+        raise ValueError(f"arm: expected an ArmModel, got {type(arm).__name__}")
+    T = _positive_scalar("T", T, "s")
+    t_final = T if t_final is None else _positive_scalar("t_final", t_final, "s")
+    dt = _positive_scalar("dt", dt, "s")
+    rtol = _positive_scalar("rtol", rtol)
+    atol = _positive_scalar("atol", atol)
+    max_step = _positive_scalar("max_step", max_step, "s")
+    Kp = gain_matrix("Kp", Kp)
+    Kd = gain_matrix("Kd", Kd)
+    p_plant = arm.p if p_plant is None else _vector("p_plant", p_plant, NP)
+    p_model = arm.p if p_model is None else _vector("p_model", p_model, NP)
+    if g_plant is None:
+        g_plant = arm.gravity_vector(pitch=math.radians(PAPER_PITCH_DEG))
+    g_plant = _vector("g_plant", g_plant, 3)
+    g_model = g_plant if g_model is None else _vector("g_model", g_model, 3)
+    q_start = np.radians(PAPER_Q_START_DEG) if q_start is None else _vector("q_start", q_start, NQ)
+    q_end = np.radians(PAPER_Q_END_DEG) if q_end is None else _vector("q_end", q_end, NQ)
+    q0 = q_start.copy() if q0 is None else _vector("q0", q0, NQ)
+    qd0 = np.zeros(NQ) if qd0 is None else _vector("qd0", qd0, NQ)
+
+    dq = q_end - q_start
+    inv_T, inv_T2 = 1.0 / T, 1.0 / (T * T)
+    KpT, KdT = Kp.T.copy(), Kd.T.copy()
+
+    def rhs(t, y):
+        q, qd = y[:NQ], y[NQ:]
+        tau_ = min(max(t * inv_T, 0.0), 1.0)
+        s, ds, dds = _min_jerk_shape(tau_)
+        v = (dds * inv_T2) * dq + (ds * inv_T * dq - qd) @ KdT + (q_start + s * dq - q) @ KpT
+        D, h, G = arm.all_terms(q, qd, g_model, p_model)
+        tau = D @ v + h + G
+        qdd = arm.forward_dynamics(q, qd, tau, g_plant, p_plant)
+        return np.concatenate((qd, qdd))
+
+    n = int(round(t_final / dt))
+    t_eval = np.linspace(0.0, t_final, n + 1) if abs(n * dt - t_final) <= 1e-9 * t_final \
+        else np.append(np.arange(0.0, t_final, dt), t_final)
+    start = time.perf_counter()
+    sol = solve_ivp(rhs, (0.0, t_final), np.concatenate((q0, qd0)), method="RK45",
+                    t_eval=t_eval, rtol=rtol, atol=atol, max_step=max_step)
+    wall = time.perf_counter() - start
+    if not sol.success:
+        raise RuntimeError(f"computed-torque simulation failed: {sol.message}")
+
+    q, qd = sol.y[:NQ].T, sol.y[NQ:].T
+    q_d, qd_d, _ = minimum_jerk(sol.t, q_start, q_end, T)
+    errors = tracking_errors(arm, q, q_d, p_plant)
+    settings = {"T_s": T, "t_final_s": t_final, "dt_s": dt, "Kp": Kp.tolist(), "Kd": Kd.tolist(),
+                "rtol": rtol, "atol": atol, "max_step_s": max_step, "method": "RK45",
+                "metric_grid": "solve_ivp t_eval (RK45 dense interpolant)",
+                "q_start_rad": q_start.tolist(), "q_end_rad": q_end.tolist(),
+                "q0_rad": q0.tolist(), "qd0_rad_s": qd0.tolist(),
+                "g_plant": g_plant.tolist(), "g_model": g_model.tolist(),
+                "p_plant": np.asarray(p_plant).tolist(), "p_model": np.asarray(p_model).tolist(),
+                "backend": arm.backend.name}
+    return TrackingResult(t=sol.t, q=q, qd=qd, q_d=q_d, qd_d=qd_d, errors=errors,
+                          metrics=tracking_metrics(errors), nfev=int(sol.nfev), wall_time_s=wall,
+                          settings=settings)
+
+
+# ---------------------------------------------------------------------- scenarios
+def perturbed_params(params, mass_scale=1.0, links=LINKS, payload_delta_kg=0.0,
+                     scale_inertia=True):
+    """A copy of ``params`` with scaled link masses and a payload mass error.
+
+    Masses of ``links`` are multiplied by ``mass_scale``; then ``payload_delta_kg``
+    is added to the tool (payload) mass m3.  With ``scale_inertia`` each
+    link's CoM inertia I_k scales with its mass (m_new / m_old), which keeps the
+    slender-rod default I = m L^2 / 12 consistent; otherwise inertias stay
+    nominal.  Lengths and CoM distances are unchanged.
+
+    Parameters
+    ----------
+    params : ArmParams
+    mass_scale : float
+        Factor (> 0) on the masses of ``links``.
+    links : sequence of {'boom', 'stick', 'tool'}
+        Which masses the factor applies to.
+    payload_delta_kg : float
+        Added to m3 after scaling [kg].
+    scale_inertia : bool
+
+    Returns
+    -------
+    ArmParams
+        Validated copy.
+    """
+    if not isinstance(params, ArmParams):
+        raise ValueError(f"params: expected ArmParams, got {type(params).__name__}")
+    mass_scale = _positive_scalar("mass_scale", mass_scale)
+    payload_delta_kg = float(as_finite_array("payload_delta_kg", payload_delta_kg))
+    unknown = [k for k in links if k not in LINKS]
+    if unknown or isinstance(links, str):
+        raise ValueError(f"links: expected a sequence of {', '.join(LINKS)}, got {links!r}")
+    mass = [m * (mass_scale if link in links else 1.0) for m, link in zip(params.mass, LINKS)]
+    mass[2] += payload_delta_kg
+    inertia = params.inertia
+    if scale_inertia:
+        inertia = tuple(i * m_new / m_old for i, m_new, m_old in zip(inertia, mass, params.mass))
+    return params.replace(mass=tuple(mass), inertia=tuple(inertia),
+                          source=f"{params.source} (perturbed)")
+
+
+@dataclass(frozen=True)
+class Scenario:
+    """One tracking case: the plant (true arm) and the controller's internal model.
+
+    Attributes
+    ----------
+    name, description : str
+    p_plant, p_model : ndarray, shape (14,)
+        Parameter vectors of the plant and of the internal model.
+    g_plant, g_model : ndarray, shape (3,)
+        True gravity and the gravity the model uses, swing frame [m/s^2].
+    plant_pitch_deg, model_pitch_deg : float
+        Chassis pitch behind ``g_plant`` and ``g_model`` [deg].
+    """
+
+    name: str
+    description: str
+    p_plant: np.ndarray
+    p_model: np.ndarray
+    g_plant: np.ndarray
+    g_model: np.ndarray
+    plant_pitch_deg: float
+    model_pitch_deg: float
+
+
+def table6_scenarios(params, pitch_deg=PAPER_PITCH_DEG, mass_links=LINKS,
+                     scale_inertia=True, imu_pitch_error_deg=1.0):
+    """The Table 6 scenarios plus the flat-ground model of Table 4 / Figure 5.
+
+    All perturbations are applied to the PLANT (the true arm); the internal
+    model always keeps the nominal parameters ``params``:
+
+    - ``nominal``: nominal plant on the slope, slope-aware nominal model.
+    - ``flat_ground``: nominal plant on the slope, model with level-ground
+      gravity (pitch 0).
+    - ``mass_plus_5pct``: plant masses of ``mass_links`` +5 % (default all
+      three, m1, m2 and m3: "Mass +5 percent" read literally), slope-aware model.
+    - ``mass_plus_5pct_payload_plus_2kg``: as above and then plant payload
+      m3 + 2 kg (default m3 = 1.05 * 15 + 2 = 17.75 kg).
+    - ``mass_plus_5pct_payload_plus_2kg_imu_pitch_1deg``: as above and the
+      model's gravity from pitch ``pitch_deg + imu_pitch_error_deg`` (the key
+      keeps its name whatever ``imu_pitch_error_deg`` is; the description and
+      ``model_pitch_deg`` say what was used).
+
+    Parameters
+    ----------
+    params : ArmParams
+        Nominal parameters (model, and plant before perturbation).
+    pitch_deg : float
+        True chassis pitch [deg].
+    mass_links : sequence of {'boom', 'stick', 'tool'}
+        Links whose plant mass gets the +5 %.  The default (all three) is the
+        reading under which our Table 6 rows agree with the paper's (within
+        ~6 %); ``('boom', 'stick')`` -- only the "mechanical masses" m1, m2 of
+        Sec. 2.5 -- gives a mass +5 % tip error ~40 % below the paper's and a
+        joint error that *drops* when the +2 kg payload error is added.
+    scale_inertia : bool
+        Whether the plant inertias scale with the perturbed masses
+        (see :func:`perturbed_params`).
+    imu_pitch_error_deg : float
+        Pitch error of the IMU row [deg] (model pitch = true + error).
+
+    Returns
+    -------
+    dict of str -> Scenario
+        Keyed by :data:`SCENARIO_NAMES`, in that order.
+    """
+    pitch_deg = float(as_finite_array("pitch_deg", pitch_deg))
+    imu_pitch_error_deg = float(as_finite_array("imu_pitch_error_deg", imu_pitch_error_deg))
+    p_nom = params.vector()
+
+    def g(pitch):
+        return gravity_swing_from_pitch_roll(math.radians(pitch), 0.0, 0.0, params.g)
+
+    mass5 = perturbed_params(params, 1.05, mass_links, 0.0, scale_inertia).vector()
+    mass5_2kg = perturbed_params(params, 1.05, mass_links, 2.0, scale_inertia).vector()
+    which = "+".join(f"m{LINKS.index(k) + 1}" for k in mass_links)
+    inertia = "inertias scaled with masses" if scale_inertia else "inertias nominal"
+    imu_pitch = pitch_deg + imu_pitch_error_deg
+    rows = [
+        ("nominal", "nominal plant, slope-aware nominal model", p_nom, pitch_deg),
+        ("flat_ground", "nominal plant, model with level-ground gravity (pitch 0)", p_nom, 0.0),
+        ("mass_plus_5pct", f"plant {which} +5 % ({inertia}), slope-aware nominal model",
+         mass5, pitch_deg),
+        ("mass_plus_5pct_payload_plus_2kg",
+         f"plant {which} +5 % and m3 + 2 kg ({inertia}), slope-aware nominal model",
+         mass5_2kg, pitch_deg),
+        ("mass_plus_5pct_payload_plus_2kg_imu_pitch_1deg",
+         f"plant {which} +5 % and m3 + 2 kg ({inertia}), nominal model with gravity from "
+         f"pitch {imu_pitch:g} deg (IMU error {imu_pitch_error_deg:+g} deg)", mass5_2kg, imu_pitch),
+    ]
+    g_true = g(pitch_deg)
+    return {name: Scenario(name=name, description=desc, p_plant=p_plant, p_model=p_nom.copy(),
+                           g_plant=g_true, g_model=g(model_pitch), plant_pitch_deg=pitch_deg,
+                           model_pitch_deg=model_pitch)
+            for name, desc, p_plant, model_pitch in rows}
+
+
+def run_scenarios(arm=None, backend="c", scenarios=None, **simulate_kw):
+    """Simulate every scenario; the Table 6 / Figure 5 numbers and time series.
+
+    Parameters
+    ----------
+    arm : ArmModel, optional
+        Default: the E20 model on ``backend``.
+    backend : {'c', 'casadi'}
+        Used only when ``arm`` is None.
+    scenarios : dict of str -> Scenario, optional
+        Default ``table6_scenarios(arm.params)``.
+    **simulate_kw
+        Passed to :func:`simulate_tracking` (gains, horizon, tolerances...).
+
+    Returns
+    -------
+    dict of str -> TrackingResult
+        Same keys as ``scenarios``; ``result.metrics`` holds the Table 6
+        columns, ``result.t`` / ``result.errors`` the series for Figure 5.
+    """
+    if arm is None:
+        arm = ArmModel(backend=backend)
+    if scenarios is None:
+        scenarios = table6_scenarios(arm.params)
+    return {name: simulate_tracking(arm, p_plant=sc.p_plant, g_plant=sc.g_plant,
+                                    p_model=sc.p_model, g_model=sc.g_model, **simulate_kw)
+            for name, sc in scenarios.items()}
