@@ -1,0 +1,334 @@
+"""Monte Carlo uncertainty (paper Section 2.5, Table 5): sampling, metrics, bootstrap, validation.
+
+Independent checks use tests/reference.py (RNEA gravity torque, closed-form
+tool point) and closed-form gravity vectors / rotations written out here.
+"""
+
+import math
+import time
+
+import numpy as np
+import pytest
+from scipy.special import ndtri
+
+from slopesim import ArmModel, PARAM_NAMES
+from slopesim.montecarlo import (METRICS, TIP_VARIANTS, bootstrap_percentile, format_summary,
+                                 monte_carlo, p95_convergence, sample_priors)
+
+Q_MID = np.radians([35.0, -50.0, 10.0])
+IDX = {name: i for i, name in enumerate(PARAM_NAMES)}
+ZERO = dict(mass_rel=0.0, com_rel=0.0, payload_sd=0.0, attitude_sd_deg=0.0)
+MECH_ZERO = dict(mass_rel=0.0, com_rel=0.0, payload_sd=0.0)
+G0 = 9.81
+
+
+def gravity_closed_form(pitch, roll, g=G0):
+    """g^S for swing 0, written out: R_B^W = R_y(-a) R_x(b) => g^B = -g (sin a, cos a sin b, cos a cos b)."""
+    return -g * np.stack([np.sin(pitch), np.cos(pitch) * np.sin(roll), np.cos(pitch) * np.cos(roll)],
+                         axis=-1)
+
+
+# ---------------------------------------------------------------- reproducibility
+def test_same_seed_is_bit_identical_and_other_seed_differs(arm_c):
+    a = monte_carlo(arm_c, Q_MID, n=400, seed=42, n_boot=300)
+    b = monte_carlo(ArmModel(backend="c"), Q_MID, n=400, seed=42, n_boot=300)
+    c = monte_carlo(arm_c, Q_MID, n=400, seed=43, n_boot=300)
+    for m in METRICS:
+        assert a["metrics"][m].tobytes() == b["metrics"][m].tobytes()
+        assert a["summary"][m] == b["summary"][m]
+        assert not np.array_equal(a["metrics"][m], c["metrics"][m])
+        assert a["summary"][m]["p95"] != c["summary"][m]["p95"]
+    assert a["samples"]["p"].tobytes() == b["samples"]["p"].tobytes()
+
+
+def test_sample_sets_are_nested_across_n(arm_c):
+    small = sample_priors(arm_c, 100, seed=7)
+    big = sample_priors(arm_c, 5000, seed=7)
+    for key in ("p", "d_pitch", "d_roll"):
+        assert np.array_equal(small[key], big[key][:100])
+    r_small = monte_carlo(arm_c, Q_MID, n=100, seed=7, n_boot=0)
+    r_big = monte_carlo(arm_c, Q_MID, n=5000, seed=7, n_boot=0)
+    for m in METRICS:
+        assert np.array_equal(r_small["metrics"][m], r_big["metrics"][m][:100])
+
+
+def test_random_numbers_do_not_depend_on_prior_widths(arm_c):
+    a = sample_priors(arm_c, 300, seed=3)
+    b = sample_priors(arm_c, 300, seed=3, mass_rel=0.1, attitude_sd_deg=0.5)
+    np.testing.assert_allclose(b["d_pitch"], 2.0 * a["d_pitch"], rtol=1e-15)
+    rel_a = a["p"][:, IDX["m1"]] / arm_c.p[IDX["m1"]] - 1.0
+    rel_b = b["p"][:, IDX["m1"]] / arm_c.p[IDX["m1"]] - 1.0
+    np.testing.assert_allclose(rel_b, 2.0 * rel_a, rtol=1e-9)
+    np.testing.assert_array_equal(a["p"][:, IDX["c2"]], b["p"][:, IDX["c2"]])
+
+
+# ---------------------------------------------------------------- exact cases
+@pytest.mark.parametrize("pitch_deg", [0.0, 10.0, -7.5])
+def test_zero_priors_give_exactly_zero_error(arm_c, pitch_deg):
+    res = monte_carlo(arm_c, Q_MID, n=50, pitch_deg=pitch_deg, n_boot=50, **ZERO)
+    for m in METRICS:
+        assert np.all(res["metrics"][m] == 0.0), m
+        s = res["summary"][m]
+        assert s["p95"] == 0.0 and s["max"] == 0.0 and s["ci"] == (0.0, 0.0)
+    assert np.array_equal(res["samples"]["p"], np.tile(arm_c.p, (50, 1)))
+
+
+def test_attitude_only_torque_matches_independent_rnea(arm_c, ref):
+    """Mechanical priors zero: G_true, G_model from the RNEA reference at closed-form g^S."""
+    alpha0 = math.radians(10.0)
+    res = monte_carlo(arm_c, Q_MID, n=300, seed=11, n_boot=0, attitude_sd_deg=1.0, **MECH_ZERO)
+    dp, dr = res["samples"]["d_pitch"], res["samples"]["d_roll"]
+    G_t = ref.gravity_torque(Q_MID, arm_c.p, gravity_closed_form(alpha0 + dp, dr))
+    G_m = ref.gravity_torque(Q_MID, arm_c.p, gravity_closed_form(alpha0, 0.0))
+    expected = 100 * np.linalg.norm(G_t - G_m, axis=1) / np.linalg.norm(G_t, axis=1)
+    np.testing.assert_allclose(res["metrics"]["torque_pct"], expected, rtol=1e-8)
+    # without mechanical priors the total is the attitude-only part, the mechanical part is 0
+    assert np.array_equal(res["metrics"]["torque_pct"], res["metrics"]["torque_att_only_pct"])
+    assert np.all(res["metrics"]["torque_mech_only_pct"] == 0.0)
+
+
+def test_roll_only_torque_closed_form(arm_c, ref):
+    """Roll error only: g^S_z scales by cos(d_beta), g^S_y does no work, so
+    ||G_t - G_m|| = g cos(a0) (1 - cos d_beta) ||G(q; (0, 0, -1))||   (G linear in g)."""
+    alpha0 = math.radians(10.0)
+    res = monte_carlo(arm_c, Q_MID, n=300, seed=5, n_boot=0, pitch_sd_deg=0.0, roll_sd_deg=2.0,
+                      **MECH_ZERO)
+    dr = res["samples"]["d_roll"]
+    assert np.all(res["samples"]["d_pitch"] == 0.0)
+    Gz = ref.gravity_torque(Q_MID, arm_c.p, np.array([0.0, 0.0, -1.0]))
+    G_t = ref.gravity_torque(Q_MID, arm_c.p, gravity_closed_form(alpha0 + 0 * dr, dr))
+    num = G0 * math.cos(alpha0) * (1.0 - np.cos(dr)) * np.linalg.norm(Gz)
+    expected = 100 * num / np.linalg.norm(G_t, axis=1)
+    np.testing.assert_allclose(res["metrics"]["torque_pct"], expected, rtol=1e-6)
+
+
+@pytest.mark.parametrize("pitch_deg", [0.0, 10.0, 15.0])
+def test_pitch_only_tip_error_is_chord_of_rotation(arm_c, ref, pitch_deg):
+    """Pitch error only: the tool point turns about the pivot's y axis by d_alpha: 2 r sin(|d|/2)."""
+    res = monte_carlo(arm_c, Q_MID, n=400, seed=9, pitch_deg=pitch_deg, n_boot=0,
+                      pitch_sd_deg=1.0, roll_sd_deg=0.0)
+    d = np.abs(res["samples"]["d_pitch"])
+    x, z = ref.tool_point(Q_MID, arm_c.p)
+    bx, bz = arm_c.params.base
+    r = {"swing_origin": math.hypot(x, z), "boom_pivot": math.hypot(x - bx, z - bz)}
+    for name, (pivot, _) in TIP_VARIANTS.items():
+        np.testing.assert_allclose(res["metrics"][name], 100 * 2 * r[pivot] * np.sin(d / 2),
+                                   rtol=1e-9, atol=1e-12)
+    # and the small-angle form |d| r, which overestimates the chord by at most |d|^3 r / 24
+    arc = 100 * r["swing_origin"] * d
+    gap = arc - res["metrics"]["tip_cm"]
+    assert np.all(gap >= -1e-12) and np.all(gap <= arc * d ** 2 / 24 + 1e-12)
+
+
+def test_roll_only_tip_error_closed_form(arm_c, ref):
+    """Roll error only: rotation about x_B; distance from that axis is |z| (y = 0):
+    3-D chord 2|z| sin(|d|/2), in-plane part |z| (1 - cos d)."""
+    res = monte_carlo(arm_c, Q_MID, n=300, seed=2, n_boot=0, pitch_sd_deg=0.0, roll_sd_deg=1.0)
+    d = res["samples"]["d_roll"]
+    x, z = ref.tool_point(Q_MID, arm_c.p)
+    zp = z - arm_c.params.base[1]
+    m = res["metrics"]
+    np.testing.assert_allclose(m["tip_cm"], 100 * 2 * abs(z) * np.sin(np.abs(d) / 2), rtol=1e-9)
+    np.testing.assert_allclose(m["tip_pivot_cm"], 100 * 2 * abs(zp) * np.sin(np.abs(d) / 2), rtol=1e-9)
+    np.testing.assert_allclose(m["tip_inplane_cm"], 100 * abs(z) * (1 - np.cos(d)), rtol=1e-6, atol=1e-12)
+    np.testing.assert_allclose(m["tip_pivot_inplane_cm"], 100 * abs(zp) * (1 - np.cos(d)),
+                               rtol=1e-6, atol=1e-12)
+
+
+def test_tip_error_general_and_independent_of_nominal_pitch(arm_c, ref):
+    """Pitch and roll: ||(R_y(-da) R_x(db) - I) [x, 0, z]||, for any nominal pitch."""
+    x, z = ref.tool_point(Q_MID, arm_c.p)
+    res = {a: monte_carlo(arm_c, Q_MID, n=300, seed=4, pitch_deg=a, n_boot=0, attitude_sd_deg=1.0)
+           for a in (0.0, 12.0)}
+    da, db = res[0.0]["samples"]["d_pitch"], res[0.0]["samples"]["d_roll"]
+    # R_y(-a) R_x(b) [x, 0, z] written out
+    v = np.stack([x * np.cos(da) - z * np.sin(da) * np.cos(db),
+                  -z * np.sin(db),
+                  x * np.sin(da) + z * np.cos(da) * np.cos(db)], axis=-1) - [x, 0.0, z]
+    for a in res:
+        np.testing.assert_allclose(res[a]["metrics"]["tip_cm"], 100 * np.linalg.norm(v, axis=1),
+                                   rtol=1e-8)
+        np.testing.assert_allclose(res[a]["metrics"]["tip_inplane_cm"],
+                                   100 * np.linalg.norm(v[:, [0, 2]], axis=1), rtol=1e-8)
+
+
+def test_inertia_cannot_affect_gravity_or_tip(arm_c):
+    """Why keeping I_k nominal is harmless: G and the tool point do not read I_k."""
+    s = sample_priors(arm_c, 200, seed=1)
+    P2 = s["p"].copy()
+    P2[:, [IDX["I1"], IDX["I2"], IDX["I3"]]] *= 3.7
+    g = arm_c.gravity_vector(np.radians(10.0) + s["d_pitch"], s["d_roll"])
+    assert np.array_equal(arm_c.gravity_torque(Q_MID, g, s["p"]), arm_c.gravity_torque(Q_MID, g, P2))
+    assert np.array_equal(arm_c.tool_point(Q_MID, s["p"]), arm_c.tool_point(Q_MID, P2))
+
+
+def test_backends_agree(arm_c, arm_casadi):
+    a = monte_carlo(arm_c, Q_MID, n=200, n_boot=0)
+    b = monte_carlo(arm_casadi, Q_MID, n=200, n_boot=0)
+    for m in METRICS:
+        np.testing.assert_allclose(a["metrics"][m], b["metrics"][m], rtol=1e-9, atol=1e-12)
+
+
+# ---------------------------------------------------------------- priors
+def test_sampled_priors_have_requested_statistics(arm_c):
+    n = 200_000
+    s = sample_priors(arm_c, n, seed=42)
+    p, p0 = s["p"], arm_c.p
+    se = 1.0 / math.sqrt(n)
+    for name in ("m1", "m2", "c1", "c2", "c3"):
+        rel = p[:, IDX[name]] / p0[IDX[name]] - 1.0
+        assert rel.min() >= -0.05 and rel.max() <= 0.05              # bounds respected
+        assert rel.min() < -0.0499 and rel.max() > 0.0499            # and reached
+        assert abs(rel.mean()) < 5 * se * 0.05 / math.sqrt(3)
+        assert rel.std() == pytest.approx(0.05 / math.sqrt(3), rel=0.01)
+        for k in range(5):                                           # deciles of a uniform
+            frac = np.mean(rel < -0.05 + 0.1 * (k + 1) / 5)
+            assert frac == pytest.approx((k + 1) / 5, abs=0.005)
+    m3 = p[:, IDX["m3"]]
+    assert abs(m3.mean() - 15.0) < 5 * 0.5 * se
+    assert m3.std() == pytest.approx(0.5, rel=0.01)
+    sd = math.radians(0.25)
+    for key in ("d_pitch", "d_roll"):
+        assert abs(s[key].mean()) < 5 * sd * se
+        assert s[key].std() == pytest.approx(sd, rel=0.01)
+    # unsampled entries exactly nominal
+    for name in ("L1", "L2", "L3", "I1", "I2", "I3", "bx", "bz"):
+        assert np.all(p[:, IDX[name]] == p0[IDX[name]])
+    # independence: all pairwise correlations of the 8 sampled quantities are ~0
+    X = np.column_stack([p[:, IDX[k]] for k in ("m1", "m2", "c1", "c2", "c3", "m3")]
+                        + [s["d_pitch"], s["d_roll"]])
+    C = np.corrcoef(X.T)
+    assert np.max(np.abs(C - np.eye(8))) < 5 * se
+
+
+def test_tip_p95_matches_normal_quantile_at_large_n(arm_c, ref):
+    """In-plane tip error ~ r |d_alpha| (roll enters at 2nd order): p95 -> r sigma Phi^-1(0.975)."""
+    res = monte_carlo(arm_c, Q_MID, n=100_000, n_boot=0)
+    x, z = ref.tool_point(Q_MID, arm_c.p)
+    expected = 100 * math.hypot(x, z) * math.radians(0.25) * ndtri(0.975)
+    assert res["summary"]["tip_inplane_cm"]["p95"] == pytest.approx(expected, rel=0.015)
+
+
+# ---------------------------------------------------------------- bootstrap
+def test_bootstrap_equals_plain_resampling(rng):
+    x = rng.gamma(2.0, size=1000)
+    bs = bootstrap_percentile(x, 95.0, n_boot=500, seed=42)
+    assert bs["estimate"] == np.percentile(x, 95)
+    # the same positions, used the textbook way: percentile of the resampled sorted data
+    pos = np.random.default_rng([42, 1]).integers(0, 1000, size=(500, 1000), dtype=np.int32)
+    naive = np.percentile(np.sort(x)[pos], 95, axis=1)
+    np.testing.assert_allclose(bs["boot"], naive, rtol=1e-15, atol=0)
+    lo, hi = np.percentile(naive, [2.5, 97.5])
+    assert (bs["ci_low"], bs["ci_high"]) == pytest.approx((lo, hi), rel=1e-15)
+
+
+def test_bootstrap_chunking_and_columns(rng):
+    x = rng.normal(size=(30_000, 2))      # 30000 * n_boot > one chunk
+    both = bootstrap_percentile(x, n_boot=300, seed=1)
+    first = bootstrap_percentile(x[:, 0], n_boot=300, seed=1)
+    assert both["estimate"][0] == first["estimate"]
+    assert np.array_equal(both["boot"][:, 0], first["boot"])
+    np.testing.assert_allclose(both["estimate"], np.percentile(x, 95, axis=0), rtol=1e-15)
+
+
+def test_bootstrap_interval_coverage(rng):
+    """Percentile interval of the p95 of N(0,1) samples covers the true 1.6449 about 95 % of the time."""
+    true = ndtri(0.95)
+    hits = [bootstrap_percentile(rng.standard_normal(400), n_boot=400, seed=k)
+            for k in range(200)]
+    cover = np.mean([h["ci_low"] <= true <= h["ci_high"] for h in hits])
+    assert 0.88 <= cover <= 0.99
+
+
+def test_bootstrap_interval_contains_p95_and_narrows_with_n(arm_c):
+    r1 = monte_carlo(arm_c, Q_MID, n=1000)
+    r2 = monte_carlo(arm_c, Q_MID, n=10_000)
+    for m in METRICS:
+        s1, s2 = r1["summary"][m], r2["summary"][m]
+        for s in (s1, s2):
+            assert s["ci"][0] <= s["p95"] <= s["ci"][1] <= s["max"]
+        assert s2["ci"][1] - s2["ci"][0] < s1["ci"][1] - s1["ci"][0]
+
+
+def test_convergence_helper(arm_c):
+    conv = p95_convergence(arm_c, Q_MID, ns=(300, 3000), n_boot=100)
+    assert conv["n"] == [300, 3000]
+    direct = monte_carlo(arm_c, Q_MID, n=3000, n_boot=100)
+    for m in METRICS:
+        assert len(conv["summary"][m]) == 2
+        assert conv["summary"][m][1] == direct["summary"][m]
+    assert "torque_pct" in format_summary(direct)
+
+
+def test_n_1e5_is_fast(arm_c):
+    monte_carlo(arm_c, Q_MID, n=1000, n_boot=0)   # warm up
+    t = time.perf_counter()
+    monte_carlo(arm_c, Q_MID, n=100_000, n_boot=0)
+    assert time.perf_counter() - t < 2.0
+
+
+# ---------------------------------------------------------------- bad input
+@pytest.mark.parametrize("kwargs, message", [
+    (dict(n=0), r"n: must be an integer >= 1, got 0"),
+    (dict(n=-5), r"n: must be an integer >= 1"),
+    (dict(n=2.5), r"n: expected an integer >= 1, got 2.5"),
+    (dict(n=True), r"n: expected an integer"),
+    (dict(seed=-1), r"seed: must be an integer >= 0"),
+    (dict(attitude_sd_deg=-0.1), r"attitude_sd_deg: must be >= 0 deg \(valid range \[0, inf\)\)"),
+    (dict(attitude_sd_deg=np.inf), r"attitude_sd_deg: must be finite"),
+    (dict(pitch_sd_deg=-1.0), r"pitch_sd_deg: must be >= 0"),
+    (dict(payload_sd=-0.5), r"payload_sd: must be >= 0 kg"),
+    (dict(payload_sd=np.nan), r"payload_sd: must be finite"),
+    (dict(payload_mean=0.0), r"payload_mean: must be > 0 kg"),
+    (dict(mass_rel=1.0), r"mass_rel: relative bound must be in \[0, 1\)"),
+    (dict(mass_rel=-0.01), r"mass_rel: relative bound must be in \[0, 1\)"),
+    (dict(com_rel=1.5), r"com_rel: relative bound must be in \[0, 1\)"),
+    (dict(com_rel=np.nan), r"com_rel: must be finite"),
+    (dict(mass_rel="5%"), r"mass_rel: expected a real number"),
+    (dict(pitch_deg=np.nan), r"pitch_deg: must be finite"),
+    (dict(pitch_deg=90.0), r"pitch_deg: nominal pitch must be in \(-90, 90\) deg"),
+    (dict(n_boot=-1), r"n_boot: must be an integer >= 0"),
+    (dict(percentile=100.0), r"percentile: must be in \(0, 100\)"),
+    (dict(ci_level=1.0), r"ci_level: must be in \(0, 1\)"),
+    (dict(payload_mean=1.0, payload_sd=1.0), r"payload_mean/payload_sd: \d+ of 100 sampled payload"),
+])
+def test_bad_arguments(arm_c, kwargs, message):
+    args = dict(n=100, n_boot=0)
+    args.update(kwargs)
+    with pytest.raises(ValueError, match=message):
+        monte_carlo(arm_c, Q_MID, **args)
+
+
+@pytest.mark.parametrize("q, message", [
+    ([0.1, 0.2], r"q: expected one posture of shape \(3,\)"),
+    (np.zeros((2, 3)), r"q: expected one posture of shape \(3,\)"),
+    ([0.1, np.nan, 0.0], r"q: must be finite"),
+    ([35.0, -50.0, 10.0], r"q: boom angle q\[0\] = 2005\.3523 deg is outside its joint limits "
+                          r"\[-20, 60\] deg \(q is in radians"),
+    (np.radians([35.0, -50.0, 70.0]), r"q: tool angle q\[2\] = 70\.0000 deg .*\[-120, 60\] deg"),
+])
+def test_bad_posture(arm_c, q, message):
+    with pytest.raises(ValueError, match=message):
+        monte_carlo(arm_c, q, n=10, n_boot=0)
+
+
+def test_posture_outside_limits_allowed_on_request(arm_c):
+    res = monte_carlo(arm_c, np.radians([35.0, -50.0, 70.0]), n=10, n_boot=0, check_limits=False)
+    assert res["metrics"]["tip_cm"].shape == (10,)
+
+
+def test_other_bad_inputs(arm_c):
+    with pytest.raises(ValueError, match="arm: expected a slopesim.ArmModel"):
+        monte_carlo("e20", Q_MID)
+    with pytest.raises(ValueError, match=r"ns: must be an integer >= 1, got 0"):
+        p95_convergence(arm_c, Q_MID, ns=(100, 0))
+    with pytest.raises(ValueError, match="ns: expected a sequence"):
+        p95_convergence(arm_c, Q_MID, ns=5)
+    with pytest.raises(ValueError, match=r"n_boot: must be an integer >= 1"):
+        bootstrap_percentile(np.ones(10), n_boot=0)
+    with pytest.raises(ValueError, match="x: must be finite"):
+        bootstrap_percentile([1.0, np.nan])
+    sample_priors(arm_c, 1000, com_rel=0.99)   # E20: c_k (1 + 0.99) < L_k for every link
+    near_tip = ArmModel(arm_c.params.replace(com=(0.729, 0.476, 0.5)), backend="c")
+    with pytest.raises(ValueError, match=r"com_rel: tool CoM distance sampled beyond the link length"):
+        sample_priors(near_tip, 1000, com_rel=0.5)
