@@ -9,7 +9,7 @@ CSTRICT := -std=c99 -Wall -Wextra -Werror -pedantic
 .PHONY: all test reproduce derive check-generated c-check clean help
 
 help:
-	@echo "make reproduce        main job: reproduce the paper's results (installs into $(VENV))"
+	@echo "make reproduce        main job: reproduce the paper's Tables 3-7 and Figures 3-5 into results/"
 	@echo "make test             run the test suite (installs into $(VENV))"
 	@echo "make derive           regenerate generated/ from derive/ (deterministic)"
 	@echo "make check-generated  fail if generated/ is stale"
@@ -25,7 +25,7 @@ test: $(STAMP) check-generated c-check
 	$(PY) -m pytest -q
 
 reproduce: $(STAMP)
-	$(VENV)/bin/slopesim eval --q 35,-50,10 --qd 0.1,-0.05,0.02 --pitch 10
+	$(VENV)/bin/slopesim reproduce --out results
 
 derive: $(STAMP)
 	PYTHONHASHSEED=0 $(PY) -m derive generated

@@ -1,4 +1,4 @@
-"""Command line: ``slopesim eval``, ``slopesim params``.
+"""Command line: ``slopesim eval``, ``slopesim reproduce``, ``slopesim params``.
 
 Angles on the command line are in degrees; rates in rad/s; every output is SI
 with angles in radians (keys say so).
@@ -59,6 +59,31 @@ def build_parser():
                     help="evaluator: saved CasADi Functions or compiled generated C (default casadi)")
     ev.add_argument("--json", action="store_true", help="print one JSON object instead of text")
 
+    rp = sub.add_parser("reproduce", help="reproduce the paper's Tables 3-7 and Figures 3-5",
+                        description="Compute the paper's Section 3 results on the given parameters and write "
+                                    "tables.json, tables.md (ours | paper | difference), CSVs, PNG figures and "
+                                    "provenance.json into --out.")
+    rp.add_argument("--out", default="results", metavar="DIR", help="output folder (default results/)")
+    rp.add_argument("--params", metavar="FILE", help="parameter TOML (default: shipped E20 set)")
+    rp.add_argument("--quick", action="store_true", help="coarser grids and smaller N for a fast look")
+    rp.add_argument("--paper-values", metavar="FILE",
+                    help="paper_values.json to compare with (default ../shared/spec/paper_values.json)")
+
+    mc = sub.add_parser("mc", help="Monte Carlo uncertainty at one posture (Table 5 row)",
+                        description="Monte Carlo gravity-torque and sensing-point uncertainty (paper Section 2.5).")
+    mc.add_argument("--posture", default="midrange", help="midrange, extended or tucked (default midrange)")
+    mc.add_argument("--n", type=int, default=1000, help="samples (default 1000)")
+    mc.add_argument("--seed", type=int, default=42, help="seed (default 42)")
+    mc.add_argument("--pitch", type=_finite("--pitch"), default=10.0, metavar="DEG", help="nominal pitch [deg]")
+    mc.add_argument("--attitude-sd-deg", type=_finite("--attitude-sd-deg"), default=0.25, metavar="DEG",
+                    help="pitch/roll estimation error standard deviation [deg] (default 0.25)")
+    mc.add_argument("--params", metavar="FILE", help="parameter TOML (default: shipped E20 set)")
+
+    tr = sub.add_parser("trigger", help="gravity-torque sensitivity trigger (eqs. 7-8)")
+    tr.add_argument("--grid", type=int, default=33, help="grid points per joint (default 33)")
+    tr.add_argument("--threshold", type=_finite("--threshold"), default=0.10, help="rho threshold (default 0.10)")
+    tr.add_argument("--params", metavar="FILE", help="parameter TOML (default: shipped E20 set)")
+
     pr = sub.add_parser("params", help="print the default parameter file (TOML)")
     pr.add_argument("--params", metavar="FILE", help="validate FILE and print it instead")
     return ap
@@ -91,11 +116,39 @@ def _eval(args):
     print(f"tool point : x = {tip[0]:.6f} m, z = {tip[1]:.6f} m, orientation {np.degrees(phi):.4f} deg")
 
 
+def _mc(args):
+    from .model import ArmModel
+    from .montecarlo import monte_carlo
+    from .postures import POSTURE_NAMES, find_postures, posture
+    if args.posture not in POSTURE_NAMES:
+        raise ValueError(f"--posture: unknown posture {args.posture!r} (valid: {', '.join(POSTURE_NAMES)})")
+    arm = ArmModel(args.params, backend="c")
+    found = find_postures(arm) if args.posture != "midrange" else None
+    res = monte_carlo(arm, posture(args.posture, found), n=args.n, seed=args.seed, pitch_deg=args.pitch,
+                      attitude_sd_deg=args.attitude_sd_deg)
+    summary = {k: {"p95": v["p95"], "ci95": list(v["ci"]), "max": v["max"]} for k, v in res["summary"].items()}
+    print(json.dumps({"posture": args.posture, "config": res["config"], "summary": summary}))
+
+
 def main(argv=None):
     args = build_parser().parse_args(argv)
     try:
         if args.command == "eval":
             _eval(args)
+        elif args.command == "reproduce":
+            from .reproduce import reproduce
+            _, md = reproduce(args.out, args.params, quick=args.quick, progress=print,
+                              paper_values=args.paper_values)
+            print(md)
+            print(f"results written to {args.out}/")
+        elif args.command == "mc":
+            _mc(args)
+        elif args.command == "trigger":
+            from .model import ArmModel
+            from .trigger import trigger_pitch
+            arm = ArmModel(args.params, backend="c")
+            print(json.dumps({"grid_points_per_joint": args.grid, "threshold": args.threshold,
+                              "trigger_deg": trigger_pitch(arm, args.threshold, n=args.grid)}))
         elif args.command == "params":
             from .params import default_params_text, load_params
             if args.params:
@@ -104,7 +157,7 @@ def main(argv=None):
                     sys.stdout.write(fh.read())
             else:
                 sys.stdout.write(default_params_text())
-    except ValueError as exc:
+    except (ValueError, RuntimeError, OSError) as exc:
         print(f"slopesim: error: {exc}", file=sys.stderr)
         return 2
     return 0
