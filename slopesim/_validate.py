@@ -27,6 +27,9 @@ def as_rows(name, value, width):
     single : bool
         True if ``value`` was one vector (the caller then drops the batch axis).
     """
+    if type(value) is np.ndarray and value.dtype == np.float64 and value.shape == (width,) \
+            and np.isfinite(value).all():  # hot-path shortcut, same result as below
+        return value.reshape(1, width), True
     arr = as_finite_array(name, value)
     if arr.ndim == 1 and arr.shape[0] == width:
         return np.ascontiguousarray(arr.reshape(1, width)), True

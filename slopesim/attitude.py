@@ -13,6 +13,8 @@ All angles are radians.  Every function accepts a single attitude or a batch
 (leading axis).
 """
 
+import math
+
 import numpy as np
 
 from ._validate import as_finite_array
@@ -109,5 +111,27 @@ def gravity_swing_frame(R_bw, swing=0.0, g=9.81):
 
 
 def gravity_swing_from_pitch_roll(pitch, roll=0.0, swing=0.0, g=9.81):
-    """g^S for a chassis at ``pitch`` (nose-up) and ``roll`` [rad]; see :func:`gravity_swing_frame`."""
-    return gravity_swing_frame(rotation_from_pitch_roll(pitch, roll), swing, g)
+    """g^S for a chassis at ``pitch`` (nose-up) and ``roll`` [rad]; see :func:`gravity_swing_frame`.
+
+    Evaluated in closed form (R_y(-pitch) R_x(roll) is a rotation by construction,
+    so nothing needs checking); batches broadcast over pitch, roll and swing.
+    """
+    if all(type(v) in (float, int, np.float64) for v in (pitch, roll, swing, g)) \
+            and all(math.isfinite(v) for v in (pitch, roll, swing, g)) and g > 0:
+        # scalar fast path (the gravity-only update in a control loop): same formula, math module
+        sa, ca, sb, cb = math.sin(pitch), math.cos(pitch), math.sin(roll), math.cos(roll)
+        sp, cp = math.sin(swing), math.cos(swing)
+        b0, b1, b2 = -g * sa, -g * ca * sb, -g * ca * cb
+        return np.array([cp * b0 + sp * b1, -sp * b0 + cp * b1, b2])
+    pitch = as_finite_array("pitch", pitch)
+    roll = as_finite_array("roll", roll)
+    swing = as_finite_array("swing", swing)
+    g = float(as_finite_array("g", g))
+    if g <= 0:
+        raise ValueError(f"g: gravity magnitude must be > 0 m/s^2, got {g:g}")
+    sa, ca = np.sin(pitch), np.cos(pitch)
+    sb, cb = np.sin(roll), np.cos(roll)
+    sp, cp = np.sin(swing), np.cos(swing)
+    g_b = np.broadcast_arrays(-g * sa, -g * ca * sb, -g * ca * cb)  # (R_B^W)^T g^W
+    # R_z(swing)^T g^B
+    return np.stack([cp * g_b[0] + sp * g_b[1], -sp * g_b[0] + cp * g_b[1], g_b[2]], axis=-1)

@@ -27,12 +27,18 @@ def _nnz(shape):
 class _Backend:
     name = ""
 
+    def __init__(self):
+        # read once: evaluate() sits on hot paths (ODE right-hand sides)
+        self._signatures = {
+            fname: ([tuple(s) for _, s in info["inputs"]], [tuple(s) for _, s in info["outputs"]])
+            for fname, info in manifest()["functions"].items()}
+
     def signature(self, fname):
         """(input shapes, output shapes) of a generated function, from the manifest."""
-        info = manifest()["functions"].get(fname)
-        if info is None:
-            raise KeyError(f"no generated function {fname!r}")
-        return [tuple(s) for _, s in info["inputs"]], [tuple(s) for _, s in info["outputs"]]
+        try:
+            return self._signatures[fname]
+        except KeyError:
+            raise KeyError(f"no generated function {fname!r}") from None
 
 
 class CasadiBackend(_Backend):
@@ -41,6 +47,7 @@ class CasadiBackend(_Backend):
     name = "casadi"
 
     def __init__(self):
+        super().__init__()
         self._gen = generated_dir()
 
     @functools.lru_cache(maxsize=None)
@@ -75,6 +82,7 @@ class CBackend(_Backend):
     name = "c"
 
     def __init__(self):
+        super().__init__()
         from .cbuild import build_shared_library
         self.library_path = build_shared_library()
         self._lib = ctypes.CDLL(str(self.library_path))

@@ -86,3 +86,14 @@ def test_bad_quaternion_and_gravity():
         gravity_swing_frame(np.eye(3), 0.0, -9.81)
     with pytest.raises(ValueError, match="pitch: must be finite"):
         rotation_from_pitch_roll(np.inf, 0.0)
+
+
+@pytest.mark.parametrize("a, b, s", [(0.1, 0.2, 0.3), (-0.5, 0.1, 2.0), (0.0, 0.0, 0.0)])
+def test_scalar_closed_form_equals_rotation_path(a, b, s):
+    scalar = gravity_swing_from_pitch_roll(a, b, s, G)
+    batch = gravity_swing_from_pitch_roll(np.array([a, a]), b, s, G)
+    via_R = gravity_swing_frame(rotation_from_pitch_roll(a, b), s, G)
+    np.testing.assert_allclose(scalar, via_R, atol=1e-14)
+    np.testing.assert_array_equal(batch[1], scalar)
+    with pytest.raises(ValueError, match="g: gravity magnitude must be > 0"):
+        gravity_swing_from_pitch_roll(a, b, s, -1.0)
