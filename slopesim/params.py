@@ -112,6 +112,13 @@ def _positive(value, key, unit):
     return value
 
 
+def _com(value, length, link):
+    value = _number(value, f"{link}.com")
+    if not 0.0 <= value <= length:
+        raise ValueError(f"{link}.com: must be within [0, {link}.length] = [0, {length:g}] m, got {value:g}")
+    return value
+
+
 def params_from_toml(data, source="<dict>"):
     """Build validated :class:`ArmParams` from parsed TOML (a dict)."""
     if not isinstance(data, dict):
@@ -141,9 +148,7 @@ def params_from_toml(data, source="<dict>"):
         t = data[link]
         m = _positive(t["mass"], f"{link}.mass", "kg")
         L = _positive(t["length"], f"{link}.length", "m")
-        c = _number(t["com"], f"{link}.com")
-        if not 0.0 <= c <= L:
-            raise ValueError(f"{link}.com: must be within [0, {link}.length] = [0, {L:g}] m, got {c:g}")
+        c = _com(t["com"], L, link)
         if "inertia" in t:
             inertia_k = _positive(t["inertia"], f"{link}.inertia", "kg m^2")
         else:
@@ -172,9 +177,7 @@ def _validate_values(prm):
     for k, link in enumerate(LINKS):
         _positive(prm.mass[k], f"{link}.mass", "kg")
         L = _positive(prm.length[k], f"{link}.length", "m")
-        c = _number(prm.com[k], f"{link}.com")
-        if not 0.0 <= c <= L:
-            raise ValueError(f"{link}.com: must be within [0, {link}.length] = [0, {L:g}] m, got {c:g}")
+        _com(prm.com[k], L, link)
         _positive(prm.inertia[k], f"{link}.inertia", "kg m^2")
         lo, hi = prm.limits[k]
         if not lo < hi:
