@@ -79,6 +79,17 @@ def build_parser():
                     help="pitch/roll estimation error standard deviation [deg] (default 0.25)")
     mc.add_argument("--params", metavar="FILE", help="parameter TOML (default: shipped E20 set)")
 
+    st = sub.add_parser("static", help="gravity torque vs pitch at one posture (Table 4, Figure 3)")
+    st.add_argument("--q", required=True, type=_triple("--q"), metavar="B,S,T", help="joint angles [deg]")
+    st.add_argument("--pitch", type=_finite("--pitch"), default=15.0, metavar="DEG",
+                    help="largest pitch [deg] (default 15); rows every 5 deg")
+    st.add_argument("--params", metavar="FILE", help="parameter TOML (default: shipped E20 set)")
+
+    ct = sub.add_parser("ctc", help="computed-torque tracking scenarios on a 10 deg slope (Table 6)")
+    ct.add_argument("--scenario", action="append", metavar="NAME",
+                    help="scenario name (repeatable; default all): nominal, flat_ground, mass_plus_5pct, ...")
+    ct.add_argument("--params", metavar="FILE", help="parameter TOML (default: shipped E20 set)")
+
     tr = sub.add_parser("trigger", help="gravity-torque sensitivity trigger (eqs. 7-8)")
     tr.add_argument("--grid", type=int, default=33, help="grid points per joint (default 33)")
     tr.add_argument("--threshold", type=_finite("--threshold"), default=0.10, help="rho threshold (default 0.10)")
@@ -143,6 +154,27 @@ def main(argv=None):
             print(f"results written to {args.out}/")
         elif args.command == "mc":
             _mc(args)
+        elif args.command == "static":
+            from .model import ArmModel
+            from .static import gravity_vs_pitch, torque_change
+            arm = ArmModel(args.params, backend="c")
+            q = np.radians(args.q)
+            pitches = np.arange(0.0, args.pitch + 1e-9, 5.0) if args.pitch > 0 else np.array([0.0])
+            G = gravity_vs_pitch(arm, q, pitches)
+            tc = torque_change(arm, q, float(pitches[-1]))
+            print(json.dumps({"q_deg": args.q, "pitch_deg": pitches.tolist(), "G_Nm": G.tolist(),
+                              "boom_change_pct": float(tc["boom_pct"]), "norm_change_pct": float(tc["norm_pct"])}))
+        elif args.command == "ctc":
+            from .model import ArmModel
+            from .tracking import SCENARIO_NAMES, run_scenarios, table6_scenarios
+            names = args.scenario or list(SCENARIO_NAMES)
+            for n in names:
+                if n not in SCENARIO_NAMES:
+                    raise ValueError(f"--scenario: unknown scenario {n!r} (valid: {', '.join(SCENARIO_NAMES)})")
+            arm = ArmModel(args.params, backend="c")
+            scen = {k: v for k, v in table6_scenarios(arm.params).items() if k in names}
+            runs = run_scenarios(arm, scenarios=scen)
+            print(json.dumps({k: r.metrics for k, r in runs.items()}))
         elif args.command == "trigger":
             from .model import ArmModel
             from .trigger import trigger_pitch

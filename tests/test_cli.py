@@ -72,3 +72,16 @@ def test_bad_params_file_is_a_clean_error(tmp_path):
         assert res.returncode == 2
         assert "boom.com: must be within [0, boom.length]" in res.stderr
         assert "Traceback" not in res.stderr
+
+
+def test_static_and_ctc_commands():
+    res = run("static", "--q", "35,-50,10")
+    assert res.returncode == 0, res.stderr
+    out = json.loads(res.stdout)
+    assert out["pitch_deg"] == [0.0, 5.0, 10.0, 15.0]
+    assert round(out["G_Nm"][0][0] - out["G_Nm"][3][0], 2) == 322.66
+    res = run("ctc", "--scenario", "flat_ground")
+    assert res.returncode == 0, res.stderr
+    assert abs(json.loads(res.stdout)["flat_ground"]["tip_err_max_cm"] - 0.5375) < 0.01
+    res = run("ctc", "--scenario", "bogus")
+    assert res.returncode == 2 and "--scenario: unknown scenario 'bogus'" in res.stderr
