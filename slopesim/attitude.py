@@ -102,12 +102,24 @@ def gravity_swing_frame(R_bw, swing=0.0, g=9.81):
     """
     R = check_rotation(R_bw)
     swing = as_finite_array("swing", swing)
+    g_w = np.array([0.0, 0.0, -_gravity_magnitude(g)])
+    g_b = np.swapaxes(R, -1, -2) @ g_w
+    return np.einsum("...ji,...j->...i", _rot("z", swing), g_b)
+
+
+def _gravity_magnitude(g):
     g = float(as_finite_array("g", g))
     if g <= 0:
         raise ValueError(f"g: gravity magnitude must be > 0 m/s^2, got {g:g}")
-    g_w = np.array([0.0, 0.0, -g])
-    g_b = np.swapaxes(R, -1, -2) @ g_w
-    return np.einsum("...ji,...j->...i", _rot("z", swing), g_b)
+    return g
+
+
+def _g_swing_components(sin, cos, pitch, roll, swing, g):
+    """R_z(swing)^T (R_B^W)^T (0, 0, -g) for R_B^W = R_y(-pitch) R_x(roll), in closed form."""
+    ca = cos(pitch)
+    b0, b1, b2 = -g * sin(pitch), -g * ca * sin(roll), -g * ca * cos(roll)
+    sp, cp = sin(swing), cos(swing)
+    return cp * b0 + sp * b1, -sp * b0 + cp * b1, b2
 
 
 def gravity_swing_from_pitch_roll(pitch, roll=0.0, swing=0.0, g=9.81):
@@ -118,20 +130,10 @@ def gravity_swing_from_pitch_roll(pitch, roll=0.0, swing=0.0, g=9.81):
     """
     if all(type(v) in (float, int, np.float64) for v in (pitch, roll, swing, g)) \
             and all(math.isfinite(v) for v in (pitch, roll, swing, g)) and g > 0:
-        # scalar fast path (the gravity-only update in a control loop): same formula, math module
-        sa, ca, sb, cb = math.sin(pitch), math.cos(pitch), math.sin(roll), math.cos(roll)
-        sp, cp = math.sin(swing), math.cos(swing)
-        b0, b1, b2 = -g * sa, -g * ca * sb, -g * ca * cb
-        return np.array([cp * b0 + sp * b1, -sp * b0 + cp * b1, b2])
+        # scalar fast path (the gravity-only update in a control loop): math instead of numpy
+        return np.array(_g_swing_components(math.sin, math.cos, pitch, roll, swing, g))
     pitch = as_finite_array("pitch", pitch)
     roll = as_finite_array("roll", roll)
     swing = as_finite_array("swing", swing)
-    g = float(as_finite_array("g", g))
-    if g <= 0:
-        raise ValueError(f"g: gravity magnitude must be > 0 m/s^2, got {g:g}")
-    sa, ca = np.sin(pitch), np.cos(pitch)
-    sb, cb = np.sin(roll), np.cos(roll)
-    sp, cp = np.sin(swing), np.cos(swing)
-    g_b = np.broadcast_arrays(-g * sa, -g * ca * sb, -g * ca * cb)  # (R_B^W)^T g^W
-    # R_z(swing)^T g^B
-    return np.stack([cp * g_b[0] + sp * g_b[1], -sp * g_b[0] + cp * g_b[1], g_b[2]], axis=-1)
+    g = _gravity_magnitude(g)
+    return np.stack(np.broadcast_arrays(*_g_swing_components(np.sin, np.cos, pitch, roll, swing, g)), axis=-1)
