@@ -28,7 +28,7 @@ def as_rows(name, value, width):
         True if ``value`` was one vector (the caller then drops the batch axis).
     """
     if type(value) is np.ndarray and value.dtype == np.float64 and value.shape == (width,) \
-            and np.isfinite(value).all():  # hot-path shortcut, same result as below
+            and value.flags.c_contiguous and np.isfinite(value).all():  # hot-path shortcut, same result as below
         return value.reshape(1, width), True
     arr = as_finite_array(name, value)
     if arr.ndim == 1 and arr.shape[0] == width:

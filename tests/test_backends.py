@@ -80,3 +80,15 @@ def test_missing_compiler_is_a_clear_error(tmp_path, monkeypatch):
     monkeypatch.setenv("CC", "/nonexistent/cc")
     with pytest.raises(RuntimeError, match="C compiler"):
         build_shared_library()
+
+
+def test_strided_and_non_float_inputs(arm):
+    """Views (e.g. a column of a matrix), ints and lists give the same result as a fresh array."""
+    M = np.radians([[35.0, 1.0], [-50.0, 2.0], [10.0, 3.0]])
+    g = arm.gravity_vector(0.1)
+    expected = arm.gravity_torque(np.ascontiguousarray(M[:, 0]), g)
+    np.testing.assert_array_equal(arm.gravity_torque(M[:, 0], g), expected)
+    np.testing.assert_array_equal(arm.gravity_torque(list(M[:, 0]), g), expected)
+    Q = np.asfortranarray(np.radians([[35.0, -50.0, 10.0], [20.0, -80.0, 60.0]]))
+    np.testing.assert_array_equal(arm.gravity_torque(Q, g)[0], expected)
+    np.testing.assert_array_equal(arm.gravity_torque([0, 0, 0], g), arm.gravity_torque(np.zeros(3), g))
