@@ -120,9 +120,10 @@ class ArmModel:
 
     def inverse_dynamics(self, q, qd, qdd, g_s, p=None):
         """tau = D qdd + h + G."""
+        qdd_rows, single = as_rows("qdd", qdd, NQ)
         D, h, G = self.all_terms(q, qd, g_s, p)
-        qdd = np.asarray(qdd, dtype=float)
-        return np.einsum("...ij,...j->...i", D, qdd) + h + G
+        tau = np.einsum("...ij,...j->...i", D, qdd_rows[0] if single else qdd_rows) + h + G
+        return tau
 
     def kinetic_energy(self, q, qd, p=None):
         """T(q, qd) [J]."""

@@ -7,6 +7,7 @@ then written, each file atomically, so a failed or interrupted run leaves no
 half-written output.
 """
 
+import itertools
 import json
 import time
 import timeit
@@ -23,13 +24,14 @@ from .results import (atomic_write_bytes, atomic_write_csv, atomic_write_json, a
                       check_writable_dir, provenance)
 from .static import gravity_vs_pitch, identical_command_displacement, table3, torque_change
 from .tracking import SCENARIO_NAMES, run_scenarios
-from .trigger import trigger_pitch, trigger_vs_resolution
+from .trigger import trigger_vs_resolution
 
 __all__ = ["reproduce", "compute", "side_by_side_markdown", "find_paper_values", "NOTES"]
 
 MC_SEED = 42
 Q_TABLE3_DEG = (35.0, -50.0, 10.0)
 QD_TABLE3 = (0.10, -0.05, 0.02)
+FIG3_PITCHES_DEG = np.linspace(0.0, 15.0, 61)
 
 # One-line notes shown in tables.md where ours and the paper differ beyond rounding.
 # Causes are worked out in docs/REPRODUCTION.md.
@@ -88,23 +90,23 @@ def _runtime(arm_c, arm_ca, params, quick):
     qs = rng.uniform(params.limits_array[:, 0], params.limits_array[:, 1], (64, 3))
     qds = rng.uniform(-1, 1, (64, 3))
     pitches = rng.uniform(-0.3, 0.3, 64)
-    it = {"i": 0}
-
-    def nxt():
-        it["i"] = (it["i"] + 1) % 64
-        return it["i"]
+    cycle = itertools.cycle(range(len(qs)))  # vary the input every call
 
     xz = [(*arm_c.tool_point(q), q.sum()) for q in qs]
     number = 200 if quick else 1000
     out = {"python_baseline": {
-        "gravity_only": _median_us(lambda: baseline.gravity_update(qs[nxt()], pitches[it["i"]], 0.0, params), number),
-        "full_D_h_G": _median_us(lambda: baseline.full_terms(qs[nxt()], qds[it["i"]], pitches[it["i"]], 0.0, params), number),
-        "closed_form_ik": _median_us(lambda: baseline.closed_form_ik(*xz[nxt()], params), number),
+        "gravity_only": _median_us(
+            lambda: baseline.gravity_update(qs[(i := next(cycle))], pitches[i], 0.0, params), number),
+        "full_D_h_G": _median_us(
+            lambda: baseline.full_terms(qs[(i := next(cycle))], qds[i], pitches[i], 0.0, params), number),
+        "closed_form_ik": _median_us(lambda: baseline.closed_form_ik(*xz[next(cycle)], params), number),
     }}
     for name, arm in (("casadi", arm_ca), ("c_from_python", arm_c)):
         out[name] = {
-            "gravity_only": _median_us(lambda: arm.gravity_torque(qs[nxt()], arm.gravity_vector(pitches[it["i"]])), number),
-            "full_D_h_G": _median_us(lambda: arm.all_terms(qs[nxt()], qds[it["i"]], arm.gravity_vector(pitches[it["i"]])), number),
+            "gravity_only": _median_us(
+                lambda: arm.gravity_torque(qs[(i := next(cycle))], arm.gravity_vector(pitches[i])), number),
+            "full_D_h_G": _median_us(
+                lambda: arm.all_terms(qs[(i := next(cycle))], qds[i], arm.gravity_vector(pitches[i])), number),
         }
     for v in out.values():
         v["gravity_over_full_ratio"] = v["gravity_only"] / v["full_D_h_G"]
@@ -137,9 +139,8 @@ def compute(params=None, quick=False, progress=print, backend="c"):
     qs = {name: posture(name, found) for name in POSTURE_NAMES}
 
     say("Table 4 / Figure 3: static gravity torque vs pitch")
-    pitches = np.linspace(0.0, 15.0, 61)
     for name, q in qs.items():
-        curves[f"fig3_{name}"] = gravity_vs_pitch(arm, q, pitches)
+        curves[f"fig3_{name}"] = gravity_vs_pitch(arm, q, FIG3_PITCHES_DEG)
     mid15 = torque_change(arm, q3, 15.0)
     tuck15 = torque_change(arm, qs["tucked"], 15.0)
     disp = identical_command_displacement(arm, q3, 10.0)
@@ -255,18 +256,17 @@ def side_by_side_markdown(tables, paper, paper_path):
     return "\n".join(lines) + "\n"
 
 
-def _figures(outdir, curves, tables):
+def _figures(curves):
     import matplotlib
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
 
     written = {}
-    pitches = np.linspace(0.0, 15.0, 61)
     fig, axes = plt.subplots(1, 3, figsize=(13, 4))
     for name in POSTURE_NAMES:
         G = curves[f"fig3_{name}"]
         for i, ax in enumerate(axes):
-            ax.plot(pitches, G[:, i], label=name)
+            ax.plot(FIG3_PITCHES_DEG, G[:, i], label=name)
     for ax, joint in zip(axes, ("boom", "stick", "tool")):
         ax.set_xlabel("chassis pitch α [deg]")
         ax.set_ylabel(f"{joint} gravity torque G [N m]")
@@ -321,21 +321,20 @@ def reproduce(out="results", params=None, quick=False, progress=print, paper_val
     paper, paper_path = find_paper_values(paper_values)
     t0 = time.perf_counter()
     tables, curves, prm = compute(prm, quick=quick, progress=progress)
-    figures = _figures(outdir, curves, tables)
+    figures = _figures(curves)
     prov = provenance(prm, {"monte_carlo": MC_SEED, "bootstrap": f"default_rng([{MC_SEED}, 1])"},
                       {"quick": quick, "paper_values": paper_path,
                        "compute_seconds": time.perf_counter() - t0})
     tables_json = {"_provenance": prov, **tables}
     md = side_by_side_markdown(tables, paper, paper_path)
 
-    pitches = np.linspace(0.0, 15.0, 61)
     atomic_write_json(outdir / "tables.json", tables_json)
     atomic_write_text(outdir / "tables.md", md)
     atomic_write_json(outdir / "provenance.json", prov)
     rows = []
     for name in POSTURE_NAMES:
         G = curves[f"fig3_{name}"]
-        rows += [(name, float(a), *map(float, g)) for a, g in zip(pitches, G)]
+        rows += [(name, float(a), *map(float, g)) for a, g in zip(FIG3_PITCHES_DEG, G)]
     atomic_write_csv(outdir / "fig3_gravity_vs_pitch.csv", ["posture", "pitch_deg", "G1_Nm", "G2_Nm", "G3_Nm"], rows)
     atomic_write_csv(outdir / "fig4_mc_tip_error.csv", ["sample", *POSTURE_NAMES],
                      [(i, *(float(curves["fig4"][n][i]) for n in POSTURE_NAMES)) for i in range(1000)])

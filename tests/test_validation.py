@@ -33,3 +33,10 @@ def test_unknown_backend():
 def test_bad_params_file(tmp_path):
     with pytest.raises(ValueError, match="cannot be read"):
         ArmModel(tmp_path / "missing.toml")
+
+
+def test_inverse_dynamics_validates_qdd(arm):
+    with pytest.raises(ValueError, match="qdd: must be finite"):
+        arm.inverse_dynamics([0, 0, 0], [0, 0, 0], [0, np.nan, 0], arm.gravity_vector())
+    with pytest.raises(ValueError, match=r"qdd: expected shape \(3,\)"):
+        arm.inverse_dynamics([0, 0, 0], [0, 0, 0], [0, 0], arm.gravity_vector())
