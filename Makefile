@@ -43,7 +43,7 @@ check-generated: $(STAMP)
 c-check:
 	@mkdir -p build/c-check
 	$(CC) $(CSTRICT) -O2 -c generated/slopesim_arm.c -o build/c-check/slopesim_arm.o
-	$(CC) $(CSTRICT) -O2 -c generated/slopesim_batch.c -o build/c-check/slopesim_batch.o
+	$(CC) $(CSTRICT) -O2 -c generated/slopesim.c -o build/c-check/slopesim.o
 	@echo "c-check: generated C compiles cleanly with $(CSTRICT)"
 
 clean:

@@ -71,7 +71,7 @@ static const casadi_int casadi_s3[3] = {2, 1, 1};
 static const casadi_int casadi_s4[3] = {2, 3, 1};
 static const casadi_int casadi_s5[3] = {1, 1, 1};
 
-/* slopesim_gravity_torque:(q[3],p[14],g_s[3])->(G[3]) */
+/* slopesim_cg_gravity_torque:(q[3],p[14],g_s[3])->(G[3]) */
 static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) { (void)arg; (void)res; (void)iw; (void)w; (void)mem;
   casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
   casadi_real a12;
@@ -133,34 +133,34 @@ static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   return 0;
 }
 
-CASADI_SYMBOL_EXPORT int slopesim_gravity_torque(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
+CASADI_SYMBOL_EXPORT int slopesim_cg_gravity_torque(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
   return casadi_f0(arg, res, iw, w, mem);
 }
 
-CASADI_SYMBOL_EXPORT int slopesim_gravity_torque_checkout(void) {
+CASADI_SYMBOL_EXPORT int slopesim_cg_gravity_torque_checkout(void) {
   return 0;
 }
 
-CASADI_SYMBOL_EXPORT void slopesim_gravity_torque_release(int mem) { (void)mem;
+CASADI_SYMBOL_EXPORT void slopesim_cg_gravity_torque_release(int mem) { (void)mem;
 }
 
-CASADI_SYMBOL_EXPORT void slopesim_gravity_torque_incref(void) {
+CASADI_SYMBOL_EXPORT void slopesim_cg_gravity_torque_incref(void) {
 }
 
-CASADI_SYMBOL_EXPORT void slopesim_gravity_torque_decref(void) {
+CASADI_SYMBOL_EXPORT void slopesim_cg_gravity_torque_decref(void) {
 }
 
-CASADI_SYMBOL_EXPORT casadi_int slopesim_gravity_torque_n_in(void) { return 3;}
+CASADI_SYMBOL_EXPORT casadi_int slopesim_cg_gravity_torque_n_in(void) { return 3;}
 
-CASADI_SYMBOL_EXPORT casadi_int slopesim_gravity_torque_n_out(void) { return 1;}
+CASADI_SYMBOL_EXPORT casadi_int slopesim_cg_gravity_torque_n_out(void) { return 1;}
 
-CASADI_SYMBOL_EXPORT casadi_real slopesim_gravity_torque_default_in(casadi_int i) { (void)i;
+CASADI_SYMBOL_EXPORT casadi_real slopesim_cg_gravity_torque_default_in(casadi_int i) { (void)i;
   switch (i) {
     default: return 0;
   }
 }
 
-CASADI_SYMBOL_EXPORT const char* slopesim_gravity_torque_name_in(casadi_int i) { (void)i;
+CASADI_SYMBOL_EXPORT const char* slopesim_cg_gravity_torque_name_in(casadi_int i) { (void)i;
   switch (i) {
     case 0: return "q";
     case 1: return "p";
@@ -169,14 +169,14 @@ CASADI_SYMBOL_EXPORT const char* slopesim_gravity_torque_name_in(casadi_int i) {
   }
 }
 
-CASADI_SYMBOL_EXPORT const char* slopesim_gravity_torque_name_out(casadi_int i) { (void)i;
+CASADI_SYMBOL_EXPORT const char* slopesim_cg_gravity_torque_name_out(casadi_int i) { (void)i;
   switch (i) {
     case 0: return "G";
     default: return 0;
   }
 }
 
-CASADI_SYMBOL_EXPORT const casadi_int* slopesim_gravity_torque_sparsity_in(casadi_int i) { (void)i;
+CASADI_SYMBOL_EXPORT const casadi_int* slopesim_cg_gravity_torque_sparsity_in(casadi_int i) { (void)i;
   switch (i) {
     case 0: return casadi_s0;
     case 1: return casadi_s1;
@@ -185,14 +185,14 @@ CASADI_SYMBOL_EXPORT const casadi_int* slopesim_gravity_torque_sparsity_in(casad
   }
 }
 
-CASADI_SYMBOL_EXPORT const casadi_int* slopesim_gravity_torque_sparsity_out(casadi_int i) { (void)i;
+CASADI_SYMBOL_EXPORT const casadi_int* slopesim_cg_gravity_torque_sparsity_out(casadi_int i) { (void)i;
   switch (i) {
     case 0: return casadi_s0;
     default: return 0;
   }
 }
 
-CASADI_SYMBOL_EXPORT int slopesim_gravity_torque_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) { (void)sz_arg; (void)sz_res; (void)sz_iw; (void)sz_w;
+CASADI_SYMBOL_EXPORT int slopesim_cg_gravity_torque_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) { (void)sz_arg; (void)sz_res; (void)sz_iw; (void)sz_w;
   if (sz_arg) *sz_arg = 3;
   if (sz_res) *sz_res = 1;
   if (sz_iw) *sz_iw = 0;
@@ -200,7 +200,7 @@ CASADI_SYMBOL_EXPORT int slopesim_gravity_torque_work(casadi_int *sz_arg, casadi
   return 0;
 }
 
-CASADI_SYMBOL_EXPORT int slopesim_gravity_torque_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) { (void)sz_arg; (void)sz_res; (void)sz_iw; (void)sz_w;
+CASADI_SYMBOL_EXPORT int slopesim_cg_gravity_torque_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) { (void)sz_arg; (void)sz_res; (void)sz_iw; (void)sz_w;
   if (sz_arg) *sz_arg = 3*sizeof(const casadi_real*);
   if (sz_res) *sz_res = 1*sizeof(casadi_real*);
   if (sz_iw) *sz_iw = 0*sizeof(casadi_int);
@@ -208,7 +208,7 @@ CASADI_SYMBOL_EXPORT int slopesim_gravity_torque_work_bytes(casadi_int *sz_arg, 
   return 0;
 }
 
-/* slopesim_inertia_matrix:(q[3],p[14])->(D[3x3]) */
+/* slopesim_cg_inertia_matrix:(q[3],p[14])->(D[3x3]) */
 static int casadi_f1(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) { (void)arg; (void)res; (void)iw; (void)w; (void)mem;
   casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
   casadi_real a12, a13, a14, a15, a16;
@@ -299,34 +299,34 @@ static int casadi_f1(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   return 0;
 }
 
-CASADI_SYMBOL_EXPORT int slopesim_inertia_matrix(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
+CASADI_SYMBOL_EXPORT int slopesim_cg_inertia_matrix(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
   return casadi_f1(arg, res, iw, w, mem);
 }
 
-CASADI_SYMBOL_EXPORT int slopesim_inertia_matrix_checkout(void) {
+CASADI_SYMBOL_EXPORT int slopesim_cg_inertia_matrix_checkout(void) {
   return 0;
 }
 
-CASADI_SYMBOL_EXPORT void slopesim_inertia_matrix_release(int mem) { (void)mem;
+CASADI_SYMBOL_EXPORT void slopesim_cg_inertia_matrix_release(int mem) { (void)mem;
 }
 
-CASADI_SYMBOL_EXPORT void slopesim_inertia_matrix_incref(void) {
+CASADI_SYMBOL_EXPORT void slopesim_cg_inertia_matrix_incref(void) {
 }
 
-CASADI_SYMBOL_EXPORT void slopesim_inertia_matrix_decref(void) {
+CASADI_SYMBOL_EXPORT void slopesim_cg_inertia_matrix_decref(void) {
 }
 
-CASADI_SYMBOL_EXPORT casadi_int slopesim_inertia_matrix_n_in(void) { return 2;}
+CASADI_SYMBOL_EXPORT casadi_int slopesim_cg_inertia_matrix_n_in(void) { return 2;}
 
-CASADI_SYMBOL_EXPORT casadi_int slopesim_inertia_matrix_n_out(void) { return 1;}
+CASADI_SYMBOL_EXPORT casadi_int slopesim_cg_inertia_matrix_n_out(void) { return 1;}
 
-CASADI_SYMBOL_EXPORT casadi_real slopesim_inertia_matrix_default_in(casadi_int i) { (void)i;
+CASADI_SYMBOL_EXPORT casadi_real slopesim_cg_inertia_matrix_default_in(casadi_int i) { (void)i;
   switch (i) {
     default: return 0;
   }
 }
 
-CASADI_SYMBOL_EXPORT const char* slopesim_inertia_matrix_name_in(casadi_int i) { (void)i;
+CASADI_SYMBOL_EXPORT const char* slopesim_cg_inertia_matrix_name_in(casadi_int i) { (void)i;
   switch (i) {
     case 0: return "q";
     case 1: return "p";
@@ -334,14 +334,14 @@ CASADI_SYMBOL_EXPORT const char* slopesim_inertia_matrix_name_in(casadi_int i) {
   }
 }
 
-CASADI_SYMBOL_EXPORT const char* slopesim_inertia_matrix_name_out(casadi_int i) { (void)i;
+CASADI_SYMBOL_EXPORT const char* slopesim_cg_inertia_matrix_name_out(casadi_int i) { (void)i;
   switch (i) {
     case 0: return "D";
     default: return 0;
   }
 }
 
-CASADI_SYMBOL_EXPORT const casadi_int* slopesim_inertia_matrix_sparsity_in(casadi_int i) { (void)i;
+CASADI_SYMBOL_EXPORT const casadi_int* slopesim_cg_inertia_matrix_sparsity_in(casadi_int i) { (void)i;
   switch (i) {
     case 0: return casadi_s0;
     case 1: return casadi_s1;
@@ -349,14 +349,14 @@ CASADI_SYMBOL_EXPORT const casadi_int* slopesim_inertia_matrix_sparsity_in(casad
   }
 }
 
-CASADI_SYMBOL_EXPORT const casadi_int* slopesim_inertia_matrix_sparsity_out(casadi_int i) { (void)i;
+CASADI_SYMBOL_EXPORT const casadi_int* slopesim_cg_inertia_matrix_sparsity_out(casadi_int i) { (void)i;
   switch (i) {
     case 0: return casadi_s2;
     default: return 0;
   }
 }
 
-CASADI_SYMBOL_EXPORT int slopesim_inertia_matrix_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) { (void)sz_arg; (void)sz_res; (void)sz_iw; (void)sz_w;
+CASADI_SYMBOL_EXPORT int slopesim_cg_inertia_matrix_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) { (void)sz_arg; (void)sz_res; (void)sz_iw; (void)sz_w;
   if (sz_arg) *sz_arg = 2;
   if (sz_res) *sz_res = 1;
   if (sz_iw) *sz_iw = 0;
@@ -364,7 +364,7 @@ CASADI_SYMBOL_EXPORT int slopesim_inertia_matrix_work(casadi_int *sz_arg, casadi
   return 0;
 }
 
-CASADI_SYMBOL_EXPORT int slopesim_inertia_matrix_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) { (void)sz_arg; (void)sz_res; (void)sz_iw; (void)sz_w;
+CASADI_SYMBOL_EXPORT int slopesim_cg_inertia_matrix_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) { (void)sz_arg; (void)sz_res; (void)sz_iw; (void)sz_w;
   if (sz_arg) *sz_arg = 2*sizeof(const casadi_real*);
   if (sz_res) *sz_res = 1*sizeof(casadi_real*);
   if (sz_iw) *sz_iw = 0*sizeof(casadi_int);
@@ -372,7 +372,7 @@ CASADI_SYMBOL_EXPORT int slopesim_inertia_matrix_work_bytes(casadi_int *sz_arg, 
   return 0;
 }
 
-/* slopesim_coriolis_vector:(q[3],qd[3],p[14])->(h[3]) */
+/* slopesim_cg_coriolis_vector:(q[3],qd[3],p[14])->(h[3]) */
 static int casadi_f2(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) { (void)arg; (void)res; (void)iw; (void)w; (void)mem;
   casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
   casadi_real a12, a13, a14, a15, a16, a17, a18, a19, a20;
@@ -467,34 +467,34 @@ static int casadi_f2(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   return 0;
 }
 
-CASADI_SYMBOL_EXPORT int slopesim_coriolis_vector(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
+CASADI_SYMBOL_EXPORT int slopesim_cg_coriolis_vector(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
   return casadi_f2(arg, res, iw, w, mem);
 }
 
-CASADI_SYMBOL_EXPORT int slopesim_coriolis_vector_checkout(void) {
+CASADI_SYMBOL_EXPORT int slopesim_cg_coriolis_vector_checkout(void) {
   return 0;
 }
 
-CASADI_SYMBOL_EXPORT void slopesim_coriolis_vector_release(int mem) { (void)mem;
+CASADI_SYMBOL_EXPORT void slopesim_cg_coriolis_vector_release(int mem) { (void)mem;
 }
 
-CASADI_SYMBOL_EXPORT void slopesim_coriolis_vector_incref(void) {
+CASADI_SYMBOL_EXPORT void slopesim_cg_coriolis_vector_incref(void) {
 }
 
-CASADI_SYMBOL_EXPORT void slopesim_coriolis_vector_decref(void) {
+CASADI_SYMBOL_EXPORT void slopesim_cg_coriolis_vector_decref(void) {
 }
 
-CASADI_SYMBOL_EXPORT casadi_int slopesim_coriolis_vector_n_in(void) { return 3;}
+CASADI_SYMBOL_EXPORT casadi_int slopesim_cg_coriolis_vector_n_in(void) { return 3;}
 
-CASADI_SYMBOL_EXPORT casadi_int slopesim_coriolis_vector_n_out(void) { return 1;}
+CASADI_SYMBOL_EXPORT casadi_int slopesim_cg_coriolis_vector_n_out(void) { return 1;}
 
-CASADI_SYMBOL_EXPORT casadi_real slopesim_coriolis_vector_default_in(casadi_int i) { (void)i;
+CASADI_SYMBOL_EXPORT casadi_real slopesim_cg_coriolis_vector_default_in(casadi_int i) { (void)i;
   switch (i) {
     default: return 0;
   }
 }
 
-CASADI_SYMBOL_EXPORT const char* slopesim_coriolis_vector_name_in(casadi_int i) { (void)i;
+CASADI_SYMBOL_EXPORT const char* slopesim_cg_coriolis_vector_name_in(casadi_int i) { (void)i;
   switch (i) {
     case 0: return "q";
     case 1: return "qd";
@@ -503,14 +503,14 @@ CASADI_SYMBOL_EXPORT const char* slopesim_coriolis_vector_name_in(casadi_int i) 
   }
 }
 
-CASADI_SYMBOL_EXPORT const char* slopesim_coriolis_vector_name_out(casadi_int i) { (void)i;
+CASADI_SYMBOL_EXPORT const char* slopesim_cg_coriolis_vector_name_out(casadi_int i) { (void)i;
   switch (i) {
     case 0: return "h";
     default: return 0;
   }
 }
 
-CASADI_SYMBOL_EXPORT const casadi_int* slopesim_coriolis_vector_sparsity_in(casadi_int i) { (void)i;
+CASADI_SYMBOL_EXPORT const casadi_int* slopesim_cg_coriolis_vector_sparsity_in(casadi_int i) { (void)i;
   switch (i) {
     case 0: return casadi_s0;
     case 1: return casadi_s0;
@@ -519,14 +519,14 @@ CASADI_SYMBOL_EXPORT const casadi_int* slopesim_coriolis_vector_sparsity_in(casa
   }
 }
 
-CASADI_SYMBOL_EXPORT const casadi_int* slopesim_coriolis_vector_sparsity_out(casadi_int i) { (void)i;
+CASADI_SYMBOL_EXPORT const casadi_int* slopesim_cg_coriolis_vector_sparsity_out(casadi_int i) { (void)i;
   switch (i) {
     case 0: return casadi_s0;
     default: return 0;
   }
 }
 
-CASADI_SYMBOL_EXPORT int slopesim_coriolis_vector_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) { (void)sz_arg; (void)sz_res; (void)sz_iw; (void)sz_w;
+CASADI_SYMBOL_EXPORT int slopesim_cg_coriolis_vector_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) { (void)sz_arg; (void)sz_res; (void)sz_iw; (void)sz_w;
   if (sz_arg) *sz_arg = 3;
   if (sz_res) *sz_res = 1;
   if (sz_iw) *sz_iw = 0;
@@ -534,7 +534,7 @@ CASADI_SYMBOL_EXPORT int slopesim_coriolis_vector_work(casadi_int *sz_arg, casad
   return 0;
 }
 
-CASADI_SYMBOL_EXPORT int slopesim_coriolis_vector_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) { (void)sz_arg; (void)sz_res; (void)sz_iw; (void)sz_w;
+CASADI_SYMBOL_EXPORT int slopesim_cg_coriolis_vector_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) { (void)sz_arg; (void)sz_res; (void)sz_iw; (void)sz_w;
   if (sz_arg) *sz_arg = 3*sizeof(const casadi_real*);
   if (sz_res) *sz_res = 1*sizeof(casadi_real*);
   if (sz_iw) *sz_iw = 0*sizeof(casadi_int);
@@ -542,7 +542,7 @@ CASADI_SYMBOL_EXPORT int slopesim_coriolis_vector_work_bytes(casadi_int *sz_arg,
   return 0;
 }
 
-/* slopesim_coriolis_matrix:(q[3],qd[3],p[14])->(C[3x3]) */
+/* slopesim_cg_coriolis_matrix:(q[3],qd[3],p[14])->(C[3x3]) */
 static int casadi_f3(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) { (void)arg; (void)res; (void)iw; (void)w; (void)mem;
   casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
   casadi_real a12, a13, a14, a15;
@@ -634,34 +634,34 @@ static int casadi_f3(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   return 0;
 }
 
-CASADI_SYMBOL_EXPORT int slopesim_coriolis_matrix(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
+CASADI_SYMBOL_EXPORT int slopesim_cg_coriolis_matrix(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
   return casadi_f3(arg, res, iw, w, mem);
 }
 
-CASADI_SYMBOL_EXPORT int slopesim_coriolis_matrix_checkout(void) {
+CASADI_SYMBOL_EXPORT int slopesim_cg_coriolis_matrix_checkout(void) {
   return 0;
 }
 
-CASADI_SYMBOL_EXPORT void slopesim_coriolis_matrix_release(int mem) { (void)mem;
+CASADI_SYMBOL_EXPORT void slopesim_cg_coriolis_matrix_release(int mem) { (void)mem;
 }
 
-CASADI_SYMBOL_EXPORT void slopesim_coriolis_matrix_incref(void) {
+CASADI_SYMBOL_EXPORT void slopesim_cg_coriolis_matrix_incref(void) {
 }
 
-CASADI_SYMBOL_EXPORT void slopesim_coriolis_matrix_decref(void) {
+CASADI_SYMBOL_EXPORT void slopesim_cg_coriolis_matrix_decref(void) {
 }
 
-CASADI_SYMBOL_EXPORT casadi_int slopesim_coriolis_matrix_n_in(void) { return 3;}
+CASADI_SYMBOL_EXPORT casadi_int slopesim_cg_coriolis_matrix_n_in(void) { return 3;}
 
-CASADI_SYMBOL_EXPORT casadi_int slopesim_coriolis_matrix_n_out(void) { return 1;}
+CASADI_SYMBOL_EXPORT casadi_int slopesim_cg_coriolis_matrix_n_out(void) { return 1;}
 
-CASADI_SYMBOL_EXPORT casadi_real slopesim_coriolis_matrix_default_in(casadi_int i) { (void)i;
+CASADI_SYMBOL_EXPORT casadi_real slopesim_cg_coriolis_matrix_default_in(casadi_int i) { (void)i;
   switch (i) {
     default: return 0;
   }
 }
 
-CASADI_SYMBOL_EXPORT const char* slopesim_coriolis_matrix_name_in(casadi_int i) { (void)i;
+CASADI_SYMBOL_EXPORT const char* slopesim_cg_coriolis_matrix_name_in(casadi_int i) { (void)i;
   switch (i) {
     case 0: return "q";
     case 1: return "qd";
@@ -670,14 +670,14 @@ CASADI_SYMBOL_EXPORT const char* slopesim_coriolis_matrix_name_in(casadi_int i) 
   }
 }
 
-CASADI_SYMBOL_EXPORT const char* slopesim_coriolis_matrix_name_out(casadi_int i) { (void)i;
+CASADI_SYMBOL_EXPORT const char* slopesim_cg_coriolis_matrix_name_out(casadi_int i) { (void)i;
   switch (i) {
     case 0: return "C";
     default: return 0;
   }
 }
 
-CASADI_SYMBOL_EXPORT const casadi_int* slopesim_coriolis_matrix_sparsity_in(casadi_int i) { (void)i;
+CASADI_SYMBOL_EXPORT const casadi_int* slopesim_cg_coriolis_matrix_sparsity_in(casadi_int i) { (void)i;
   switch (i) {
     case 0: return casadi_s0;
     case 1: return casadi_s0;
@@ -686,14 +686,14 @@ CASADI_SYMBOL_EXPORT const casadi_int* slopesim_coriolis_matrix_sparsity_in(casa
   }
 }
 
-CASADI_SYMBOL_EXPORT const casadi_int* slopesim_coriolis_matrix_sparsity_out(casadi_int i) { (void)i;
+CASADI_SYMBOL_EXPORT const casadi_int* slopesim_cg_coriolis_matrix_sparsity_out(casadi_int i) { (void)i;
   switch (i) {
     case 0: return casadi_s2;
     default: return 0;
   }
 }
 
-CASADI_SYMBOL_EXPORT int slopesim_coriolis_matrix_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) { (void)sz_arg; (void)sz_res; (void)sz_iw; (void)sz_w;
+CASADI_SYMBOL_EXPORT int slopesim_cg_coriolis_matrix_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) { (void)sz_arg; (void)sz_res; (void)sz_iw; (void)sz_w;
   if (sz_arg) *sz_arg = 3;
   if (sz_res) *sz_res = 1;
   if (sz_iw) *sz_iw = 0;
@@ -701,7 +701,7 @@ CASADI_SYMBOL_EXPORT int slopesim_coriolis_matrix_work(casadi_int *sz_arg, casad
   return 0;
 }
 
-CASADI_SYMBOL_EXPORT int slopesim_coriolis_matrix_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) { (void)sz_arg; (void)sz_res; (void)sz_iw; (void)sz_w;
+CASADI_SYMBOL_EXPORT int slopesim_cg_coriolis_matrix_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) { (void)sz_arg; (void)sz_res; (void)sz_iw; (void)sz_w;
   if (sz_arg) *sz_arg = 3*sizeof(const casadi_real*);
   if (sz_res) *sz_res = 1*sizeof(casadi_real*);
   if (sz_iw) *sz_iw = 0*sizeof(casadi_int);
@@ -709,7 +709,7 @@ CASADI_SYMBOL_EXPORT int slopesim_coriolis_matrix_work_bytes(casadi_int *sz_arg,
   return 0;
 }
 
-/* slopesim_all_terms:(q[3],qd[3],p[14],g_s[3])->(D[3x3],h[3],G[3]) */
+/* slopesim_cg_all_terms:(q[3],qd[3],p[14],g_s[3])->(D[3x3],h[3],G[3]) */
 static int casadi_f4(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) { (void)arg; (void)res; (void)iw; (void)w; (void)mem;
   casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
   casadi_real a12, a13, a14, a15, a16, a17, a18, a19, a20, a21, a22, a23;
@@ -896,34 +896,34 @@ static int casadi_f4(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   return 0;
 }
 
-CASADI_SYMBOL_EXPORT int slopesim_all_terms(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
+CASADI_SYMBOL_EXPORT int slopesim_cg_all_terms(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
   return casadi_f4(arg, res, iw, w, mem);
 }
 
-CASADI_SYMBOL_EXPORT int slopesim_all_terms_checkout(void) {
+CASADI_SYMBOL_EXPORT int slopesim_cg_all_terms_checkout(void) {
   return 0;
 }
 
-CASADI_SYMBOL_EXPORT void slopesim_all_terms_release(int mem) { (void)mem;
+CASADI_SYMBOL_EXPORT void slopesim_cg_all_terms_release(int mem) { (void)mem;
 }
 
-CASADI_SYMBOL_EXPORT void slopesim_all_terms_incref(void) {
+CASADI_SYMBOL_EXPORT void slopesim_cg_all_terms_incref(void) {
 }
 
-CASADI_SYMBOL_EXPORT void slopesim_all_terms_decref(void) {
+CASADI_SYMBOL_EXPORT void slopesim_cg_all_terms_decref(void) {
 }
 
-CASADI_SYMBOL_EXPORT casadi_int slopesim_all_terms_n_in(void) { return 4;}
+CASADI_SYMBOL_EXPORT casadi_int slopesim_cg_all_terms_n_in(void) { return 4;}
 
-CASADI_SYMBOL_EXPORT casadi_int slopesim_all_terms_n_out(void) { return 3;}
+CASADI_SYMBOL_EXPORT casadi_int slopesim_cg_all_terms_n_out(void) { return 3;}
 
-CASADI_SYMBOL_EXPORT casadi_real slopesim_all_terms_default_in(casadi_int i) { (void)i;
+CASADI_SYMBOL_EXPORT casadi_real slopesim_cg_all_terms_default_in(casadi_int i) { (void)i;
   switch (i) {
     default: return 0;
   }
 }
 
-CASADI_SYMBOL_EXPORT const char* slopesim_all_terms_name_in(casadi_int i) { (void)i;
+CASADI_SYMBOL_EXPORT const char* slopesim_cg_all_terms_name_in(casadi_int i) { (void)i;
   switch (i) {
     case 0: return "q";
     case 1: return "qd";
@@ -933,7 +933,7 @@ CASADI_SYMBOL_EXPORT const char* slopesim_all_terms_name_in(casadi_int i) { (voi
   }
 }
 
-CASADI_SYMBOL_EXPORT const char* slopesim_all_terms_name_out(casadi_int i) { (void)i;
+CASADI_SYMBOL_EXPORT const char* slopesim_cg_all_terms_name_out(casadi_int i) { (void)i;
   switch (i) {
     case 0: return "D";
     case 1: return "h";
@@ -942,7 +942,7 @@ CASADI_SYMBOL_EXPORT const char* slopesim_all_terms_name_out(casadi_int i) { (vo
   }
 }
 
-CASADI_SYMBOL_EXPORT const casadi_int* slopesim_all_terms_sparsity_in(casadi_int i) { (void)i;
+CASADI_SYMBOL_EXPORT const casadi_int* slopesim_cg_all_terms_sparsity_in(casadi_int i) { (void)i;
   switch (i) {
     case 0: return casadi_s0;
     case 1: return casadi_s0;
@@ -952,7 +952,7 @@ CASADI_SYMBOL_EXPORT const casadi_int* slopesim_all_terms_sparsity_in(casadi_int
   }
 }
 
-CASADI_SYMBOL_EXPORT const casadi_int* slopesim_all_terms_sparsity_out(casadi_int i) { (void)i;
+CASADI_SYMBOL_EXPORT const casadi_int* slopesim_cg_all_terms_sparsity_out(casadi_int i) { (void)i;
   switch (i) {
     case 0: return casadi_s2;
     case 1: return casadi_s0;
@@ -961,7 +961,7 @@ CASADI_SYMBOL_EXPORT const casadi_int* slopesim_all_terms_sparsity_out(casadi_in
   }
 }
 
-CASADI_SYMBOL_EXPORT int slopesim_all_terms_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) { (void)sz_arg; (void)sz_res; (void)sz_iw; (void)sz_w;
+CASADI_SYMBOL_EXPORT int slopesim_cg_all_terms_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) { (void)sz_arg; (void)sz_res; (void)sz_iw; (void)sz_w;
   if (sz_arg) *sz_arg = 4;
   if (sz_res) *sz_res = 3;
   if (sz_iw) *sz_iw = 0;
@@ -969,7 +969,7 @@ CASADI_SYMBOL_EXPORT int slopesim_all_terms_work(casadi_int *sz_arg, casadi_int*
   return 0;
 }
 
-CASADI_SYMBOL_EXPORT int slopesim_all_terms_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) { (void)sz_arg; (void)sz_res; (void)sz_iw; (void)sz_w;
+CASADI_SYMBOL_EXPORT int slopesim_cg_all_terms_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) { (void)sz_arg; (void)sz_res; (void)sz_iw; (void)sz_w;
   if (sz_arg) *sz_arg = 4*sizeof(const casadi_real*);
   if (sz_res) *sz_res = 3*sizeof(casadi_real*);
   if (sz_iw) *sz_iw = 0*sizeof(casadi_int);
@@ -977,7 +977,7 @@ CASADI_SYMBOL_EXPORT int slopesim_all_terms_work_bytes(casadi_int *sz_arg, casad
   return 0;
 }
 
-/* slopesim_forward_dynamics:(q[3],qd[3],tau[3],p[14],g_s[3])->(qdd[3]) */
+/* slopesim_cg_forward_dynamics:(q[3],qd[3],tau[3],p[14],g_s[3])->(qdd[3]) */
 static int casadi_f5(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) { (void)arg; (void)res; (void)iw; (void)w; (void)mem;
   casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
   casadi_real a12, a13, a14, a15, a16, a17, a18, a19, a20, a21, a22, a23;
@@ -1190,34 +1190,34 @@ static int casadi_f5(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   return 0;
 }
 
-CASADI_SYMBOL_EXPORT int slopesim_forward_dynamics(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
+CASADI_SYMBOL_EXPORT int slopesim_cg_forward_dynamics(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
   return casadi_f5(arg, res, iw, w, mem);
 }
 
-CASADI_SYMBOL_EXPORT int slopesim_forward_dynamics_checkout(void) {
+CASADI_SYMBOL_EXPORT int slopesim_cg_forward_dynamics_checkout(void) {
   return 0;
 }
 
-CASADI_SYMBOL_EXPORT void slopesim_forward_dynamics_release(int mem) { (void)mem;
+CASADI_SYMBOL_EXPORT void slopesim_cg_forward_dynamics_release(int mem) { (void)mem;
 }
 
-CASADI_SYMBOL_EXPORT void slopesim_forward_dynamics_incref(void) {
+CASADI_SYMBOL_EXPORT void slopesim_cg_forward_dynamics_incref(void) {
 }
 
-CASADI_SYMBOL_EXPORT void slopesim_forward_dynamics_decref(void) {
+CASADI_SYMBOL_EXPORT void slopesim_cg_forward_dynamics_decref(void) {
 }
 
-CASADI_SYMBOL_EXPORT casadi_int slopesim_forward_dynamics_n_in(void) { return 5;}
+CASADI_SYMBOL_EXPORT casadi_int slopesim_cg_forward_dynamics_n_in(void) { return 5;}
 
-CASADI_SYMBOL_EXPORT casadi_int slopesim_forward_dynamics_n_out(void) { return 1;}
+CASADI_SYMBOL_EXPORT casadi_int slopesim_cg_forward_dynamics_n_out(void) { return 1;}
 
-CASADI_SYMBOL_EXPORT casadi_real slopesim_forward_dynamics_default_in(casadi_int i) { (void)i;
+CASADI_SYMBOL_EXPORT casadi_real slopesim_cg_forward_dynamics_default_in(casadi_int i) { (void)i;
   switch (i) {
     default: return 0;
   }
 }
 
-CASADI_SYMBOL_EXPORT const char* slopesim_forward_dynamics_name_in(casadi_int i) { (void)i;
+CASADI_SYMBOL_EXPORT const char* slopesim_cg_forward_dynamics_name_in(casadi_int i) { (void)i;
   switch (i) {
     case 0: return "q";
     case 1: return "qd";
@@ -1228,14 +1228,14 @@ CASADI_SYMBOL_EXPORT const char* slopesim_forward_dynamics_name_in(casadi_int i)
   }
 }
 
-CASADI_SYMBOL_EXPORT const char* slopesim_forward_dynamics_name_out(casadi_int i) { (void)i;
+CASADI_SYMBOL_EXPORT const char* slopesim_cg_forward_dynamics_name_out(casadi_int i) { (void)i;
   switch (i) {
     case 0: return "qdd";
     default: return 0;
   }
 }
 
-CASADI_SYMBOL_EXPORT const casadi_int* slopesim_forward_dynamics_sparsity_in(casadi_int i) { (void)i;
+CASADI_SYMBOL_EXPORT const casadi_int* slopesim_cg_forward_dynamics_sparsity_in(casadi_int i) { (void)i;
   switch (i) {
     case 0: return casadi_s0;
     case 1: return casadi_s0;
@@ -1246,14 +1246,14 @@ CASADI_SYMBOL_EXPORT const casadi_int* slopesim_forward_dynamics_sparsity_in(cas
   }
 }
 
-CASADI_SYMBOL_EXPORT const casadi_int* slopesim_forward_dynamics_sparsity_out(casadi_int i) { (void)i;
+CASADI_SYMBOL_EXPORT const casadi_int* slopesim_cg_forward_dynamics_sparsity_out(casadi_int i) { (void)i;
   switch (i) {
     case 0: return casadi_s0;
     default: return 0;
   }
 }
 
-CASADI_SYMBOL_EXPORT int slopesim_forward_dynamics_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) { (void)sz_arg; (void)sz_res; (void)sz_iw; (void)sz_w;
+CASADI_SYMBOL_EXPORT int slopesim_cg_forward_dynamics_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) { (void)sz_arg; (void)sz_res; (void)sz_iw; (void)sz_w;
   if (sz_arg) *sz_arg = 5;
   if (sz_res) *sz_res = 1;
   if (sz_iw) *sz_iw = 0;
@@ -1261,7 +1261,7 @@ CASADI_SYMBOL_EXPORT int slopesim_forward_dynamics_work(casadi_int *sz_arg, casa
   return 0;
 }
 
-CASADI_SYMBOL_EXPORT int slopesim_forward_dynamics_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) { (void)sz_arg; (void)sz_res; (void)sz_iw; (void)sz_w;
+CASADI_SYMBOL_EXPORT int slopesim_cg_forward_dynamics_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) { (void)sz_arg; (void)sz_res; (void)sz_iw; (void)sz_w;
   if (sz_arg) *sz_arg = 5*sizeof(const casadi_real*);
   if (sz_res) *sz_res = 1*sizeof(casadi_real*);
   if (sz_iw) *sz_iw = 0*sizeof(casadi_int);
@@ -1269,7 +1269,7 @@ CASADI_SYMBOL_EXPORT int slopesim_forward_dynamics_work_bytes(casadi_int *sz_arg
   return 0;
 }
 
-/* slopesim_com_kinematics:(q[3],p[14])->(p_c[3x3],J_c1[3x3],J_c2[3x3],J_c3[3x3]) */
+/* slopesim_cg_com_kinematics:(q[3],p[14])->(p_c[3x3],J_c1[3x3],J_c2[3x3],J_c3[3x3]) */
 static int casadi_f6(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) { (void)arg; (void)res; (void)iw; (void)w; (void)mem;
   casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
   casadi_real a12, a13, a14, a15, a16;
@@ -1360,34 +1360,34 @@ static int casadi_f6(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   return 0;
 }
 
-CASADI_SYMBOL_EXPORT int slopesim_com_kinematics(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
+CASADI_SYMBOL_EXPORT int slopesim_cg_com_kinematics(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
   return casadi_f6(arg, res, iw, w, mem);
 }
 
-CASADI_SYMBOL_EXPORT int slopesim_com_kinematics_checkout(void) {
+CASADI_SYMBOL_EXPORT int slopesim_cg_com_kinematics_checkout(void) {
   return 0;
 }
 
-CASADI_SYMBOL_EXPORT void slopesim_com_kinematics_release(int mem) { (void)mem;
+CASADI_SYMBOL_EXPORT void slopesim_cg_com_kinematics_release(int mem) { (void)mem;
 }
 
-CASADI_SYMBOL_EXPORT void slopesim_com_kinematics_incref(void) {
+CASADI_SYMBOL_EXPORT void slopesim_cg_com_kinematics_incref(void) {
 }
 
-CASADI_SYMBOL_EXPORT void slopesim_com_kinematics_decref(void) {
+CASADI_SYMBOL_EXPORT void slopesim_cg_com_kinematics_decref(void) {
 }
 
-CASADI_SYMBOL_EXPORT casadi_int slopesim_com_kinematics_n_in(void) { return 2;}
+CASADI_SYMBOL_EXPORT casadi_int slopesim_cg_com_kinematics_n_in(void) { return 2;}
 
-CASADI_SYMBOL_EXPORT casadi_int slopesim_com_kinematics_n_out(void) { return 4;}
+CASADI_SYMBOL_EXPORT casadi_int slopesim_cg_com_kinematics_n_out(void) { return 4;}
 
-CASADI_SYMBOL_EXPORT casadi_real slopesim_com_kinematics_default_in(casadi_int i) { (void)i;
+CASADI_SYMBOL_EXPORT casadi_real slopesim_cg_com_kinematics_default_in(casadi_int i) { (void)i;
   switch (i) {
     default: return 0;
   }
 }
 
-CASADI_SYMBOL_EXPORT const char* slopesim_com_kinematics_name_in(casadi_int i) { (void)i;
+CASADI_SYMBOL_EXPORT const char* slopesim_cg_com_kinematics_name_in(casadi_int i) { (void)i;
   switch (i) {
     case 0: return "q";
     case 1: return "p";
@@ -1395,7 +1395,7 @@ CASADI_SYMBOL_EXPORT const char* slopesim_com_kinematics_name_in(casadi_int i) {
   }
 }
 
-CASADI_SYMBOL_EXPORT const char* slopesim_com_kinematics_name_out(casadi_int i) { (void)i;
+CASADI_SYMBOL_EXPORT const char* slopesim_cg_com_kinematics_name_out(casadi_int i) { (void)i;
   switch (i) {
     case 0: return "p_c";
     case 1: return "J_c1";
@@ -1405,7 +1405,7 @@ CASADI_SYMBOL_EXPORT const char* slopesim_com_kinematics_name_out(casadi_int i) 
   }
 }
 
-CASADI_SYMBOL_EXPORT const casadi_int* slopesim_com_kinematics_sparsity_in(casadi_int i) { (void)i;
+CASADI_SYMBOL_EXPORT const casadi_int* slopesim_cg_com_kinematics_sparsity_in(casadi_int i) { (void)i;
   switch (i) {
     case 0: return casadi_s0;
     case 1: return casadi_s1;
@@ -1413,7 +1413,7 @@ CASADI_SYMBOL_EXPORT const casadi_int* slopesim_com_kinematics_sparsity_in(casad
   }
 }
 
-CASADI_SYMBOL_EXPORT const casadi_int* slopesim_com_kinematics_sparsity_out(casadi_int i) { (void)i;
+CASADI_SYMBOL_EXPORT const casadi_int* slopesim_cg_com_kinematics_sparsity_out(casadi_int i) { (void)i;
   switch (i) {
     case 0: return casadi_s2;
     case 1: return casadi_s2;
@@ -1423,7 +1423,7 @@ CASADI_SYMBOL_EXPORT const casadi_int* slopesim_com_kinematics_sparsity_out(casa
   }
 }
 
-CASADI_SYMBOL_EXPORT int slopesim_com_kinematics_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) { (void)sz_arg; (void)sz_res; (void)sz_iw; (void)sz_w;
+CASADI_SYMBOL_EXPORT int slopesim_cg_com_kinematics_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) { (void)sz_arg; (void)sz_res; (void)sz_iw; (void)sz_w;
   if (sz_arg) *sz_arg = 2;
   if (sz_res) *sz_res = 4;
   if (sz_iw) *sz_iw = 0;
@@ -1431,7 +1431,7 @@ CASADI_SYMBOL_EXPORT int slopesim_com_kinematics_work(casadi_int *sz_arg, casadi
   return 0;
 }
 
-CASADI_SYMBOL_EXPORT int slopesim_com_kinematics_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) { (void)sz_arg; (void)sz_res; (void)sz_iw; (void)sz_w;
+CASADI_SYMBOL_EXPORT int slopesim_cg_com_kinematics_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) { (void)sz_arg; (void)sz_res; (void)sz_iw; (void)sz_w;
   if (sz_arg) *sz_arg = 2*sizeof(const casadi_real*);
   if (sz_res) *sz_res = 4*sizeof(casadi_real*);
   if (sz_iw) *sz_iw = 0*sizeof(casadi_int);
@@ -1439,7 +1439,7 @@ CASADI_SYMBOL_EXPORT int slopesim_com_kinematics_work_bytes(casadi_int *sz_arg, 
   return 0;
 }
 
-/* slopesim_tool_kinematics:(q[3],p[14])->(x_tool[2],J_tool[2x3],phi_tool) */
+/* slopesim_cg_tool_kinematics:(q[3],p[14])->(x_tool[2],J_tool[2x3],phi_tool) */
 static int casadi_f7(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) { (void)arg; (void)res; (void)iw; (void)w; (void)mem;
   casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
   a00=arg[0]? arg[0][0] : 0;
@@ -1488,34 +1488,34 @@ static int casadi_f7(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   return 0;
 }
 
-CASADI_SYMBOL_EXPORT int slopesim_tool_kinematics(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
+CASADI_SYMBOL_EXPORT int slopesim_cg_tool_kinematics(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
   return casadi_f7(arg, res, iw, w, mem);
 }
 
-CASADI_SYMBOL_EXPORT int slopesim_tool_kinematics_checkout(void) {
+CASADI_SYMBOL_EXPORT int slopesim_cg_tool_kinematics_checkout(void) {
   return 0;
 }
 
-CASADI_SYMBOL_EXPORT void slopesim_tool_kinematics_release(int mem) { (void)mem;
+CASADI_SYMBOL_EXPORT void slopesim_cg_tool_kinematics_release(int mem) { (void)mem;
 }
 
-CASADI_SYMBOL_EXPORT void slopesim_tool_kinematics_incref(void) {
+CASADI_SYMBOL_EXPORT void slopesim_cg_tool_kinematics_incref(void) {
 }
 
-CASADI_SYMBOL_EXPORT void slopesim_tool_kinematics_decref(void) {
+CASADI_SYMBOL_EXPORT void slopesim_cg_tool_kinematics_decref(void) {
 }
 
-CASADI_SYMBOL_EXPORT casadi_int slopesim_tool_kinematics_n_in(void) { return 2;}
+CASADI_SYMBOL_EXPORT casadi_int slopesim_cg_tool_kinematics_n_in(void) { return 2;}
 
-CASADI_SYMBOL_EXPORT casadi_int slopesim_tool_kinematics_n_out(void) { return 3;}
+CASADI_SYMBOL_EXPORT casadi_int slopesim_cg_tool_kinematics_n_out(void) { return 3;}
 
-CASADI_SYMBOL_EXPORT casadi_real slopesim_tool_kinematics_default_in(casadi_int i) { (void)i;
+CASADI_SYMBOL_EXPORT casadi_real slopesim_cg_tool_kinematics_default_in(casadi_int i) { (void)i;
   switch (i) {
     default: return 0;
   }
 }
 
-CASADI_SYMBOL_EXPORT const char* slopesim_tool_kinematics_name_in(casadi_int i) { (void)i;
+CASADI_SYMBOL_EXPORT const char* slopesim_cg_tool_kinematics_name_in(casadi_int i) { (void)i;
   switch (i) {
     case 0: return "q";
     case 1: return "p";
@@ -1523,7 +1523,7 @@ CASADI_SYMBOL_EXPORT const char* slopesim_tool_kinematics_name_in(casadi_int i) 
   }
 }
 
-CASADI_SYMBOL_EXPORT const char* slopesim_tool_kinematics_name_out(casadi_int i) { (void)i;
+CASADI_SYMBOL_EXPORT const char* slopesim_cg_tool_kinematics_name_out(casadi_int i) { (void)i;
   switch (i) {
     case 0: return "x_tool";
     case 1: return "J_tool";
@@ -1532,7 +1532,7 @@ CASADI_SYMBOL_EXPORT const char* slopesim_tool_kinematics_name_out(casadi_int i)
   }
 }
 
-CASADI_SYMBOL_EXPORT const casadi_int* slopesim_tool_kinematics_sparsity_in(casadi_int i) { (void)i;
+CASADI_SYMBOL_EXPORT const casadi_int* slopesim_cg_tool_kinematics_sparsity_in(casadi_int i) { (void)i;
   switch (i) {
     case 0: return casadi_s0;
     case 1: return casadi_s1;
@@ -1540,7 +1540,7 @@ CASADI_SYMBOL_EXPORT const casadi_int* slopesim_tool_kinematics_sparsity_in(casa
   }
 }
 
-CASADI_SYMBOL_EXPORT const casadi_int* slopesim_tool_kinematics_sparsity_out(casadi_int i) { (void)i;
+CASADI_SYMBOL_EXPORT const casadi_int* slopesim_cg_tool_kinematics_sparsity_out(casadi_int i) { (void)i;
   switch (i) {
     case 0: return casadi_s3;
     case 1: return casadi_s4;
@@ -1549,7 +1549,7 @@ CASADI_SYMBOL_EXPORT const casadi_int* slopesim_tool_kinematics_sparsity_out(cas
   }
 }
 
-CASADI_SYMBOL_EXPORT int slopesim_tool_kinematics_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) { (void)sz_arg; (void)sz_res; (void)sz_iw; (void)sz_w;
+CASADI_SYMBOL_EXPORT int slopesim_cg_tool_kinematics_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) { (void)sz_arg; (void)sz_res; (void)sz_iw; (void)sz_w;
   if (sz_arg) *sz_arg = 2;
   if (sz_res) *sz_res = 3;
   if (sz_iw) *sz_iw = 0;
@@ -1557,7 +1557,7 @@ CASADI_SYMBOL_EXPORT int slopesim_tool_kinematics_work(casadi_int *sz_arg, casad
   return 0;
 }
 
-CASADI_SYMBOL_EXPORT int slopesim_tool_kinematics_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) { (void)sz_arg; (void)sz_res; (void)sz_iw; (void)sz_w;
+CASADI_SYMBOL_EXPORT int slopesim_cg_tool_kinematics_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) { (void)sz_arg; (void)sz_res; (void)sz_iw; (void)sz_w;
   if (sz_arg) *sz_arg = 2*sizeof(const casadi_real*);
   if (sz_res) *sz_res = 3*sizeof(casadi_real*);
   if (sz_iw) *sz_iw = 0*sizeof(casadi_int);
@@ -1565,7 +1565,7 @@ CASADI_SYMBOL_EXPORT int slopesim_tool_kinematics_work_bytes(casadi_int *sz_arg,
   return 0;
 }
 
-/* slopesim_kinetic_energy:(q[3],qd[3],p[14])->(T) */
+/* slopesim_cg_kinetic_energy:(q[3],qd[3],p[14])->(T) */
 static int casadi_f8(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) { (void)arg; (void)res; (void)iw; (void)w; (void)mem;
   casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
   casadi_real a12, a13, a14, a15, a16, a17, a18, a19, a20, a21, a22, a23;
@@ -1700,34 +1700,34 @@ static int casadi_f8(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   return 0;
 }
 
-CASADI_SYMBOL_EXPORT int slopesim_kinetic_energy(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
+CASADI_SYMBOL_EXPORT int slopesim_cg_kinetic_energy(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
   return casadi_f8(arg, res, iw, w, mem);
 }
 
-CASADI_SYMBOL_EXPORT int slopesim_kinetic_energy_checkout(void) {
+CASADI_SYMBOL_EXPORT int slopesim_cg_kinetic_energy_checkout(void) {
   return 0;
 }
 
-CASADI_SYMBOL_EXPORT void slopesim_kinetic_energy_release(int mem) { (void)mem;
+CASADI_SYMBOL_EXPORT void slopesim_cg_kinetic_energy_release(int mem) { (void)mem;
 }
 
-CASADI_SYMBOL_EXPORT void slopesim_kinetic_energy_incref(void) {
+CASADI_SYMBOL_EXPORT void slopesim_cg_kinetic_energy_incref(void) {
 }
 
-CASADI_SYMBOL_EXPORT void slopesim_kinetic_energy_decref(void) {
+CASADI_SYMBOL_EXPORT void slopesim_cg_kinetic_energy_decref(void) {
 }
 
-CASADI_SYMBOL_EXPORT casadi_int slopesim_kinetic_energy_n_in(void) { return 3;}
+CASADI_SYMBOL_EXPORT casadi_int slopesim_cg_kinetic_energy_n_in(void) { return 3;}
 
-CASADI_SYMBOL_EXPORT casadi_int slopesim_kinetic_energy_n_out(void) { return 1;}
+CASADI_SYMBOL_EXPORT casadi_int slopesim_cg_kinetic_energy_n_out(void) { return 1;}
 
-CASADI_SYMBOL_EXPORT casadi_real slopesim_kinetic_energy_default_in(casadi_int i) { (void)i;
+CASADI_SYMBOL_EXPORT casadi_real slopesim_cg_kinetic_energy_default_in(casadi_int i) { (void)i;
   switch (i) {
     default: return 0;
   }
 }
 
-CASADI_SYMBOL_EXPORT const char* slopesim_kinetic_energy_name_in(casadi_int i) { (void)i;
+CASADI_SYMBOL_EXPORT const char* slopesim_cg_kinetic_energy_name_in(casadi_int i) { (void)i;
   switch (i) {
     case 0: return "q";
     case 1: return "qd";
@@ -1736,14 +1736,14 @@ CASADI_SYMBOL_EXPORT const char* slopesim_kinetic_energy_name_in(casadi_int i) {
   }
 }
 
-CASADI_SYMBOL_EXPORT const char* slopesim_kinetic_energy_name_out(casadi_int i) { (void)i;
+CASADI_SYMBOL_EXPORT const char* slopesim_cg_kinetic_energy_name_out(casadi_int i) { (void)i;
   switch (i) {
     case 0: return "T";
     default: return 0;
   }
 }
 
-CASADI_SYMBOL_EXPORT const casadi_int* slopesim_kinetic_energy_sparsity_in(casadi_int i) { (void)i;
+CASADI_SYMBOL_EXPORT const casadi_int* slopesim_cg_kinetic_energy_sparsity_in(casadi_int i) { (void)i;
   switch (i) {
     case 0: return casadi_s0;
     case 1: return casadi_s0;
@@ -1752,14 +1752,14 @@ CASADI_SYMBOL_EXPORT const casadi_int* slopesim_kinetic_energy_sparsity_in(casad
   }
 }
 
-CASADI_SYMBOL_EXPORT const casadi_int* slopesim_kinetic_energy_sparsity_out(casadi_int i) { (void)i;
+CASADI_SYMBOL_EXPORT const casadi_int* slopesim_cg_kinetic_energy_sparsity_out(casadi_int i) { (void)i;
   switch (i) {
     case 0: return casadi_s5;
     default: return 0;
   }
 }
 
-CASADI_SYMBOL_EXPORT int slopesim_kinetic_energy_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) { (void)sz_arg; (void)sz_res; (void)sz_iw; (void)sz_w;
+CASADI_SYMBOL_EXPORT int slopesim_cg_kinetic_energy_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) { (void)sz_arg; (void)sz_res; (void)sz_iw; (void)sz_w;
   if (sz_arg) *sz_arg = 3;
   if (sz_res) *sz_res = 1;
   if (sz_iw) *sz_iw = 0;
@@ -1767,7 +1767,7 @@ CASADI_SYMBOL_EXPORT int slopesim_kinetic_energy_work(casadi_int *sz_arg, casadi
   return 0;
 }
 
-CASADI_SYMBOL_EXPORT int slopesim_kinetic_energy_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) { (void)sz_arg; (void)sz_res; (void)sz_iw; (void)sz_w;
+CASADI_SYMBOL_EXPORT int slopesim_cg_kinetic_energy_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) { (void)sz_arg; (void)sz_res; (void)sz_iw; (void)sz_w;
   if (sz_arg) *sz_arg = 3*sizeof(const casadi_real*);
   if (sz_res) *sz_res = 1*sizeof(casadi_real*);
   if (sz_iw) *sz_iw = 0*sizeof(casadi_int);
@@ -1775,7 +1775,7 @@ CASADI_SYMBOL_EXPORT int slopesim_kinetic_energy_work_bytes(casadi_int *sz_arg, 
   return 0;
 }
 
-/* slopesim_potential_energy:(q[3],p[14],g_s[3])->(V) */
+/* slopesim_cg_potential_energy:(q[3],p[14],g_s[3])->(V) */
 static int casadi_f9(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) { (void)arg; (void)res; (void)iw; (void)w; (void)mem;
   casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
   casadi_real a12;
@@ -1842,34 +1842,34 @@ static int casadi_f9(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   return 0;
 }
 
-CASADI_SYMBOL_EXPORT int slopesim_potential_energy(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
+CASADI_SYMBOL_EXPORT int slopesim_cg_potential_energy(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
   return casadi_f9(arg, res, iw, w, mem);
 }
 
-CASADI_SYMBOL_EXPORT int slopesim_potential_energy_checkout(void) {
+CASADI_SYMBOL_EXPORT int slopesim_cg_potential_energy_checkout(void) {
   return 0;
 }
 
-CASADI_SYMBOL_EXPORT void slopesim_potential_energy_release(int mem) { (void)mem;
+CASADI_SYMBOL_EXPORT void slopesim_cg_potential_energy_release(int mem) { (void)mem;
 }
 
-CASADI_SYMBOL_EXPORT void slopesim_potential_energy_incref(void) {
+CASADI_SYMBOL_EXPORT void slopesim_cg_potential_energy_incref(void) {
 }
 
-CASADI_SYMBOL_EXPORT void slopesim_potential_energy_decref(void) {
+CASADI_SYMBOL_EXPORT void slopesim_cg_potential_energy_decref(void) {
 }
 
-CASADI_SYMBOL_EXPORT casadi_int slopesim_potential_energy_n_in(void) { return 3;}
+CASADI_SYMBOL_EXPORT casadi_int slopesim_cg_potential_energy_n_in(void) { return 3;}
 
-CASADI_SYMBOL_EXPORT casadi_int slopesim_potential_energy_n_out(void) { return 1;}
+CASADI_SYMBOL_EXPORT casadi_int slopesim_cg_potential_energy_n_out(void) { return 1;}
 
-CASADI_SYMBOL_EXPORT casadi_real slopesim_potential_energy_default_in(casadi_int i) { (void)i;
+CASADI_SYMBOL_EXPORT casadi_real slopesim_cg_potential_energy_default_in(casadi_int i) { (void)i;
   switch (i) {
     default: return 0;
   }
 }
 
-CASADI_SYMBOL_EXPORT const char* slopesim_potential_energy_name_in(casadi_int i) { (void)i;
+CASADI_SYMBOL_EXPORT const char* slopesim_cg_potential_energy_name_in(casadi_int i) { (void)i;
   switch (i) {
     case 0: return "q";
     case 1: return "p";
@@ -1878,14 +1878,14 @@ CASADI_SYMBOL_EXPORT const char* slopesim_potential_energy_name_in(casadi_int i)
   }
 }
 
-CASADI_SYMBOL_EXPORT const char* slopesim_potential_energy_name_out(casadi_int i) { (void)i;
+CASADI_SYMBOL_EXPORT const char* slopesim_cg_potential_energy_name_out(casadi_int i) { (void)i;
   switch (i) {
     case 0: return "V";
     default: return 0;
   }
 }
 
-CASADI_SYMBOL_EXPORT const casadi_int* slopesim_potential_energy_sparsity_in(casadi_int i) { (void)i;
+CASADI_SYMBOL_EXPORT const casadi_int* slopesim_cg_potential_energy_sparsity_in(casadi_int i) { (void)i;
   switch (i) {
     case 0: return casadi_s0;
     case 1: return casadi_s1;
@@ -1894,14 +1894,14 @@ CASADI_SYMBOL_EXPORT const casadi_int* slopesim_potential_energy_sparsity_in(cas
   }
 }
 
-CASADI_SYMBOL_EXPORT const casadi_int* slopesim_potential_energy_sparsity_out(casadi_int i) { (void)i;
+CASADI_SYMBOL_EXPORT const casadi_int* slopesim_cg_potential_energy_sparsity_out(casadi_int i) { (void)i;
   switch (i) {
     case 0: return casadi_s5;
     default: return 0;
   }
 }
 
-CASADI_SYMBOL_EXPORT int slopesim_potential_energy_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) { (void)sz_arg; (void)sz_res; (void)sz_iw; (void)sz_w;
+CASADI_SYMBOL_EXPORT int slopesim_cg_potential_energy_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) { (void)sz_arg; (void)sz_res; (void)sz_iw; (void)sz_w;
   if (sz_arg) *sz_arg = 3;
   if (sz_res) *sz_res = 1;
   if (sz_iw) *sz_iw = 0;
@@ -1909,7 +1909,7 @@ CASADI_SYMBOL_EXPORT int slopesim_potential_energy_work(casadi_int *sz_arg, casa
   return 0;
 }
 
-CASADI_SYMBOL_EXPORT int slopesim_potential_energy_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) { (void)sz_arg; (void)sz_res; (void)sz_iw; (void)sz_w;
+CASADI_SYMBOL_EXPORT int slopesim_cg_potential_energy_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) { (void)sz_arg; (void)sz_res; (void)sz_iw; (void)sz_w;
   if (sz_arg) *sz_arg = 3*sizeof(const casadi_real*);
   if (sz_res) *sz_res = 1*sizeof(casadi_real*);
   if (sz_iw) *sz_iw = 0*sizeof(casadi_int);
@@ -1917,7 +1917,7 @@ CASADI_SYMBOL_EXPORT int slopesim_potential_energy_work_bytes(casadi_int *sz_arg
   return 0;
 }
 
-/* slopesim_gravity_swing_from_rotation:(R_bw[3x3],swing,g)->(g_s[3]) */
+/* slopesim_cg_gravity_swing_from_rotation:(R_bw[3x3],swing,g)->(g_s[3]) */
 static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) { (void)arg; (void)res; (void)iw; (void)w; (void)mem;
   casadi_real a0, a1, a2, a3, a4, a5, a6;
   a0=arg[1]? arg[1][0] : 0;
@@ -1944,34 +1944,34 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   return 0;
 }
 
-CASADI_SYMBOL_EXPORT int slopesim_gravity_swing_from_rotation(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
+CASADI_SYMBOL_EXPORT int slopesim_cg_gravity_swing_from_rotation(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
   return casadi_f10(arg, res, iw, w, mem);
 }
 
-CASADI_SYMBOL_EXPORT int slopesim_gravity_swing_from_rotation_checkout(void) {
+CASADI_SYMBOL_EXPORT int slopesim_cg_gravity_swing_from_rotation_checkout(void) {
   return 0;
 }
 
-CASADI_SYMBOL_EXPORT void slopesim_gravity_swing_from_rotation_release(int mem) { (void)mem;
+CASADI_SYMBOL_EXPORT void slopesim_cg_gravity_swing_from_rotation_release(int mem) { (void)mem;
 }
 
-CASADI_SYMBOL_EXPORT void slopesim_gravity_swing_from_rotation_incref(void) {
+CASADI_SYMBOL_EXPORT void slopesim_cg_gravity_swing_from_rotation_incref(void) {
 }
 
-CASADI_SYMBOL_EXPORT void slopesim_gravity_swing_from_rotation_decref(void) {
+CASADI_SYMBOL_EXPORT void slopesim_cg_gravity_swing_from_rotation_decref(void) {
 }
 
-CASADI_SYMBOL_EXPORT casadi_int slopesim_gravity_swing_from_rotation_n_in(void) { return 3;}
+CASADI_SYMBOL_EXPORT casadi_int slopesim_cg_gravity_swing_from_rotation_n_in(void) { return 3;}
 
-CASADI_SYMBOL_EXPORT casadi_int slopesim_gravity_swing_from_rotation_n_out(void) { return 1;}
+CASADI_SYMBOL_EXPORT casadi_int slopesim_cg_gravity_swing_from_rotation_n_out(void) { return 1;}
 
-CASADI_SYMBOL_EXPORT casadi_real slopesim_gravity_swing_from_rotation_default_in(casadi_int i) { (void)i;
+CASADI_SYMBOL_EXPORT casadi_real slopesim_cg_gravity_swing_from_rotation_default_in(casadi_int i) { (void)i;
   switch (i) {
     default: return 0;
   }
 }
 
-CASADI_SYMBOL_EXPORT const char* slopesim_gravity_swing_from_rotation_name_in(casadi_int i) { (void)i;
+CASADI_SYMBOL_EXPORT const char* slopesim_cg_gravity_swing_from_rotation_name_in(casadi_int i) { (void)i;
   switch (i) {
     case 0: return "R_bw";
     case 1: return "swing";
@@ -1980,14 +1980,14 @@ CASADI_SYMBOL_EXPORT const char* slopesim_gravity_swing_from_rotation_name_in(ca
   }
 }
 
-CASADI_SYMBOL_EXPORT const char* slopesim_gravity_swing_from_rotation_name_out(casadi_int i) { (void)i;
+CASADI_SYMBOL_EXPORT const char* slopesim_cg_gravity_swing_from_rotation_name_out(casadi_int i) { (void)i;
   switch (i) {
     case 0: return "g_s";
     default: return 0;
   }
 }
 
-CASADI_SYMBOL_EXPORT const casadi_int* slopesim_gravity_swing_from_rotation_sparsity_in(casadi_int i) { (void)i;
+CASADI_SYMBOL_EXPORT const casadi_int* slopesim_cg_gravity_swing_from_rotation_sparsity_in(casadi_int i) { (void)i;
   switch (i) {
     case 0: return casadi_s2;
     case 1: return casadi_s5;
@@ -1996,14 +1996,14 @@ CASADI_SYMBOL_EXPORT const casadi_int* slopesim_gravity_swing_from_rotation_spar
   }
 }
 
-CASADI_SYMBOL_EXPORT const casadi_int* slopesim_gravity_swing_from_rotation_sparsity_out(casadi_int i) { (void)i;
+CASADI_SYMBOL_EXPORT const casadi_int* slopesim_cg_gravity_swing_from_rotation_sparsity_out(casadi_int i) { (void)i;
   switch (i) {
     case 0: return casadi_s0;
     default: return 0;
   }
 }
 
-CASADI_SYMBOL_EXPORT int slopesim_gravity_swing_from_rotation_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) { (void)sz_arg; (void)sz_res; (void)sz_iw; (void)sz_w;
+CASADI_SYMBOL_EXPORT int slopesim_cg_gravity_swing_from_rotation_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) { (void)sz_arg; (void)sz_res; (void)sz_iw; (void)sz_w;
   if (sz_arg) *sz_arg = 3;
   if (sz_res) *sz_res = 1;
   if (sz_iw) *sz_iw = 0;
@@ -2011,7 +2011,7 @@ CASADI_SYMBOL_EXPORT int slopesim_gravity_swing_from_rotation_work(casadi_int *s
   return 0;
 }
 
-CASADI_SYMBOL_EXPORT int slopesim_gravity_swing_from_rotation_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) { (void)sz_arg; (void)sz_res; (void)sz_iw; (void)sz_w;
+CASADI_SYMBOL_EXPORT int slopesim_cg_gravity_swing_from_rotation_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) { (void)sz_arg; (void)sz_res; (void)sz_iw; (void)sz_w;
   if (sz_arg) *sz_arg = 3*sizeof(const casadi_real*);
   if (sz_res) *sz_res = 1*sizeof(casadi_real*);
   if (sz_iw) *sz_iw = 0*sizeof(casadi_int);
@@ -2019,7 +2019,7 @@ CASADI_SYMBOL_EXPORT int slopesim_gravity_swing_from_rotation_work_bytes(casadi_
   return 0;
 }
 
-/* slopesim_gravity_swing_from_pitch_roll:(pitch,roll,swing,g)->(g_s[3]) */
+/* slopesim_cg_gravity_swing_from_pitch_roll:(pitch,roll,swing,g)->(g_s[3]) */
 static int casadi_f11(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) { (void)arg; (void)res; (void)iw; (void)w; (void)mem;
   casadi_real a0, a1, a2, a3, a4, a5, a6, a7;
   a0=arg[2]? arg[2][0] : 0;
@@ -2050,34 +2050,34 @@ static int casadi_f11(const casadi_real** arg, casadi_real** res, casadi_int* iw
   return 0;
 }
 
-CASADI_SYMBOL_EXPORT int slopesim_gravity_swing_from_pitch_roll(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
+CASADI_SYMBOL_EXPORT int slopesim_cg_gravity_swing_from_pitch_roll(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
   return casadi_f11(arg, res, iw, w, mem);
 }
 
-CASADI_SYMBOL_EXPORT int slopesim_gravity_swing_from_pitch_roll_checkout(void) {
+CASADI_SYMBOL_EXPORT int slopesim_cg_gravity_swing_from_pitch_roll_checkout(void) {
   return 0;
 }
 
-CASADI_SYMBOL_EXPORT void slopesim_gravity_swing_from_pitch_roll_release(int mem) { (void)mem;
+CASADI_SYMBOL_EXPORT void slopesim_cg_gravity_swing_from_pitch_roll_release(int mem) { (void)mem;
 }
 
-CASADI_SYMBOL_EXPORT void slopesim_gravity_swing_from_pitch_roll_incref(void) {
+CASADI_SYMBOL_EXPORT void slopesim_cg_gravity_swing_from_pitch_roll_incref(void) {
 }
 
-CASADI_SYMBOL_EXPORT void slopesim_gravity_swing_from_pitch_roll_decref(void) {
+CASADI_SYMBOL_EXPORT void slopesim_cg_gravity_swing_from_pitch_roll_decref(void) {
 }
 
-CASADI_SYMBOL_EXPORT casadi_int slopesim_gravity_swing_from_pitch_roll_n_in(void) { return 4;}
+CASADI_SYMBOL_EXPORT casadi_int slopesim_cg_gravity_swing_from_pitch_roll_n_in(void) { return 4;}
 
-CASADI_SYMBOL_EXPORT casadi_int slopesim_gravity_swing_from_pitch_roll_n_out(void) { return 1;}
+CASADI_SYMBOL_EXPORT casadi_int slopesim_cg_gravity_swing_from_pitch_roll_n_out(void) { return 1;}
 
-CASADI_SYMBOL_EXPORT casadi_real slopesim_gravity_swing_from_pitch_roll_default_in(casadi_int i) { (void)i;
+CASADI_SYMBOL_EXPORT casadi_real slopesim_cg_gravity_swing_from_pitch_roll_default_in(casadi_int i) { (void)i;
   switch (i) {
     default: return 0;
   }
 }
 
-CASADI_SYMBOL_EXPORT const char* slopesim_gravity_swing_from_pitch_roll_name_in(casadi_int i) { (void)i;
+CASADI_SYMBOL_EXPORT const char* slopesim_cg_gravity_swing_from_pitch_roll_name_in(casadi_int i) { (void)i;
   switch (i) {
     case 0: return "pitch";
     case 1: return "roll";
@@ -2087,14 +2087,14 @@ CASADI_SYMBOL_EXPORT const char* slopesim_gravity_swing_from_pitch_roll_name_in(
   }
 }
 
-CASADI_SYMBOL_EXPORT const char* slopesim_gravity_swing_from_pitch_roll_name_out(casadi_int i) { (void)i;
+CASADI_SYMBOL_EXPORT const char* slopesim_cg_gravity_swing_from_pitch_roll_name_out(casadi_int i) { (void)i;
   switch (i) {
     case 0: return "g_s";
     default: return 0;
   }
 }
 
-CASADI_SYMBOL_EXPORT const casadi_int* slopesim_gravity_swing_from_pitch_roll_sparsity_in(casadi_int i) { (void)i;
+CASADI_SYMBOL_EXPORT const casadi_int* slopesim_cg_gravity_swing_from_pitch_roll_sparsity_in(casadi_int i) { (void)i;
   switch (i) {
     case 0: return casadi_s5;
     case 1: return casadi_s5;
@@ -2104,14 +2104,14 @@ CASADI_SYMBOL_EXPORT const casadi_int* slopesim_gravity_swing_from_pitch_roll_sp
   }
 }
 
-CASADI_SYMBOL_EXPORT const casadi_int* slopesim_gravity_swing_from_pitch_roll_sparsity_out(casadi_int i) { (void)i;
+CASADI_SYMBOL_EXPORT const casadi_int* slopesim_cg_gravity_swing_from_pitch_roll_sparsity_out(casadi_int i) { (void)i;
   switch (i) {
     case 0: return casadi_s0;
     default: return 0;
   }
 }
 
-CASADI_SYMBOL_EXPORT int slopesim_gravity_swing_from_pitch_roll_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) { (void)sz_arg; (void)sz_res; (void)sz_iw; (void)sz_w;
+CASADI_SYMBOL_EXPORT int slopesim_cg_gravity_swing_from_pitch_roll_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) { (void)sz_arg; (void)sz_res; (void)sz_iw; (void)sz_w;
   if (sz_arg) *sz_arg = 4;
   if (sz_res) *sz_res = 1;
   if (sz_iw) *sz_iw = 0;
@@ -2119,7 +2119,7 @@ CASADI_SYMBOL_EXPORT int slopesim_gravity_swing_from_pitch_roll_work(casadi_int 
   return 0;
 }
 
-CASADI_SYMBOL_EXPORT int slopesim_gravity_swing_from_pitch_roll_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) { (void)sz_arg; (void)sz_res; (void)sz_iw; (void)sz_w;
+CASADI_SYMBOL_EXPORT int slopesim_cg_gravity_swing_from_pitch_roll_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) { (void)sz_arg; (void)sz_res; (void)sz_iw; (void)sz_w;
   if (sz_arg) *sz_arg = 4*sizeof(const casadi_real*);
   if (sz_res) *sz_res = 1*sizeof(casadi_real*);
   if (sz_iw) *sz_iw = 0*sizeof(casadi_int);

@@ -17,222 +17,222 @@ extern "C" {
 #define casadi_int int
 #endif
 
-int slopesim_gravity_torque(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem);
-int slopesim_gravity_torque_checkout(void);
-void slopesim_gravity_torque_release(int mem);
-void slopesim_gravity_torque_incref(void);
-void slopesim_gravity_torque_decref(void);
-casadi_int slopesim_gravity_torque_n_in(void);
-casadi_int slopesim_gravity_torque_n_out(void);
-casadi_real slopesim_gravity_torque_default_in(casadi_int i);
-const char* slopesim_gravity_torque_name_in(casadi_int i);
-const char* slopesim_gravity_torque_name_out(casadi_int i);
-const casadi_int* slopesim_gravity_torque_sparsity_in(casadi_int i);
-const casadi_int* slopesim_gravity_torque_sparsity_out(casadi_int i);
-int slopesim_gravity_torque_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w);
-int slopesim_gravity_torque_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w);
-#define slopesim_gravity_torque_SZ_ARG 3
-#define slopesim_gravity_torque_SZ_RES 1
-#define slopesim_gravity_torque_SZ_IW 0
-#define slopesim_gravity_torque_SZ_W 0
-int slopesim_inertia_matrix(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem);
-int slopesim_inertia_matrix_checkout(void);
-void slopesim_inertia_matrix_release(int mem);
-void slopesim_inertia_matrix_incref(void);
-void slopesim_inertia_matrix_decref(void);
-casadi_int slopesim_inertia_matrix_n_in(void);
-casadi_int slopesim_inertia_matrix_n_out(void);
-casadi_real slopesim_inertia_matrix_default_in(casadi_int i);
-const char* slopesim_inertia_matrix_name_in(casadi_int i);
-const char* slopesim_inertia_matrix_name_out(casadi_int i);
-const casadi_int* slopesim_inertia_matrix_sparsity_in(casadi_int i);
-const casadi_int* slopesim_inertia_matrix_sparsity_out(casadi_int i);
-int slopesim_inertia_matrix_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w);
-int slopesim_inertia_matrix_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w);
-#define slopesim_inertia_matrix_SZ_ARG 2
-#define slopesim_inertia_matrix_SZ_RES 1
-#define slopesim_inertia_matrix_SZ_IW 0
-#define slopesim_inertia_matrix_SZ_W 0
-int slopesim_coriolis_vector(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem);
-int slopesim_coriolis_vector_checkout(void);
-void slopesim_coriolis_vector_release(int mem);
-void slopesim_coriolis_vector_incref(void);
-void slopesim_coriolis_vector_decref(void);
-casadi_int slopesim_coriolis_vector_n_in(void);
-casadi_int slopesim_coriolis_vector_n_out(void);
-casadi_real slopesim_coriolis_vector_default_in(casadi_int i);
-const char* slopesim_coriolis_vector_name_in(casadi_int i);
-const char* slopesim_coriolis_vector_name_out(casadi_int i);
-const casadi_int* slopesim_coriolis_vector_sparsity_in(casadi_int i);
-const casadi_int* slopesim_coriolis_vector_sparsity_out(casadi_int i);
-int slopesim_coriolis_vector_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w);
-int slopesim_coriolis_vector_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w);
-#define slopesim_coriolis_vector_SZ_ARG 3
-#define slopesim_coriolis_vector_SZ_RES 1
-#define slopesim_coriolis_vector_SZ_IW 0
-#define slopesim_coriolis_vector_SZ_W 0
-int slopesim_coriolis_matrix(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem);
-int slopesim_coriolis_matrix_checkout(void);
-void slopesim_coriolis_matrix_release(int mem);
-void slopesim_coriolis_matrix_incref(void);
-void slopesim_coriolis_matrix_decref(void);
-casadi_int slopesim_coriolis_matrix_n_in(void);
-casadi_int slopesim_coriolis_matrix_n_out(void);
-casadi_real slopesim_coriolis_matrix_default_in(casadi_int i);
-const char* slopesim_coriolis_matrix_name_in(casadi_int i);
-const char* slopesim_coriolis_matrix_name_out(casadi_int i);
-const casadi_int* slopesim_coriolis_matrix_sparsity_in(casadi_int i);
-const casadi_int* slopesim_coriolis_matrix_sparsity_out(casadi_int i);
-int slopesim_coriolis_matrix_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w);
-int slopesim_coriolis_matrix_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w);
-#define slopesim_coriolis_matrix_SZ_ARG 3
-#define slopesim_coriolis_matrix_SZ_RES 1
-#define slopesim_coriolis_matrix_SZ_IW 0
-#define slopesim_coriolis_matrix_SZ_W 0
-int slopesim_all_terms(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem);
-int slopesim_all_terms_checkout(void);
-void slopesim_all_terms_release(int mem);
-void slopesim_all_terms_incref(void);
-void slopesim_all_terms_decref(void);
-casadi_int slopesim_all_terms_n_in(void);
-casadi_int slopesim_all_terms_n_out(void);
-casadi_real slopesim_all_terms_default_in(casadi_int i);
-const char* slopesim_all_terms_name_in(casadi_int i);
-const char* slopesim_all_terms_name_out(casadi_int i);
-const casadi_int* slopesim_all_terms_sparsity_in(casadi_int i);
-const casadi_int* slopesim_all_terms_sparsity_out(casadi_int i);
-int slopesim_all_terms_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w);
-int slopesim_all_terms_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w);
-#define slopesim_all_terms_SZ_ARG 4
-#define slopesim_all_terms_SZ_RES 3
-#define slopesim_all_terms_SZ_IW 0
-#define slopesim_all_terms_SZ_W 0
-int slopesim_forward_dynamics(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem);
-int slopesim_forward_dynamics_checkout(void);
-void slopesim_forward_dynamics_release(int mem);
-void slopesim_forward_dynamics_incref(void);
-void slopesim_forward_dynamics_decref(void);
-casadi_int slopesim_forward_dynamics_n_in(void);
-casadi_int slopesim_forward_dynamics_n_out(void);
-casadi_real slopesim_forward_dynamics_default_in(casadi_int i);
-const char* slopesim_forward_dynamics_name_in(casadi_int i);
-const char* slopesim_forward_dynamics_name_out(casadi_int i);
-const casadi_int* slopesim_forward_dynamics_sparsity_in(casadi_int i);
-const casadi_int* slopesim_forward_dynamics_sparsity_out(casadi_int i);
-int slopesim_forward_dynamics_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w);
-int slopesim_forward_dynamics_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w);
-#define slopesim_forward_dynamics_SZ_ARG 5
-#define slopesim_forward_dynamics_SZ_RES 1
-#define slopesim_forward_dynamics_SZ_IW 0
-#define slopesim_forward_dynamics_SZ_W 0
-int slopesim_com_kinematics(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem);
-int slopesim_com_kinematics_checkout(void);
-void slopesim_com_kinematics_release(int mem);
-void slopesim_com_kinematics_incref(void);
-void slopesim_com_kinematics_decref(void);
-casadi_int slopesim_com_kinematics_n_in(void);
-casadi_int slopesim_com_kinematics_n_out(void);
-casadi_real slopesim_com_kinematics_default_in(casadi_int i);
-const char* slopesim_com_kinematics_name_in(casadi_int i);
-const char* slopesim_com_kinematics_name_out(casadi_int i);
-const casadi_int* slopesim_com_kinematics_sparsity_in(casadi_int i);
-const casadi_int* slopesim_com_kinematics_sparsity_out(casadi_int i);
-int slopesim_com_kinematics_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w);
-int slopesim_com_kinematics_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w);
-#define slopesim_com_kinematics_SZ_ARG 2
-#define slopesim_com_kinematics_SZ_RES 4
-#define slopesim_com_kinematics_SZ_IW 0
-#define slopesim_com_kinematics_SZ_W 0
-int slopesim_tool_kinematics(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem);
-int slopesim_tool_kinematics_checkout(void);
-void slopesim_tool_kinematics_release(int mem);
-void slopesim_tool_kinematics_incref(void);
-void slopesim_tool_kinematics_decref(void);
-casadi_int slopesim_tool_kinematics_n_in(void);
-casadi_int slopesim_tool_kinematics_n_out(void);
-casadi_real slopesim_tool_kinematics_default_in(casadi_int i);
-const char* slopesim_tool_kinematics_name_in(casadi_int i);
-const char* slopesim_tool_kinematics_name_out(casadi_int i);
-const casadi_int* slopesim_tool_kinematics_sparsity_in(casadi_int i);
-const casadi_int* slopesim_tool_kinematics_sparsity_out(casadi_int i);
-int slopesim_tool_kinematics_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w);
-int slopesim_tool_kinematics_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w);
-#define slopesim_tool_kinematics_SZ_ARG 2
-#define slopesim_tool_kinematics_SZ_RES 3
-#define slopesim_tool_kinematics_SZ_IW 0
-#define slopesim_tool_kinematics_SZ_W 0
-int slopesim_kinetic_energy(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem);
-int slopesim_kinetic_energy_checkout(void);
-void slopesim_kinetic_energy_release(int mem);
-void slopesim_kinetic_energy_incref(void);
-void slopesim_kinetic_energy_decref(void);
-casadi_int slopesim_kinetic_energy_n_in(void);
-casadi_int slopesim_kinetic_energy_n_out(void);
-casadi_real slopesim_kinetic_energy_default_in(casadi_int i);
-const char* slopesim_kinetic_energy_name_in(casadi_int i);
-const char* slopesim_kinetic_energy_name_out(casadi_int i);
-const casadi_int* slopesim_kinetic_energy_sparsity_in(casadi_int i);
-const casadi_int* slopesim_kinetic_energy_sparsity_out(casadi_int i);
-int slopesim_kinetic_energy_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w);
-int slopesim_kinetic_energy_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w);
-#define slopesim_kinetic_energy_SZ_ARG 3
-#define slopesim_kinetic_energy_SZ_RES 1
-#define slopesim_kinetic_energy_SZ_IW 0
-#define slopesim_kinetic_energy_SZ_W 0
-int slopesim_potential_energy(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem);
-int slopesim_potential_energy_checkout(void);
-void slopesim_potential_energy_release(int mem);
-void slopesim_potential_energy_incref(void);
-void slopesim_potential_energy_decref(void);
-casadi_int slopesim_potential_energy_n_in(void);
-casadi_int slopesim_potential_energy_n_out(void);
-casadi_real slopesim_potential_energy_default_in(casadi_int i);
-const char* slopesim_potential_energy_name_in(casadi_int i);
-const char* slopesim_potential_energy_name_out(casadi_int i);
-const casadi_int* slopesim_potential_energy_sparsity_in(casadi_int i);
-const casadi_int* slopesim_potential_energy_sparsity_out(casadi_int i);
-int slopesim_potential_energy_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w);
-int slopesim_potential_energy_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w);
-#define slopesim_potential_energy_SZ_ARG 3
-#define slopesim_potential_energy_SZ_RES 1
-#define slopesim_potential_energy_SZ_IW 0
-#define slopesim_potential_energy_SZ_W 0
-int slopesim_gravity_swing_from_rotation(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem);
-int slopesim_gravity_swing_from_rotation_checkout(void);
-void slopesim_gravity_swing_from_rotation_release(int mem);
-void slopesim_gravity_swing_from_rotation_incref(void);
-void slopesim_gravity_swing_from_rotation_decref(void);
-casadi_int slopesim_gravity_swing_from_rotation_n_in(void);
-casadi_int slopesim_gravity_swing_from_rotation_n_out(void);
-casadi_real slopesim_gravity_swing_from_rotation_default_in(casadi_int i);
-const char* slopesim_gravity_swing_from_rotation_name_in(casadi_int i);
-const char* slopesim_gravity_swing_from_rotation_name_out(casadi_int i);
-const casadi_int* slopesim_gravity_swing_from_rotation_sparsity_in(casadi_int i);
-const casadi_int* slopesim_gravity_swing_from_rotation_sparsity_out(casadi_int i);
-int slopesim_gravity_swing_from_rotation_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w);
-int slopesim_gravity_swing_from_rotation_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w);
-#define slopesim_gravity_swing_from_rotation_SZ_ARG 3
-#define slopesim_gravity_swing_from_rotation_SZ_RES 1
-#define slopesim_gravity_swing_from_rotation_SZ_IW 0
-#define slopesim_gravity_swing_from_rotation_SZ_W 0
-int slopesim_gravity_swing_from_pitch_roll(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem);
-int slopesim_gravity_swing_from_pitch_roll_checkout(void);
-void slopesim_gravity_swing_from_pitch_roll_release(int mem);
-void slopesim_gravity_swing_from_pitch_roll_incref(void);
-void slopesim_gravity_swing_from_pitch_roll_decref(void);
-casadi_int slopesim_gravity_swing_from_pitch_roll_n_in(void);
-casadi_int slopesim_gravity_swing_from_pitch_roll_n_out(void);
-casadi_real slopesim_gravity_swing_from_pitch_roll_default_in(casadi_int i);
-const char* slopesim_gravity_swing_from_pitch_roll_name_in(casadi_int i);
-const char* slopesim_gravity_swing_from_pitch_roll_name_out(casadi_int i);
-const casadi_int* slopesim_gravity_swing_from_pitch_roll_sparsity_in(casadi_int i);
-const casadi_int* slopesim_gravity_swing_from_pitch_roll_sparsity_out(casadi_int i);
-int slopesim_gravity_swing_from_pitch_roll_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w);
-int slopesim_gravity_swing_from_pitch_roll_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w);
-#define slopesim_gravity_swing_from_pitch_roll_SZ_ARG 4
-#define slopesim_gravity_swing_from_pitch_roll_SZ_RES 1
-#define slopesim_gravity_swing_from_pitch_roll_SZ_IW 0
-#define slopesim_gravity_swing_from_pitch_roll_SZ_W 0
+int slopesim_cg_gravity_torque(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem);
+int slopesim_cg_gravity_torque_checkout(void);
+void slopesim_cg_gravity_torque_release(int mem);
+void slopesim_cg_gravity_torque_incref(void);
+void slopesim_cg_gravity_torque_decref(void);
+casadi_int slopesim_cg_gravity_torque_n_in(void);
+casadi_int slopesim_cg_gravity_torque_n_out(void);
+casadi_real slopesim_cg_gravity_torque_default_in(casadi_int i);
+const char* slopesim_cg_gravity_torque_name_in(casadi_int i);
+const char* slopesim_cg_gravity_torque_name_out(casadi_int i);
+const casadi_int* slopesim_cg_gravity_torque_sparsity_in(casadi_int i);
+const casadi_int* slopesim_cg_gravity_torque_sparsity_out(casadi_int i);
+int slopesim_cg_gravity_torque_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w);
+int slopesim_cg_gravity_torque_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w);
+#define slopesim_cg_gravity_torque_SZ_ARG 3
+#define slopesim_cg_gravity_torque_SZ_RES 1
+#define slopesim_cg_gravity_torque_SZ_IW 0
+#define slopesim_cg_gravity_torque_SZ_W 0
+int slopesim_cg_inertia_matrix(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem);
+int slopesim_cg_inertia_matrix_checkout(void);
+void slopesim_cg_inertia_matrix_release(int mem);
+void slopesim_cg_inertia_matrix_incref(void);
+void slopesim_cg_inertia_matrix_decref(void);
+casadi_int slopesim_cg_inertia_matrix_n_in(void);
+casadi_int slopesim_cg_inertia_matrix_n_out(void);
+casadi_real slopesim_cg_inertia_matrix_default_in(casadi_int i);
+const char* slopesim_cg_inertia_matrix_name_in(casadi_int i);
+const char* slopesim_cg_inertia_matrix_name_out(casadi_int i);
+const casadi_int* slopesim_cg_inertia_matrix_sparsity_in(casadi_int i);
+const casadi_int* slopesim_cg_inertia_matrix_sparsity_out(casadi_int i);
+int slopesim_cg_inertia_matrix_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w);
+int slopesim_cg_inertia_matrix_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w);
+#define slopesim_cg_inertia_matrix_SZ_ARG 2
+#define slopesim_cg_inertia_matrix_SZ_RES 1
+#define slopesim_cg_inertia_matrix_SZ_IW 0
+#define slopesim_cg_inertia_matrix_SZ_W 0
+int slopesim_cg_coriolis_vector(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem);
+int slopesim_cg_coriolis_vector_checkout(void);
+void slopesim_cg_coriolis_vector_release(int mem);
+void slopesim_cg_coriolis_vector_incref(void);
+void slopesim_cg_coriolis_vector_decref(void);
+casadi_int slopesim_cg_coriolis_vector_n_in(void);
+casadi_int slopesim_cg_coriolis_vector_n_out(void);
+casadi_real slopesim_cg_coriolis_vector_default_in(casadi_int i);
+const char* slopesim_cg_coriolis_vector_name_in(casadi_int i);
+const char* slopesim_cg_coriolis_vector_name_out(casadi_int i);
+const casadi_int* slopesim_cg_coriolis_vector_sparsity_in(casadi_int i);
+const casadi_int* slopesim_cg_coriolis_vector_sparsity_out(casadi_int i);
+int slopesim_cg_coriolis_vector_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w);
+int slopesim_cg_coriolis_vector_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w);
+#define slopesim_cg_coriolis_vector_SZ_ARG 3
+#define slopesim_cg_coriolis_vector_SZ_RES 1
+#define slopesim_cg_coriolis_vector_SZ_IW 0
+#define slopesim_cg_coriolis_vector_SZ_W 0
+int slopesim_cg_coriolis_matrix(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem);
+int slopesim_cg_coriolis_matrix_checkout(void);
+void slopesim_cg_coriolis_matrix_release(int mem);
+void slopesim_cg_coriolis_matrix_incref(void);
+void slopesim_cg_coriolis_matrix_decref(void);
+casadi_int slopesim_cg_coriolis_matrix_n_in(void);
+casadi_int slopesim_cg_coriolis_matrix_n_out(void);
+casadi_real slopesim_cg_coriolis_matrix_default_in(casadi_int i);
+const char* slopesim_cg_coriolis_matrix_name_in(casadi_int i);
+const char* slopesim_cg_coriolis_matrix_name_out(casadi_int i);
+const casadi_int* slopesim_cg_coriolis_matrix_sparsity_in(casadi_int i);
+const casadi_int* slopesim_cg_coriolis_matrix_sparsity_out(casadi_int i);
+int slopesim_cg_coriolis_matrix_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w);
+int slopesim_cg_coriolis_matrix_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w);
+#define slopesim_cg_coriolis_matrix_SZ_ARG 3
+#define slopesim_cg_coriolis_matrix_SZ_RES 1
+#define slopesim_cg_coriolis_matrix_SZ_IW 0
+#define slopesim_cg_coriolis_matrix_SZ_W 0
+int slopesim_cg_all_terms(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem);
+int slopesim_cg_all_terms_checkout(void);
+void slopesim_cg_all_terms_release(int mem);
+void slopesim_cg_all_terms_incref(void);
+void slopesim_cg_all_terms_decref(void);
+casadi_int slopesim_cg_all_terms_n_in(void);
+casadi_int slopesim_cg_all_terms_n_out(void);
+casadi_real slopesim_cg_all_terms_default_in(casadi_int i);
+const char* slopesim_cg_all_terms_name_in(casadi_int i);
+const char* slopesim_cg_all_terms_name_out(casadi_int i);
+const casadi_int* slopesim_cg_all_terms_sparsity_in(casadi_int i);
+const casadi_int* slopesim_cg_all_terms_sparsity_out(casadi_int i);
+int slopesim_cg_all_terms_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w);
+int slopesim_cg_all_terms_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w);
+#define slopesim_cg_all_terms_SZ_ARG 4
+#define slopesim_cg_all_terms_SZ_RES 3
+#define slopesim_cg_all_terms_SZ_IW 0
+#define slopesim_cg_all_terms_SZ_W 0
+int slopesim_cg_forward_dynamics(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem);
+int slopesim_cg_forward_dynamics_checkout(void);
+void slopesim_cg_forward_dynamics_release(int mem);
+void slopesim_cg_forward_dynamics_incref(void);
+void slopesim_cg_forward_dynamics_decref(void);
+casadi_int slopesim_cg_forward_dynamics_n_in(void);
+casadi_int slopesim_cg_forward_dynamics_n_out(void);
+casadi_real slopesim_cg_forward_dynamics_default_in(casadi_int i);
+const char* slopesim_cg_forward_dynamics_name_in(casadi_int i);
+const char* slopesim_cg_forward_dynamics_name_out(casadi_int i);
+const casadi_int* slopesim_cg_forward_dynamics_sparsity_in(casadi_int i);
+const casadi_int* slopesim_cg_forward_dynamics_sparsity_out(casadi_int i);
+int slopesim_cg_forward_dynamics_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w);
+int slopesim_cg_forward_dynamics_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w);
+#define slopesim_cg_forward_dynamics_SZ_ARG 5
+#define slopesim_cg_forward_dynamics_SZ_RES 1
+#define slopesim_cg_forward_dynamics_SZ_IW 0
+#define slopesim_cg_forward_dynamics_SZ_W 0
+int slopesim_cg_com_kinematics(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem);
+int slopesim_cg_com_kinematics_checkout(void);
+void slopesim_cg_com_kinematics_release(int mem);
+void slopesim_cg_com_kinematics_incref(void);
+void slopesim_cg_com_kinematics_decref(void);
+casadi_int slopesim_cg_com_kinematics_n_in(void);
+casadi_int slopesim_cg_com_kinematics_n_out(void);
+casadi_real slopesim_cg_com_kinematics_default_in(casadi_int i);
+const char* slopesim_cg_com_kinematics_name_in(casadi_int i);
+const char* slopesim_cg_com_kinematics_name_out(casadi_int i);
+const casadi_int* slopesim_cg_com_kinematics_sparsity_in(casadi_int i);
+const casadi_int* slopesim_cg_com_kinematics_sparsity_out(casadi_int i);
+int slopesim_cg_com_kinematics_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w);
+int slopesim_cg_com_kinematics_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w);
+#define slopesim_cg_com_kinematics_SZ_ARG 2
+#define slopesim_cg_com_kinematics_SZ_RES 4
+#define slopesim_cg_com_kinematics_SZ_IW 0
+#define slopesim_cg_com_kinematics_SZ_W 0
+int slopesim_cg_tool_kinematics(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem);
+int slopesim_cg_tool_kinematics_checkout(void);
+void slopesim_cg_tool_kinematics_release(int mem);
+void slopesim_cg_tool_kinematics_incref(void);
+void slopesim_cg_tool_kinematics_decref(void);
+casadi_int slopesim_cg_tool_kinematics_n_in(void);
+casadi_int slopesim_cg_tool_kinematics_n_out(void);
+casadi_real slopesim_cg_tool_kinematics_default_in(casadi_int i);
+const char* slopesim_cg_tool_kinematics_name_in(casadi_int i);
+const char* slopesim_cg_tool_kinematics_name_out(casadi_int i);
+const casadi_int* slopesim_cg_tool_kinematics_sparsity_in(casadi_int i);
+const casadi_int* slopesim_cg_tool_kinematics_sparsity_out(casadi_int i);
+int slopesim_cg_tool_kinematics_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w);
+int slopesim_cg_tool_kinematics_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w);
+#define slopesim_cg_tool_kinematics_SZ_ARG 2
+#define slopesim_cg_tool_kinematics_SZ_RES 3
+#define slopesim_cg_tool_kinematics_SZ_IW 0
+#define slopesim_cg_tool_kinematics_SZ_W 0
+int slopesim_cg_kinetic_energy(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem);
+int slopesim_cg_kinetic_energy_checkout(void);
+void slopesim_cg_kinetic_energy_release(int mem);
+void slopesim_cg_kinetic_energy_incref(void);
+void slopesim_cg_kinetic_energy_decref(void);
+casadi_int slopesim_cg_kinetic_energy_n_in(void);
+casadi_int slopesim_cg_kinetic_energy_n_out(void);
+casadi_real slopesim_cg_kinetic_energy_default_in(casadi_int i);
+const char* slopesim_cg_kinetic_energy_name_in(casadi_int i);
+const char* slopesim_cg_kinetic_energy_name_out(casadi_int i);
+const casadi_int* slopesim_cg_kinetic_energy_sparsity_in(casadi_int i);
+const casadi_int* slopesim_cg_kinetic_energy_sparsity_out(casadi_int i);
+int slopesim_cg_kinetic_energy_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w);
+int slopesim_cg_kinetic_energy_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w);
+#define slopesim_cg_kinetic_energy_SZ_ARG 3
+#define slopesim_cg_kinetic_energy_SZ_RES 1
+#define slopesim_cg_kinetic_energy_SZ_IW 0
+#define slopesim_cg_kinetic_energy_SZ_W 0
+int slopesim_cg_potential_energy(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem);
+int slopesim_cg_potential_energy_checkout(void);
+void slopesim_cg_potential_energy_release(int mem);
+void slopesim_cg_potential_energy_incref(void);
+void slopesim_cg_potential_energy_decref(void);
+casadi_int slopesim_cg_potential_energy_n_in(void);
+casadi_int slopesim_cg_potential_energy_n_out(void);
+casadi_real slopesim_cg_potential_energy_default_in(casadi_int i);
+const char* slopesim_cg_potential_energy_name_in(casadi_int i);
+const char* slopesim_cg_potential_energy_name_out(casadi_int i);
+const casadi_int* slopesim_cg_potential_energy_sparsity_in(casadi_int i);
+const casadi_int* slopesim_cg_potential_energy_sparsity_out(casadi_int i);
+int slopesim_cg_potential_energy_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w);
+int slopesim_cg_potential_energy_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w);
+#define slopesim_cg_potential_energy_SZ_ARG 3
+#define slopesim_cg_potential_energy_SZ_RES 1
+#define slopesim_cg_potential_energy_SZ_IW 0
+#define slopesim_cg_potential_energy_SZ_W 0
+int slopesim_cg_gravity_swing_from_rotation(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem);
+int slopesim_cg_gravity_swing_from_rotation_checkout(void);
+void slopesim_cg_gravity_swing_from_rotation_release(int mem);
+void slopesim_cg_gravity_swing_from_rotation_incref(void);
+void slopesim_cg_gravity_swing_from_rotation_decref(void);
+casadi_int slopesim_cg_gravity_swing_from_rotation_n_in(void);
+casadi_int slopesim_cg_gravity_swing_from_rotation_n_out(void);
+casadi_real slopesim_cg_gravity_swing_from_rotation_default_in(casadi_int i);
+const char* slopesim_cg_gravity_swing_from_rotation_name_in(casadi_int i);
+const char* slopesim_cg_gravity_swing_from_rotation_name_out(casadi_int i);
+const casadi_int* slopesim_cg_gravity_swing_from_rotation_sparsity_in(casadi_int i);
+const casadi_int* slopesim_cg_gravity_swing_from_rotation_sparsity_out(casadi_int i);
+int slopesim_cg_gravity_swing_from_rotation_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w);
+int slopesim_cg_gravity_swing_from_rotation_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w);
+#define slopesim_cg_gravity_swing_from_rotation_SZ_ARG 3
+#define slopesim_cg_gravity_swing_from_rotation_SZ_RES 1
+#define slopesim_cg_gravity_swing_from_rotation_SZ_IW 0
+#define slopesim_cg_gravity_swing_from_rotation_SZ_W 0
+int slopesim_cg_gravity_swing_from_pitch_roll(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem);
+int slopesim_cg_gravity_swing_from_pitch_roll_checkout(void);
+void slopesim_cg_gravity_swing_from_pitch_roll_release(int mem);
+void slopesim_cg_gravity_swing_from_pitch_roll_incref(void);
+void slopesim_cg_gravity_swing_from_pitch_roll_decref(void);
+casadi_int slopesim_cg_gravity_swing_from_pitch_roll_n_in(void);
+casadi_int slopesim_cg_gravity_swing_from_pitch_roll_n_out(void);
+casadi_real slopesim_cg_gravity_swing_from_pitch_roll_default_in(casadi_int i);
+const char* slopesim_cg_gravity_swing_from_pitch_roll_name_in(casadi_int i);
+const char* slopesim_cg_gravity_swing_from_pitch_roll_name_out(casadi_int i);
+const casadi_int* slopesim_cg_gravity_swing_from_pitch_roll_sparsity_in(casadi_int i);
+const casadi_int* slopesim_cg_gravity_swing_from_pitch_roll_sparsity_out(casadi_int i);
+int slopesim_cg_gravity_swing_from_pitch_roll_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w);
+int slopesim_cg_gravity_swing_from_pitch_roll_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w);
+#define slopesim_cg_gravity_swing_from_pitch_roll_SZ_ARG 4
+#define slopesim_cg_gravity_swing_from_pitch_roll_SZ_RES 1
+#define slopesim_cg_gravity_swing_from_pitch_roll_SZ_IW 0
+#define slopesim_cg_gravity_swing_from_pitch_roll_SZ_W 0
 void slopesim_arm__casadi_version(int* major, int* minor, int* patch);
 int slopesim_arm__casadi_int_size(void);
 int slopesim_arm__casadi_real_size(void);

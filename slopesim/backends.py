@@ -77,7 +77,12 @@ class CasadiBackend(_Backend):
 
 
 class CBackend(_Backend):
-    """Evaluate the generated C through a cached shared library."""
+    """Evaluate the generated C through a cached shared library.
+
+    Each call is one ``slopesim_<name>_batch`` of the public C API
+    (``generated/slopesim.h``); an input given once for the whole batch is
+    passed with stride 0 instead of being copied N times.
+    """
 
     name = "c"
 
@@ -86,23 +91,31 @@ class CBackend(_Backend):
         from .cbuild import build_shared_library
         self.library_path = build_shared_library()
         self._lib = ctypes.CDLL(str(self.library_path))
+        self._lib.slopesim_status_string.argtypes = [ctypes.c_int]
+        self._lib.slopesim_status_string.restype = ctypes.c_char_p
         self._fns = {}
         arr = np.ctypeslib.ndpointer(dtype=np.float64, flags="C_CONTIGUOUS")
-        for fname in manifest()["functions"]:
+        for fname, info in manifest()["functions"].items():
             ins, outs = self.signature(fname)
-            fn = getattr(self._lib, f"{fname}_batch")
-            fn.argtypes = [ctypes.c_long] + [arr] * (len(ins) + len(outs))
+            fn = getattr(self._lib, f"{info['c_api']}_batch")
+            fn.argtypes = ([ctypes.c_long] + [arr, ctypes.c_long] * len(ins) + [arr] * len(outs))
             fn.restype = ctypes.c_int
             self._fns[fname] = fn
 
+    def status_string(self, status):
+        """The C library's description of a status code."""
+        return self._lib.slopesim_status_string(int(status)).decode()
+
     def evaluate(self, fname, inputs, n):
         ins, outs = self.signature(fname)
-        args = [x if x.shape[0] == n else np.ascontiguousarray(np.broadcast_to(x, (n, x.shape[1])))
-                for x in inputs]
+        args = []
+        for x in inputs:
+            args += [x, x.shape[1] if x.shape[0] == n else 0]
         res = [np.empty((n, _nnz(s))) for s in outs]
-        flag = self._fns[fname](n, *args, *res)
-        if flag:
-            raise RuntimeError(f"{fname}: generated C returned error code {flag}")
+        status = self._fns[fname](n, *args, *res)
+        if status:
+            raise RuntimeError(f"{fname}: generated C returned status {status} "
+                               f"({self.status_string(status)})")
         return res
 
 

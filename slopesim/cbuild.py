@@ -19,7 +19,7 @@ from .generated import generated_dir, manifest_hash
 __all__ = ["CFLAGS", "SOURCES", "build_shared_library", "cache_dir"]
 
 CFLAGS = ("-std=c99", "-O3", "-fPIC", "-Wall", "-Wextra", "-Werror", "-pedantic")
-SOURCES = ("slopesim_arm.c", "slopesim_batch.c")
+SOURCES = ("slopesim_arm.c", "slopesim.c")
 
 
 def cache_dir():

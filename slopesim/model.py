@@ -28,7 +28,7 @@ __all__ = ["ArmModel", "NQ", "NP"]
 
 NQ = 3
 NP = len(PARAM_NAMES)
-_PREFIX = "slopesim_"
+_PREFIX = "slopesim_cg_"  # names of the generated functions (manifest keys)
 
 
 class ArmModel:

@@ -25,12 +25,10 @@ def test_manifest_hashes_match_files():
 
 
 @pytest.mark.skipif(shutil.which("gcc") is None, reason="gcc not installed")
-@pytest.mark.parametrize("extra", [["-O0"], ["-O2"], ["-O2", "-Dcasadi_real=float"]])
+@pytest.mark.parametrize("extra", [["-O0"], ["-O2"], ["-O2", "-Dcasadi_real=float", "-DSLOPESIM_REAL=float"]])
 def test_generated_c_compiles_strictly(tmp_path, extra):
     gen = generated_dir()
-    for src in ("slopesim_arm.c", "slopesim_batch.c"):
-        if "float" in " ".join(extra) and src == "slopesim_batch.c":
-            continue  # the batch wrappers take double arrays by design
+    for src in ("slopesim_arm.c", "slopesim.c"):
         res = subprocess.run(["gcc", *STRICT, *extra, "-c", str(gen / src), "-o", str(tmp_path / "x.o")],
                              capture_output=True, text=True)
         assert res.returncode == 0, res.stderr
@@ -38,7 +36,7 @@ def test_generated_c_compiles_strictly(tmp_path, extra):
 
 
 def test_generated_code_has_no_mutable_static_state():
-    src = (generated_dir() / "slopesim_arm.c").read_text()
+    src = "\n".join((generated_dir() / f).read_text() for f in ("slopesim_arm.c", "slopesim.c"))
     for line in src.splitlines():
         if line.startswith("static ") and "(" not in line:
             assert line.startswith("static const"), line
