@@ -6,7 +6,7 @@ STAMP  := $(VENV)/.installed-stamp
 CC     ?= cc
 CSTRICT := -std=c99 -Wall -Wextra -Werror -pedantic
 
-.PHONY: all test reproduce derive check-generated c-check clean help
+.PHONY: all test reproduce derive check-generated c-check lib examples c-test bench clean help
 
 help:
 	@echo "make reproduce        main job: reproduce the paper's Tables 3-7 and Figures 3-5 into results/"
@@ -14,6 +14,11 @@ help:
 	@echo "make derive           regenerate generated/ from derive/ (deterministic)"
 	@echo "make check-generated  fail if generated/ is stale"
 	@echo "make c-check          compile generated C with $(CSTRICT)"
+	@echo "make lib              static + shared C library into $(LIBDIR)/ (C compiler and make only;"
+	@echo "                      CC=..., CFLAGS=..., PRECISION=float)"
+	@echo "make examples         build the C examples (examples/c/) into build/examples/"
+	@echo "make c-test           C unit tests, ASan+UBSan, fuzz, float accuracy, valgrind"
+	@echo "make bench            side-by-side speed benchmark (docs/PERFORMANCE.md)"
 
 $(STAMP): pyproject.toml
 	$(PYTHON) -m venv $(VENV)
@@ -45,6 +50,74 @@ c-check:
 	$(CC) $(CSTRICT) -O2 -c generated/slopesim_arm.c -o build/c-check/slopesim_arm.o
 	$(CC) $(CSTRICT) -O2 -c generated/slopesim.c -o build/c-check/slopesim.o
 	@echo "c-check: generated C compiles cleanly with $(CSTRICT)"
+
+# ---------------------------------------------------------------- C library
+# Only a C compiler and make: no Python.  CC/CFLAGS override for cross builds;
+# PRECISION=float builds casadi_real = slopesim_real = float.
+PRECISION ?= double
+ifeq ($(PRECISION),float)
+  REALDEF := -DSLOPESIM_REAL=float -Dcasadi_real=float
+  LIBDIR  := build/lib-float
+else ifeq ($(PRECISION),double)
+  REALDEF :=
+  LIBDIR  := build/lib
+else
+  $(error PRECISION must be double or float, got '$(PRECISION)')
+endif
+CFLAGS   ?= -O2
+AR       ?= ar
+LIB_SRC  := generated/slopesim_arm.c generated/slopesim.c
+LIB_HDR  := generated/slopesim.h generated/slopesim_arm.h generated/slopesim_layout.h
+LIB_OBJ  := $(patsubst generated/%.c,$(LIBDIR)/obj/%.o,$(LIB_SRC))
+LIB_CFLAGS := $(CSTRICT) $(CFLAGS) $(REALDEF) -fPIC -Igenerated
+
+lib: $(LIBDIR)/libslopesim.a $(LIBDIR)/libslopesim.so
+	@cp $(LIB_HDR) $(LIBDIR)/
+	@echo "lib: $(LIBDIR)/libslopesim.a, $(LIBDIR)/libslopesim.so and headers ($(PRECISION))"
+
+$(LIBDIR)/obj/%.o: generated/%.c $(LIB_HDR)
+	@mkdir -p $(dir $@)
+	$(CC) $(LIB_CFLAGS) -c $< -o $@
+
+$(LIBDIR)/libslopesim.a: $(LIB_OBJ)
+	$(AR) rcs $@ $^
+
+$(LIBDIR)/libslopesim.so: $(LIB_OBJ)
+	$(CC) -shared $(CFLAGS) -o $@ $^ -lm
+
+# ---------------------------------------------------------------- C examples
+EXAMPLES := build/examples/ctc_controller
+
+examples: $(EXAMPLES)
+
+build/examples/%: examples/c/%.c lib
+	@mkdir -p $(dir $@)
+	$(CC) $(CSTRICT) $(CFLAGS) $(REALDEF) -I$(LIBDIR) $< $(LIBDIR)/libslopesim.a -lm -o $@
+
+# ---------------------------------------------------------------- C tests
+# Reference vectors come from the Python/CasADi side (tests/c/export_vectors.py,
+# committed as tests/c/reference_vectors.h; a pytest test keeps them current).
+C_TEST_DIR := build/c-test
+SAN_FLAGS  := -O1 -g -fno-omit-frame-pointer -fsanitize=address,undefined -fno-sanitize-recover=all
+
+c-test: examples
+	@mkdir -p $(C_TEST_DIR)
+	$(CC) $(CSTRICT) -O2 -Igenerated -Itests/c tests/c/test_api.c $(LIB_SRC) -lm -o $(C_TEST_DIR)/test_api
+	$(C_TEST_DIR)/test_api
+	$(CC) $(CSTRICT) $(SAN_FLAGS) -Igenerated -Itests/c tests/c/test_api.c $(LIB_SRC) -lm -o $(C_TEST_DIR)/test_api_san
+	$(C_TEST_DIR)/test_api_san
+	$(CC) $(CSTRICT) $(SAN_FLAGS) -Igenerated -Itests/c tests/c/fuzz_api.c $(LIB_SRC) -lm -o $(C_TEST_DIR)/fuzz_api_san
+	$(C_TEST_DIR)/fuzz_api_san
+	$(CC) $(CSTRICT) -O2 -Igenerated -Itests/c tests/c/float_accuracy.c -lm -o $(C_TEST_DIR)/float_accuracy
+	$(C_TEST_DIR)/float_accuracy
+	valgrind --error-exitcode=1 --leak-check=full --errors-for-leak-kinds=all -q build/examples/ctc_controller --quick > /dev/null
+	@echo "c-test: all C tests passed (unit, ASan+UBSan, fuzz, float accuracy, valgrind)"
+
+# ---------------------------------------------------------------- benchmark
+bench: $(STAMP)
+	@mkdir -p build/bench
+	$(CC) -std=c99 -O3 -Wall -Wextra -Werror -pedantic -Igenerated bench/c_loop.c bench/handwritten.c $(LIB_SRC) -lm -o build/bench/c_loop
+	$(VENV)/bin/slopesim bench --c-loop build/bench/c_loop --json build/bench/bench.json
 
 clean:
 	rm -rf build results
