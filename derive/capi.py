@@ -222,12 +222,24 @@ _C_PRELUDE = r"""/* slopesim.c -- public C API of the slopesim arm model (see sl
 
 typedef char slopesim_real_matches_casadi_real[(sizeof(slopesim_real) == sizeof(casadi_real)) ? 1 : -1];
 
-/* 1 if all n values are finite: x * 0 is 0 for finite x and NaN for NaN/inf. */
-static int ss_finite(const slopesim_real *x, long n) {
-  slopesim_real acc = 0;
+/* 0 if all n values are finite, NaN otherwise: x * 0 is 0 for finite x and NaN
+ * for NaN/inf.  Four accumulators keep the dependency chain short; callers add
+ * the results of all their inputs and test once. */
+static slopesim_real ss_zero(const slopesim_real *x, long n) {
+  slopesim_real a0 = 0, a1 = 0, a2 = 0, a3 = 0;
   long i;
-  for (i = 0; i < n; ++i) acc += x[i] * 0;
-  return acc == 0;
+  for (i = 0; i + 3 < n; i += 4) {
+    a0 += x[i] * 0;
+    a1 += x[i + 1] * 0;
+    a2 += x[i + 2] * 0;
+    a3 += x[i + 3] * 0;
+  }
+  for (; i < n; ++i) a0 += x[i] * 0;
+  return (a0 + a1) + (a2 + a3);
+}
+
+static int ss_finite(const slopesim_real *x, long n) {
+  return ss_zero(x, n) == 0;
 }
 
 static void ss_nan(slopesim_real *x, long n) {
@@ -236,13 +248,16 @@ static void ss_nan(slopesim_real *x, long n) {
   for (i = 0; i < n; ++i) x[i] = (slopesim_real)NAN;
 }
 
+/* Physical ranges of a finite parameter vector; & instead of && avoids branches. */
+static int ss_ranges_ok(const slopesim_real *p) {
+  return (p[SLOPESIM_P_M1] > 0) & (p[SLOPESIM_P_M2] > 0) & (p[SLOPESIM_P_M3] > 0) &
+         (p[SLOPESIM_P_L1] > 0) & (p[SLOPESIM_P_L2] > 0) & (p[SLOPESIM_P_L3] > 0) &
+         (p[SLOPESIM_P_I1] >= 0) & (p[SLOPESIM_P_I2] >= 0) & (p[SLOPESIM_P_I3] >= 0);
+}
+
 static int ss_params(const slopesim_real *p) {
   if (!ss_finite(p, SLOPESIM_NP)) return SLOPESIM_E_NONFINITE;
-  if (!(p[SLOPESIM_P_M1] > 0 && p[SLOPESIM_P_M2] > 0 && p[SLOPESIM_P_M3] > 0 &&
-        p[SLOPESIM_P_L1] > 0 && p[SLOPESIM_P_L2] > 0 && p[SLOPESIM_P_L3] > 0 &&
-        p[SLOPESIM_P_I1] >= 0 && p[SLOPESIM_P_I2] >= 0 && p[SLOPESIM_P_I3] >= 0))
-    return SLOPESIM_E_PARAM;
-  return SLOPESIM_OK;
+  return ss_ranges_ok(p) ? SLOPESIM_OK : SLOPESIM_E_PARAM;
 }
 
 const char *slopesim_status_string(int status) {
@@ -280,19 +295,19 @@ def _one_body(f):
         b.append(f"    ss_nan({n}, {k});")
     b.append("    return SLOPESIM_E_NULL;")
     b.append("  }")
-    finite = [f"!ss_finite({n}, {k})" if k > 1 else f"!ss_finite(&{n}, 1)" for n, k in ins if n != "p"]
-    if finite:
-        b.append(f"  if ({' || '.join(finite)}) st = SLOPESIM_E_NONFINITE;")
+    # one test over every input; then the parameter ranges
+    zeros = [f"ss_zero({n}, {k})" if k > 1 else f"{n} * 0" for n, k in ins]
+    b.append(f"  if ({' + '.join(zeros)} != 0) st = SLOPESIM_E_NONFINITE;")
     if any(n == "p" for n, _ in ins):
-        b.append("  if (!st) st = ss_params(p);")
+        b.append("  else if (!ss_ranges_ok(p)) st = SLOPESIM_E_PARAM;")
     b.append("  if (!st) {")
     for i, (n, k) in enumerate(ins):
         b.append(f"    arg[{i}] = {'&' if k == 1 else ''}{n};")
     for i, (n, k) in enumerate(outs):
         b.append(f"    res[{i}] = {n};")
     b.append(f"    if ({cg}(arg, res, iw, w, 0)) st = SLOPESIM_E_RESULT;")
-    check = " || ".join(f"!ss_finite({n}, {k})" for n, k in outs)
-    b.append(f"    else if ({check}) st = SLOPESIM_E_RESULT;")
+    check = " + ".join(f"ss_zero({n}, {k})" for n, k in outs)
+    b.append(f"    else if ({check} != 0) st = SLOPESIM_E_RESULT;")
     b.append("  }")
     b.append("  if (st) {")
     for n, k in outs:

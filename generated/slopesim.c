@@ -15,12 +15,24 @@
 
 typedef char slopesim_real_matches_casadi_real[(sizeof(slopesim_real) == sizeof(casadi_real)) ? 1 : -1];
 
-/* 1 if all n values are finite: x * 0 is 0 for finite x and NaN for NaN/inf. */
-static int ss_finite(const slopesim_real *x, long n) {
-  slopesim_real acc = 0;
+/* 0 if all n values are finite, NaN otherwise: x * 0 is 0 for finite x and NaN
+ * for NaN/inf.  Four accumulators keep the dependency chain short; callers add
+ * the results of all their inputs and test once. */
+static slopesim_real ss_zero(const slopesim_real *x, long n) {
+  slopesim_real a0 = 0, a1 = 0, a2 = 0, a3 = 0;
   long i;
-  for (i = 0; i < n; ++i) acc += x[i] * 0;
-  return acc == 0;
+  for (i = 0; i + 3 < n; i += 4) {
+    a0 += x[i] * 0;
+    a1 += x[i + 1] * 0;
+    a2 += x[i + 2] * 0;
+    a3 += x[i + 3] * 0;
+  }
+  for (; i < n; ++i) a0 += x[i] * 0;
+  return (a0 + a1) + (a2 + a3);
+}
+
+static int ss_finite(const slopesim_real *x, long n) {
+  return ss_zero(x, n) == 0;
 }
 
 static void ss_nan(slopesim_real *x, long n) {
@@ -29,13 +41,16 @@ static void ss_nan(slopesim_real *x, long n) {
   for (i = 0; i < n; ++i) x[i] = (slopesim_real)NAN;
 }
 
+/* Physical ranges of a finite parameter vector; & instead of && avoids branches. */
+static int ss_ranges_ok(const slopesim_real *p) {
+  return (p[SLOPESIM_P_M1] > 0) & (p[SLOPESIM_P_M2] > 0) & (p[SLOPESIM_P_M3] > 0) &
+         (p[SLOPESIM_P_L1] > 0) & (p[SLOPESIM_P_L2] > 0) & (p[SLOPESIM_P_L3] > 0) &
+         (p[SLOPESIM_P_I1] >= 0) & (p[SLOPESIM_P_I2] >= 0) & (p[SLOPESIM_P_I3] >= 0);
+}
+
 static int ss_params(const slopesim_real *p) {
   if (!ss_finite(p, SLOPESIM_NP)) return SLOPESIM_E_NONFINITE;
-  if (!(p[SLOPESIM_P_M1] > 0 && p[SLOPESIM_P_M2] > 0 && p[SLOPESIM_P_M3] > 0 &&
-        p[SLOPESIM_P_L1] > 0 && p[SLOPESIM_P_L2] > 0 && p[SLOPESIM_P_L3] > 0 &&
-        p[SLOPESIM_P_I1] >= 0 && p[SLOPESIM_P_I2] >= 0 && p[SLOPESIM_P_I3] >= 0))
-    return SLOPESIM_E_PARAM;
-  return SLOPESIM_OK;
+  return ss_ranges_ok(p) ? SLOPESIM_OK : SLOPESIM_E_PARAM;
 }
 
 const char *slopesim_status_string(int status) {
@@ -67,15 +82,15 @@ int slopesim_gravity_torque(const slopesim_real q[SLOPESIM_NQ], const slopesim_r
     ss_nan(G, 3);
     return SLOPESIM_E_NULL;
   }
-  if (!ss_finite(q, 3) || !ss_finite(g_s, 3)) st = SLOPESIM_E_NONFINITE;
-  if (!st) st = ss_params(p);
+  if (ss_zero(q, 3) + ss_zero(p, 14) + ss_zero(g_s, 3) != 0) st = SLOPESIM_E_NONFINITE;
+  else if (!ss_ranges_ok(p)) st = SLOPESIM_E_PARAM;
   if (!st) {
     arg[0] = q;
     arg[1] = p;
     arg[2] = g_s;
     res[0] = G;
     if (slopesim_cg_gravity_torque(arg, res, iw, w, 0)) st = SLOPESIM_E_RESULT;
-    else if (!ss_finite(G, 3)) st = SLOPESIM_E_RESULT;
+    else if (ss_zero(G, 3) != 0) st = SLOPESIM_E_RESULT;
   }
   if (st) {
     ss_nan(G, 3);
@@ -106,14 +121,14 @@ int slopesim_inertia_matrix(const slopesim_real q[SLOPESIM_NQ], const slopesim_r
     ss_nan(D, 9);
     return SLOPESIM_E_NULL;
   }
-  if (!ss_finite(q, 3)) st = SLOPESIM_E_NONFINITE;
-  if (!st) st = ss_params(p);
+  if (ss_zero(q, 3) + ss_zero(p, 14) != 0) st = SLOPESIM_E_NONFINITE;
+  else if (!ss_ranges_ok(p)) st = SLOPESIM_E_PARAM;
   if (!st) {
     arg[0] = q;
     arg[1] = p;
     res[0] = D;
     if (slopesim_cg_inertia_matrix(arg, res, iw, w, 0)) st = SLOPESIM_E_RESULT;
-    else if (!ss_finite(D, 9)) st = SLOPESIM_E_RESULT;
+    else if (ss_zero(D, 9) != 0) st = SLOPESIM_E_RESULT;
   }
   if (st) {
     ss_nan(D, 9);
@@ -144,15 +159,15 @@ int slopesim_coriolis_vector(const slopesim_real q[SLOPESIM_NQ], const slopesim_
     ss_nan(h, 3);
     return SLOPESIM_E_NULL;
   }
-  if (!ss_finite(q, 3) || !ss_finite(qd, 3)) st = SLOPESIM_E_NONFINITE;
-  if (!st) st = ss_params(p);
+  if (ss_zero(q, 3) + ss_zero(qd, 3) + ss_zero(p, 14) != 0) st = SLOPESIM_E_NONFINITE;
+  else if (!ss_ranges_ok(p)) st = SLOPESIM_E_PARAM;
   if (!st) {
     arg[0] = q;
     arg[1] = qd;
     arg[2] = p;
     res[0] = h;
     if (slopesim_cg_coriolis_vector(arg, res, iw, w, 0)) st = SLOPESIM_E_RESULT;
-    else if (!ss_finite(h, 3)) st = SLOPESIM_E_RESULT;
+    else if (ss_zero(h, 3) != 0) st = SLOPESIM_E_RESULT;
   }
   if (st) {
     ss_nan(h, 3);
@@ -183,15 +198,15 @@ int slopesim_coriolis_matrix(const slopesim_real q[SLOPESIM_NQ], const slopesim_
     ss_nan(C, 9);
     return SLOPESIM_E_NULL;
   }
-  if (!ss_finite(q, 3) || !ss_finite(qd, 3)) st = SLOPESIM_E_NONFINITE;
-  if (!st) st = ss_params(p);
+  if (ss_zero(q, 3) + ss_zero(qd, 3) + ss_zero(p, 14) != 0) st = SLOPESIM_E_NONFINITE;
+  else if (!ss_ranges_ok(p)) st = SLOPESIM_E_PARAM;
   if (!st) {
     arg[0] = q;
     arg[1] = qd;
     arg[2] = p;
     res[0] = C;
     if (slopesim_cg_coriolis_matrix(arg, res, iw, w, 0)) st = SLOPESIM_E_RESULT;
-    else if (!ss_finite(C, 9)) st = SLOPESIM_E_RESULT;
+    else if (ss_zero(C, 9) != 0) st = SLOPESIM_E_RESULT;
   }
   if (st) {
     ss_nan(C, 9);
@@ -224,8 +239,8 @@ int slopesim_all_terms(const slopesim_real q[SLOPESIM_NQ], const slopesim_real q
     ss_nan(G, 3);
     return SLOPESIM_E_NULL;
   }
-  if (!ss_finite(q, 3) || !ss_finite(qd, 3) || !ss_finite(g_s, 3)) st = SLOPESIM_E_NONFINITE;
-  if (!st) st = ss_params(p);
+  if (ss_zero(q, 3) + ss_zero(qd, 3) + ss_zero(p, 14) + ss_zero(g_s, 3) != 0) st = SLOPESIM_E_NONFINITE;
+  else if (!ss_ranges_ok(p)) st = SLOPESIM_E_PARAM;
   if (!st) {
     arg[0] = q;
     arg[1] = qd;
@@ -235,7 +250,7 @@ int slopesim_all_terms(const slopesim_real q[SLOPESIM_NQ], const slopesim_real q
     res[1] = h;
     res[2] = G;
     if (slopesim_cg_all_terms(arg, res, iw, w, 0)) st = SLOPESIM_E_RESULT;
-    else if (!ss_finite(D, 9) || !ss_finite(h, 3) || !ss_finite(G, 3)) st = SLOPESIM_E_RESULT;
+    else if (ss_zero(D, 9) + ss_zero(h, 3) + ss_zero(G, 3) != 0) st = SLOPESIM_E_RESULT;
   }
   if (st) {
     ss_nan(D, 9);
@@ -268,8 +283,8 @@ int slopesim_forward_dynamics(const slopesim_real q[SLOPESIM_NQ], const slopesim
     ss_nan(qdd, 3);
     return SLOPESIM_E_NULL;
   }
-  if (!ss_finite(q, 3) || !ss_finite(qd, 3) || !ss_finite(tau, 3) || !ss_finite(g_s, 3)) st = SLOPESIM_E_NONFINITE;
-  if (!st) st = ss_params(p);
+  if (ss_zero(q, 3) + ss_zero(qd, 3) + ss_zero(tau, 3) + ss_zero(p, 14) + ss_zero(g_s, 3) != 0) st = SLOPESIM_E_NONFINITE;
+  else if (!ss_ranges_ok(p)) st = SLOPESIM_E_PARAM;
   if (!st) {
     arg[0] = q;
     arg[1] = qd;
@@ -278,7 +293,7 @@ int slopesim_forward_dynamics(const slopesim_real q[SLOPESIM_NQ], const slopesim
     arg[4] = g_s;
     res[0] = qdd;
     if (slopesim_cg_forward_dynamics(arg, res, iw, w, 0)) st = SLOPESIM_E_RESULT;
-    else if (!ss_finite(qdd, 3)) st = SLOPESIM_E_RESULT;
+    else if (ss_zero(qdd, 3) != 0) st = SLOPESIM_E_RESULT;
   }
   if (st) {
     ss_nan(qdd, 3);
@@ -312,8 +327,8 @@ int slopesim_com_kinematics(const slopesim_real q[SLOPESIM_NQ], const slopesim_r
     ss_nan(J_c3, 9);
     return SLOPESIM_E_NULL;
   }
-  if (!ss_finite(q, 3)) st = SLOPESIM_E_NONFINITE;
-  if (!st) st = ss_params(p);
+  if (ss_zero(q, 3) + ss_zero(p, 14) != 0) st = SLOPESIM_E_NONFINITE;
+  else if (!ss_ranges_ok(p)) st = SLOPESIM_E_PARAM;
   if (!st) {
     arg[0] = q;
     arg[1] = p;
@@ -322,7 +337,7 @@ int slopesim_com_kinematics(const slopesim_real q[SLOPESIM_NQ], const slopesim_r
     res[2] = J_c2;
     res[3] = J_c3;
     if (slopesim_cg_com_kinematics(arg, res, iw, w, 0)) st = SLOPESIM_E_RESULT;
-    else if (!ss_finite(p_c, 9) || !ss_finite(J_c1, 9) || !ss_finite(J_c2, 9) || !ss_finite(J_c3, 9)) st = SLOPESIM_E_RESULT;
+    else if (ss_zero(p_c, 9) + ss_zero(J_c1, 9) + ss_zero(J_c2, 9) + ss_zero(J_c3, 9) != 0) st = SLOPESIM_E_RESULT;
   }
   if (st) {
     ss_nan(p_c, 9);
@@ -358,8 +373,8 @@ int slopesim_tool_kinematics(const slopesim_real q[SLOPESIM_NQ], const slopesim_
     ss_nan(phi_tool, 1);
     return SLOPESIM_E_NULL;
   }
-  if (!ss_finite(q, 3)) st = SLOPESIM_E_NONFINITE;
-  if (!st) st = ss_params(p);
+  if (ss_zero(q, 3) + ss_zero(p, 14) != 0) st = SLOPESIM_E_NONFINITE;
+  else if (!ss_ranges_ok(p)) st = SLOPESIM_E_PARAM;
   if (!st) {
     arg[0] = q;
     arg[1] = p;
@@ -367,7 +382,7 @@ int slopesim_tool_kinematics(const slopesim_real q[SLOPESIM_NQ], const slopesim_
     res[1] = J_tool;
     res[2] = phi_tool;
     if (slopesim_cg_tool_kinematics(arg, res, iw, w, 0)) st = SLOPESIM_E_RESULT;
-    else if (!ss_finite(x_tool, 2) || !ss_finite(J_tool, 6) || !ss_finite(phi_tool, 1)) st = SLOPESIM_E_RESULT;
+    else if (ss_zero(x_tool, 2) + ss_zero(J_tool, 6) + ss_zero(phi_tool, 1) != 0) st = SLOPESIM_E_RESULT;
   }
   if (st) {
     ss_nan(x_tool, 2);
@@ -400,15 +415,15 @@ int slopesim_kinetic_energy(const slopesim_real q[SLOPESIM_NQ], const slopesim_r
     ss_nan(T, 1);
     return SLOPESIM_E_NULL;
   }
-  if (!ss_finite(q, 3) || !ss_finite(qd, 3)) st = SLOPESIM_E_NONFINITE;
-  if (!st) st = ss_params(p);
+  if (ss_zero(q, 3) + ss_zero(qd, 3) + ss_zero(p, 14) != 0) st = SLOPESIM_E_NONFINITE;
+  else if (!ss_ranges_ok(p)) st = SLOPESIM_E_PARAM;
   if (!st) {
     arg[0] = q;
     arg[1] = qd;
     arg[2] = p;
     res[0] = T;
     if (slopesim_cg_kinetic_energy(arg, res, iw, w, 0)) st = SLOPESIM_E_RESULT;
-    else if (!ss_finite(T, 1)) st = SLOPESIM_E_RESULT;
+    else if (ss_zero(T, 1) != 0) st = SLOPESIM_E_RESULT;
   }
   if (st) {
     ss_nan(T, 1);
@@ -439,15 +454,15 @@ int slopesim_potential_energy(const slopesim_real q[SLOPESIM_NQ], const slopesim
     ss_nan(V, 1);
     return SLOPESIM_E_NULL;
   }
-  if (!ss_finite(q, 3) || !ss_finite(g_s, 3)) st = SLOPESIM_E_NONFINITE;
-  if (!st) st = ss_params(p);
+  if (ss_zero(q, 3) + ss_zero(p, 14) + ss_zero(g_s, 3) != 0) st = SLOPESIM_E_NONFINITE;
+  else if (!ss_ranges_ok(p)) st = SLOPESIM_E_PARAM;
   if (!st) {
     arg[0] = q;
     arg[1] = p;
     arg[2] = g_s;
     res[0] = V;
     if (slopesim_cg_potential_energy(arg, res, iw, w, 0)) st = SLOPESIM_E_RESULT;
-    else if (!ss_finite(V, 1)) st = SLOPESIM_E_RESULT;
+    else if (ss_zero(V, 1) != 0) st = SLOPESIM_E_RESULT;
   }
   if (st) {
     ss_nan(V, 1);
@@ -478,14 +493,14 @@ int slopesim_gravity_swing_from_rotation(const slopesim_real R_bw[9], slopesim_r
     ss_nan(g_s, 3);
     return SLOPESIM_E_NULL;
   }
-  if (!ss_finite(R_bw, 9) || !ss_finite(&swing, 1) || !ss_finite(&g, 1)) st = SLOPESIM_E_NONFINITE;
+  if (ss_zero(R_bw, 9) + swing * 0 + g * 0 != 0) st = SLOPESIM_E_NONFINITE;
   if (!st) {
     arg[0] = R_bw;
     arg[1] = &swing;
     arg[2] = &g;
     res[0] = g_s;
     if (slopesim_cg_gravity_swing_from_rotation(arg, res, iw, w, 0)) st = SLOPESIM_E_RESULT;
-    else if (!ss_finite(g_s, 3)) st = SLOPESIM_E_RESULT;
+    else if (ss_zero(g_s, 3) != 0) st = SLOPESIM_E_RESULT;
   }
   if (st) {
     ss_nan(g_s, 3);
@@ -516,7 +531,7 @@ int slopesim_gravity_swing_from_pitch_roll(slopesim_real pitch, slopesim_real ro
     ss_nan(g_s, 3);
     return SLOPESIM_E_NULL;
   }
-  if (!ss_finite(&pitch, 1) || !ss_finite(&roll, 1) || !ss_finite(&swing, 1) || !ss_finite(&g, 1)) st = SLOPESIM_E_NONFINITE;
+  if (pitch * 0 + roll * 0 + swing * 0 + g * 0 != 0) st = SLOPESIM_E_NONFINITE;
   if (!st) {
     arg[0] = &pitch;
     arg[1] = &roll;
@@ -524,7 +539,7 @@ int slopesim_gravity_swing_from_pitch_roll(slopesim_real pitch, slopesim_real ro
     arg[3] = &g;
     res[0] = g_s;
     if (slopesim_cg_gravity_swing_from_pitch_roll(arg, res, iw, w, 0)) st = SLOPESIM_E_RESULT;
-    else if (!ss_finite(g_s, 3)) st = SLOPESIM_E_RESULT;
+    else if (ss_zero(g_s, 3) != 0) st = SLOPESIM_E_RESULT;
   }
   if (st) {
     ss_nan(g_s, 3);

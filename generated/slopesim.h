@@ -46,7 +46,7 @@ extern "C" {
 typedef SLOPESIM_REAL slopesim_real;
 
 /* sha256 of the derive/ sources this code was generated from. */
-#define SLOPESIM_DERIVE_SHA256 "d036aacee001f0881acc7308590e62fa995a62eb7c4c29b9beb83e1d14ac0a33"
+#define SLOPESIM_DERIVE_SHA256 "c20e4a61d656d8bd40d449299b4dd95e73653191f7f0281d35ff31e373c65d04"
 
 /* Return codes of every slopesim_* function. */
 enum slopesim_status {
