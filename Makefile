@@ -58,9 +58,11 @@ PRECISION ?= double
 ifeq ($(PRECISION),float)
   REALDEF := -DSLOPESIM_REAL=float -Dcasadi_real=float
   LIBDIR  := build/lib-float
+  EXDIR   := build/examples-float
 else ifeq ($(PRECISION),double)
   REALDEF :=
   LIBDIR  := build/lib
+  EXDIR   := build/examples
 else
   $(error PRECISION must be double or float, got '$(PRECISION)')
 endif
@@ -86,11 +88,11 @@ $(LIBDIR)/libslopesim.so: $(LIB_OBJ)
 	$(CC) -shared $(CFLAGS) -o $@ $^ -lm
 
 # ---------------------------------------------------------------- C examples
-EXAMPLES := build/examples/ctc_controller
+EXAMPLES := $(EXDIR)/ctc_controller
 
 examples: $(EXAMPLES)
 
-build/examples/%: examples/c/%.c lib
+$(EXDIR)/%: examples/c/%.c lib
 	@mkdir -p $(dir $@)
 	$(CC) $(CSTRICT) $(CFLAGS) $(REALDEF) -I$(LIBDIR) $< $(LIBDIR)/libslopesim.a -lm -o $@
 
