@@ -97,28 +97,41 @@ $(EXDIR)/%: examples/c/%.c lib
 	$(CC) $(CSTRICT) $(CFLAGS) $(REALDEF) -I$(LIBDIR) $< $(LIBDIR)/libslopesim.a -lm -o $@
 
 # ---------------------------------------------------------------- C tests
-# Reference vectors come from the Python/CasADi side (tests/c/export_vectors.py,
-# committed as tests/c/reference_vectors.h; a pytest test keeps them current).
+# tests/c/: test_api.c unit-tests every public function against reference vectors
+# from the Python/CasADi side (tests/c/export_vectors.py, committed as
+# tests/c/reference_vectors.h; tests/test_c_vectors.py keeps them current) and the
+# error contract; fuzz_api.c feeds FUZZ_CALLS seeded random/extreme calls and checks
+# the contract on each; float_accuracy.c measures the float library against the
+# double references.  Plain -O2, under ASan+UBSan, and under valgrind memcheck.
 C_TEST_DIR := build/c-test
+C_TEST_INC := -Igenerated -Itests/c
 SAN_FLAGS  := -O1 -g -fno-omit-frame-pointer -fsanitize=address,undefined -fno-sanitize-recover=all
+FUZZ_CALLS ?= 2000000
+VALGRIND   := valgrind --error-exitcode=1 --leak-check=full --errors-for-leak-kinds=all -q
 
 c-test: examples
 	@mkdir -p $(C_TEST_DIR)
-	$(CC) $(CSTRICT) -O2 -Igenerated -Itests/c tests/c/test_api.c $(LIB_SRC) -lm -o $(C_TEST_DIR)/test_api
+	$(CC) $(CSTRICT) -O2 $(C_TEST_INC) tests/c/test_api.c $(LIB_SRC) -lm -o $(C_TEST_DIR)/test_api
 	$(C_TEST_DIR)/test_api
-	$(CC) $(CSTRICT) $(SAN_FLAGS) -Igenerated -Itests/c tests/c/test_api.c $(LIB_SRC) -lm -o $(C_TEST_DIR)/test_api_san
+	$(CC) $(CSTRICT) $(SAN_FLAGS) $(C_TEST_INC) tests/c/test_api.c $(LIB_SRC) -lm -o $(C_TEST_DIR)/test_api_san
 	$(C_TEST_DIR)/test_api_san
-	$(CC) $(CSTRICT) $(SAN_FLAGS) -Igenerated -Itests/c tests/c/fuzz_api.c $(LIB_SRC) -lm -o $(C_TEST_DIR)/fuzz_api_san
-	$(C_TEST_DIR)/fuzz_api_san
-	$(CC) $(CSTRICT) -O2 -Igenerated -Itests/c tests/c/float_accuracy.c -lm -o $(C_TEST_DIR)/float_accuracy
+	$(CC) $(CSTRICT) $(SAN_FLAGS) $(C_TEST_INC) tests/c/fuzz_api.c $(LIB_SRC) -lm -o $(C_TEST_DIR)/fuzz_api_san
+	$(C_TEST_DIR)/fuzz_api_san $(FUZZ_CALLS)
+	@$(MAKE) --no-print-directory lib PRECISION=float
+	$(CC) $(CSTRICT) -O2 -DSLOPESIM_REAL=float -Dcasadi_real=float -Ibuild/lib-float -Itests/c \
+	  tests/c/float_accuracy.c build/lib-float/libslopesim.a -lm -o $(C_TEST_DIR)/float_accuracy
 	$(C_TEST_DIR)/float_accuracy
-	valgrind --error-exitcode=1 --leak-check=full --errors-for-leak-kinds=all -q build/examples/ctc_controller --quick > /dev/null
+	@command -v valgrind > /dev/null || { \
+	  echo "c-test: FAILED: valgrind not found (install it, e.g. apt-get install valgrind)"; exit 1; }
+	$(VALGRIND) $(C_TEST_DIR)/test_api > /dev/null
+	$(VALGRIND) $(EXDIR)/ctc_controller --quick > /dev/null
 	@echo "c-test: all C tests passed (unit, ASan+UBSan, fuzz, float accuracy, valgrind)"
 
 # ---------------------------------------------------------------- benchmark
+bench: BENCH_CFLAGS := -std=c99 -O3 -Wall -Wextra -Werror -pedantic
 bench: $(STAMP)
 	@mkdir -p build/bench
-	$(CC) -std=c99 -O3 -Wall -Wextra -Werror -pedantic -Igenerated bench/c_loop.c bench/handwritten.c $(LIB_SRC) -lm -o build/bench/c_loop
+	$(CC) $(BENCH_CFLAGS) -DBENCH_CFLAGS='"$(BENCH_CFLAGS)"' -Igenerated bench/c_loop.c bench/handwritten.c $(LIB_SRC) -lm -o build/bench/c_loop
 	$(VENV)/bin/slopesim bench --c-loop build/bench/c_loop --json build/bench/bench.json
 
 clean:

@@ -326,9 +326,16 @@ def _batch_body(f):
     b.append("  long k;")
     b.append("  int st, first = SLOPESIM_OK;")
     ptrs = [n for n, _ in ins] + [n for n, _ in outs]
-    b.append(f"  if (n < 0 || {' || '.join(n + '_stride < 0' for n, _ in ins)}) return SLOPESIM_E_ARG;")
-    b.append("  if (n == 0) return SLOPESIM_OK;")
-    b.append(f"  if ({' || '.join('!' + n for n in ptrs)}) return SLOPESIM_E_NULL;")
+    b.append("  if (n < 0) return SLOPESIM_E_ARG;  /* no output size to fill */")
+    b.append(f"  if ({' || '.join(n + '_stride < 0' for n, _ in ins)}) st = SLOPESIM_E_ARG;")
+    b.append("  else if (n == 0) return SLOPESIM_OK;")
+    b.append(f"  else if ({' || '.join('!' + n for n in ptrs)}) st = SLOPESIM_E_NULL;")
+    b.append("  else st = SLOPESIM_OK;")
+    b.append("  if (st) {  /* rejected as a whole: every output NaN */")
+    for n, kk in outs:
+        b.append(f"    ss_nan({n}, n * {kk});")
+    b.append("    return st;")
+    b.append("  }")
     b.append("  for (k = 0; k < n; ++k) {")
     call = []
     for n, kk in ins:
@@ -349,7 +356,13 @@ _C_HANDWRITTEN = r"""int slopesim_gravity_update(const slopesim_real q[SLOPESIM_
                             slopesim_real g, slopesim_real G[SLOPESIM_NQ], slopesim_real g_s[3]) {
   slopesim_real gs_local[3];
   slopesim_real *gs = g_s ? g_s : gs_local;
-  int st = slopesim_gravity_swing_from_pitch_roll(pitch, roll, swing, g, gs);
+  int st;
+  if (!q || !p || !G) {  /* pointers first, as in every other function */
+    ss_nan(G, SLOPESIM_NQ);
+    ss_nan(g_s, 3);
+    return SLOPESIM_E_NULL;
+  }
+  st = slopesim_gravity_swing_from_pitch_roll(pitch, roll, swing, g, gs);
   if (st) {
     ss_nan(G, SLOPESIM_NQ);
     return st;

@@ -101,9 +101,15 @@ int slopesim_gravity_torque(const slopesim_real q[SLOPESIM_NQ], const slopesim_r
 int slopesim_gravity_torque_batch(long n, const slopesim_real *q, long q_stride, const slopesim_real *p, long p_stride, const slopesim_real *g_s, long g_s_stride, slopesim_real *G) {
   long k;
   int st, first = SLOPESIM_OK;
-  if (n < 0 || q_stride < 0 || p_stride < 0 || g_s_stride < 0) return SLOPESIM_E_ARG;
-  if (n == 0) return SLOPESIM_OK;
-  if (!q || !p || !g_s || !G) return SLOPESIM_E_NULL;
+  if (n < 0) return SLOPESIM_E_ARG;  /* no output size to fill */
+  if (q_stride < 0 || p_stride < 0 || g_s_stride < 0) st = SLOPESIM_E_ARG;
+  else if (n == 0) return SLOPESIM_OK;
+  else if (!q || !p || !g_s || !G) st = SLOPESIM_E_NULL;
+  else st = SLOPESIM_OK;
+  if (st) {  /* rejected as a whole: every output NaN */
+    ss_nan(G, n * 3);
+    return st;
+  }
   for (k = 0; k < n; ++k) {
     st = slopesim_gravity_torque((q + k * q_stride), (p + k * p_stride), (g_s + k * g_s_stride), G + k * 3);
     if (st && !first) first = st;
@@ -139,9 +145,15 @@ int slopesim_inertia_matrix(const slopesim_real q[SLOPESIM_NQ], const slopesim_r
 int slopesim_inertia_matrix_batch(long n, const slopesim_real *q, long q_stride, const slopesim_real *p, long p_stride, slopesim_real *D) {
   long k;
   int st, first = SLOPESIM_OK;
-  if (n < 0 || q_stride < 0 || p_stride < 0) return SLOPESIM_E_ARG;
-  if (n == 0) return SLOPESIM_OK;
-  if (!q || !p || !D) return SLOPESIM_E_NULL;
+  if (n < 0) return SLOPESIM_E_ARG;  /* no output size to fill */
+  if (q_stride < 0 || p_stride < 0) st = SLOPESIM_E_ARG;
+  else if (n == 0) return SLOPESIM_OK;
+  else if (!q || !p || !D) st = SLOPESIM_E_NULL;
+  else st = SLOPESIM_OK;
+  if (st) {  /* rejected as a whole: every output NaN */
+    ss_nan(D, n * 9);
+    return st;
+  }
   for (k = 0; k < n; ++k) {
     st = slopesim_inertia_matrix((q + k * q_stride), (p + k * p_stride), D + k * 9);
     if (st && !first) first = st;
@@ -178,9 +190,15 @@ int slopesim_coriolis_vector(const slopesim_real q[SLOPESIM_NQ], const slopesim_
 int slopesim_coriolis_vector_batch(long n, const slopesim_real *q, long q_stride, const slopesim_real *qd, long qd_stride, const slopesim_real *p, long p_stride, slopesim_real *h) {
   long k;
   int st, first = SLOPESIM_OK;
-  if (n < 0 || q_stride < 0 || qd_stride < 0 || p_stride < 0) return SLOPESIM_E_ARG;
-  if (n == 0) return SLOPESIM_OK;
-  if (!q || !qd || !p || !h) return SLOPESIM_E_NULL;
+  if (n < 0) return SLOPESIM_E_ARG;  /* no output size to fill */
+  if (q_stride < 0 || qd_stride < 0 || p_stride < 0) st = SLOPESIM_E_ARG;
+  else if (n == 0) return SLOPESIM_OK;
+  else if (!q || !qd || !p || !h) st = SLOPESIM_E_NULL;
+  else st = SLOPESIM_OK;
+  if (st) {  /* rejected as a whole: every output NaN */
+    ss_nan(h, n * 3);
+    return st;
+  }
   for (k = 0; k < n; ++k) {
     st = slopesim_coriolis_vector((q + k * q_stride), (qd + k * qd_stride), (p + k * p_stride), h + k * 3);
     if (st && !first) first = st;
@@ -217,9 +235,15 @@ int slopesim_coriolis_matrix(const slopesim_real q[SLOPESIM_NQ], const slopesim_
 int slopesim_coriolis_matrix_batch(long n, const slopesim_real *q, long q_stride, const slopesim_real *qd, long qd_stride, const slopesim_real *p, long p_stride, slopesim_real *C) {
   long k;
   int st, first = SLOPESIM_OK;
-  if (n < 0 || q_stride < 0 || qd_stride < 0 || p_stride < 0) return SLOPESIM_E_ARG;
-  if (n == 0) return SLOPESIM_OK;
-  if (!q || !qd || !p || !C) return SLOPESIM_E_NULL;
+  if (n < 0) return SLOPESIM_E_ARG;  /* no output size to fill */
+  if (q_stride < 0 || qd_stride < 0 || p_stride < 0) st = SLOPESIM_E_ARG;
+  else if (n == 0) return SLOPESIM_OK;
+  else if (!q || !qd || !p || !C) st = SLOPESIM_E_NULL;
+  else st = SLOPESIM_OK;
+  if (st) {  /* rejected as a whole: every output NaN */
+    ss_nan(C, n * 9);
+    return st;
+  }
   for (k = 0; k < n; ++k) {
     st = slopesim_coriolis_matrix((q + k * q_stride), (qd + k * qd_stride), (p + k * p_stride), C + k * 9);
     if (st && !first) first = st;
@@ -263,9 +287,17 @@ int slopesim_all_terms(const slopesim_real q[SLOPESIM_NQ], const slopesim_real q
 int slopesim_all_terms_batch(long n, const slopesim_real *q, long q_stride, const slopesim_real *qd, long qd_stride, const slopesim_real *p, long p_stride, const slopesim_real *g_s, long g_s_stride, slopesim_real *D, slopesim_real *h, slopesim_real *G) {
   long k;
   int st, first = SLOPESIM_OK;
-  if (n < 0 || q_stride < 0 || qd_stride < 0 || p_stride < 0 || g_s_stride < 0) return SLOPESIM_E_ARG;
-  if (n == 0) return SLOPESIM_OK;
-  if (!q || !qd || !p || !g_s || !D || !h || !G) return SLOPESIM_E_NULL;
+  if (n < 0) return SLOPESIM_E_ARG;  /* no output size to fill */
+  if (q_stride < 0 || qd_stride < 0 || p_stride < 0 || g_s_stride < 0) st = SLOPESIM_E_ARG;
+  else if (n == 0) return SLOPESIM_OK;
+  else if (!q || !qd || !p || !g_s || !D || !h || !G) st = SLOPESIM_E_NULL;
+  else st = SLOPESIM_OK;
+  if (st) {  /* rejected as a whole: every output NaN */
+    ss_nan(D, n * 9);
+    ss_nan(h, n * 3);
+    ss_nan(G, n * 3);
+    return st;
+  }
   for (k = 0; k < n; ++k) {
     st = slopesim_all_terms((q + k * q_stride), (qd + k * qd_stride), (p + k * p_stride), (g_s + k * g_s_stride), D + k * 9, h + k * 3, G + k * 3);
     if (st && !first) first = st;
@@ -304,9 +336,15 @@ int slopesim_forward_dynamics(const slopesim_real q[SLOPESIM_NQ], const slopesim
 int slopesim_forward_dynamics_batch(long n, const slopesim_real *q, long q_stride, const slopesim_real *qd, long qd_stride, const slopesim_real *tau, long tau_stride, const slopesim_real *p, long p_stride, const slopesim_real *g_s, long g_s_stride, slopesim_real *qdd) {
   long k;
   int st, first = SLOPESIM_OK;
-  if (n < 0 || q_stride < 0 || qd_stride < 0 || tau_stride < 0 || p_stride < 0 || g_s_stride < 0) return SLOPESIM_E_ARG;
-  if (n == 0) return SLOPESIM_OK;
-  if (!q || !qd || !tau || !p || !g_s || !qdd) return SLOPESIM_E_NULL;
+  if (n < 0) return SLOPESIM_E_ARG;  /* no output size to fill */
+  if (q_stride < 0 || qd_stride < 0 || tau_stride < 0 || p_stride < 0 || g_s_stride < 0) st = SLOPESIM_E_ARG;
+  else if (n == 0) return SLOPESIM_OK;
+  else if (!q || !qd || !tau || !p || !g_s || !qdd) st = SLOPESIM_E_NULL;
+  else st = SLOPESIM_OK;
+  if (st) {  /* rejected as a whole: every output NaN */
+    ss_nan(qdd, n * 3);
+    return st;
+  }
   for (k = 0; k < n; ++k) {
     st = slopesim_forward_dynamics((q + k * q_stride), (qd + k * qd_stride), (tau + k * tau_stride), (p + k * p_stride), (g_s + k * g_s_stride), qdd + k * 3);
     if (st && !first) first = st;
@@ -351,9 +389,18 @@ int slopesim_com_kinematics(const slopesim_real q[SLOPESIM_NQ], const slopesim_r
 int slopesim_com_kinematics_batch(long n, const slopesim_real *q, long q_stride, const slopesim_real *p, long p_stride, slopesim_real *p_c, slopesim_real *J_c1, slopesim_real *J_c2, slopesim_real *J_c3) {
   long k;
   int st, first = SLOPESIM_OK;
-  if (n < 0 || q_stride < 0 || p_stride < 0) return SLOPESIM_E_ARG;
-  if (n == 0) return SLOPESIM_OK;
-  if (!q || !p || !p_c || !J_c1 || !J_c2 || !J_c3) return SLOPESIM_E_NULL;
+  if (n < 0) return SLOPESIM_E_ARG;  /* no output size to fill */
+  if (q_stride < 0 || p_stride < 0) st = SLOPESIM_E_ARG;
+  else if (n == 0) return SLOPESIM_OK;
+  else if (!q || !p || !p_c || !J_c1 || !J_c2 || !J_c3) st = SLOPESIM_E_NULL;
+  else st = SLOPESIM_OK;
+  if (st) {  /* rejected as a whole: every output NaN */
+    ss_nan(p_c, n * 9);
+    ss_nan(J_c1, n * 9);
+    ss_nan(J_c2, n * 9);
+    ss_nan(J_c3, n * 9);
+    return st;
+  }
   for (k = 0; k < n; ++k) {
     st = slopesim_com_kinematics((q + k * q_stride), (p + k * p_stride), p_c + k * 9, J_c1 + k * 9, J_c2 + k * 9, J_c3 + k * 9);
     if (st && !first) first = st;
@@ -395,9 +442,17 @@ int slopesim_tool_kinematics(const slopesim_real q[SLOPESIM_NQ], const slopesim_
 int slopesim_tool_kinematics_batch(long n, const slopesim_real *q, long q_stride, const slopesim_real *p, long p_stride, slopesim_real *x_tool, slopesim_real *J_tool, slopesim_real *phi_tool) {
   long k;
   int st, first = SLOPESIM_OK;
-  if (n < 0 || q_stride < 0 || p_stride < 0) return SLOPESIM_E_ARG;
-  if (n == 0) return SLOPESIM_OK;
-  if (!q || !p || !x_tool || !J_tool || !phi_tool) return SLOPESIM_E_NULL;
+  if (n < 0) return SLOPESIM_E_ARG;  /* no output size to fill */
+  if (q_stride < 0 || p_stride < 0) st = SLOPESIM_E_ARG;
+  else if (n == 0) return SLOPESIM_OK;
+  else if (!q || !p || !x_tool || !J_tool || !phi_tool) st = SLOPESIM_E_NULL;
+  else st = SLOPESIM_OK;
+  if (st) {  /* rejected as a whole: every output NaN */
+    ss_nan(x_tool, n * 2);
+    ss_nan(J_tool, n * 6);
+    ss_nan(phi_tool, n * 1);
+    return st;
+  }
   for (k = 0; k < n; ++k) {
     st = slopesim_tool_kinematics((q + k * q_stride), (p + k * p_stride), x_tool + k * 2, J_tool + k * 6, phi_tool + k * 1);
     if (st && !first) first = st;
@@ -434,9 +489,15 @@ int slopesim_kinetic_energy(const slopesim_real q[SLOPESIM_NQ], const slopesim_r
 int slopesim_kinetic_energy_batch(long n, const slopesim_real *q, long q_stride, const slopesim_real *qd, long qd_stride, const slopesim_real *p, long p_stride, slopesim_real *T) {
   long k;
   int st, first = SLOPESIM_OK;
-  if (n < 0 || q_stride < 0 || qd_stride < 0 || p_stride < 0) return SLOPESIM_E_ARG;
-  if (n == 0) return SLOPESIM_OK;
-  if (!q || !qd || !p || !T) return SLOPESIM_E_NULL;
+  if (n < 0) return SLOPESIM_E_ARG;  /* no output size to fill */
+  if (q_stride < 0 || qd_stride < 0 || p_stride < 0) st = SLOPESIM_E_ARG;
+  else if (n == 0) return SLOPESIM_OK;
+  else if (!q || !qd || !p || !T) st = SLOPESIM_E_NULL;
+  else st = SLOPESIM_OK;
+  if (st) {  /* rejected as a whole: every output NaN */
+    ss_nan(T, n * 1);
+    return st;
+  }
   for (k = 0; k < n; ++k) {
     st = slopesim_kinetic_energy((q + k * q_stride), (qd + k * qd_stride), (p + k * p_stride), T + k * 1);
     if (st && !first) first = st;
@@ -473,9 +534,15 @@ int slopesim_potential_energy(const slopesim_real q[SLOPESIM_NQ], const slopesim
 int slopesim_potential_energy_batch(long n, const slopesim_real *q, long q_stride, const slopesim_real *p, long p_stride, const slopesim_real *g_s, long g_s_stride, slopesim_real *V) {
   long k;
   int st, first = SLOPESIM_OK;
-  if (n < 0 || q_stride < 0 || p_stride < 0 || g_s_stride < 0) return SLOPESIM_E_ARG;
-  if (n == 0) return SLOPESIM_OK;
-  if (!q || !p || !g_s || !V) return SLOPESIM_E_NULL;
+  if (n < 0) return SLOPESIM_E_ARG;  /* no output size to fill */
+  if (q_stride < 0 || p_stride < 0 || g_s_stride < 0) st = SLOPESIM_E_ARG;
+  else if (n == 0) return SLOPESIM_OK;
+  else if (!q || !p || !g_s || !V) st = SLOPESIM_E_NULL;
+  else st = SLOPESIM_OK;
+  if (st) {  /* rejected as a whole: every output NaN */
+    ss_nan(V, n * 1);
+    return st;
+  }
   for (k = 0; k < n; ++k) {
     st = slopesim_potential_energy((q + k * q_stride), (p + k * p_stride), (g_s + k * g_s_stride), V + k * 1);
     if (st && !first) first = st;
@@ -511,9 +578,15 @@ int slopesim_gravity_swing_from_rotation(const slopesim_real R_bw[9], slopesim_r
 int slopesim_gravity_swing_from_rotation_batch(long n, const slopesim_real *R_bw, long R_bw_stride, const slopesim_real *swing, long swing_stride, const slopesim_real *g, long g_stride, slopesim_real *g_s) {
   long k;
   int st, first = SLOPESIM_OK;
-  if (n < 0 || R_bw_stride < 0 || swing_stride < 0 || g_stride < 0) return SLOPESIM_E_ARG;
-  if (n == 0) return SLOPESIM_OK;
-  if (!R_bw || !swing || !g || !g_s) return SLOPESIM_E_NULL;
+  if (n < 0) return SLOPESIM_E_ARG;  /* no output size to fill */
+  if (R_bw_stride < 0 || swing_stride < 0 || g_stride < 0) st = SLOPESIM_E_ARG;
+  else if (n == 0) return SLOPESIM_OK;
+  else if (!R_bw || !swing || !g || !g_s) st = SLOPESIM_E_NULL;
+  else st = SLOPESIM_OK;
+  if (st) {  /* rejected as a whole: every output NaN */
+    ss_nan(g_s, n * 3);
+    return st;
+  }
   for (k = 0; k < n; ++k) {
     st = slopesim_gravity_swing_from_rotation((R_bw + k * R_bw_stride), *(swing + k * swing_stride), *(g + k * g_stride), g_s + k * 3);
     if (st && !first) first = st;
@@ -550,9 +623,15 @@ int slopesim_gravity_swing_from_pitch_roll(slopesim_real pitch, slopesim_real ro
 int slopesim_gravity_swing_from_pitch_roll_batch(long n, const slopesim_real *pitch, long pitch_stride, const slopesim_real *roll, long roll_stride, const slopesim_real *swing, long swing_stride, const slopesim_real *g, long g_stride, slopesim_real *g_s) {
   long k;
   int st, first = SLOPESIM_OK;
-  if (n < 0 || pitch_stride < 0 || roll_stride < 0 || swing_stride < 0 || g_stride < 0) return SLOPESIM_E_ARG;
-  if (n == 0) return SLOPESIM_OK;
-  if (!pitch || !roll || !swing || !g || !g_s) return SLOPESIM_E_NULL;
+  if (n < 0) return SLOPESIM_E_ARG;  /* no output size to fill */
+  if (pitch_stride < 0 || roll_stride < 0 || swing_stride < 0 || g_stride < 0) st = SLOPESIM_E_ARG;
+  else if (n == 0) return SLOPESIM_OK;
+  else if (!pitch || !roll || !swing || !g || !g_s) st = SLOPESIM_E_NULL;
+  else st = SLOPESIM_OK;
+  if (st) {  /* rejected as a whole: every output NaN */
+    ss_nan(g_s, n * 3);
+    return st;
+  }
   for (k = 0; k < n; ++k) {
     st = slopesim_gravity_swing_from_pitch_roll(*(pitch + k * pitch_stride), *(roll + k * roll_stride), *(swing + k * swing_stride), *(g + k * g_stride), g_s + k * 3);
     if (st && !first) first = st;
@@ -565,7 +644,13 @@ int slopesim_gravity_update(const slopesim_real q[SLOPESIM_NQ], const slopesim_r
                             slopesim_real g, slopesim_real G[SLOPESIM_NQ], slopesim_real g_s[3]) {
   slopesim_real gs_local[3];
   slopesim_real *gs = g_s ? g_s : gs_local;
-  int st = slopesim_gravity_swing_from_pitch_roll(pitch, roll, swing, g, gs);
+  int st;
+  if (!q || !p || !G) {  /* pointers first, as in every other function */
+    ss_nan(G, SLOPESIM_NQ);
+    ss_nan(g_s, 3);
+    return SLOPESIM_E_NULL;
+  }
+  st = slopesim_gravity_swing_from_pitch_roll(pitch, roll, swing, g, gs);
   if (st) {
     ss_nan(G, SLOPESIM_NQ);
     return st;

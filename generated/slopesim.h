@@ -46,7 +46,7 @@ extern "C" {
 typedef SLOPESIM_REAL slopesim_real;
 
 /* sha256 of the derive/ sources this code was generated from. */
-#define SLOPESIM_DERIVE_SHA256 "c20e4a61d656d8bd40d449299b4dd95e73653191f7f0281d35ff31e373c65d04"
+#define SLOPESIM_DERIVE_SHA256 "73dc60091eb6e29e9afdbc88ff5ea2e386e02c00a6b8df4731bbebe877ca9225"
 
 /* Return codes of every slopesim_* function. */
 enum slopesim_status {

@@ -1,0 +1,285 @@
+/* api_table.h -- every public function of generated/slopesim.h behind one
+ * uniform calling convention, and what its contract says a call must return.
+ * Shared by test_api.c, fuzz_api.c and float_accuracy.c (header-only, static).
+ *
+ * A thunk takes its inputs as an array of pointers (a by-value scalar such as
+ * pitch is passed as a pointer to it) and its outputs as an array of pointers;
+ * a batch thunk also takes one stride per input.  `aux` is the IK branch (the
+ * only int argument of the API); other thunks ignore it.
+ *
+ * Status precedence, read from generated/slopesim.c:
+ *   generated wrappers (slopesim_<name>):
+ *       E_NULL (any pointer) > E_NONFINITE (any input, p included) > E_PARAM
+ *       > {OK, E_RESULT}
+ *   slopesim_gravity_update: as the generated wrappers (g_s may be NULL)
+ *   slopesim_inverse_kinematics:
+ *       E_NULL (q: nothing written; x_tool, p: q NaN) > E_ARG (branch)
+ *       > E_NONFINITE (x_tool, phi, p) > E_PARAM > {OK, E_UNREACHABLE, E_RESULT}
+ *   *_batch:
+ *       E_ARG (n < 0 or any stride < 0) > OK if n == 0 > E_NULL (any pointer)
+ *       > the first non-OK status of the samples, each computed as one call;
+ *       rejected as a whole (E_ARG with n >= 0, E_NULL): every non-NULL output
+ *       is NaN over all n samples
+ *   slopesim_check_params: E_NULL > E_NONFINITE > E_PARAM > OK
+ */
+#ifndef SLOPESIM_TEST_API_TABLE_H
+#define SLOPESIM_TEST_API_TABLE_H
+
+#include <math.h>
+#include <stddef.h>
+
+#include "slopesim.h"
+
+#define API_MAX_IN 6
+#define API_MAX_OUT 4
+#define API_MAX_WIDTH 14
+
+enum api_arg_kind {
+  ARG_ARRAY = 0,   /* const slopesim_real x[width] */
+  ARG_PARAMS = 1,  /* the parameter vector p[SLOPESIM_NP] */
+  ARG_SCALAR = 2   /* slopesim_real passed by value (a pointer in the batch form) */
+};
+
+enum api_kind {
+  API_GENERATED = 0,       /* a generated wrapper: slopesim_<name> */
+  API_GRAVITY_UPDATE = 1,  /* slopesim_gravity_update */
+  API_IK = 2               /* slopesim_inverse_kinematics (aux = branch) */
+};
+
+typedef int (*api_call_fn)(const slopesim_real *const *in, slopesim_real *const *out, int aux);
+typedef int (*api_batch_fn)(long n, const slopesim_real *const *in, const long *stride,
+                            slopesim_real *const *out);
+
+typedef struct {
+  const char *name;   /* C name without the slopesim_ prefix */
+  int kind;           /* enum api_kind */
+  int n_in;
+  const char *in_name[API_MAX_IN];
+  int in_width[API_MAX_IN];
+  int in_kind[API_MAX_IN];
+  int n_out;
+  const char *out_name[API_MAX_OUT];
+  int out_width[API_MAX_OUT];
+  int out_optional[API_MAX_OUT];  /* may be NULL without an error */
+  api_call_fn call;
+  api_batch_fn batch;             /* NULL: no batch form */
+} api_fn;
+
+/* ------------------------------------------------------------ the thunks */
+#define API_UNUSED(x) (void)(x)
+
+static int t_gravity_torque(const slopesim_real *const *i, slopesim_real *const *o, int aux) {
+  API_UNUSED(aux);
+  return slopesim_gravity_torque(i[0], i[1], i[2], o[0]);
+}
+static int b_gravity_torque(long n, const slopesim_real *const *i, const long *s, slopesim_real *const *o) {
+  return slopesim_gravity_torque_batch(n, i[0], s[0], i[1], s[1], i[2], s[2], o[0]);
+}
+static int t_inertia_matrix(const slopesim_real *const *i, slopesim_real *const *o, int aux) {
+  API_UNUSED(aux);
+  return slopesim_inertia_matrix(i[0], i[1], o[0]);
+}
+static int b_inertia_matrix(long n, const slopesim_real *const *i, const long *s, slopesim_real *const *o) {
+  return slopesim_inertia_matrix_batch(n, i[0], s[0], i[1], s[1], o[0]);
+}
+static int t_coriolis_vector(const slopesim_real *const *i, slopesim_real *const *o, int aux) {
+  API_UNUSED(aux);
+  return slopesim_coriolis_vector(i[0], i[1], i[2], o[0]);
+}
+static int b_coriolis_vector(long n, const slopesim_real *const *i, const long *s, slopesim_real *const *o) {
+  return slopesim_coriolis_vector_batch(n, i[0], s[0], i[1], s[1], i[2], s[2], o[0]);
+}
+static int t_coriolis_matrix(const slopesim_real *const *i, slopesim_real *const *o, int aux) {
+  API_UNUSED(aux);
+  return slopesim_coriolis_matrix(i[0], i[1], i[2], o[0]);
+}
+static int b_coriolis_matrix(long n, const slopesim_real *const *i, const long *s, slopesim_real *const *o) {
+  return slopesim_coriolis_matrix_batch(n, i[0], s[0], i[1], s[1], i[2], s[2], o[0]);
+}
+static int t_all_terms(const slopesim_real *const *i, slopesim_real *const *o, int aux) {
+  API_UNUSED(aux);
+  return slopesim_all_terms(i[0], i[1], i[2], i[3], o[0], o[1], o[2]);
+}
+static int b_all_terms(long n, const slopesim_real *const *i, const long *s, slopesim_real *const *o) {
+  return slopesim_all_terms_batch(n, i[0], s[0], i[1], s[1], i[2], s[2], i[3], s[3], o[0], o[1], o[2]);
+}
+static int t_forward_dynamics(const slopesim_real *const *i, slopesim_real *const *o, int aux) {
+  API_UNUSED(aux);
+  return slopesim_forward_dynamics(i[0], i[1], i[2], i[3], i[4], o[0]);
+}
+static int b_forward_dynamics(long n, const slopesim_real *const *i, const long *s, slopesim_real *const *o) {
+  return slopesim_forward_dynamics_batch(n, i[0], s[0], i[1], s[1], i[2], s[2], i[3], s[3], i[4], s[4], o[0]);
+}
+static int t_com_kinematics(const slopesim_real *const *i, slopesim_real *const *o, int aux) {
+  API_UNUSED(aux);
+  return slopesim_com_kinematics(i[0], i[1], o[0], o[1], o[2], o[3]);
+}
+static int b_com_kinematics(long n, const slopesim_real *const *i, const long *s, slopesim_real *const *o) {
+  return slopesim_com_kinematics_batch(n, i[0], s[0], i[1], s[1], o[0], o[1], o[2], o[3]);
+}
+static int t_tool_kinematics(const slopesim_real *const *i, slopesim_real *const *o, int aux) {
+  API_UNUSED(aux);
+  return slopesim_tool_kinematics(i[0], i[1], o[0], o[1], o[2]);
+}
+static int b_tool_kinematics(long n, const slopesim_real *const *i, const long *s, slopesim_real *const *o) {
+  return slopesim_tool_kinematics_batch(n, i[0], s[0], i[1], s[1], o[0], o[1], o[2]);
+}
+static int t_kinetic_energy(const slopesim_real *const *i, slopesim_real *const *o, int aux) {
+  API_UNUSED(aux);
+  return slopesim_kinetic_energy(i[0], i[1], i[2], o[0]);
+}
+static int b_kinetic_energy(long n, const slopesim_real *const *i, const long *s, slopesim_real *const *o) {
+  return slopesim_kinetic_energy_batch(n, i[0], s[0], i[1], s[1], i[2], s[2], o[0]);
+}
+static int t_potential_energy(const slopesim_real *const *i, slopesim_real *const *o, int aux) {
+  API_UNUSED(aux);
+  return slopesim_potential_energy(i[0], i[1], i[2], o[0]);
+}
+static int b_potential_energy(long n, const slopesim_real *const *i, const long *s, slopesim_real *const *o) {
+  return slopesim_potential_energy_batch(n, i[0], s[0], i[1], s[1], i[2], s[2], o[0]);
+}
+static int t_gravity_swing_from_rotation(const slopesim_real *const *i, slopesim_real *const *o, int aux) {
+  API_UNUSED(aux);
+  return slopesim_gravity_swing_from_rotation(i[0], *i[1], *i[2], o[0]);
+}
+static int b_gravity_swing_from_rotation(long n, const slopesim_real *const *i, const long *s,
+                                         slopesim_real *const *o) {
+  return slopesim_gravity_swing_from_rotation_batch(n, i[0], s[0], i[1], s[1], i[2], s[2], o[0]);
+}
+static int t_gravity_swing_from_pitch_roll(const slopesim_real *const *i, slopesim_real *const *o, int aux) {
+  API_UNUSED(aux);
+  return slopesim_gravity_swing_from_pitch_roll(*i[0], *i[1], *i[2], *i[3], o[0]);
+}
+static int b_gravity_swing_from_pitch_roll(long n, const slopesim_real *const *i, const long *s,
+                                           slopesim_real *const *o) {
+  return slopesim_gravity_swing_from_pitch_roll_batch(n, i[0], s[0], i[1], s[1], i[2], s[2], i[3], s[3], o[0]);
+}
+static int t_gravity_update(const slopesim_real *const *i, slopesim_real *const *o, int aux) {
+  API_UNUSED(aux);
+  return slopesim_gravity_update(i[0], i[1], *i[2], *i[3], *i[4], *i[5], o[0], o[1]);
+}
+static int t_inverse_kinematics(const slopesim_real *const *i, slopesim_real *const *o, int aux) {
+  return slopesim_inverse_kinematics(i[0], *i[1], i[2], aux, o[0]);
+}
+
+/* ------------------------------------------------------------ the table */
+#define A ARG_ARRAY
+#define P ARG_PARAMS
+#define S ARG_SCALAR
+static const api_fn api_table[] = {
+  {"gravity_torque", API_GENERATED, 3, {"q", "p", "g_s"}, {3, 14, 3}, {A, P, A},
+   1, {"G"}, {3}, {0}, t_gravity_torque, b_gravity_torque},
+  {"inertia_matrix", API_GENERATED, 2, {"q", "p"}, {3, 14}, {A, P},
+   1, {"D"}, {9}, {0}, t_inertia_matrix, b_inertia_matrix},
+  {"coriolis_vector", API_GENERATED, 3, {"q", "qd", "p"}, {3, 3, 14}, {A, A, P},
+   1, {"h"}, {3}, {0}, t_coriolis_vector, b_coriolis_vector},
+  {"coriolis_matrix", API_GENERATED, 3, {"q", "qd", "p"}, {3, 3, 14}, {A, A, P},
+   1, {"C"}, {9}, {0}, t_coriolis_matrix, b_coriolis_matrix},
+  {"all_terms", API_GENERATED, 4, {"q", "qd", "p", "g_s"}, {3, 3, 14, 3}, {A, A, P, A},
+   3, {"D", "h", "G"}, {9, 3, 3}, {0, 0, 0}, t_all_terms, b_all_terms},
+  {"forward_dynamics", API_GENERATED, 5, {"q", "qd", "tau", "p", "g_s"}, {3, 3, 3, 14, 3}, {A, A, A, P, A},
+   1, {"qdd"}, {3}, {0}, t_forward_dynamics, b_forward_dynamics},
+  {"com_kinematics", API_GENERATED, 2, {"q", "p"}, {3, 14}, {A, P},
+   4, {"p_c", "J_c1", "J_c2", "J_c3"}, {9, 9, 9, 9}, {0, 0, 0, 0}, t_com_kinematics, b_com_kinematics},
+  {"tool_kinematics", API_GENERATED, 2, {"q", "p"}, {3, 14}, {A, P},
+   3, {"x_tool", "J_tool", "phi_tool"}, {2, 6, 1}, {0, 0, 0}, t_tool_kinematics, b_tool_kinematics},
+  {"kinetic_energy", API_GENERATED, 3, {"q", "qd", "p"}, {3, 3, 14}, {A, A, P},
+   1, {"T"}, {1}, {0}, t_kinetic_energy, b_kinetic_energy},
+  {"potential_energy", API_GENERATED, 3, {"q", "p", "g_s"}, {3, 14, 3}, {A, P, A},
+   1, {"V"}, {1}, {0}, t_potential_energy, b_potential_energy},
+  {"gravity_swing_from_rotation", API_GENERATED, 3, {"R_bw", "swing", "g"}, {9, 1, 1}, {A, S, S},
+   1, {"g_s"}, {3}, {0}, t_gravity_swing_from_rotation, b_gravity_swing_from_rotation},
+  {"gravity_swing_from_pitch_roll", API_GENERATED, 4, {"pitch", "roll", "swing", "g"}, {1, 1, 1, 1},
+   {S, S, S, S}, 1, {"g_s"}, {3}, {0}, t_gravity_swing_from_pitch_roll, b_gravity_swing_from_pitch_roll},
+  {"gravity_update", API_GRAVITY_UPDATE, 6, {"q", "p", "pitch", "roll", "swing", "g"}, {3, 14, 1, 1, 1, 1},
+   {A, P, S, S, S, S}, 2, {"G", "g_s"}, {3, 3}, {0, 1}, t_gravity_update, NULL},
+  {"inverse_kinematics", API_IK, 3, {"x_tool", "phi_tool", "p"}, {2, 1, 14}, {A, S, P},
+   1, {"q"}, {3}, {0}, t_inverse_kinematics, NULL},
+};
+#undef A
+#undef P
+#undef S
+#define API_N_FN ((int)(sizeof api_table / sizeof api_table[0]))
+
+/* ------------------------------------------------------------ the contract */
+#if defined(__GNUC__)
+#define API_MAYBE_UNUSED __attribute__((unused))
+#else
+#define API_MAYBE_UNUSED
+#endif
+#define API_BIT(status) (1u << (unsigned)(status))
+#define API_N_STATUS 7   /* SLOPESIM_OK .. SLOPESIM_E_ARG */
+
+API_MAYBE_UNUSED static int api_all_finite(const slopesim_real *x, int n) {
+  int i;
+  for (i = 0; i < n; ++i)
+    if (!isfinite(x[i])) return 0;
+  return 1;
+}
+
+API_MAYBE_UNUSED static int api_all_nan(const slopesim_real *x, int n) {
+  int i;
+  for (i = 0; i < n; ++i)
+    if (!isnan(x[i])) return 0;
+  return 1;
+}
+
+/* What slopesim_check_params must return for p (NULL allowed). */
+API_MAYBE_UNUSED static int api_param_status(const slopesim_real *p) {
+  int k;
+  if (!p) return SLOPESIM_E_NULL;
+  if (!api_all_finite(p, SLOPESIM_NP)) return SLOPESIM_E_NONFINITE;
+  for (k = 0; k < 3; ++k) {
+    if (!(p[SLOPESIM_P_M1 + k] > 0) || !(p[SLOPESIM_P_L1 + k] > 0) || !(p[SLOPESIM_P_I1 + k] >= 0))
+      return SLOPESIM_E_PARAM;
+  }
+  return SLOPESIM_OK;
+}
+
+/* Bit mask of the statuses the contract allows for one call of f. */
+API_MAYBE_UNUSED static unsigned api_allowed(const api_fn *f, const slopesim_real *const *in, slopesim_real *const *out, int aux) {
+  int i, null_ptr = 0, nonfinite = 0, pst = SLOPESIM_OK;
+  const slopesim_real *p = NULL;
+  for (i = 0; i < f->n_out; ++i)
+    if (!out[i] && !f->out_optional[i]) null_ptr = 1;
+  for (i = 0; i < f->n_in; ++i) {
+    if (f->in_kind[i] == ARG_PARAMS) p = in[i];
+    if (!in[i]) {
+      null_ptr = 1;
+      continue;
+    }
+    if (f->in_kind[i] != ARG_PARAMS && !api_all_finite(in[i], f->in_width[i])) nonfinite = 1;
+  }
+  if (f->kind == API_IK && !out[0]) return API_BIT(SLOPESIM_E_NULL);
+  if (null_ptr) return API_BIT(SLOPESIM_E_NULL);
+  if (f->kind == API_IK && aux != SLOPESIM_BRANCH_UP && aux != SLOPESIM_BRANCH_DOWN)
+    return API_BIT(SLOPESIM_E_ARG);
+  if (nonfinite) return API_BIT(SLOPESIM_E_NONFINITE);
+  if (p) {
+    pst = api_param_status(p);
+    if (pst) return API_BIT(pst);
+  }
+  if (f->kind == API_IK)
+    return API_BIT(SLOPESIM_OK) | API_BIT(SLOPESIM_E_UNREACHABLE) | API_BIT(SLOPESIM_E_RESULT);
+  return API_BIT(SLOPESIM_OK) | API_BIT(SLOPESIM_E_RESULT);
+}
+
+/* What a batch call must return before looking at the samples:
+ * E_ARG, OK (n == 0), E_NULL, or -1 (the samples decide). */
+API_MAYBE_UNUSED static int api_batch_precheck(const api_fn *f, long n, const slopesim_real *const *in, const long *stride,
+                              slopesim_real *const *out) {
+  int i;
+  if (n < 0) return SLOPESIM_E_ARG;
+  for (i = 0; i < f->n_in; ++i)
+    if (stride[i] < 0) return SLOPESIM_E_ARG;
+  if (n == 0) return SLOPESIM_OK;
+  for (i = 0; i < f->n_in; ++i)
+    if (!in[i]) return SLOPESIM_E_NULL;
+  for (i = 0; i < f->n_out; ++i)
+    if (!out[i]) return SLOPESIM_E_NULL;
+  return -1;
+}
+
+API_MAYBE_UNUSED static int api_valid_status(int st) { return st >= SLOPESIM_OK && st <= SLOPESIM_E_ARG; }
+
+#endif /* SLOPESIM_TEST_API_TABLE_H */

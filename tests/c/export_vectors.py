@@ -1,0 +1,245 @@
+"""Export reference vectors for the C unit tests (tests/c/test_api.c).
+
+    .venv/bin/python tests/c/export_vectors.py [--out tests/c/reference_vectors.h]
+
+The references come from the Python side, never from the C under test:
+
+- every generated function (slopesim_cg_*, wrapped by the public C API as
+  slopesim_<name>) is evaluated by the CasADi backend of
+  ``slopesim.ArmModel(backend="casadi")`` on the saved ``.casadi`` Functions;
+- g^S from ``slopesim.attitude`` (gravity_swing_from_pitch_roll and
+  gravity_swing_frame of a random rotation from a random unit quaternion);
+  the CasADi Functions of the same name must agree with it to 1e-14;
+- the gravity-only update is g^S from ``slopesim.attitude`` followed by the
+  CasADi gravity torque;
+- the inverse kinematics from ``slopesim.ik.inverse_kinematics`` (both
+  branches, joint limits not checked, as in C) at the tool point and angle the
+  CasADi tool kinematics gives for the case's q.
+
+Cases (seeded, so the output is byte-for-byte deterministic; %.17g):
+  0 .. REF_N_E20-1       E20 parameters (Table 2), q within the joint limits
+  REF_N_E20 .. +N_RAND-1 random valid parameters (masses and lengths 0.5x-2x
+                         E20, CoM anywhere on the link, inertia 0-2x the
+                         slender-rod value, one case with zero inertias, boom
+                         pivot anywhere in [-1, 1]^2 m), q within the limits
+  the rest               random valid parameters, "wide" states: q in
+                         [-pi, pi], qd in [-6, 6] rad/s, plus two with |q| ~ 50 rad
+Attitudes: pitch and roll uniform in [-35, 35] deg, swing in [-pi, pi],
+g in [9.7, 9.9] m/s^2.  Every array is flat, sample after sample, matrices
+column-major per sample: the layout of the C API's *_batch outputs.
+"""
+
+import argparse
+import os
+import sys
+import types
+from pathlib import Path
+
+# numpy dispatches some float64 ufuncs (arctan2 and exp among them) to AVX-512 kernels whose last
+# bit differs from libm's, which would make this output depend on the CPU it runs on.  Pin numpy to
+# its baseline kernels (libm) before it is imported: the vectors are then the same on every x86-64
+# machine with the same glibc (CasADi and math use libm anyway).
+os.environ["NPY_DISABLE_CPU_FEATURES"] = "X86_V3 X86_V4 AVX512_ICL AVX512_SPR"
+
+import numpy as np  # noqa: E402
+
+from slopesim import ArmModel  # noqa: E402
+from slopesim.attitude import (gravity_swing_frame, gravity_swing_from_pitch_roll,  # noqa: E402
+                               rotation_from_quaternion)
+from slopesim.generated import manifest  # noqa: E402
+from slopesim.ik import inverse_kinematics  # noqa: E402
+
+SEED = 20260505
+N_E20 = 8
+N_RAND = 24
+N_WIDE = 8
+N = N_E20 + N_RAND + N_WIDE
+PREFIX = "slopesim_cg_"
+HERE = Path(__file__).resolve().parent
+DEFAULT_OUT = HERE / "reference_vectors.h"
+
+# joint limits (Table 2) [deg]: boom, stick, tool
+LIMITS_DEG = np.array([[-20.0, 60.0], [-100.0, 50.0], [-120.0, 60.0]])
+
+
+def _random_params(rng, e20, zero_inertia=False):
+    m = e20[0:3] * rng.uniform(0.5, 2.0, 3)
+    L = e20[6:9] * rng.uniform(0.5, 2.0, 3)
+    c = L * rng.uniform(0.0, 1.0, 3)
+    inertia = np.zeros(3) if zero_inertia else m * L * L / 12.0 * rng.uniform(0.0, 2.0, 3)
+    base = rng.uniform(-1.0, 1.0, 2)
+    return np.concatenate([m, c, L, inertia, base])
+
+
+def build_cases():
+    """Inputs of every case, as a dict of (N, width) arrays."""
+    rng = np.random.default_rng(SEED)
+    e20 = ArmModel(backend="casadi").p.copy()
+    lo, hi = np.radians(LIMITS_DEG[:, 0]), np.radians(LIMITS_DEG[:, 1])
+    p = np.empty((N, 14))
+    q = np.empty((N, 3))
+    qd = np.empty((N, 3))
+    for k in range(N):
+        if k < N_E20:
+            p[k] = e20
+        else:
+            p[k] = _random_params(rng, e20, zero_inertia=(k == N_E20 + 1))
+        if k < N_E20 + N_RAND:
+            q[k] = rng.uniform(lo, hi)
+            qd[k] = rng.uniform(-2.0, 2.0, 3)
+        else:
+            q[k] = rng.uniform(-np.pi, np.pi, 3)
+            qd[k] = rng.uniform(-6.0, 6.0, 3)
+    q[N - 2] += np.array([16.0, -8.0, 12.0]) * np.pi * 2.0 + 0.25   # |q| ~ 50-100 rad
+    q[N - 1] -= np.array([10.0, 6.0, 14.0]) * np.pi * 2.0 - 0.5
+    tau = rng.uniform(-3000.0, 3000.0, (N, 3))
+    pitch = np.radians(rng.uniform(-35.0, 35.0, N))
+    roll = np.radians(rng.uniform(-35.0, 35.0, N))
+    swing = rng.uniform(-np.pi, np.pi, N)
+    g = rng.uniform(9.7, 9.9, N)
+    quat = rng.normal(size=(N, 4))
+    quat /= np.linalg.norm(quat, axis=1, keepdims=True)
+    R = rotation_from_quaternion(quat)                       # (N, 3, 3)
+    R_bw = np.array([R[k].ravel(order="F") for k in range(N)])  # column-major
+    # the g^S used by the dynamics: the pitch/roll attitude, from slopesim.attitude
+    g_s = np.array([gravity_swing_from_pitch_roll(float(pitch[k]), float(roll[k]), float(swing[k]),
+                                                  float(g[k])) for k in range(N)])
+    return {"q": q, "qd": qd, "tau": tau, "p": p, "g_s": g_s,
+            "pitch": pitch[:, None], "roll": roll[:, None], "swing": swing[:, None],
+            "g": g[:, None], "R_bw": R_bw}
+
+
+def compute(cases):
+    """Reference outputs: {"<function>_<output>": (N, width) array}.
+
+    The generated functions are evaluated by the CasADi backend of ArmModel on its raw,
+    manifest-ordered interface (inputs and outputs flattened column-major per sample),
+    which is exactly the layout of the C API.
+    """
+    backend = ArmModel(backend="casadi").backend
+    out = {}
+    for fname, info in sorted(manifest()["functions"].items()):
+        api = info["c_api"][len("slopesim_"):]
+        rows = [np.ascontiguousarray(cases[name]) for name, _ in info["inputs"]]
+        res = backend.evaluate(fname, rows, N)          # (N, nnz) each, column-major per sample
+        if api.startswith("gravity_swing_from_"):
+            continue  # reference from slopesim.attitude below (checked against CasADi there)
+        for (oname, _), y in zip(info["outputs"], res):
+            out[f"{api}_{oname}"] = y
+        if api == "gravity_torque":
+            cg_gravity = res[0]
+
+    # g^S: slopesim.attitude is the reference; the CasADi Functions must agree
+    gs_pr = cases["g_s"]
+    gs_rot = np.array([gravity_swing_frame(cases["R_bw"][k].reshape(3, 3, order="F"),
+                                           float(cases["swing"][k, 0]), float(cases["g"][k, 0]))
+                       for k in range(N)])
+    for fname, ref in ((PREFIX + "gravity_swing_from_pitch_roll", gs_pr),
+                       (PREFIX + "gravity_swing_from_rotation", gs_rot)):
+        info = manifest()["functions"][fname]
+        rows = [np.ascontiguousarray(cases[name]) for name, _ in info["inputs"]]
+        cg = backend.evaluate(fname, rows, N)[0]
+        err = np.max(np.abs(cg - ref)) / np.max(np.abs(ref))
+        if err > 1e-14:
+            sys.exit(f"export_vectors: {fname}: CasADi and slopesim.attitude differ by {err:.3g}")
+    out["gravity_swing_from_pitch_roll_g_s"] = gs_pr
+    out["gravity_swing_from_rotation_g_s"] = gs_rot
+    # the gravity-only update: g^S of the pitch/roll attitude, then G (that is cases["g_s"])
+    out["gravity_update_G"] = cg_gravity
+    out["gravity_update_g_s"] = gs_pr
+
+    # closed-form IK (slopesim.ik) at the CasADi tool point
+    x_tool = out["tool_kinematics_x_tool"]
+    phi = out["tool_kinematics_phi_tool"][:, 0]
+    for branch in ("up", "down"):
+        qs = np.empty((N, 3))
+        for k in range(N):
+            prm = types.SimpleNamespace(length=tuple(cases["p"][k, 6:9]), base=tuple(cases["p"][k, 12:14]))
+            qs[k] = inverse_kinematics(float(x_tool[k, 0]), float(x_tool[k, 1]), float(phi[k]), prm,
+                                       branch=branch, check_limits=False)
+        out[f"inverse_kinematics_{branch}_q"] = qs
+    return out
+
+
+def _fmt(x):
+    s = format(float(x), ".17g")
+    if s in ("nan", "inf", "-inf"):
+        raise ValueError(f"non-finite reference value {s}")
+    if "e" not in s and "." not in s:
+        s += ".0"
+    return s
+
+
+def _array(name, a, comment):
+    a = np.asarray(a, dtype=float)
+    width = a.shape[1]
+    lines = [f"/* {comment} */", f"static const double {name}[REF_N * {width}] = {{"]
+    for k in range(a.shape[0]):
+        lines.append("  " + ", ".join(_fmt(v) for v in a[k]) + ",")
+    lines.append("};")
+    return "\n".join(lines)
+
+
+def render():
+    cases = build_cases()
+    out = compute(cases)
+    fn = manifest()["functions"]
+    text = [
+        "/* reference_vectors.h -- generated by tests/c/export_vectors.py; do not edit.",
+        " * Regenerate: .venv/bin/python tests/c/export_vectors.py",
+        " * (tests/test_c_vectors.py fails if this file is stale).",
+        " *",
+        " * Reference values from the Python side: the CasADi backend of",
+        " * slopesim.ArmModel (saved .casadi Functions), slopesim.attitude for g^S and",
+        " * slopesim.ik for the inverse kinematics.  Seeded random cases; see the",
+        " * docstring of export_vectors.py.  Flat arrays, sample after sample,",
+        " * matrices column-major per sample (the C API's batch layout).",
+        " */",
+        "#ifndef SLOPESIM_REFERENCE_VECTORS_H",
+        "#define SLOPESIM_REFERENCE_VECTORS_H",
+        "",
+        f"#define REF_N {N}      /* cases */",
+        f"#define REF_N_E20 {N_E20}   /* cases 0 .. REF_N_E20-1 use the E20 parameter vector */",
+        f"#define REF_N_LIMITS {N_E20 + N_RAND}  /* cases 0 .. REF_N_LIMITS-1 have q within the joint limits */",
+        "",
+        "/* ---- inputs ---- */",
+    ]
+    for name, comment in (("q", "joint angles [rad]"), ("qd", "joint rates [rad/s]"),
+                          ("tau", "joint torques [N m]"), ("p", "parameter vector (slopesim_layout.h)"),
+                          ("g_s", "g^S of (pitch, roll, swing, g) [m/s^2]"),
+                          ("pitch", "chassis pitch [rad]"), ("roll", "chassis roll [rad]"),
+                          ("swing", "swing angle [rad]"), ("g", "gravity magnitude [m/s^2]"),
+                          ("R_bw", "a random rotation R_B^W, column-major")):
+        text += [_array(f"ref_in_{name}", cases[name], comment), ""]
+    text.append("/* ---- outputs: ref_<function>_<output> ---- */")
+    for name in sorted(out):
+        src = "CasADi backend"
+        if name.startswith("gravity_swing") or name == "gravity_update_g_s":
+            src = "slopesim.attitude"
+        elif name.startswith("inverse_kinematics"):
+            src = "slopesim.ik at (tool_kinematics_x_tool, tool_kinematics_phi_tool)"
+        elif name.startswith("gravity_update"):
+            src = "CasADi gravity torque at g^S of slopesim.attitude"
+        for fname, info in fn.items():
+            api = info["c_api"][len("slopesim_"):]
+            if name.startswith(api + "_"):
+                oname = name[len(api) + 1:]
+                for on, shape in info["outputs"]:
+                    if on == oname and shape[1] > 1:
+                        src += f", {shape[0]}x{shape[1]} column-major"
+        text += [_array(f"ref_{name}", out[name], src), ""]
+    text += ["#endif /* SLOPESIM_REFERENCE_VECTORS_H */", ""]
+    return "\n".join(text)
+
+
+def main(argv=None):
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--out", type=Path, default=DEFAULT_OUT, help="output header (default: %(default)s)")
+    args = ap.parse_args(argv)
+    text = render()
+    args.out.write_text(text)
+    print(f"export_vectors: wrote {args.out} ({N} cases)")
+
+
+if __name__ == "__main__":
+    main()

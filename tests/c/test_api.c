@@ -1,0 +1,969 @@
+/* test_api.c -- unit tests of every public function of generated/slopesim.h.
+ *
+ *   make c-test                      (plain -O2, then under ASan+UBSan, then valgrind)
+ *   cc -std=c99 -Igenerated -Itests/c tests/c/test_api.c generated/slopesim_arm.c \
+ *      generated/slopesim.c -lm -o test_api && ./test_api [-v] [name-filter]
+ *
+ * What is tested (double precision build):
+ *  - every function (one-state and *_batch, gravity_update, inverse_kinematics)
+ *    against reference vectors exported from the Python/CasADi side
+ *    (reference_vectors.h, written by export_vectors.py);
+ *  - the error contract: NULL -> E_NULL, NaN/inf in any input element ->
+ *    E_NONFINITE, bad parameters -> E_PARAM, IK out of reach -> E_UNREACHABLE,
+ *    bad branch / negative n or stride -> E_ARG, overflow and a singular D ->
+ *    E_RESULT; every output NaN on every error; the precedence of the codes;
+ *  - batches: natural, padded and zero (broadcast) strides, n == 0, a failing
+ *    sample gets NaN while the others are still correct, the first error is
+ *    returned;
+ *  - identities: D symmetric positive definite, h(q, 0) = 0, C qd = h,
+ *    T = qd'D qd / 2, D qdd + h + G = tau, all_terms == the separate terms,
+ *    G = dV/dq and J_tool = dx_tool/dq (central differences), G linear in g^S,
+ *    gravity_update == gravity_swing_from_pitch_roll + gravity_torque,
+ *    g^S(R(pitch, roll)) == g^S(pitch, roll), |g^S| = g, IK(FK(q)) == q.
+ *
+ * Tolerance against the references: RTOL = 1e-12 relative to the largest
+ * magnitude of the output array (norm-wise, per output and sample):
+ *     max_i |c_i - r_i| <= RTOL * max_i |r_i|.
+ * The C and the CasADi Functions evaluate the same expression graph, so they
+ * agree to a few ulp (measured, printed with -v: 0, i.e. bitwise, with gcc 12
+ * -O2 on x86-64; <= 3.1e-15 with -O3 -march=native -ffp-contract=fast, the IK
+ * aside: 2.8e-12 at its near-singular case 10, see below); 1e-12
+ * leaves room for a different libm or FMA contraction without hiding a wrong
+ * term.  The IK is ill-conditioned near q2 = 0 or pi (dq ~ dx / |sin q2|), so
+ * its tolerance is max(RTOL, 0.1 RTOL / |sin q2|) (q2 of the reference).
+ *
+ * The framework is the few macros below: CHECK(cond, fmt, ...) counts and
+ * reports; XFAIL(cond, ...) marks a known deviation from the documented
+ * contract (reported, not a failure; "XPASS" once it is fixed).  The program
+ * prints a summary and exits non-zero if any check failed.
+ */
+#include <float.h>
+#include <limits.h>
+#include <math.h>
+#include <stdarg.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "slopesim.h"
+#include "api_table.h"
+#include "reference_vectors.h"
+
+typedef char test_api_needs_double[(sizeof(slopesim_real) == sizeof(double)) ? 1 : -1];
+
+#define RTOL 1e-12
+#define PI 3.14159265358979323846
+
+/* ================================================================ framework */
+static int n_checks, n_failed, n_xfail, n_xpass, verbose;
+static int test_failed_checks;
+static const char *test_name = "";
+
+#if defined(__GNUC__)
+static void check_report(int ok, int expect_fail, const char *file, int line, const char *fmt, ...)
+    __attribute__((format(printf, 5, 6)));
+#endif
+static void check_report(int ok, int expect_fail, const char *file, int line, const char *fmt, ...) {
+  va_list ap;
+  ++n_checks;
+  if (expect_fail) {
+    if (ok) {
+      ++n_xpass;
+      printf("  XPASS %s:%d [%s] (a known deviation is fixed: drop the XFAIL) ", file, line, test_name);
+    } else {
+      ++n_xfail;
+      if (!verbose) return;
+      printf("  xfail %s:%d [%s] ", file, line, test_name);
+    }
+  } else {
+    if (ok) return;
+    ++n_failed;
+    if (++test_failed_checks > 25) {
+      if (test_failed_checks == 26) printf("  ... further failures of [%s] not shown\n", test_name);
+      return;
+    }
+    printf("  FAIL %s:%d [%s] ", file, line, test_name);
+  }
+  va_start(ap, fmt);
+  vprintf(fmt, ap);
+  va_end(ap);
+  printf("\n");
+}
+
+#define CHECK(cond, ...) check_report(!!(cond), 0, __FILE__, __LINE__, __VA_ARGS__)
+#define XFAIL(cond, ...) check_report(!!(cond), 1, __FILE__, __LINE__, __VA_ARGS__)
+#define CHECK_STATUS(got, want, ...)                                                              \
+  do {                                                                                            \
+    int got_ = (got), want_ = (want);                                                             \
+    if (got_ != want_) {                                                                          \
+      char msg_[256];                                                                             \
+      if (snprintf(msg_, sizeof msg_, __VA_ARGS__) < 0) msg_[0] = 0;                              \
+      CHECK(0, "%s: status %d (%s), expected %d (%s)", msg_, got_, slopesim_status_string(got_),  \
+            want_, slopesim_status_string(want_));                                                \
+    } else {                                                                                      \
+      CHECK(1, "%s", "status");                                                                   \
+    }                                                                                             \
+  } while (0)
+
+/* ================================================================ helpers */
+static slopesim_real nan_v(void) { return (slopesim_real)NAN; }
+static slopesim_real inf_v(void) { return (slopesim_real)INFINITY; }
+
+static void fill(slopesim_real *x, int n, slopesim_real v) {
+  int i;
+  for (i = 0; i < n; ++i) x[i] = v;
+}
+
+static double max_abs(const double *x, int n) {
+  double m = 0;
+  int i;
+  for (i = 0; i < n; ++i)
+    if (fabs(x[i]) > m) m = fabs(x[i]);
+  return m;
+}
+
+/* Norm-wise relative error of got against ref (absolute if ref is all zero); inf if any got is NaN. */
+static double rel_err(const slopesim_real *got, const double *ref, int n) {
+  double scale = max_abs(ref, n), e = 0;
+  int i;
+  if (scale == 0) scale = 1;
+  for (i = 0; i < n; ++i) {
+    double d = fabs((double)got[i] - ref[i]);
+    if (!(d <= e)) e = d;  /* NaN propagates as "not <=" */
+  }
+  e /= scale;
+  return e != e ? INFINITY : e;
+}
+
+static int same_or_both_nan(const slopesim_real *a, const slopesim_real *b, int n) {
+  int i;
+  for (i = 0; i < n; ++i)
+    if (!(a[i] == b[i] || (isnan(a[i]) && isnan(b[i])))) return 0;
+  return 1;
+}
+
+/* the largest reference error seen per function (printed with -v) */
+static double worst_err[API_N_FN + 1];
+
+/* Reference input arrays by name ("x_tool"/"phi_tool": the IK targets). */
+static const double *ref_input(const char *name) {
+  static const struct { const char *name; const double *v; } t[] = {
+    {"q", ref_in_q}, {"qd", ref_in_qd}, {"tau", ref_in_tau}, {"p", ref_in_p}, {"g_s", ref_in_g_s},
+    {"pitch", ref_in_pitch}, {"roll", ref_in_roll}, {"swing", ref_in_swing}, {"g", ref_in_g},
+    {"R_bw", ref_in_R_bw}, {"x_tool", ref_tool_kinematics_x_tool}, {"phi_tool", ref_tool_kinematics_phi_tool},
+  };
+  size_t i;
+  for (i = 0; i < sizeof t / sizeof t[0]; ++i)
+    if (!strcmp(t[i].name, name)) return t[i].v;
+  fprintf(stderr, "test_api: no reference input %s\n", name);
+  abort();
+}
+
+/* Reference output j of f (aux: the IK branch). */
+static const double *ref_output(const api_fn *f, int j, int aux) {
+  static const struct { const char *fn, *out; const double *v; } t[] = {
+    {"gravity_torque", "G", ref_gravity_torque_G},
+    {"inertia_matrix", "D", ref_inertia_matrix_D},
+    {"coriolis_vector", "h", ref_coriolis_vector_h},
+    {"coriolis_matrix", "C", ref_coriolis_matrix_C},
+    {"all_terms", "D", ref_all_terms_D},
+    {"all_terms", "h", ref_all_terms_h},
+    {"all_terms", "G", ref_all_terms_G},
+    {"forward_dynamics", "qdd", ref_forward_dynamics_qdd},
+    {"com_kinematics", "p_c", ref_com_kinematics_p_c},
+    {"com_kinematics", "J_c1", ref_com_kinematics_J_c1},
+    {"com_kinematics", "J_c2", ref_com_kinematics_J_c2},
+    {"com_kinematics", "J_c3", ref_com_kinematics_J_c3},
+    {"tool_kinematics", "x_tool", ref_tool_kinematics_x_tool},
+    {"tool_kinematics", "J_tool", ref_tool_kinematics_J_tool},
+    {"tool_kinematics", "phi_tool", ref_tool_kinematics_phi_tool},
+    {"kinetic_energy", "T", ref_kinetic_energy_T},
+    {"potential_energy", "V", ref_potential_energy_V},
+    {"gravity_swing_from_rotation", "g_s", ref_gravity_swing_from_rotation_g_s},
+    {"gravity_swing_from_pitch_roll", "g_s", ref_gravity_swing_from_pitch_roll_g_s},
+    {"gravity_update", "G", ref_gravity_update_G},
+    {"gravity_update", "g_s", ref_gravity_update_g_s},
+  };
+  size_t i;
+  if (f->kind == API_IK) return aux == SLOPESIM_BRANCH_UP ? ref_inverse_kinematics_up_q : ref_inverse_kinematics_down_q;
+  for (i = 0; i < sizeof t / sizeof t[0]; ++i)
+    if (!strcmp(t[i].fn, f->name) && !strcmp(t[i].out, f->out_name[j])) return t[i].v;
+  fprintf(stderr, "test_api: no reference output %s.%s\n", f->name, f->out_name[j]);
+  abort();
+}
+
+
+/* One call's worth of inputs (copies, so tests may spoil them) and outputs. */
+typedef struct {
+  slopesim_real in_buf[API_MAX_IN][API_MAX_WIDTH];
+  slopesim_real out_buf[API_MAX_OUT][9];
+  const slopesim_real *in[API_MAX_IN];
+  slopesim_real *out[API_MAX_OUT];
+} call_args;
+
+#define SENTINEL ((slopesim_real)12345.0)
+
+static void args_from_case(const api_fn *f, int k, call_args *a) {
+  int i, e;
+  for (i = 0; i < f->n_in; ++i) {
+    const double *r = ref_input(f->in_name[i]) + (long)k * f->in_width[i];
+    for (e = 0; e < f->in_width[i]; ++e) a->in_buf[i][e] = (slopesim_real)r[e];
+    a->in[i] = a->in_buf[i];
+  }
+  for (i = 0; i < f->n_out; ++i) {
+    fill(a->out_buf[i], 9, SENTINEL);
+    a->out[i] = a->out_buf[i];
+  }
+}
+
+static int outputs_all_nan(const api_fn *f, const call_args *a) {
+  int j;
+  for (j = 0; j < f->n_out; ++j)
+    if (a->out[j] && !api_all_nan(a->out[j], f->out_width[j])) return 0;
+  return 1;
+}
+
+static int index_of_fn(const api_fn *f) { return (int)(f - api_table); }
+
+/* Call f and check the status against both the explicit expectation and the contract model of
+ * api_table.h (the fuzz test's oracle), so the two cannot drift apart. */
+static int call_checked(const api_fn *f, call_args *a, int aux) {
+  int st = f->call(a->in, a->out, aux);
+  unsigned allowed = api_allowed(f, a->in, a->out, aux);
+  CHECK(api_valid_status(st), "%s: status %d is not a slopesim_status", f->name, st);
+  CHECK(allowed & API_BIT(st), "%s: status %d not allowed by the contract model (mask %#x)", f->name, st, allowed);
+  return st;
+}
+
+/* Compare every output of a call for case k with the references. */
+static void check_outputs(const api_fn *f, const call_args *a, int k, int aux, const char *what) {
+  int j;
+  for (j = 0; j < f->n_out; ++j) {
+    double e;
+    if (!a->out[j]) continue;
+    const double *r = ref_output(f, j, aux) + (long)k * f->out_width[j];
+    double tol = RTOL;
+    /* the IK is ill-conditioned near the stretched/folded posture, dq ~ dx / |sin q2|: case 10
+     * has q2 = 5e-4 rad, where one ulp of difference in cos q2 (an FMA, another libm) moves q by
+     * ~1e-12; the tolerance grows accordingly */
+    if (f->kind == API_IK) tol = fmax(RTOL, 0.1 * RTOL / fmax(fabs(sin(r[1])), 1e-4));
+    e = rel_err(a->out[j], r, f->out_width[j]);
+    if (e > worst_err[index_of_fn(f)]) worst_err[index_of_fn(f)] = e;
+    CHECK(e <= tol, "%s %s case %d: %s relative error %.3g > %g", what, f->name, k, f->out_name[j], e, tol);
+  }
+}
+
+/* ================================================================ tests */
+static void test_meta(void) {
+  int codes[] = {SLOPESIM_OK, SLOPESIM_E_NULL, SLOPESIM_E_NONFINITE, SLOPESIM_E_PARAM,
+                 SLOPESIM_E_RESULT, SLOPESIM_E_UNREACHABLE, SLOPESIM_E_ARG};
+  int unknown[] = {-1, 7, 8, 100, INT_MAX, INT_MIN};
+  const char *u;
+  size_t i, j;
+  CHECK(slopesim_real_size() == (int)sizeof(slopesim_real), "slopesim_real_size() = %d", slopesim_real_size());
+  CHECK(slopesim_real_size() == 8, "double build: slopesim_real_size() = %d", slopesim_real_size());
+  CHECK(SLOPESIM_NQ == 3 && SLOPESIM_NP == 14, "sizes NQ %d NP %d", SLOPESIM_NQ, SLOPESIM_NP);
+  CHECK(SLOPESIM_P_M1 == 0 && SLOPESIM_P_C1 == 3 && SLOPESIM_P_L1 == 6 && SLOPESIM_P_I1 == 9 &&
+        SLOPESIM_P_BX == 12 && SLOPESIM_P_BZ == 13, "parameter layout");
+  CHECK(SLOPESIM_OK == 0, "SLOPESIM_OK is 0 (if (status) ... idiom)");
+  CHECK(strlen(SLOPESIM_DERIVE_SHA256) == 64, "SLOPESIM_DERIVE_SHA256 is a sha256");
+  for (i = 0; i < sizeof codes / sizeof codes[0]; ++i) {
+    const char *s = slopesim_status_string(codes[i]);
+    CHECK(s != NULL && strlen(s) > 0, "status_string(%d) non-empty", codes[i]);
+    CHECK((int)i == codes[i], "status codes are 0..6 in order");
+    for (j = 0; j < i; ++j)
+      CHECK(strcmp(s, slopesim_status_string(codes[j])) != 0, "status_string(%d) distinct", codes[i]);
+  }
+  CHECK(!strcmp(slopesim_status_string(SLOPESIM_OK), "success"), "status_string(OK)");
+  u = slopesim_status_string(-1);
+  CHECK(u != NULL, "status_string(-1) non-NULL");
+  for (i = 0; i < sizeof unknown / sizeof unknown[0]; ++i) {
+    const char *s = slopesim_status_string(unknown[i]);
+    CHECK(s != NULL && u != NULL && !strcmp(s, u), "status_string(%d) is the unknown-code text", unknown[i]);
+    for (j = 0; j < sizeof codes / sizeof codes[0]; ++j)
+      CHECK(s != NULL && strcmp(s, slopesim_status_string(codes[j])) != 0, "unknown %d differs from code %d",
+            unknown[i], codes[j]);
+  }
+}
+
+static void test_check_params(void) {
+  slopesim_real p[SLOPESIM_NP];
+  int k, e;
+  static const slopesim_real bad_pos[] = {0.0, -0.0, -1.0, -1e-300, -DBL_MAX};
+  for (k = 0; k < REF_N; ++k) {
+    for (e = 0; e < SLOPESIM_NP; ++e) p[e] = ref_in_p[k * SLOPESIM_NP + e];
+    CHECK_STATUS(slopesim_check_params(p), SLOPESIM_OK, "case %d", k);
+  }
+  CHECK_STATUS(slopesim_check_params(NULL), SLOPESIM_E_NULL, "NULL");
+  for (e = 0; e < SLOPESIM_NP; ++e) {
+    int v;
+    slopesim_real bad[3];
+    bad[0] = nan_v();
+    bad[1] = inf_v();
+    bad[2] = -inf_v();
+    for (v = 0; v < 3; ++v) {
+      memcpy(p, ref_in_p, sizeof p);
+      p[e] = bad[v];
+      CHECK_STATUS(slopesim_check_params(p), SLOPESIM_E_NONFINITE, "p[%d] = %g", e, (double)bad[v]);
+      p[SLOPESIM_P_M1] = -1;  /* non-finite wins over out of range */
+      if (e != SLOPESIM_P_M1)
+        CHECK_STATUS(slopesim_check_params(p), SLOPESIM_E_NONFINITE, "p[%d] = %g and m1 < 0", e, (double)bad[v]);
+    }
+  }
+  for (k = 0; k < 3; ++k) {
+    size_t v;
+    for (v = 0; v < sizeof bad_pos / sizeof bad_pos[0]; ++v) {
+      memcpy(p, ref_in_p, sizeof p);
+      p[SLOPESIM_P_M1 + k] = bad_pos[v];
+      CHECK_STATUS(slopesim_check_params(p), SLOPESIM_E_PARAM, "m%d = %g", k + 1, (double)bad_pos[v]);
+      memcpy(p, ref_in_p, sizeof p);
+      p[SLOPESIM_P_L1 + k] = bad_pos[v];
+      CHECK_STATUS(slopesim_check_params(p), SLOPESIM_E_PARAM, "L%d = %g", k + 1, (double)bad_pos[v]);
+    }
+    memcpy(p, ref_in_p, sizeof p);
+    p[SLOPESIM_P_I1 + k] = -1e-300;
+    CHECK_STATUS(slopesim_check_params(p), SLOPESIM_E_PARAM, "I%d < 0", k + 1);
+    p[SLOPESIM_P_I1 + k] = 0.0;
+    CHECK_STATUS(slopesim_check_params(p), SLOPESIM_OK, "I%d = 0 is valid", k + 1);
+    p[SLOPESIM_P_I1 + k] = -0.0;
+    CHECK_STATUS(slopesim_check_params(p), SLOPESIM_OK, "I%d = -0.0 is valid (>= 0)", k + 1);
+    /* positive subnormal mass and length are > 0: valid */
+    p[SLOPESIM_P_M1 + k] = 4.9406564584124654e-324;
+    p[SLOPESIM_P_L1 + k] = 4.9406564584124654e-324;
+    CHECK_STATUS(slopesim_check_params(p), SLOPESIM_OK, "subnormal m%d, L%d", k + 1, k + 1);
+  }
+  /* CoM distance and boom pivot are not range-checked: any finite value */
+  memcpy(p, ref_in_p, sizeof p);
+  p[SLOPESIM_P_C1] = -5;
+  p[SLOPESIM_P_C3] = 100;
+  p[SLOPESIM_P_BX] = -1e300;
+  p[SLOPESIM_P_BZ] = 1e300;
+  CHECK_STATUS(slopesim_check_params(p), SLOPESIM_OK, "c and b unconstrained");
+}
+
+/* Every one-state function on every reference case (IK: both branches). */
+static void test_reference_single(void) {
+  int f_i, k, aux;
+  for (f_i = 0; f_i < API_N_FN; ++f_i) {
+    const api_fn *f = &api_table[f_i];
+    for (aux = 0; aux < (f->kind == API_IK ? 2 : 1); ++aux) {
+      for (k = 0; k < REF_N; ++k) {
+        call_args a;
+        args_from_case(f, k, &a);
+        CHECK_STATUS(call_checked(f, &a, aux), SLOPESIM_OK, "%s case %d", f->name, k);
+        check_outputs(f, &a, k, aux, "one-state");
+      }
+    }
+  }
+}
+
+/* Every *_batch on all cases at once: natural strides, padded strides (the padding is NaN, so
+ * reading it would fail the sample), all-zero strides and a broadcast parameter vector. */
+#define BMAX (REF_N * (API_MAX_WIDTH + 3))
+static slopesim_real b_in[API_MAX_IN][BMAX];
+static slopesim_real b_out[API_MAX_OUT][REF_N * 9];
+
+static void batch_outputs_reset(const api_fn *f) {
+  int j;
+  for (j = 0; j < f->n_out; ++j) fill(b_out[j], REF_N * 9, SENTINEL);
+}
+
+static void check_batch_sample(const api_fn *f, slopesim_real *const *out, long s, int k, const char *what) {
+  call_args a;
+  int j;
+  for (j = 0; j < f->n_out; ++j) a.out[j] = out[j] + s * f->out_width[j];
+  check_outputs(f, &a, k, 0, what);
+}
+
+static void test_reference_batch(void) {
+  int f_i, i, k, pad;
+  for (f_i = 0; f_i < API_N_FN; ++f_i) {
+    const api_fn *f = &api_table[f_i];
+    const slopesim_real *in[API_MAX_IN];
+    slopesim_real *out[API_MAX_OUT];
+    long stride[API_MAX_IN];
+    int p_arg = -1;
+    if (!f->batch) continue;
+    for (i = 0; i < f->n_out; ++i) out[i] = b_out[i];
+    /* natural strides, and padded strides that differ between the inputs */
+    for (pad = 0; pad <= 1; ++pad) {
+      for (i = 0; i < f->n_in; ++i) {
+        int w = f->in_width[i], extra = pad ? 1 + (i % 3) : 0;
+        const double *r = ref_input(f->in_name[i]);
+        stride[i] = w + extra;
+        fill(b_in[i], BMAX, nan_v());
+        for (k = 0; k < REF_N; ++k) memcpy(b_in[i] + k * (w + extra), r + k * w, sizeof(double) * (size_t)w);
+        in[i] = b_in[i];
+        if (f->in_kind[i] == ARG_PARAMS) p_arg = i;
+      }
+      batch_outputs_reset(f);
+      CHECK_STATUS(f->batch(REF_N, in, stride, out), SLOPESIM_OK, "%s_batch pad %d", f->name, pad);
+      for (k = 0; k < REF_N; ++k) check_batch_sample(f, out, k, k, pad ? "batch (padded stride)" : "batch");
+    }
+    /* all strides 0: n copies of one case */
+    for (k = 0; k < REF_N; k += 13) {
+      for (i = 0; i < f->n_in; ++i) {
+        in[i] = ref_input(f->in_name[i]) + (long)k * f->in_width[i];
+        stride[i] = 0;
+      }
+      batch_outputs_reset(f);
+      CHECK_STATUS(f->batch(5, in, stride, out), SLOPESIM_OK, "%s_batch stride 0", f->name);
+      for (i = 0; i < 5; ++i) check_batch_sample(f, out, i, k, "batch (all strides 0)");
+    }
+    /* one parameter vector (E20) broadcast over the E20 cases, the other inputs per sample */
+    if (p_arg >= 0) {
+      for (i = 0; i < f->n_in; ++i) {
+        in[i] = ref_input(f->in_name[i]);
+        stride[i] = i == p_arg ? 0 : f->in_width[i];
+      }
+      batch_outputs_reset(f);
+      CHECK_STATUS(f->batch(REF_N_E20, in, stride, out), SLOPESIM_OK, "%s_batch p stride 0", f->name);
+      for (k = 0; k < REF_N_E20; ++k) check_batch_sample(f, out, k, k, "batch (p stride 0)");
+    }
+  }
+}
+
+/* n == 0, n < 0, negative strides, NULL pointers. */
+static void test_batch_arguments(void) {
+  int f_i, i, j;
+  for (f_i = 0; f_i < API_N_FN; ++f_i) {
+    const api_fn *f = &api_table[f_i];
+    const slopesim_real *in[API_MAX_IN];
+    slopesim_real *out[API_MAX_OUT];
+    long stride[API_MAX_IN];
+    if (!f->batch) continue;
+    for (i = 0; i < f->n_in; ++i) {
+      in[i] = ref_input(f->in_name[i]);
+      stride[i] = f->in_width[i];
+    }
+    for (j = 0; j < f->n_out; ++j) out[j] = b_out[j];
+
+    batch_outputs_reset(f);
+    CHECK(api_batch_precheck(f, 0, in, stride, out) == SLOPESIM_OK, "contract model: n = 0");
+    CHECK(api_batch_precheck(f, 2, in, stride, out) == -1, "contract model: n = 2");
+    CHECK_STATUS(f->batch(0, in, stride, out), SLOPESIM_OK, "%s_batch n = 0", f->name);
+    for (j = 0; j < f->n_out; ++j)
+      CHECK(b_out[j][0] == SENTINEL, "%s_batch n = 0 writes nothing", f->name);
+    {
+      const slopesim_real *nin[API_MAX_IN] = {NULL, NULL, NULL, NULL, NULL, NULL};
+      slopesim_real *nout[API_MAX_OUT] = {NULL, NULL, NULL, NULL};
+      CHECK_STATUS(f->batch(0, nin, stride, nout), SLOPESIM_OK, "%s_batch n = 0, NULL pointers", f->name);
+      CHECK_STATUS(f->batch(-1, nin, stride, nout), SLOPESIM_E_ARG, "%s_batch n = -1, NULL pointers", f->name);
+    }
+    CHECK_STATUS(f->batch(-1, in, stride, out), SLOPESIM_E_ARG, "%s_batch n = -1", f->name);
+    CHECK_STATUS(f->batch(LONG_MIN, in, stride, out), SLOPESIM_E_ARG, "%s_batch n = LONG_MIN", f->name);
+
+    for (i = 0; i < f->n_in; ++i) {
+      long keep = stride[i];
+      stride[i] = -1;
+      batch_outputs_reset(f);
+      CHECK(api_batch_precheck(f, 2, in, stride, out) == SLOPESIM_E_ARG, "contract model: stride < 0");
+      CHECK_STATUS(f->batch(2, in, stride, out), SLOPESIM_E_ARG, "%s_batch %s_stride = -1", f->name, f->in_name[i]);
+      for (j = 0; j < f->n_out; ++j)
+        CHECK(api_all_nan(b_out[j], 2 * f->out_width[j]),
+              "%s_batch negative stride: output %s not set to NaN", f->name, f->out_name[j]);
+      CHECK_STATUS(f->batch(0, in, stride, out), SLOPESIM_E_ARG, "%s_batch n = 0, %s_stride = -1", f->name,
+                   f->in_name[i]);
+      stride[i] = LONG_MIN;
+      CHECK_STATUS(f->batch(2, in, stride, out), SLOPESIM_E_ARG, "%s_batch %s_stride = LONG_MIN", f->name,
+                   f->in_name[i]);
+      stride[i] = keep;
+    }
+    for (i = 0; i < f->n_in; ++i) {
+      const slopesim_real *keep = in[i];
+      in[i] = NULL;
+      batch_outputs_reset(f);
+      CHECK(api_batch_precheck(f, 2, in, stride, out) == SLOPESIM_E_NULL, "contract model: NULL");
+      CHECK_STATUS(f->batch(2, in, stride, out), SLOPESIM_E_NULL, "%s_batch %s = NULL", f->name, f->in_name[i]);
+      for (j = 0; j < f->n_out; ++j)
+        CHECK(api_all_nan(b_out[j], 2 * f->out_width[j]),
+              "%s_batch %s = NULL: output %s not set to NaN", f->name, f->in_name[i], f->out_name[j]);
+      in[i] = keep;
+    }
+    for (j = 0; j < f->n_out; ++j) {
+      slopesim_real *keep = out[j];
+      int jj;
+      out[j] = NULL;
+      batch_outputs_reset(f);
+      CHECK_STATUS(f->batch(2, in, stride, out), SLOPESIM_E_NULL, "%s_batch %s = NULL", f->name, f->out_name[j]);
+      for (jj = 0; jj < f->n_out; ++jj)
+        if (jj != j)
+          CHECK(api_all_nan(b_out[jj], 2 * f->out_width[jj]),
+                "%s_batch %s = NULL: output %s not set to NaN", f->name, f->out_name[j], f->out_name[jj]);
+      out[j] = keep;
+    }
+  }
+}
+
+/* A failing sample gets NaN, the others are still right, and the first error is returned. */
+static void test_batch_failing_sample(void) {
+  int f_i, i, k, order;
+  const int n = 6;
+  for (f_i = 0; f_i < API_N_FN; ++f_i) {
+    const api_fn *f = &api_table[f_i];
+    const slopesim_real *in[API_MAX_IN];
+    slopesim_real *out[API_MAX_OUT];
+    long stride[API_MAX_IN];
+    int p_arg = -1, x_arg = -1;
+    if (!f->batch) continue;
+    for (order = 0; order < 2; ++order) {
+      int bad_first, bad_second, want;
+      for (i = 0; i < f->n_in; ++i) {
+        int w = f->in_width[i];
+        memcpy(b_in[i], ref_input(f->in_name[i]), sizeof(double) * (size_t)(w * n));
+        in[i] = b_in[i];
+        stride[i] = w;
+        if (f->in_kind[i] == ARG_PARAMS) p_arg = i;
+        else if (x_arg < 0) x_arg = i;
+      }
+      for (i = 0; i < f->n_out; ++i) out[i] = b_out[i];
+      /* sample 1 and sample 4 fail; with a parameter vector one of them by E_PARAM */
+      bad_first = 1;
+      bad_second = 4;
+      if (p_arg >= 0) {
+        int s_par = order ? bad_first : bad_second, s_nf = order ? bad_second : bad_first;
+        b_in[p_arg][s_par * SLOPESIM_NP + SLOPESIM_P_M2] = -1.0;
+        b_in[x_arg][s_nf * f->in_width[x_arg] + f->in_width[x_arg] - 1] = order ? -inf_v() : nan_v();
+        want = order ? SLOPESIM_E_PARAM : SLOPESIM_E_NONFINITE;
+      } else {
+        b_in[x_arg][bad_first * f->in_width[x_arg]] = order ? inf_v() : nan_v();
+        b_in[f->n_in - 1][bad_second * f->in_width[f->n_in - 1]] = nan_v();
+        want = SLOPESIM_E_NONFINITE;
+      }
+      batch_outputs_reset(f);
+      CHECK_STATUS(f->batch(n, in, stride, out), want, "%s_batch with failing samples (order %d)", f->name, order);
+      for (k = 0; k < n; ++k) {
+        if (k == bad_first || k == bad_second) {
+          int j;
+          for (j = 0; j < f->n_out; ++j)
+            CHECK(api_all_nan(out[j] + (long)k * f->out_width[j], f->out_width[j]),
+                  "%s_batch failing sample %d: %s not NaN", f->name, k, f->out_name[j]);
+        } else {
+          check_batch_sample(f, out, k, k, "batch (other samples)");
+        }
+      }
+    }
+  }
+}
+
+/* The one-state error contract, for every function and every argument. */
+static void test_error_contract(void) {
+  int f_i, i, j, e, v;
+  slopesim_real bad[3];
+  bad[0] = nan_v();
+  bad[1] = inf_v();
+  bad[2] = -inf_v();
+  for (f_i = 0; f_i < API_N_FN; ++f_i) {
+    const api_fn *f = &api_table[f_i];
+    int p_arg = -1, aux;
+    call_args a;
+    for (i = 0; i < f->n_in; ++i)
+      if (f->in_kind[i] == ARG_PARAMS) p_arg = i;
+    for (aux = 0; aux < (f->kind == API_IK ? 2 : 1); ++aux) {
+      /* NULL inputs (by-value scalars cannot be NULL) */
+      for (i = 0; i < f->n_in; ++i) {
+        if (f->in_kind[i] == ARG_SCALAR) continue;
+        args_from_case(f, 0, &a);
+        a.in[i] = NULL;
+        CHECK_STATUS(call_checked(f, &a, aux), SLOPESIM_E_NULL, "%s(%s = NULL)", f->name, f->in_name[i]);
+        CHECK(outputs_all_nan(f, &a), "%s(%s = NULL): outputs not NaN", f->name, f->in_name[i]);
+        /* NULL wins over a non-finite input elsewhere */
+        for (j = 0; j < f->n_in; ++j) {
+          if (j == i) continue;
+          args_from_case(f, 0, &a);
+          a.in[i] = NULL;
+          a.in_buf[j][0] = nan_v();
+          CHECK_STATUS(call_checked(f, &a, aux), SLOPESIM_E_NULL, "%s(%s = NULL, %s NaN)", f->name,
+                       f->in_name[i], f->in_name[j]);
+          CHECK(outputs_all_nan(f, &a), "%s(%s = NULL, %s NaN): outputs not NaN", f->name, f->in_name[i],
+                f->in_name[j]);
+        }
+      }
+      /* NULL outputs */
+      for (j = 0; j < f->n_out; ++j) {
+        args_from_case(f, 0, &a);
+        a.out[j] = NULL;
+        if (f->out_optional[j]) {
+          CHECK_STATUS(call_checked(f, &a, aux), SLOPESIM_OK, "%s(%s = NULL) (optional)", f->name, f->out_name[j]);
+          check_outputs(f, &a, 0, aux, "optional output NULL");
+        } else {
+          CHECK_STATUS(call_checked(f, &a, aux), SLOPESIM_E_NULL, "%s(%s = NULL)", f->name, f->out_name[j]);
+          CHECK(outputs_all_nan(f, &a), "%s(%s = NULL): other outputs not NaN", f->name, f->out_name[j]);
+        }
+      }
+      /* NaN, +inf, -inf in every element of every input, p included */
+      for (i = 0; i < f->n_in; ++i) {
+        for (e = 0; e < f->in_width[i]; ++e) {
+          for (v = 0; v < 3; ++v) {
+            args_from_case(f, 1, &a);
+            a.in_buf[i][e] = bad[v];
+            CHECK_STATUS(call_checked(f, &a, aux), SLOPESIM_E_NONFINITE, "%s(%s[%d] = %g)", f->name,
+                         f->in_name[i], e, (double)bad[v]);
+            CHECK(outputs_all_nan(f, &a), "%s(%s[%d] = %g): outputs not NaN", f->name, f->in_name[i], e,
+                  (double)bad[v]);
+            if (p_arg >= 0 && i != p_arg) {  /* non-finite wins over a bad parameter */
+              a.in_buf[p_arg][SLOPESIM_P_L2] = -1;
+              CHECK_STATUS(call_checked(f, &a, aux), SLOPESIM_E_NONFINITE, "%s(%s[%d] = %g, L2 < 0)", f->name,
+                           f->in_name[i], e, (double)bad[v]);
+            }
+          }
+        }
+      }
+      /* out-of-range parameters */
+      if (p_arg >= 0) {
+        static const struct { int idx; double val; } badp[] = {
+          {SLOPESIM_P_M1, 0.0}, {SLOPESIM_P_M2, -1.0}, {SLOPESIM_P_M3, -0.0}, {SLOPESIM_P_L1, 0.0},
+          {SLOPESIM_P_L2, -1e-300}, {SLOPESIM_P_L3, -2.0}, {SLOPESIM_P_I1, -1.0}, {SLOPESIM_P_I2, -1e-300},
+          {SLOPESIM_P_I3, -5e-324},
+        };
+        size_t b;
+        for (b = 0; b < sizeof badp / sizeof badp[0]; ++b) {
+          args_from_case(f, 2, &a);
+          a.in_buf[p_arg][badp[b].idx] = (slopesim_real)badp[b].val;
+          CHECK_STATUS(call_checked(f, &a, aux), SLOPESIM_E_PARAM, "%s(p[%d] = %g)", f->name, badp[b].idx,
+                       badp[b].val);
+          CHECK(outputs_all_nan(f, &a), "%s(p[%d] = %g): outputs not NaN", f->name, badp[b].idx, badp[b].val);
+        }
+        /* zero inertias are valid */
+        args_from_case(f, 2, &a);
+        a.in_buf[p_arg][SLOPESIM_P_I1] = a.in_buf[p_arg][SLOPESIM_P_I2] = a.in_buf[p_arg][SLOPESIM_P_I3] = 0;
+        CHECK_STATUS(call_checked(f, &a, aux), SLOPESIM_OK, "%s(I = 0)", f->name);
+      }
+    }
+  }
+}
+
+/* E_RESULT: overflow, and a singular inertia matrix in the forward dynamics. */
+static void test_result_errors(void) {
+  slopesim_real p[SLOPESIM_NP], q[3] = {0.3, -0.6, 0.2}, qd[3] = {0.1, 0.2, -0.3}, tau[3] = {0, 0, 0};
+  slopesim_real gs[3] = {-1e300, 0, -1e300}, G[3], D[9], h[3], qdd[3], T, V;
+  memcpy(p, ref_in_p, sizeof p);
+  p[SLOPESIM_P_M1] = p[SLOPESIM_P_M2] = p[SLOPESIM_P_M3] = 1e300;
+  CHECK_STATUS(slopesim_gravity_torque(q, p, gs, G), SLOPESIM_E_RESULT, "G overflow");
+  CHECK(api_all_nan(G, 3), "G overflow: NaN");
+  CHECK_STATUS(slopesim_potential_energy(q, p, gs, &V), SLOPESIM_E_RESULT, "V overflow");
+  CHECK(isnan(V), "V overflow: NaN");
+  p[SLOPESIM_P_L1] = p[SLOPESIM_P_L2] = p[SLOPESIM_P_L3] = 1e10;
+  p[SLOPESIM_P_C1] = p[SLOPESIM_P_C2] = p[SLOPESIM_P_C3] = 1e10;
+  CHECK_STATUS(slopesim_inertia_matrix(q, p, D), SLOPESIM_E_RESULT, "D overflow");
+  CHECK(api_all_nan(D, 9), "D overflow: NaN");
+  CHECK_STATUS(slopesim_all_terms(q, qd, p, gs, D, h, G), SLOPESIM_E_RESULT, "all_terms overflow");
+  CHECK(api_all_nan(D, 9) && api_all_nan(h, 3) && api_all_nan(G, 3), "all_terms overflow: NaN");
+  CHECK_STATUS(slopesim_kinetic_energy(q, qd, p, &T), SLOPESIM_E_RESULT, "T overflow");
+  /* tool link with its CoM on its joint and no inertia: D row/column 3 vanish, D is singular */
+  memcpy(p, ref_in_p, sizeof p);
+  p[SLOPESIM_P_C3] = 0;
+  p[SLOPESIM_P_I3] = 0;
+  gs[0] = 0;
+  gs[2] = -9.81;
+  CHECK_STATUS(slopesim_inertia_matrix(q, p, D), SLOPESIM_OK, "singular D itself is finite");
+  CHECK(D[8] == 0 && D[2] == 0 && D[5] == 0, "c3 = I3 = 0: D[:, 2] = 0 (%g %g %g)", D[2], D[5], D[8]);
+  CHECK_STATUS(slopesim_forward_dynamics(q, qd, tau, p, gs, qdd), SLOPESIM_E_RESULT, "singular D");
+  CHECK(api_all_nan(qdd, 3), "singular D: qdd NaN");
+  /* the gravity-only update passes E_RESULT on, g_s becomes NaN too */
+  memcpy(p, ref_in_p, sizeof p);
+  p[SLOPESIM_P_M1] = p[SLOPESIM_P_M2] = p[SLOPESIM_P_M3] = 1e300;
+  CHECK_STATUS(slopesim_gravity_update(q, p, 0.1, 0.1, 0, 1e300, G, gs), SLOPESIM_E_RESULT, "update overflow");
+  CHECK(api_all_nan(G, 3) && api_all_nan(gs, 3), "update overflow: G and g_s NaN");
+}
+
+/* ---------------------------------------------------------------- identities */
+static void matvec(const slopesim_real *M, const slopesim_real *x, slopesim_real *y) {
+  int i;
+  for (i = 0; i < 3; ++i) y[i] = M[i] * x[0] + M[3 + i] * x[1] + M[6 + i] * x[2];  /* column-major */
+}
+
+static double vmax3(const slopesim_real *a, const slopesim_real *b, const slopesim_real *c) {
+  double m = 0;
+  int i;
+  for (i = 0; i < 3; ++i) {
+    if (fabs(a[i]) > m) m = fabs(a[i]);
+    if (b && fabs(b[i]) > m) m = fabs(b[i]);
+    if (c && fabs(c[i]) > m) m = fabs(c[i]);
+  }
+  return m;
+}
+
+static void test_identities(void) {
+  int k, i, j;
+  for (k = 0; k < REF_N; ++k) {
+    const slopesim_real *q = ref_in_q + 3 * k, *qd = ref_in_qd + 3 * k, *tau = ref_in_tau + 3 * k;
+    const slopesim_real *p = ref_in_p + SLOPESIM_NP * k, *gs = ref_in_g_s + 3 * k;
+    slopesim_real zero[3] = {0, 0, 0}, D[9], h[3], h0[3], C[9], Cqd[3], G[3], qdd[3], Dq[3], T, V;
+    slopesim_real D2[9], h2[3], G2[3], gs2[3], G_2g[3], res[3], xt[2], Jt[6], phi, pc[9], J1[9], J2[9], J3[9];
+    double scale, dT;
+    CHECK_STATUS(slopesim_inertia_matrix(q, p, D), SLOPESIM_OK, "D case %d", k);
+    CHECK_STATUS(slopesim_coriolis_vector(q, qd, p, h), SLOPESIM_OK, "h case %d", k);
+    CHECK_STATUS(slopesim_coriolis_vector(q, zero, p, h0), SLOPESIM_OK, "h(q, 0) case %d", k);
+    CHECK_STATUS(slopesim_coriolis_matrix(q, qd, p, C), SLOPESIM_OK, "C case %d", k);
+    CHECK_STATUS(slopesim_gravity_torque(q, p, gs, G), SLOPESIM_OK, "G case %d", k);
+    CHECK_STATUS(slopesim_forward_dynamics(q, qd, tau, p, gs, qdd), SLOPESIM_OK, "qdd case %d", k);
+    CHECK_STATUS(slopesim_kinetic_energy(q, qd, p, &T), SLOPESIM_OK, "T case %d", k);
+    CHECK_STATUS(slopesim_all_terms(q, qd, p, gs, D2, h2, G2), SLOPESIM_OK, "all_terms case %d", k);
+    /* D symmetric positive definite (leading minors) */
+    for (i = 0; i < 3; ++i)
+      for (j = 0; j < i; ++j)
+        CHECK(fabs(D[3 * j + i] - D[3 * i + j]) <= 1e-14 * fabs(D[0]), "D symmetric case %d (%d,%d)", k, i, j);
+    {
+      double m1 = D[0], m2 = D[0] * D[4] - D[1] * D[3];
+      double m3 = D[0] * (D[4] * D[8] - D[7] * D[5]) - D[3] * (D[1] * D[8] - D[7] * D[2]) +
+                  D[6] * (D[1] * D[5] - D[4] * D[2]);
+      CHECK(m1 > 0 && m2 > 0 && m3 > 0, "D positive definite case %d (minors %g %g %g)", k, m1, m2, m3);
+    }
+    /* h(q, 0) = 0 exactly: every term is quadratic in qd */
+    CHECK(h0[0] == 0 && h0[1] == 0 && h0[2] == 0, "h(q, 0) = 0 case %d: %g %g %g", k, h0[0], h0[1], h0[2]);
+    /* C qd = h */
+    matvec(C, qd, Cqd);
+    scale = vmax3(h, NULL, NULL) + 1e-300;
+    for (i = 0; i < 3; ++i) CHECK(fabs(Cqd[i] - h[i]) <= 1e-12 * scale, "C qd = h case %d [%d]", k, i);
+    /* T = qd' D qd / 2 */
+    matvec(D, qd, Dq);
+    dT = 0.5 * (qd[0] * Dq[0] + qd[1] * Dq[1] + qd[2] * Dq[2]);
+    CHECK(fabs(dT - T) <= 1e-12 * fabs(T), "T = qd'D qd/2 case %d: %.17g vs %.17g", k, T, dT);
+    /* D qdd + h + G = tau */
+    matvec(D, qdd, res);
+    scale = vmax3(tau, h, G) + vmax3(res, NULL, NULL);
+    for (i = 0; i < 3; ++i)
+      CHECK(fabs(res[i] + h[i] + G[i] - tau[i]) <= 1e-11 * scale, "D qdd + h + G = tau case %d [%d]", k, i);
+    /* all_terms is the three separate terms (shared subexpressions: not bitwise) */
+    {
+      double eD = 0, eh = 0, eG = 0, sD = 0, sh = 0, sG = 0;
+      for (i = 0; i < 9; ++i) {
+        eD = fmax(eD, fabs(D[i] - D2[i]));
+        sD = fmax(sD, fabs(D[i]));
+      }
+      for (i = 0; i < 3; ++i) {
+        eh = fmax(eh, fabs(h[i] - h2[i]));
+        sh = fmax(sh, fabs(h[i]));
+        eG = fmax(eG, fabs(G[i] - G2[i]));
+        sG = fmax(sG, fabs(G[i]));
+      }
+      CHECK(eD <= 1e-13 * sD && eh <= 1e-13 * sh && eG <= 1e-13 * sG,
+            "all_terms == (D, h, G) case %d: %.3g %.3g %.3g", k, eD / sD, eh / sh, eG / sG);
+    }
+    /* G linear in g^S */
+    for (i = 0; i < 3; ++i) gs2[i] = 2 * gs[i];
+    CHECK_STATUS(slopesim_gravity_torque(q, p, gs2, G_2g), SLOPESIM_OK, "G(2 g_s) case %d", k);
+    for (i = 0; i < 3; ++i) CHECK(fabs(G_2g[i] - 2 * G[i]) <= 1e-13 * vmax3(G, NULL, NULL), "G linear case %d", k);
+    /* G = dV/dq, J_tool = dx_tool/dq, phi_tool = q1 + q2 + q3: central differences */
+    CHECK_STATUS(slopesim_tool_kinematics(q, p, xt, Jt, &phi), SLOPESIM_OK, "tool case %d", k);
+    CHECK(fabs(phi - (q[0] + q[1] + q[2])) <= 1e-14 * (fabs(q[0]) + fabs(q[1]) + fabs(q[2])),
+          "phi_tool = q1 + q2 + q3 case %d", k);
+    CHECK_STATUS(slopesim_com_kinematics(q, p, pc, J1, J2, J3), SLOPESIM_OK, "com case %d", k);
+    CHECK(J1[3] == 0 && J1[6] == 0 && J2[6] == 0, "CoM Jacobians: link k does not move with joints > k (%d)", k);
+    for (j = 0; j < 3; ++j) {
+      const double hstep = 1e-6;
+      slopesim_real qp[3], qm[3], Vp, Vm, xp[2], xm[2], Jd[6], ph;
+      memcpy(qp, q, sizeof qp);
+      memcpy(qm, q, sizeof qm);
+      qp[j] += hstep;
+      qm[j] -= hstep;
+      CHECK_STATUS(slopesim_potential_energy(qp, p, gs, &Vp), SLOPESIM_OK, "V+ case %d", k);
+      CHECK_STATUS(slopesim_potential_energy(qm, p, gs, &Vm), SLOPESIM_OK, "V- case %d", k);
+      CHECK(fabs((Vp - Vm) / (2 * hstep) - G[j]) <= 1e-6 * (vmax3(G, NULL, NULL) + 1),
+            "G = dV/dq case %d joint %d: %.9g vs %.9g", k, j, (Vp - Vm) / (2 * hstep), G[j]);
+      CHECK_STATUS(slopesim_tool_kinematics(qp, p, xp, Jd, &ph), SLOPESIM_OK, "x+ case %d", k);
+      CHECK_STATUS(slopesim_tool_kinematics(qm, p, xm, Jd, &ph), SLOPESIM_OK, "x- case %d", k);
+      for (i = 0; i < 2; ++i)
+        CHECK(fabs((xp[i] - xm[i]) / (2 * hstep) - Jt[2 * j + i]) <= 1e-7, "J_tool case %d (%d,%d)", k, i, j);
+    }
+    /* T and V are scalars consistent with the energy functions of the batch form: V(0 gravity) = 0 */
+    CHECK_STATUS(slopesim_potential_energy(q, p, zero, &V), SLOPESIM_OK, "V(g = 0) case %d", k);
+    CHECK(V == 0, "V(g_s = 0) = 0 case %d", k);
+  }
+}
+
+static void test_gravity(void) {
+  int k, i;
+  for (k = 0; k < REF_N; ++k) {
+    const slopesim_real *q = ref_in_q + 3 * k, *p = ref_in_p + SLOPESIM_NP * k;
+    slopesim_real pitch = ref_in_pitch[k], roll = ref_in_roll[k], swing = ref_in_swing[k], g = ref_in_g[k];
+    slopesim_real gs[3], gs_u[3], G[3], G_u[3], G_u2[3], R[9], gs_r[3];
+    double ca = cos(pitch), sa = sin(pitch), cr = cos(roll), sr = sin(roll), n2;
+    /* gravity_update == gravity_swing_from_pitch_roll, then gravity_torque (bitwise) */
+    CHECK_STATUS(slopesim_gravity_swing_from_pitch_roll(pitch, roll, swing, g, gs), SLOPESIM_OK, "g_s case %d", k);
+    CHECK_STATUS(slopesim_gravity_torque(q, p, gs, G), SLOPESIM_OK, "G case %d", k);
+    CHECK_STATUS(slopesim_gravity_update(q, p, pitch, roll, swing, g, G_u, gs_u), SLOPESIM_OK, "update case %d", k);
+    CHECK(same_or_both_nan(G, G_u, 3) && same_or_both_nan(gs, gs_u, 3), "update == swing + torque case %d", k);
+    CHECK_STATUS(slopesim_gravity_update(q, p, pitch, roll, swing, g, G_u2, NULL), SLOPESIM_OK, "update g_s NULL");
+    CHECK(same_or_both_nan(G, G_u2, 3), "update with g_s = NULL case %d", k);
+    /* |g_s| = g; R_B^W = R_y(-pitch) R_x(roll) gives the same g_s through the rotation form */
+    n2 = gs[0] * gs[0] + gs[1] * gs[1] + gs[2] * gs[2];
+    CHECK(fabs(sqrt(n2) - g) <= 1e-14 * g, "|g_s| = g case %d", k);
+    /* R_y(-a) = [[ca, 0, -sa], [0, 1, 0], [sa, 0, ca]], R_x(r) = [[1, 0, 0], [0, cr, -sr], [0, sr, cr]] */
+    R[0] = ca; R[3] = -sa * sr; R[6] = -sa * cr;
+    R[1] = 0;  R[4] = cr;       R[7] = -sr;
+    R[2] = sa; R[5] = ca * sr;  R[8] = ca * cr;
+    CHECK_STATUS(slopesim_gravity_swing_from_rotation(R, swing, g, gs_r), SLOPESIM_OK, "g_s(R) case %d", k);
+    for (i = 0; i < 3; ++i) CHECK(fabs(gs_r[i] - gs[i]) <= 1e-13 * g, "g_s(R(pitch, roll)) == g_s(pitch, roll) %d", k);
+  }
+  /* level ground: g_s = (0, 0, -g); nose up by pi/2 at swing 0: g_s = (-g, 0, 0) */
+  {
+    slopesim_real gs[3];
+    CHECK_STATUS(slopesim_gravity_swing_from_pitch_roll(0, 0, 0, 9.81, gs), SLOPESIM_OK, "level");
+    CHECK(gs[0] == 0 && gs[1] == 0 && gs[2] == -9.81, "level: g_s = (0, 0, -g)");
+    CHECK_STATUS(slopesim_gravity_swing_from_pitch_roll(PI / 2, 0, 0, 9.81, gs), SLOPESIM_OK, "pitch 90");
+    CHECK(fabs(gs[0] + 9.81) < 1e-14 && fabs(gs[1]) < 1e-14 && fabs(gs[2]) < 1e-14, "pitch 90 deg");
+  }
+  /* errors of gravity_update: g_s NaN too; precedence: NULL pointers before non-finite attitude */
+  {
+    const slopesim_real *q = ref_in_q, *p = ref_in_p;
+    slopesim_real G[3], gs[3], pb[SLOPESIM_NP];
+    fill(gs, 3, SENTINEL);
+    CHECK_STATUS(slopesim_gravity_update(q, p, nan_v(), 0, 0, 9.81, G, gs), SLOPESIM_E_NONFINITE, "pitch NaN");
+    CHECK(api_all_nan(G, 3) && api_all_nan(gs, 3), "pitch NaN: G, g_s NaN");
+    CHECK_STATUS(slopesim_gravity_update(NULL, p, 0, nan_v(), 0, 9.81, G, gs), SLOPESIM_E_NULL,
+                 "roll NaN, q NULL (pointers are checked first)");
+    CHECK(api_all_nan(G, 3) && api_all_nan(gs, 3), "q NULL: G, g_s NaN");
+    CHECK_STATUS(slopesim_gravity_update(q, p, 0, 0, 0, 9.81, NULL, gs), SLOPESIM_E_NULL, "G NULL");
+    CHECK(api_all_nan(gs, 3), "G NULL: g_s NaN");
+    CHECK_STATUS(slopesim_gravity_update(q, NULL, 0, 0, 0, 9.81, NULL, NULL), SLOPESIM_E_NULL, "all NULL");
+    memcpy(pb, p, sizeof pb);
+    pb[SLOPESIM_P_M3] = 0;
+    fill(gs, 3, SENTINEL);
+    CHECK_STATUS(slopesim_gravity_update(q, pb, 0, 0, 0, 9.81, G, gs), SLOPESIM_E_PARAM, "m3 = 0");
+    CHECK(api_all_nan(G, 3) && api_all_nan(gs, 3), "m3 = 0: G, g_s NaN");
+  }
+}
+
+static double wrap(double a) { return atan2(sin(a), cos(a)); }
+
+static void test_inverse_kinematics(void) {
+  int k, i;
+  for (k = 0; k < REF_N; ++k) {
+    const slopesim_real *q = ref_in_q + 3 * k, *p = ref_in_p + SLOPESIM_NP * k;
+    slopesim_real xt[2], Jt[6], phi, qi[3], xt2[2], phi2;
+    int branch;
+    CHECK_STATUS(slopesim_tool_kinematics(q, p, xt, Jt, &phi), SLOPESIM_OK, "FK case %d", k);
+    branch = sin(q[1]) <= 0 ? SLOPESIM_BRANCH_UP : SLOPESIM_BRANCH_DOWN;
+    CHECK_STATUS(slopesim_inverse_kinematics(xt, phi, p, branch, qi), SLOPESIM_OK, "IK(FK(q)) case %d", k);
+    /* IK(FK(q)) == q modulo 2 pi (the angles come back wrapped into (-pi, pi]) */
+    for (i = 0; i < 3; ++i)
+      CHECK(fabs(wrap(qi[i] - q[i])) <= 1e-7, "IK(FK(q)) == q case %d joint %d: %.17g vs %.17g", k, i, qi[i], q[i]);
+    for (i = 0; i < 3; ++i) CHECK(fabs(qi[i]) <= PI, "IK angles in [-pi, pi] case %d", k);
+    /* and FK(IK(x)) == x to working precision, even near the stretched singularity */
+    CHECK_STATUS(slopesim_tool_kinematics(qi, p, xt2, Jt, &phi2), SLOPESIM_OK, "FK(IK) case %d", k);
+    CHECK(fabs(xt2[0] - xt[0]) <= 1e-12 * (fabs(xt[0]) + fabs(xt[1])) &&
+          fabs(xt2[1] - xt[1]) <= 1e-12 * (fabs(xt[0]) + fabs(xt[1])), "FK(IK(x)) == x case %d", k);
+    CHECK(fabs(wrap(phi2 - phi)) <= 1e-13, "FK(IK(x)) tool angle case %d", k);
+    /* the two branches: q2 <= 0 and q2 >= 0 */
+    CHECK_STATUS(slopesim_inverse_kinematics(xt, phi, p, SLOPESIM_BRANCH_UP, qi), SLOPESIM_OK, "up %d", k);
+    CHECK(qi[1] <= 0, "branch UP: q2 <= 0 case %d", k);
+    CHECK_STATUS(slopesim_inverse_kinematics(xt, phi, p, SLOPESIM_BRANCH_DOWN, qi), SLOPESIM_OK, "down %d", k);
+    CHECK(qi[1] >= 0, "branch DOWN: q2 >= 0 case %d", k);
+  }
+  {
+    const slopesim_real *p = ref_in_p;  /* E20 */
+    slopesim_real L1 = p[SLOPESIM_P_L1], L2 = p[SLOPESIM_P_L2], L3 = p[SLOPESIM_P_L3];
+    slopesim_real bx = p[SLOPESIM_P_BX], bz = p[SLOPESIM_P_BZ], x[2], q[3], pb[SLOPESIM_NP];
+    static const int bad_branch[] = {-1, 2, 42, INT_MIN, INT_MAX};
+    size_t b;
+    /* out of reach: too far, and too near (wrist on the boom pivot, |L1 - L2| > 0) */
+    x[0] = 100;
+    x[1] = 0;
+    fill(q, 3, SENTINEL);
+    CHECK_STATUS(slopesim_inverse_kinematics(x, 0, p, SLOPESIM_BRANCH_UP, q), SLOPESIM_E_UNREACHABLE, "far");
+    CHECK(api_all_nan(q, 3), "unreachable: q NaN");
+    x[0] = bx + L3;
+    x[1] = bz;
+    fill(q, 3, SENTINEL);
+    CHECK_STATUS(slopesim_inverse_kinematics(x, 0, p, SLOPESIM_BRANCH_DOWN, q), SLOPESIM_E_UNREACHABLE, "near");
+    CHECK(api_all_nan(q, 3), "unreachable (near): q NaN");
+    x[0] = 1e300;
+    CHECK_STATUS(slopesim_inverse_kinematics(x, 0, p, SLOPESIM_BRANCH_UP, q), SLOPESIM_E_UNREACHABLE, "1e300 m");
+    /* just beyond the reach (1e-9 relative, far outside the 1e-12 tolerance on cos q2) */
+    x[0] = bx + (L1 + L2) * (1 + 1e-9) + L3;
+    x[1] = bz;
+    CHECK_STATUS(slopesim_inverse_kinematics(x, 0, p, SLOPESIM_BRANCH_UP, q), SLOPESIM_E_UNREACHABLE, "beyond");
+    x[0] = bx + (L1 - L2) * (1 - 1e-9) + L3;
+    CHECK_STATUS(slopesim_inverse_kinematics(x, 0, p, SLOPESIM_BRANCH_UP, q), SLOPESIM_E_UNREACHABLE, "inside");
+    x[0] = bx + (L1 + L2) * (1 + 1e-14) + L3;  /* within the tolerance: stretched */
+    CHECK_STATUS(slopesim_inverse_kinematics(x, 0, p, SLOPESIM_BRANCH_UP, q), SLOPESIM_OK, "stretched + 1e-14");
+    /* the reach boundary itself: fully stretched and fully folded are reachable */
+    x[0] = bx + L1 + L2 + L3;
+    x[1] = bz;
+    CHECK_STATUS(slopesim_inverse_kinematics(x, 0, p, SLOPESIM_BRANCH_UP, q), SLOPESIM_OK, "stretched");
+    CHECK(fabs(q[0]) < 1e-7 && fabs(q[1]) < 1e-7 && fabs(q[2]) < 1e-7, "stretched: q = 0 (%g %g %g)", q[0], q[1],
+          q[2]);
+    x[0] = bx + (L1 - L2) + L3;
+    CHECK_STATUS(slopesim_inverse_kinematics(x, 0, p, SLOPESIM_BRANCH_DOWN, q), SLOPESIM_OK, "folded");
+    CHECK(fabs(fabs(q[1]) - PI) < 1e-7, "folded: |q2| = pi (%g)", q[1]);
+    /* a bad branch: E_ARG, also when an input is NaN (the branch is checked first) */
+    x[0] = bx + 1.5;
+    x[1] = bz - 0.5;
+    for (b = 0; b < sizeof bad_branch / sizeof bad_branch[0]; ++b) {
+      fill(q, 3, SENTINEL);
+      CHECK_STATUS(slopesim_inverse_kinematics(x, 0, p, bad_branch[b], q), SLOPESIM_E_ARG, "branch %d", bad_branch[b]);
+      CHECK(api_all_nan(q, 3), "branch %d: q NaN", bad_branch[b]);
+      CHECK_STATUS(slopesim_inverse_kinematics(x, nan_v(), p, bad_branch[b], q), SLOPESIM_E_ARG, "branch, NaN");
+    }
+    CHECK_STATUS(slopesim_inverse_kinematics(x, 0, p, SLOPESIM_BRANCH_UP, NULL), SLOPESIM_E_NULL, "q NULL");
+    CHECK_STATUS(slopesim_inverse_kinematics(NULL, 0, p, 7, q), SLOPESIM_E_NULL, "x NULL, bad branch");
+    CHECK(api_all_nan(q, 3), "x NULL: q NaN");
+    /* parameters: E_PARAM, and non-finite target before a bad parameter */
+    memcpy(pb, p, sizeof pb);
+    pb[SLOPESIM_P_L2] = 0;
+    CHECK_STATUS(slopesim_inverse_kinematics(x, 0, pb, SLOPESIM_BRANCH_UP, q), SLOPESIM_E_PARAM, "L2 = 0");
+    CHECK(api_all_nan(q, 3), "L2 = 0: q NaN");
+    CHECK_STATUS(slopesim_inverse_kinematics(x, inf_v(), pb, SLOPESIM_BRANCH_UP, q), SLOPESIM_E_NONFINITE,
+                 "phi inf, L2 = 0");
+    /* the IK checks masses and inertias too, although it does not use them */
+    memcpy(pb, p, sizeof pb);
+    pb[SLOPESIM_P_M1] = -1;
+    CHECK_STATUS(slopesim_inverse_kinematics(x, 0, pb, SLOPESIM_BRANCH_UP, q), SLOPESIM_E_PARAM, "m1 < 0");
+  }
+}
+
+/* No hidden state: interleaved calls give bitwise the same results. */
+static void test_stateless(void) {
+  slopesim_real a1[3], a2[3], b[3];
+  const slopesim_real *q0 = ref_in_q, *q1 = ref_in_q + 3, *qd = ref_in_qd, *tau = ref_in_tau, *gs = ref_in_g_s;
+  CHECK_STATUS(slopesim_forward_dynamics(q0, qd, tau, ref_in_p, gs, a1), SLOPESIM_OK, "fd 1");
+  CHECK_STATUS(slopesim_forward_dynamics(q1, qd + 3, tau + 3, ref_in_p + 14, gs + 3, b), SLOPESIM_OK, "fd 2");
+  CHECK_STATUS(slopesim_forward_dynamics(q0, qd, tau, ref_in_p, gs, a2), SLOPESIM_OK, "fd 3");
+  CHECK(same_or_both_nan(a1, a2, 3), "forward_dynamics is stateless");
+}
+
+/* ================================================================ main */
+static const struct { const char *name; void (*fn)(void); } tests[] = {
+  {"meta", test_meta},
+  {"check_params", test_check_params},
+  {"reference_single", test_reference_single},
+  {"reference_batch", test_reference_batch},
+  {"batch_arguments", test_batch_arguments},
+  {"batch_failing_sample", test_batch_failing_sample},
+  {"error_contract", test_error_contract},
+  {"result_errors", test_result_errors},
+  {"identities", test_identities},
+  {"gravity", test_gravity},
+  {"inverse_kinematics", test_inverse_kinematics},
+  {"stateless", test_stateless},
+};
+
+int main(int argc, char **argv) {
+  const char *filter = NULL;
+  size_t t;
+  int a, n_run = 0, n_tests_failed = 0;
+  for (a = 1; a < argc; ++a) {
+    if (!strcmp(argv[a], "-v")) verbose = 1;
+    else filter = argv[a];
+  }
+  for (t = 0; t < sizeof tests / sizeof tests[0]; ++t) {
+    int before = n_failed, checks = n_checks;
+    if (filter && !strstr(tests[t].name, filter)) continue;
+    test_name = tests[t].name;
+    test_failed_checks = 0;
+    tests[t].fn();
+    ++n_run;
+    if (n_failed > before) ++n_tests_failed;
+    printf("%-4s %-22s %6d checks\n", n_failed > before ? "FAIL" : "ok", tests[t].name, n_checks - checks);
+  }
+  if (verbose) {
+    int f_i;
+    printf("largest relative error against the references (tolerance %g):\n", RTOL);
+    for (f_i = 0; f_i < API_N_FN; ++f_i) printf("  %-30s %.3g\n", api_table[f_i].name, worst_err[f_i]);
+  }
+  printf("test_api: %d tests, %d checks, %d failed (%d tests), %d xfail (known deviations%s), %d xpass\n", n_run,
+         n_checks, n_failed, n_tests_failed, n_xfail, verbose ? "" : "; -v lists them", n_xpass);
+  return n_failed ? 1 : 0;
+}

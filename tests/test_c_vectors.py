@@ -1,0 +1,76 @@
+"""The C unit tests' reference vectors are current, and the C unit tests pass.
+
+tests/c/reference_vectors.h is committed (so `make c-test` needs no Python);
+it must be byte-identical to what tests/c/export_vectors.py writes from the
+current generated/ code.  If gcc (or cc) is present, tests/c/test_api.c is
+also compiled (the strict flags of `make c-test`, no sanitizers) and run, so
+the pytest suite covers the C API too.  The full C suite (sanitizers, fuzz,
+float accuracy, valgrind) is `make c-test`.
+"""
+
+import difflib
+import os
+import re
+import shutil
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+
+ROOT = Path(__file__).resolve().parent.parent
+C_DIR = ROOT / "tests" / "c"
+HEADER = C_DIR / "reference_vectors.h"
+CSTRICT = ["-std=c99", "-Wall", "-Wextra", "-Werror", "-pedantic"]
+
+
+def test_reference_vectors_are_current(tmp_path):
+    out = tmp_path / "reference_vectors.h"
+    subprocess.run([sys.executable, str(C_DIR / "export_vectors.py"), "--out", str(out)],
+                   check=True, cwd=ROOT, capture_output=True, text=True)
+    new, old = out.read_bytes(), HEADER.read_bytes()
+    if new != old:
+        diff = "".join(list(difflib.unified_diff(
+            old.decode().splitlines(keepends=True), new.decode().splitlines(keepends=True),
+            "tests/c/reference_vectors.h (committed)", "export_vectors.py (now)", n=1))[:40])
+        pytest.fail("tests/c/reference_vectors.h is stale: run "
+                    "`.venv/bin/python tests/c/export_vectors.py` and commit it "
+                    f"(largest relative change of a number: {_max_rel_change(old, new):.3g}; "
+                    "~1e-16 would mean a different libm, not a stale file)\n" + diff)
+
+
+def _max_rel_change(old, new):
+    num = re.compile(rb"-?\d+(?:\.\d*)?(?:e[-+]\d+)?")
+    a, b = num.findall(old), num.findall(new)
+    if len(a) != len(b):
+        return float("inf")
+    return max((abs(float(x) - float(y)) / max(abs(float(y)), 1e-300) for x, y in zip(a, b)), default=0.0)
+
+
+def test_reference_vectors_are_deterministic(tmp_path):
+    outs = []
+    for k in range(2):
+        out = tmp_path / f"v{k}.h"
+        subprocess.run([sys.executable, str(C_DIR / "export_vectors.py"), "--out", str(out)],
+                       check=True, cwd=ROOT, capture_output=True,
+                       env={**os.environ, "PYTHONHASHSEED": str(k)})
+        outs.append(out.read_bytes())
+    assert outs[0] == outs[1]
+
+
+def _compiler():
+    return os.environ.get("CC") if os.environ.get("CC") and shutil.which(os.environ["CC"]) else \
+        shutil.which("gcc") or shutil.which("cc")
+
+
+@pytest.mark.skipif(_compiler() is None, reason="no C compiler (gcc or cc)")
+def test_c_api_unit_tests(tmp_path):
+    exe = tmp_path / "test_api"
+    cmd = [_compiler(), *CSTRICT, "-O1", "-I", str(ROOT / "generated"), "-I", str(C_DIR),
+           str(C_DIR / "test_api.c"), str(ROOT / "generated" / "slopesim_arm.c"),
+           str(ROOT / "generated" / "slopesim.c"), "-lm", "-o", str(exe)]
+    build = subprocess.run(cmd, capture_output=True, text=True)
+    assert build.returncode == 0, f"compiling tests/c/test_api.c failed:\n{build.stderr}"
+    run = subprocess.run([str(exe)], capture_output=True, text=True, timeout=120)
+    assert run.returncode == 0, f"tests/c/test_api.c failed:\n{run.stdout}\n{run.stderr}"
+    assert " 0 failed" in run.stdout.splitlines()[-1]
