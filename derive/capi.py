@@ -351,28 +351,7 @@ def _batch_body(f):
     return b
 
 
-_C_HANDWRITTEN = r"""int slopesim_gravity_update(const slopesim_real q[SLOPESIM_NQ], const slopesim_real p[SLOPESIM_NP],
-                            slopesim_real pitch, slopesim_real roll, slopesim_real swing,
-                            slopesim_real g, slopesim_real G[SLOPESIM_NQ], slopesim_real g_s[3]) {
-  slopesim_real gs_local[3];
-  slopesim_real *gs = g_s ? g_s : gs_local;
-  int st;
-  if (!q || !p || !G) {  /* pointers first, as in every other function */
-    ss_nan(G, SLOPESIM_NQ);
-    ss_nan(g_s, 3);
-    return SLOPESIM_E_NULL;
-  }
-  st = slopesim_gravity_swing_from_pitch_roll(pitch, roll, swing, g, gs);
-  if (st) {
-    ss_nan(G, SLOPESIM_NQ);
-    return st;
-  }
-  st = slopesim_gravity_torque(q, p, gs, G);
-  if (st) ss_nan(g_s, 3);
-  return st;
-}
-
-/* Wrap an angle into (-pi, pi], as slopesim/ik.py does (atan2 of its sin and cos). */
+_C_HANDWRITTEN = r"""/* Wrap an angle into (-pi, pi], as slopesim/ik.py does (atan2 of its sin and cos). */
 static slopesim_real ss_wrap(slopesim_real a) {
   return (slopesim_real)atan2(sin(a), cos(a));
 }
@@ -425,11 +404,62 @@ int slopesim_inverse_kinematics(const slopesim_real x_tool[2], slopesim_real phi
 """
 
 
+def _gravity_update_body(f_gs, f_g):
+    """g^S from pitch/roll, then G: both kernels called directly, every input checked once."""
+    sz = lambda attr: max(getattr(f_gs, attr)(), getattr(f_g, attr)(), 1)  # noqa: E731
+    return f"""int slopesim_gravity_update(const slopesim_real q[SLOPESIM_NQ], const slopesim_real p[SLOPESIM_NP],
+                            slopesim_real pitch, slopesim_real roll, slopesim_real swing,
+                            slopesim_real g, slopesim_real G[SLOPESIM_NQ], slopesim_real g_s[3]) {{
+  const casadi_real *arg[{sz("sz_arg")}];
+  casadi_real *res[{sz("sz_res")}];
+  casadi_int iw[{sz("sz_iw")}];
+  casadi_real w[{sz("sz_w")}];
+  slopesim_real gs_local[3];
+  slopesim_real *gs = g_s ? g_s : gs_local;
+  int st = SLOPESIM_OK;
+  if (!q || !p || !G) {{
+    ss_nan(G, SLOPESIM_NQ);
+    ss_nan(g_s, 3);
+    return SLOPESIM_E_NULL;
+  }}
+  if (ss_zero(q, 3) + ss_zero(p, 14) + (pitch * 0 + roll * 0) + (swing * 0 + g * 0) != 0)
+    st = SLOPESIM_E_NONFINITE;
+  else if (!ss_ranges_ok(p)) st = SLOPESIM_E_PARAM;
+  else {{
+    arg[0] = &pitch;
+    arg[1] = &roll;
+    arg[2] = &swing;
+    arg[3] = &g;
+    res[0] = gs;
+    if ({f_gs.name()}(arg, res, iw, w, 0)) st = SLOPESIM_E_RESULT;
+    else {{
+      arg[0] = q;
+      arg[1] = p;
+      arg[2] = gs;
+      res[0] = G;
+      if ({f_g.name()}(arg, res, iw, w, 0)) st = SLOPESIM_E_RESULT;
+      else if (ss_zero(gs, 3) + ss_zero(G, 3) != 0) st = SLOPESIM_E_RESULT;
+    }}
+  }}
+  if (st) {{
+    ss_nan(G, SLOPESIM_NQ);
+    ss_nan(g_s, 3);
+  }}
+  return st;
+}}
+
+"""
+
+
 def api_sources(specs, derive_hash):
     """(slopesim.h, slopesim.c) text for the generated function specs."""
     c = [_C_PRELUDE + _status_switch() + _C_COMMON]
+    by_name = {}
     for s in specs:
+        by_name[s.function.name()] = s.function
         c.extend(_one_body(s.function))
         c.extend(_batch_body(s.function))
+    c.append(_gravity_update_body(by_name[CG_PREFIX + "gravity_swing_from_pitch_roll"],
+                                  by_name[CG_PREFIX + "gravity_torque"]))
     c.append(_C_HANDWRITTEN)
     return _header(specs, derive_hash), "\n".join(c)

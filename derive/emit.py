@@ -273,6 +273,28 @@ def _silence_unused(c_src):
     return _FN_DEF.sub(fix, c_src)
 
 
+_ARG_READ = re.compile(r"arg\[(\d+)\]\? arg\[\1\]\[(\d+)\] : 0")
+_RES_GUARD = re.compile(r"if \(res\[(\d+)\]!=0\) (res\[\1\]\[\d+\]=)")
+
+
+def _strip_null_tests(c_src):
+    """Drop CasADi's per-element NULL tests on ``arg``/``res`` in the kernels.
+
+    CasADi lets a caller pass NULL for an input (read as zeros) or an output
+    (skipped) and tests every element for it.  Those branches cost a trig
+    fusion (GCC no longer merges one sin/cos pair into ``sincos``) and ~10 %
+    of the run time; the public API (``slopesim.c``) always passes every
+    pointer, so the ``slopesim_cg_*`` kernels require them (slopesim_layout.h).
+    """
+    out, n_arg = _ARG_READ.subn(r"arg[\1][\2]", c_src)
+    out, n_res = _RES_GUARD.subn(r"\2", out)
+    if n_arg == 0 or n_res == 0:
+        raise RuntimeError("CasADi output changed: no arg/res NULL tests found to strip")
+    if re.search(r"arg\[\d+\]\?|res\[\d+\]!=0", out):
+        raise RuntimeError("CasADi output changed: unrecognised arg/res NULL test left")
+    return out
+
+
 def _write_atomic(path, text):
     path = Path(path)
     tmp = path.with_name(path.name + ".tmp")
@@ -290,6 +312,8 @@ def _layout_header(specs):
         " * and declared in slopesim_arm.h. Arrays are casadi_real (double unless",
         " * built for float), matrices column-major. Units: SI, angles in radians.",
         " * Conventions: docs/MODEL.md and docs/EMBEDDING.md.",
+        " * Unlike CasADi's convention, the slopesim_cg_* kernels need every arg[i]",
+        " * and res[i] pointer non-NULL (the per-element NULL tests are stripped).",
         " */",
         "#ifndef SLOPESIM_LAYOUT_H",
         "#define SLOPESIM_LAYOUT_H",
@@ -341,7 +365,7 @@ def emit(outdir):
     for s in specs:
         cg.add(s.function)
         s.function.save(str(outdir / "casadi" / f"{s.function.name()}.casadi"))
-    c_code = _silence_unused(cg.dump())
+    c_code = _strip_null_tests(_silence_unused(cg.dump()))
     _write_atomic(outdir / f"{CG_NAME}.c", c_code)
     # The header of the same generator: regenerate to a scratch dir, copy in.
     tmpdir = outdir / ".cg_tmp"

@@ -642,23 +642,44 @@ int slopesim_gravity_swing_from_pitch_roll_batch(long n, const slopesim_real *pi
 int slopesim_gravity_update(const slopesim_real q[SLOPESIM_NQ], const slopesim_real p[SLOPESIM_NP],
                             slopesim_real pitch, slopesim_real roll, slopesim_real swing,
                             slopesim_real g, slopesim_real G[SLOPESIM_NQ], slopesim_real g_s[3]) {
+  const casadi_real *arg[4];
+  casadi_real *res[1];
+  casadi_int iw[1];
+  casadi_real w[13];
   slopesim_real gs_local[3];
   slopesim_real *gs = g_s ? g_s : gs_local;
-  int st;
-  if (!q || !p || !G) {  /* pointers first, as in every other function */
+  int st = SLOPESIM_OK;
+  if (!q || !p || !G) {
     ss_nan(G, SLOPESIM_NQ);
     ss_nan(g_s, 3);
     return SLOPESIM_E_NULL;
   }
-  st = slopesim_gravity_swing_from_pitch_roll(pitch, roll, swing, g, gs);
+  if (ss_zero(q, 3) + ss_zero(p, 14) + (pitch * 0 + roll * 0) + (swing * 0 + g * 0) != 0)
+    st = SLOPESIM_E_NONFINITE;
+  else if (!ss_ranges_ok(p)) st = SLOPESIM_E_PARAM;
+  else {
+    arg[0] = &pitch;
+    arg[1] = &roll;
+    arg[2] = &swing;
+    arg[3] = &g;
+    res[0] = gs;
+    if (slopesim_cg_gravity_swing_from_pitch_roll(arg, res, iw, w, 0)) st = SLOPESIM_E_RESULT;
+    else {
+      arg[0] = q;
+      arg[1] = p;
+      arg[2] = gs;
+      res[0] = G;
+      if (slopesim_cg_gravity_torque(arg, res, iw, w, 0)) st = SLOPESIM_E_RESULT;
+      else if (ss_zero(gs, 3) + ss_zero(G, 3) != 0) st = SLOPESIM_E_RESULT;
+    }
+  }
   if (st) {
     ss_nan(G, SLOPESIM_NQ);
-    return st;
+    ss_nan(g_s, 3);
   }
-  st = slopesim_gravity_torque(q, p, gs, G);
-  if (st) ss_nan(g_s, 3);
   return st;
 }
+
 
 /* Wrap an angle into (-pi, pi], as slopesim/ik.py does (atan2 of its sin and cos). */
 static slopesim_real ss_wrap(slopesim_real a) {

@@ -46,7 +46,7 @@ extern "C" {
 typedef SLOPESIM_REAL slopesim_real;
 
 /* sha256 of the derive/ sources this code was generated from. */
-#define SLOPESIM_DERIVE_SHA256 "73dc60091eb6e29e9afdbc88ff5ea2e386e02c00a6b8df4731bbebe877ca9225"
+#define SLOPESIM_DERIVE_SHA256 "82b3ae0ce645923336f1c203cd1e4614f905ee668db3539dbfb8689f89ee5642"
 
 /* Return codes of every slopesim_* function. */
 enum slopesim_status {

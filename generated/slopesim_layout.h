@@ -6,6 +6,8 @@
  * and declared in slopesim_arm.h. Arrays are casadi_real (double unless
  * built for float), matrices column-major. Units: SI, angles in radians.
  * Conventions: docs/MODEL.md and docs/EMBEDDING.md.
+ * Unlike CasADi's convention, the slopesim_cg_* kernels need every arg[i]
+ * and res[i] pointer non-NULL (the per-element NULL tests are stripped).
  */
 #ifndef SLOPESIM_LAYOUT_H
 #define SLOPESIM_LAYOUT_H
