@@ -49,7 +49,9 @@ c-check:
 	@mkdir -p build/c-check
 	$(CC) $(CSTRICT) -O2 -c generated/slopesim_arm.c -o build/c-check/slopesim_arm.o
 	$(CC) $(CSTRICT) -O2 -c generated/slopesim.c -o build/c-check/slopesim.o
-	@echo "c-check: generated C compiles cleanly with $(CSTRICT)"
+	$(CC) $(CSTRICT) -O2 -Igenerated -c slopesim/csrc/ctc_sim.c -o build/c-check/ctc_sim.o
+	$(CC) $(CSTRICT) -O2 -Igenerated -c slopesim/csrc/mc_kernels.c -o build/c-check/mc_kernels.o
+	@echo "c-check: generated C and slopesim/csrc compile cleanly with $(CSTRICT)"
 
 # ---------------------------------------------------------------- C library
 # Only a C compiler and make: no Python.  CC/CFLAGS override for cross builds;

@@ -88,6 +88,20 @@ row by row.  Hence:
 The CasADi and C backends agree to rounding, not bit-for-bit; use one
 backend for reproducible numbers (``'c'`` is the fast one).
 
+Speed
+-----
+On the ``'c'`` backend the per-sample work (three gravity torques, one tool
+point, the world-frame points, the seven metrics) runs in one pass of the C
+kernel ``slopesim_mc_evaluate`` (``slopesim/csrc/mc_kernels.c``,
+``engine='c'``); it mirrors the NumPy reference path (``engine='numpy'``, used
+for the CasADi backend) operation for operation and gives bit-identical
+results (tested).  ``monte_carlo(arm, q, n=10**6, n_boot=0)`` -- sampling, all
+metrics and their p95 / max / mean -- takes about 0.5 s on the 2-core test
+machine (target <= 1 s).  The bootstrap is not part of that figure: it costs
+``n_boot * n`` bounded random integers plus their order statistics (about
+5 ns per integer, e.g. ~1 s for ``n_boot = 200`` at ``n = 10**6``), so at
+``n = 10**6`` use ``n_boot = 0`` or a few hundred resamples.
+
 Example
 -------
 >>> import numpy as np
@@ -309,6 +323,24 @@ def sample_priors(arm, n=1000, seed=42, *, mass_rel=0.05, com_rel=0.05, payload_
 
 
 # ---------------------------------------------------------------------- statistics
+_ORDER_STATS = []
+
+
+def _order_stats_library():
+    """The compiled kernels for the bootstrap's order statistics, or None without a C compiler.
+
+    Either way the bootstrap gives the same numbers (the k-th smallest of a set of
+    integers is unique); the kernel only makes it faster than ``numpy.partition``.
+    """
+    if not _ORDER_STATS:
+        try:
+            from .cbuild import sim_library
+            _ORDER_STATS.append(sim_library())
+        except (RuntimeError, OSError):
+            _ORDER_STATS.append(None)
+    return _ORDER_STATS[0]
+
+
 def _lerp(a, b, t):
     """numpy.percentile's 'linear' interpolation, written the same way (same rounding)."""
     diff = b - a
@@ -349,10 +381,13 @@ def bootstrap_percentile(x, percentile=95.0, n_boot=2000, seed=42, ci_level=0.95
     Each column is sorted once.  A resample is drawn as ``n`` positions in
     the sorted column, uniformly with replacement, so its order statistic
     ``k`` is the sorted column at the ``k``-th smallest drawn position; one
-    ``numpy.partition`` of the integer positions per chunk of resamples
-    serves every column.  (The columns' resamples therefore share positions
-    in sort order, not sample identities: each column's bootstrap is exact,
-    joint statements across columns are not intended.)  The result equals
+    selection of the integer positions per resample serves every column
+    (by counting in the compiled kernel ``slopesim_order_stats_i32`` of
+    ``slopesim/csrc/mc_kernels.c`` when a C compiler is available, else
+    ``numpy.partition``; both give the same integers).  (The columns'
+    resamples therefore share positions in sort order, not sample
+    identities: each column's bootstrap is exact, joint statements across
+    columns are not intended.)  The result equals
     ``numpy.percentile(x[idx], percentile)`` of an ordinary resample ``idx``
     and uses the same 'linear' interpolation.  Resamples are generated in
     chunks of at most 2**22 indices (memory bound for large ``n``); the
@@ -377,10 +412,22 @@ def bootstrap_percentile(x, percentile=95.0, n_boot=2000, seed=42, ci_level=0.95
     chunk = max(1, _BOOT_CHUNK_ELEMENTS // n)
     kth = (k0,) if k1 == k0 else (k0, k1)
     boot = np.empty((n_boot, xs.shape[1]))
+    lib = _order_stats_library() if dtype is np.int32 else None
+    if lib is not None:
+        work = np.empty(lib.slopesim_order_stats_work(n), dtype=np.int32)
+        lo, hi = np.empty(chunk, dtype=np.int32), np.empty(chunk, dtype=np.int32)
     for start in range(0, n_boot, chunk):
         b = min(chunk, n_boot - start)
-        pos = np.partition(rng.integers(0, n, size=(b, n), dtype=dtype), kth, axis=1)
-        boot[start:start + b] = _lerp(xs[pos[:, k0]], xs[pos[:, k1]], t)
+        pos = rng.integers(0, n, size=(b, n), dtype=dtype)
+        if lib is not None:   # the same two order statistics, by counting in C
+            status = lib.slopesim_order_stats_i32(b, n, pos, k0, k1, lo, hi, work, work.size)
+            if status:
+                raise RuntimeError(f"bootstrap order statistics: C status {status}")
+            i0, i1 = lo[:b], hi[:b]
+        else:
+            pos = np.partition(pos, kth, axis=1)
+            i0, i1 = pos[:, k0], pos[:, k1]
+        boot[start:start + b] = _lerp(xs[i0], xs[i1], t)
 
     alpha = 100.0 * (1.0 - ci_level) / 2.0
     lo, hi = np.percentile(boot, [alpha, 100.0 - alpha], axis=0)
@@ -398,9 +445,87 @@ def _world_points(R, tool_xz, origin_xz):
     return np.einsum("nij,nj->ni", R, v)
 
 
+def _zero_norm_error():
+    return ValueError("q: ||G_true|| = 0 for some sample at this posture; the relative "
+                      "torque error is undefined")
+
+
+def _evaluate_numpy(arm, q, P, pitch, roll, g_all):
+    """Per-sample metrics with batched model calls and NumPy (any backend): the reference.
+
+    Row 0 of ``pitch``, ``roll``, ``g_all`` is the model, rows 1..n the samples of ``P``.
+    Returns X (n, len(METRICS)), G_true (n, 3), G_model (3,), world_true (n, 3),
+    world_model (3,).
+    """
+    n = P.shape[0]
+    p0 = np.asarray(arm.p, dtype=float)
+    g_model = np.broadcast_to(g_all[:1], (n, 3))
+    # One batched call: model | true | mechanical only | attitude only.  Model and
+    # samples go through the same code path, so identical inputs give identical bits.
+    P_all = np.concatenate([p0[None, :], P, P, np.broadcast_to(p0, (n, p0.size))])
+    g_stack = np.concatenate([g_all, g_model, g_all[1:]])
+    G = arm.gravity_torque(q, g_stack, P_all)
+    G_model, G_true, G_mech, G_att = G[0], G[1:n + 1], G[n + 1:2 * n + 1], G[2 * n + 1:]
+
+    def rel_pct(G_t):
+        norm = np.linalg.norm(G_t, axis=1)
+        if np.any(norm == 0.0):
+            raise _zero_norm_error()
+        return 100.0 * np.linalg.norm(G_t - G_model, axis=1) / norm
+
+    metrics = {"torque_pct": rel_pct(G_true), "torque_mech_only_pct": rel_pct(G_mech),
+               "torque_att_only_pct": rel_pct(G_att)}
+
+    # Tool point: one batched call (model row first), one batch of rotations.
+    P_tip = np.concatenate([p0[None, :], P])
+    tool = arm.tool_point(q, P_tip)                                    # (n+1, 2)
+    R = rotation_from_pitch_roll(pitch, roll)                          # (n+1, 3, 3)
+    origins = {"swing_origin": np.zeros_like(tool),
+               "boom_pivot": P_tip[:, [_IDX["bx"], _IDX["bz"]]]}
+    world = {k: _world_points(R, tool, o) for k, o in origins.items()}
+    for name, (pivot, in_plane) in TIP_VARIANTS.items():
+        d = world[pivot][1:] - world[pivot][:1]
+        if in_plane:
+            d = d[:, [0, 2]]
+        metrics[name] = 100.0 * np.linalg.norm(d, axis=1)
+    X = np.column_stack([metrics[m] for m in METRICS])
+    return X, G_true, G_model, world["swing_origin"][1:], world["swing_origin"][0]
+
+
+def _evaluate_c(arm, q, P, pitch, roll, g_all):
+    """The same as :func:`_evaluate_numpy` in one pass of C (``slopesim/csrc/mc_kernels.c``).
+
+    The C mirrors every NumPy operation of the reference (same order, no FMA) and takes the
+    trigonometric values from NumPy, so the results are bit-identical to it.
+    """
+    from .cbuild import sim_library, sim_status_string
+    n = P.shape[0]
+    P = np.ascontiguousarray(P, dtype=float)
+    p0 = np.ascontiguousarray(arm.p, dtype=float)
+    a = -pitch                                     # R_B^W = R_y(-pitch) R_x(roll), as attitude._rot
+    G_model, world_model = np.empty(3), np.empty(3)
+    G_true, world_true = np.empty((n, 3)), np.empty((n, 3))
+    X = np.empty((n, len(METRICS)))
+    status = sim_library().slopesim_mc_evaluate(
+        n, np.ascontiguousarray(q, dtype=float), p0, P, P.shape[1],
+        np.ascontiguousarray(g_all), np.cos(a), np.sin(a), np.cos(roll), np.sin(roll),
+        G_model, world_model, G_true, world_true, X)
+    if status == _SIM_E_ZERO_NORM:
+        raise _zero_norm_error()
+    if status:
+        raise RuntimeError(f"Monte Carlo evaluation: generated C returned status {status} "
+                           f"({sim_status_string(status)})")
+    return X, G_true, G_model, world_true, world_model
+
+
+_SIM_E_ZERO_NORM = 17       # slopesim_sim_status (csrc/ctc_sim.h)
+_MC_ENGINES = ("c", "numpy")
+
+
 def monte_carlo(arm, q, n=1000, seed=42, pitch_deg=10.0, *, mass_rel=0.05, com_rel=0.05,
                 payload_mean=15.0, payload_sd=0.5, attitude_sd_deg=0.25, pitch_sd_deg=None,
-                roll_sd_deg=None, n_boot=2000, percentile=95.0, ci_level=0.95, check_limits=True):
+                roll_sd_deg=None, n_boot=2000, percentile=95.0, ci_level=0.95, check_limits=True,
+                engine=None):
     """Monte Carlo gravity-torque and sensing-point uncertainty at one posture (Table 5).
 
     Definitions of "true", "model" and every metric: module docstring.
@@ -424,11 +549,18 @@ def monte_carlo(arm, q, n=1000, seed=42, pitch_deg=10.0, *, mass_rel=0.05, com_r
         Per-axis overrides of ``attitude_sd_deg``; see :func:`sample_priors`.
     n_boot : int
         Bootstrap resamples for the percentile interval, >= 0; 0 skips the
-        bootstrap (``ci`` is then ``None``).
+        bootstrap (``ci`` is then ``None``).  The bootstrap costs about
+        ``n_boot * n`` random draws: at ``n = 10**6`` use 0 or a few hundred.
     percentile, ci_level : float
         The reported percentile (95) and the interval coverage (0.95).
     check_limits : bool
         Reject postures outside the joint limits.
+    engine : {'c', 'numpy'}, optional
+        How the per-sample metrics are evaluated: ``'c'``, one pass of the
+        compiled kernel ``slopesim/csrc/mc_kernels.c`` (needs a C compiler);
+        ``'numpy'``, batched model calls through ``arm``'s backend and NumPy.
+        Default: ``'c'`` for an arm on the ``'c'`` backend, else ``'numpy'``.
+        On the ``'c'`` backend both give bit-identical results.
 
     Returns
     -------
@@ -441,7 +573,8 @@ def monte_carlo(arm, q, n=1000, seed=42, pitch_deg=10.0, *, mass_rel=0.05, com_r
         ``tip_world_true`` (n, 3), ``tip_world_model`` (3,) [m] (about the
         swing-frame origin);
         ``config``: the arguments and conventions used;
-        ``timing_s``: wall time of the sampling, evaluation and bootstrap.
+        ``timing_s``: wall time of the sampling, evaluation and statistics
+        (``bootstrap``: the p95/interval step, also when ``n_boot = 0``).
 
     Raises
     ------
@@ -459,59 +592,36 @@ def monte_carlo(arm, q, n=1000, seed=42, pitch_deg=10.0, *, mass_rel=0.05, com_r
     n_boot = _check_int("n_boot", n_boot, 0)
     percentile = _check_open_unit("percentile", percentile, 100.0)
     ci_level = _check_open_unit("ci_level", ci_level)
+    if engine is None:
+        engine = "c" if arm.backend.name == "c" else "numpy"
+    if engine not in _MC_ENGINES:
+        raise ValueError(f"engine: expected one of {', '.join(repr(e) for e in _MC_ENGINES)}, "
+                         f"got {engine!r}")
 
     t0 = time.perf_counter()
     smp = sample_priors(arm, n, seed, **priors)
     t1 = time.perf_counter()
 
-    p0 = np.asarray(arm.p, dtype=float)
-    P = smp["p"]
     alpha0 = math.radians(pitch_deg)
-    # Row 0 is the model; rows 1..n the true samples.  Model and samples go
-    # through the same batched code path, so identical inputs give identical bits.
+    # Row 0 is the model; rows 1..n the true samples.
     pitch = np.concatenate([[alpha0], alpha0 + smp["d_pitch"]])
     roll = np.concatenate([[0.0], smp["d_roll"]])
     g_all = arm.gravity_vector(pitch, roll)                            # (n+1, 3)
-    g_model = np.broadcast_to(g_all[:1], (n, 3))
-
-    # One batched call: model | true | mechanical only | attitude only.
-    P_all = np.concatenate([p0[None, :], P, P, np.broadcast_to(p0, (n, p0.size))])
-    g_stack = np.concatenate([g_all, g_model, g_all[1:]])
-    G = arm.gravity_torque(q, g_stack, P_all)
-    G_model, G_true, G_mech, G_att = G[0], G[1:n + 1], G[n + 1:2 * n + 1], G[2 * n + 1:]
-
-    def rel_pct(G_t):
-        norm = np.linalg.norm(G_t, axis=1)
-        if np.any(norm == 0.0):
-            raise ValueError("q: ||G_true|| = 0 for some sample at this posture; the relative "
-                             "torque error is undefined")
-        return 100.0 * np.linalg.norm(G_t - G_model, axis=1) / norm
-
-    metrics = {"torque_pct": rel_pct(G_true), "torque_mech_only_pct": rel_pct(G_mech),
-               "torque_att_only_pct": rel_pct(G_att)}
-
-    # Tool point: one batched call (model row first), one batch of rotations.
-    P_tip = np.concatenate([p0[None, :], P])
-    tool = arm.tool_point(q, P_tip)                                    # (n+1, 2)
-    R = rotation_from_pitch_roll(pitch, roll)                          # (n+1, 3, 3)
-    origins = {"swing_origin": np.zeros_like(tool),
-               "boom_pivot": P_tip[:, [_IDX["bx"], _IDX["bz"]]]}
-    world = {k: _world_points(R, tool, o) for k, o in origins.items()}
-    for name, (pivot, in_plane) in TIP_VARIANTS.items():
-        d = world[pivot][1:] - world[pivot][:1]
-        if in_plane:
-            d = d[:, [0, 2]]
-        metrics[name] = 100.0 * np.linalg.norm(d, axis=1)
+    evaluate = _evaluate_c if engine == "c" else _evaluate_numpy
+    X, G_true, G_model, world_true, world_model = evaluate(arm, q, smp["p"], pitch, roll, g_all)
+    metrics = {m: X[:, j] for j, m in enumerate(METRICS)}
     t2 = time.perf_counter()
 
-    X = np.column_stack([metrics[m] for m in METRICS])
     k0, k1, t = _order_positions(n, percentile)
     if n_boot:
         bs = bootstrap_percentile(X, percentile, n_boot, seed, ci_level)
         est, cis = bs["estimate"], list(zip(bs["ci_low"], bs["ci_high"]))
     else:
-        xs = np.sort(X, axis=0)
-        est, cis = _lerp(xs[k0], xs[k1], t), [None] * len(METRICS)
+        # only the two order statistics are needed: a partition gives them exactly
+        kth = (k0,) if k1 == k0 else (k0, k1)
+        lo_hi = [np.partition(X[:, j], kth)[[k0, k1]] for j in range(X.shape[1])]
+        est = [_lerp(a, b, t) for a, b in lo_hi]
+        cis = [None] * len(METRICS)
     t3 = time.perf_counter()
 
     summary = {}
@@ -524,10 +634,10 @@ def monte_carlo(arm, q, n=1000, seed=42, pitch_deg=10.0, *, mass_rel=0.05, com_r
               "pitch_deg": pitch_deg, **priors, "n_boot": n_boot, "percentile": percentile,
               "ci_level": ci_level, "bootstrap_rng": f"numpy.random.default_rng([{seed}, {_BOOT_STREAM}])",
               "inertia": "nominal (G and the tool point do not depend on I_k)",
-              "backend": arm.backend.name, "params_source": arm.params.source}
+              "backend": arm.backend.name, "engine": engine, "params_source": arm.params.source}
     return {"metrics": metrics, "summary": summary, "samples": smp,
             "G_true": G_true, "G_model": G_model,
-            "tip_world_true": world["swing_origin"][1:], "tip_world_model": world["swing_origin"][0],
+            "tip_world_true": world_true, "tip_world_model": world_model,
             "config": config,
             "timing_s": {"sampling": t1 - t0, "evaluation": t2 - t1, "bootstrap": t3 - t2,
                          "total": t3 - t0}}

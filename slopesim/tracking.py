@@ -23,6 +23,13 @@ unless ``t_final`` asks for more, and the error metrics are evaluated on a
 uniform 1 ms grid through ``solve_ivp``'s ``t_eval`` (i.e. RK45's own
 4th-order dense interpolant inside each accepted step).
 
+Engines: ``engine='scipy'`` is ``solve_ivp`` over a Python right-hand side
+(the reference, ~0.3 s for the paper's 5 s run, dominated by per-call Python
+overhead); ``engine='c'`` (the default for an arm on the ``'c'`` backend) runs
+the reference, controller, plant and a port of SciPy's RK45 in one C call
+(``slopesim/csrc/ctc_sim.c``, ~1 ms of integration, ~3 ms with the metrics).
+Both take the same steps; results agree to rounding (see ``simulate_tracking``).
+
 Table 6 scenarios (:func:`table6_scenarios`, run by :func:`run_scenarios`)
 perturb the *plant*; the internal model keeps the nominal parameters and, except
 for the IMU row and the flat-ground comparison, the true slope gravity.
@@ -35,8 +42,10 @@ Example
 >>> results["flat_ground"].metrics["tip_err_max_cm"]         # doctest: +SKIP
 """
 
+import ctypes
 import math
 import time
+import warnings
 from dataclasses import dataclass, field
 
 import numpy as np
@@ -45,7 +54,7 @@ from scipy.integrate import solve_ivp
 from ._validate import as_finite_array
 from .attitude import gravity_swing_from_pitch_roll
 from .model import NP, NQ, ArmModel
-from .params import LINKS, ArmParams
+from .params import LINKS, PARAM_NAMES, ArmParams
 
 __all__ = [
     "PAPER_Q_START_DEG",
@@ -55,6 +64,7 @@ __all__ = [
     "PAPER_KD",
     "PAPER_PITCH_DEG",
     "SCENARIO_NAMES",
+    "ENGINES",
     "minimum_jerk",
     "gain_matrix",
     "computed_torque",
@@ -90,6 +100,11 @@ SCENARIO_NAMES = (
 )
 """Keys of :func:`table6_scenarios` (Table 6 rows plus the flat-ground model of Table 4 / Figure 5)."""
 
+ENGINES = ("c", "scipy")
+"""Integrators of :func:`simulate_tracking`: ``'c'``, the closed loop and a port of SciPy's RK45
+in C (``slopesim/csrc/ctc_sim.c``); ``'scipy'``, ``solve_ivp`` RK45 over a Python right-hand
+side (the reference)."""
+
 
 # ---------------------------------------------------------------------- validation
 def _positive_scalar(name, value, unit=""):
@@ -110,6 +125,17 @@ def _vector(name, value, n):
     if arr.shape != (n,):
         raise ValueError(f"{name}: expected shape ({n},), got {arr.shape}")
     return arr
+
+
+def _param_vector(name, value):
+    """A parameter vector (14,) with masses and lengths > 0 and inertias >= 0 (the C API's rule)."""
+    p = _vector(name, value, NP)
+    for k, key in enumerate(PARAM_NAMES):
+        if key[0] in "mL" and not p[k] > 0:
+            raise ValueError(f"{name}: {key} = p[{k}] must be > 0, got {p[k]:g}")
+        if key[0] == "I" and not p[k] >= 0:
+            raise ValueError(f"{name}: {key} = p[{k}] must be >= 0, got {p[k]:g}")
+    return p
 
 
 # ---------------------------------------------------------------------- reference
@@ -243,7 +269,13 @@ class TrackingResult:
     wall_time_s : float
         Wall-clock time of the integration.
     settings : dict
-        Gains, tolerances, horizon and grid actually used.
+        Gains, tolerances, horizon, grid and engine actually used.
+    n_steps : int
+        Accepted RK45 steps.
+    n_rejected : int
+        Rejected step attempts (each costs 6 right-hand-side evaluations).
+    step_t : ndarray, shape (n_steps,)
+        End time of every accepted step [s].
     """
 
     t: np.ndarray
@@ -256,6 +288,9 @@ class TrackingResult:
     nfev: int
     wall_time_s: float
     settings: dict = field(default_factory=dict)
+    n_steps: int = 0
+    n_rejected: int = 0
+    step_t: np.ndarray = None
 
 
 # ---------------------------------------------------------------------- metrics
@@ -338,21 +373,98 @@ def tracking_metrics(errors):
 
 
 # ---------------------------------------------------------------------- simulation
+def _integrate_scipy(arm, y0, t_final, t_eval, q_start, dq, T, Kp, Kd, p_model, g_model,
+                     p_plant, g_plant, rtol, atol, max_step):
+    """The reference: ``solve_ivp`` RK45 over a Python right-hand side (model calls via ``arm``)."""
+    inv_T, inv_T2 = 1.0 / T, 1.0 / (T * T)
+    KpT, KdT = Kp.T.copy(), Kd.T.copy()
+
+    def rhs(t, y):
+        q, qd = y[:NQ], y[NQ:]
+        tau_ = min(max(t * inv_T, 0.0), 1.0)
+        s, ds, dds = _min_jerk_shape(tau_)
+        v = (dds * inv_T2) * dq + (ds * inv_T * dq - qd) @ KdT + (q_start + s * dq - q) @ KpT
+        D, h, G = arm.all_terms(q, qd, g_model, p_model)
+        tau = D @ v + h + G
+        qdd = arm.forward_dynamics(q, qd, tau, g_plant, p_plant)
+        return np.concatenate((qd, qdd))
+
+    # dense_output=True changes nothing in the t_eval values (the same interpolants are
+    # evaluated); it only keeps the step times, so the step count can be reported.
+    sol = solve_ivp(rhs, (0.0, t_final), y0, method="RK45", t_eval=t_eval, rtol=rtol,
+                    atol=atol, max_step=max_step, dense_output=True)
+    if not sol.success:
+        raise RuntimeError(f"computed-torque simulation failed: {sol.message}")
+    step_t = np.asarray(sol.sol.ts[1:], dtype=float)
+    n_rejected = (int(sol.nfev) - 2) // 6 - step_t.size   # 2 + 6 per attempted step
+    return sol.y.T, int(sol.nfev), step_t, n_rejected
+
+
+def _step_buffer_size(t_final, max_step):
+    """Room for the step end times: enough unless error control keeps the steps well below
+    ``max_step``, in which case the (deterministic) integration is rerun with the exact count."""
+    return min(int(1.25 * math.ceil(t_final / max_step)) + 1024, 1 << 22)
+
+
+def _integrate_c(y0, t_final, t_eval, q_start, q_end, T, Kp, Kd, p_model, g_model,
+                 p_plant, g_plant, rtol, atol, max_step):
+    """The same integration in C (``slopesim/csrc/ctc_sim.c``), one ctypes call."""
+    from .cbuild import sim_library, sim_status_string
+    lib = sim_library()
+    if rtol < 100 * np.finfo(float).eps:   # what solve_ivp does (common.validate_tol)
+        warnings.warn("At least one element of `rtol` is too small. "
+                      f"Setting `rtol = np.maximum(rtol, {100 * np.finfo(float).eps})`.",
+                      stacklevel=3)
+
+    def f64(a):
+        return np.ascontiguousarray(a, dtype=np.float64)
+
+    args = [f64(q_start), f64(q_end), T, f64(Kp), f64(Kd), f64(p_model), f64(g_model),
+            f64(p_plant), f64(g_plant), 0.0, t_final, f64(y0), rtol, atol, max_step]
+    t_eval = f64(t_eval)
+    y_eval = np.empty((t_eval.size, 2 * NQ))
+    stats = np.zeros(3, dtype=np.dtype(ctypes.c_long))
+    cap = _step_buffer_size(t_final, max_step)
+    while True:
+        step_t = np.empty(cap)
+        status = lib.slopesim_ctc_simulate(*args, t_eval.size, t_eval, y_eval, cap, step_t, stats)
+        if status or stats[0] <= cap:
+            break
+        cap = int(stats[0])   # deterministic: the rerun takes the same steps
+    if status:
+        raise RuntimeError(f"computed-torque simulation failed: {sim_status_string(status)} "
+                           f"(C status {status}, after {int(stats[0])} steps)")
+    return y_eval, int(stats[2]), step_t[:int(stats[0])].copy(), int(stats[1])
+
+
 def simulate_tracking(arm, *, p_plant=None, g_plant=None, p_model=None, g_model=None,
                       q_start=None, q_end=None, T=PAPER_T, t_final=None,
                       Kp=PAPER_KP, Kd=PAPER_KD, q0=None, qd0=None,
-                      rtol=1e-8, atol=1e-10, max_step=0.01, dt=1e-3):
+                      rtol=1e-8, atol=1e-10, max_step=0.01, dt=1e-3, engine=None):
     """Simulate computed-torque tracking of a minimum-jerk sweep (paper Sec. 2.6).
 
-    The plant (true arm: ``p_plant`` on ``g_plant``) is integrated with
-    ``solve_ivp`` RK45 under the eq. 6 torque computed from the internal model
-    (``p_model``, ``g_model``).  Each right-hand-side evaluation makes one
-    ``all_terms`` call (model) and one ``forward_dynamics`` call (plant).
+    The plant (true arm: ``p_plant`` on ``g_plant``) is integrated with RK45
+    under the eq. 6 torque computed from the internal model (``p_model``,
+    ``g_model``).  Each right-hand-side evaluation makes one ``all_terms``
+    call (model) and one ``forward_dynamics`` call (plant).
+
+    Two engines compute the same thing:
+
+    - ``'scipy'``: ``solve_ivp(method="RK45")`` over a Python right-hand side
+      that calls the model through ``arm`` (either backend): the reference;
+    - ``'c'``: the whole closed loop in C (``slopesim/csrc/ctc_sim.c``): the
+      right-hand side calls ``slopesim_all_terms`` / ``slopesim_forward_dynamics``
+      of the generated C API, integrated by a port of SciPy's RK45 (same
+      tableau, error norm, step-size control, initial step, max-step handling
+      and dense output).  It takes the same steps as the reference; states and
+      metrics agree to rounding (tests: same accepted and rejected step counts,
+      states to 1e-12 relative).  Needs a C compiler (built once, cached).
 
     Parameters
     ----------
     arm : ArmModel
-        Backend used for both model and plant ('c' is much faster per call).
+        Backend used for both model and plant by the ``'scipy'`` engine, and
+        for the tool kinematics of the metrics.
     p_plant, p_model : array_like, shape (14,), optional
         Plant / internal-model parameter vectors; default ``arm.p`` each.
     g_plant : array_like, shape (3,), optional
@@ -378,6 +490,8 @@ def simulate_tracking(arm, *, p_plant=None, g_plant=None, p_model=None, g_model=
     dt : float
         Spacing of the uniform evaluation grid [s] (``t_eval``; RK45 dense
         interpolation inside each step).
+    engine : {'c', 'scipy'}, optional
+        Default: ``'c'`` for an arm on the ``'c'`` backend, ``'scipy'`` otherwise.
 
     Returns
     -------
@@ -386,13 +500,20 @@ def simulate_tracking(arm, *, p_plant=None, g_plant=None, p_model=None, g_model=
     Raises
     ------
     ValueError
-        Bad shapes, non-finite values or non-positive ``T``, ``t_final``,
-        ``dt``, ``rtol``, ``atol`` or ``max_step``; the message names the argument.
+        Bad shapes, non-finite values, non-positive ``T``, ``t_final``,
+        ``dt``, ``rtol``, ``atol`` or ``max_step``, a parameter vector with a
+        mass or length <= 0 or an inertia < 0, or an unknown ``engine``; the
+        message names the argument.
     RuntimeError
-        If the integrator fails.
+        If the integrator fails (or no C compiler is available for ``'c'``).
     """
     if not isinstance(arm, ArmModel):
         raise ValueError(f"arm: expected an ArmModel, got {type(arm).__name__}")
+    if engine is None:
+        engine = "c" if arm.backend.name == "c" else "scipy"
+    if engine not in ENGINES:
+        raise ValueError(f"engine: expected one of {', '.join(repr(e) for e in ENGINES)}, "
+                         f"got {engine!r}")
     T = _positive_scalar("T", T, "s")
     t_final = T if t_final is None else _positive_scalar("t_final", t_final, "s")
     dt = _positive_scalar("dt", dt, "s")
@@ -401,8 +522,8 @@ def simulate_tracking(arm, *, p_plant=None, g_plant=None, p_model=None, g_model=
     max_step = _positive_scalar("max_step", max_step, "s")
     Kp = gain_matrix("Kp", Kp)
     Kd = gain_matrix("Kd", Kd)
-    p_plant = arm.p if p_plant is None else _vector("p_plant", p_plant, NP)
-    p_model = arm.p if p_model is None else _vector("p_model", p_model, NP)
+    p_plant = arm.p if p_plant is None else _param_vector("p_plant", p_plant)
+    p_model = arm.p if p_model is None else _param_vector("p_model", p_model)
     if g_plant is None:
         g_plant = arm.gravity_vector(pitch=math.radians(PAPER_PITCH_DEG))
     g_plant = _vector("g_plant", g_plant, 3)
@@ -412,32 +533,23 @@ def simulate_tracking(arm, *, p_plant=None, g_plant=None, p_model=None, g_model=
     q0 = q_start.copy() if q0 is None else _vector("q0", q0, NQ)
     qd0 = np.zeros(NQ) if qd0 is None else _vector("qd0", qd0, NQ)
 
-    dq = q_end - q_start
-    inv_T, inv_T2 = 1.0 / T, 1.0 / (T * T)
-    KpT, KdT = Kp.T.copy(), Kd.T.copy()
-
-    def rhs(t, y):
-        q, qd = y[:NQ], y[NQ:]
-        tau_ = min(max(t * inv_T, 0.0), 1.0)
-        s, ds, dds = _min_jerk_shape(tau_)
-        v = (dds * inv_T2) * dq + (ds * inv_T * dq - qd) @ KdT + (q_start + s * dq - q) @ KpT
-        D, h, G = arm.all_terms(q, qd, g_model, p_model)
-        tau = D @ v + h + G
-        qdd = arm.forward_dynamics(q, qd, tau, g_plant, p_plant)
-        return np.concatenate((qd, qdd))
-
     n = int(round(t_final / dt))
     t_eval = np.linspace(0.0, t_final, n + 1) if abs(n * dt - t_final) <= 1e-9 * t_final \
         else np.append(np.arange(0.0, t_final, dt), t_final)
+    y0 = np.concatenate((q0, qd0))
     start = time.perf_counter()
-    sol = solve_ivp(rhs, (0.0, t_final), np.concatenate((q0, qd0)), method="RK45",
-                    t_eval=t_eval, rtol=rtol, atol=atol, max_step=max_step)
+    if engine == "scipy":
+        y, nfev, step_t, n_rejected = _integrate_scipy(
+            arm, y0, t_final, t_eval, q_start, q_end - q_start, T, Kp, Kd, p_model, g_model,
+            p_plant, g_plant, rtol, atol, max_step)
+    else:
+        y, nfev, step_t, n_rejected = _integrate_c(
+            y0, t_final, t_eval, q_start, q_end, T, Kp, Kd, p_model, g_model,
+            p_plant, g_plant, rtol, atol, max_step)
     wall = time.perf_counter() - start
-    if not sol.success:
-        raise RuntimeError(f"computed-torque simulation failed: {sol.message}")
 
-    q, qd = sol.y[:NQ].T, sol.y[NQ:].T
-    q_d, qd_d, _ = minimum_jerk(sol.t, q_start, q_end, T)
+    q, qd = y[:, :NQ], y[:, NQ:]
+    q_d, qd_d, _ = minimum_jerk(t_eval, q_start, q_end, T)
     errors = tracking_errors(arm, q, q_d, p_plant)
     settings = {"T_s": T, "t_final_s": t_final, "dt_s": dt, "Kp": Kp.tolist(), "Kd": Kd.tolist(),
                 "rtol": rtol, "atol": atol, "max_step_s": max_step, "method": "RK45",
@@ -446,10 +558,11 @@ def simulate_tracking(arm, *, p_plant=None, g_plant=None, p_model=None, g_model=
                 "q0_rad": q0.tolist(), "qd0_rad_s": qd0.tolist(),
                 "g_plant": g_plant.tolist(), "g_model": g_model.tolist(),
                 "p_plant": np.asarray(p_plant).tolist(), "p_model": np.asarray(p_model).tolist(),
-                "backend": arm.backend.name}
-    return TrackingResult(t=sol.t, q=q, qd=qd, q_d=q_d, qd_d=qd_d, errors=errors,
-                          metrics=tracking_metrics(errors), nfev=int(sol.nfev), wall_time_s=wall,
-                          settings=settings)
+                "backend": arm.backend.name, "engine": engine}
+    return TrackingResult(t=t_eval, q=q, qd=qd, q_d=q_d, qd_d=qd_d, errors=errors,
+                          metrics=tracking_metrics(errors), nfev=nfev, wall_time_s=wall,
+                          settings=settings, n_steps=int(step_t.size), n_rejected=n_rejected,
+                          step_t=step_t)
 
 
 # ---------------------------------------------------------------------- scenarios
@@ -605,7 +718,7 @@ def run_scenarios(arm=None, backend="c", scenarios=None, **simulate_kw):
     scenarios : dict of str -> Scenario, optional
         Default ``table6_scenarios(arm.params)``.
     **simulate_kw
-        Passed to :func:`simulate_tracking` (gains, horizon, tolerances...).
+        Passed to :func:`simulate_tracking` (gains, horizon, tolerances, ``engine``...).
 
     Returns
     -------

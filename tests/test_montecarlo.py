@@ -12,6 +12,7 @@ import pytest
 from scipy.special import ndtri
 
 from slopesim import ArmModel, PARAM_NAMES
+from slopesim import montecarlo as mc
 from slopesim.montecarlo import (METRICS, TIP_VARIANTS, bootstrap_percentile, format_summary,
                                  monte_carlo, p95_convergence, sample_priors)
 
@@ -169,6 +170,113 @@ def test_backends_agree(arm_c, arm_casadi):
         np.testing.assert_allclose(a["metrics"][m], b["metrics"][m], rtol=1e-9, atol=1e-12)
 
 
+# ---------------------------------------------------------------- C kernel vs NumPy reference
+POSTURES = {"mid-range": Q_MID, "extended": np.radians([-20.0, -70.0, -12.0]),
+            "tucked": np.radians([57.33, -65.0, 54.0])}
+
+
+def assert_bit_identical(a, b):
+    for m in METRICS:
+        assert a["metrics"][m].tobytes() == b["metrics"][m].tobytes(), m
+        assert a["summary"][m] == b["summary"][m], m
+    for key in ("G_true", "G_model", "tip_world_true", "tip_world_model"):
+        assert np.asarray(a[key]).tobytes() == np.asarray(b[key]).tobytes(), key
+    assert a["samples"]["p"].tobytes() == b["samples"]["p"].tobytes()
+
+
+@pytest.mark.parametrize("posture", list(POSTURES))
+def test_c_kernel_bit_identical_to_numpy_path_paper_setting(arm_c, posture):
+    """Table 5 setting (N = 1000, seed 42, 2000 resamples): the fast path changes no bit."""
+    a = monte_carlo(arm_c, POSTURES[posture], n=1000, seed=42, engine="numpy")
+    b = monte_carlo(arm_c, POSTURES[posture], n=1000, seed=42)
+    assert (a["config"]["engine"], b["config"]["engine"]) == ("numpy", "c")
+    assert_bit_identical(a, b)
+
+
+@pytest.mark.parametrize("kwargs", [
+    dict(n=20_000, n_boot=0, seed=3),
+    dict(n=3000, n_boot=50, pitch_sd_deg=0.0, pitch_deg=0.0),
+    dict(n=3000, n_boot=0, roll_sd_deg=0.0, pitch_deg=-7.5),
+    dict(n=500, n_boot=20, **ZERO),
+    dict(n=1, n_boot=5),
+])
+def test_c_kernel_bit_identical_to_numpy_path(arm_c, kwargs):
+    assert_bit_identical(monte_carlo(arm_c, Q_MID, engine="numpy", **kwargs),
+                         monte_carlo(arm_c, Q_MID, engine="c", **kwargs))
+
+
+def test_table5_midrange_values_pinned(arm_c):
+    """Table 5 mid-range row as computed before the C fast path (docs/REPRODUCTION.md), to 1e-12
+    (robust to ulp-level platform differences, not to any change of sampling or statistics)."""
+    s = monte_carlo(arm_c, Q_MID, n=1000, seed=42)["summary"]
+    pinned = {"torque_pct": (3.9864808969157774, (3.7920339061297614, 4.241015038355761),
+                             6.225448331960028),
+              "tip_cm": (3.586487629848023, (3.4407736467583696, 3.805365455259941),
+                         5.4904509895686555)}
+    for m, (p95, ci, mx) in pinned.items():
+        assert s[m]["p95"] == pytest.approx(p95, rel=1e-12)
+        assert s[m]["ci"] == pytest.approx(ci, rel=1e-12)
+        assert s[m]["max"] == pytest.approx(mx, rel=1e-12)
+
+
+def test_evaluation_errors_same_in_both_paths(arm_c):
+    n = 4
+    P = np.tile(arm_c.p, (n, 1))
+    pitch, roll = np.full(n + 1, 0.1), np.zeros(n + 1)
+    zero_g = np.zeros((n + 1, 3))             # G_true = 0: the relative error is undefined
+    for evaluate in (mc._evaluate_numpy, mc._evaluate_c):
+        with pytest.raises(ValueError, match=r"\|\|G_true\|\| = 0"):
+            evaluate(arm_c, Q_MID, P, pitch, roll, zero_g)
+    g = arm_c.gravity_vector(pitch, roll)
+    P_bad = P.copy()
+    P_bad[2, IDX["m2"]] = -1.0                # a model call fails: RuntimeError with the C status
+    for evaluate in (mc._evaluate_numpy, mc._evaluate_c):
+        with pytest.raises(RuntimeError, match="status 3"):
+            evaluate(arm_c, Q_MID, P_bad, pitch, roll, g)
+
+
+def test_bootstrap_kernel_equals_partition(rng, monkeypatch):
+    x = rng.gamma(2.0, size=(30_000, 3))
+    fast = bootstrap_percentile(x, 95.0, n_boot=200, seed=7)
+    assert mc._order_stats_library() is not None
+    monkeypatch.setattr(mc, "_ORDER_STATS", [None])        # as without a C compiler
+    slow = bootstrap_percentile(x, 95.0, n_boot=200, seed=7)
+    assert fast["boot"].tobytes() == slow["boot"].tobytes()
+    assert np.array_equal(fast["ci_low"], slow["ci_low"])
+
+
+def _order_stats(pos, k0, k1, work_len=None):
+    lib = mc._order_stats_library()
+    b, n = pos.shape
+    work = np.empty(lib.slopesim_order_stats_work(n), dtype=np.int32)
+    lo, hi = np.empty(b, dtype=np.int32), np.empty(b, dtype=np.int32)
+    st = lib.slopesim_order_stats_i32(b, n, np.ascontiguousarray(pos, dtype=np.int32), k0, k1,
+                                      lo, hi, work, work.size if work_len is None else work_len)
+    return st, lo, hi
+
+
+@pytest.mark.parametrize("n", [1, 2, 3, 64, 65, 1000, 4097])
+def test_order_stats_kernel_exact(rng, n):
+    """Every rank pair, uniform and skewed rows (the latter take the general path)."""
+    ks = {(0, 0), (0, min(1, n - 1)), (n - 1, n - 1), (max(n - 2, 0), n - 1), (0, n - 1),
+          (int(0.95 * (n - 1)), min(int(0.95 * (n - 1)) + 1, n - 1)), (n // 2, n // 2)}
+    rows = [rng.integers(0, n, size=(6, n)), (rng.random((6, n)) ** 4 * n).astype(int),
+            np.full((2, n), n - 1)]
+    for pos in rows:
+        s = np.sort(pos, axis=1)
+        for k0, k1 in ks:
+            st, lo, hi = _order_stats(pos, k0, k1)
+            assert st == 0
+            assert np.array_equal(lo, s[:, k0]) and np.array_equal(hi, s[:, k1])
+
+
+def test_order_stats_kernel_bad_input():
+    pos = np.array([[0, 5, 1]])
+    assert _order_stats(pos, 0, 1)[0] == 6                  # value outside [0, n)
+    assert _order_stats(np.zeros((1, 3)), 0, 3)[0] == 6     # rank outside [0, n)
+    assert _order_stats(np.zeros((1, 3)), 0, 1, work_len=1)[0] == 6
+
+
 # ---------------------------------------------------------------- priors
 def test_sampled_priors_have_requested_statistics(arm_c):
     n = 200_000
@@ -260,11 +368,11 @@ def test_convergence_helper(arm_c):
     assert "torque_pct" in format_summary(direct)
 
 
-def test_n_1e5_is_fast(arm_c):
-    monte_carlo(arm_c, Q_MID, n=1000, n_boot=0)   # warm up
-    t = time.perf_counter()
-    monte_carlo(arm_c, Q_MID, n=100_000, n_boot=0)
-    assert time.perf_counter() - t < 2.0
+def test_large_n_c_engine_equals_numpy_engine(arm_c):
+    # speed is measured by `make bench`, never here; this checks the large-N path is right
+    kwargs = dict(n=100_000, seed=7, n_boot=0)
+    assert_bit_identical(monte_carlo(arm_c, Q_MID, engine="numpy", **kwargs),
+                         monte_carlo(arm_c, Q_MID, engine="c", **kwargs))
 
 
 # ---------------------------------------------------------------- bad input
@@ -320,6 +428,8 @@ def test_posture_outside_limits_allowed_on_request(arm_c):
 def test_other_bad_inputs(arm_c):
     with pytest.raises(ValueError, match="arm: expected a slopesim.ArmModel"):
         monte_carlo("e20", Q_MID)
+    with pytest.raises(ValueError, match="engine: expected one of 'c', 'numpy', got 'gpu'"):
+        monte_carlo(arm_c, Q_MID, n=10, engine="gpu")
     with pytest.raises(ValueError, match=r"ns: must be an integer >= 1, got 0"):
         p95_convergence(arm_c, Q_MID, ns=(100, 0))
     with pytest.raises(ValueError, match="ns: expected a sequence"):

@@ -1,14 +1,19 @@
-"""Computed-torque tracking (paper Sec. 2.6, Table 6, Table 4's CTC rows), computed not copied."""
+"""Computed-torque tracking (paper Sec. 2.6, Table 6, Table 4's CTC rows), computed not copied.
 
+The Table 6 checks run on the default engine of a 'c' arm (the closed loop and RK45 port in C);
+the engine-equality tests below hold it to the SciPy ``solve_ivp`` reference.
+"""
+
+import ctypes
 import math
 
 import numpy as np
 import pytest
 
-from slopesim import default_params
-from slopesim.tracking import (PAPER_Q_END_DEG, PAPER_Q_START_DEG, SCENARIO_NAMES, computed_torque,
-                               gain_matrix, minimum_jerk, perturbed_params, run_scenarios,
-                               simulate_tracking, table6_scenarios, tracking_errors)
+from slopesim import ArmModel, default_params
+from slopesim.tracking import (PAPER_Q_END_DEG, PAPER_Q_START_DEG, SCENARIO_NAMES, _integrate_c,
+                               computed_torque, gain_matrix, minimum_jerk, perturbed_params,
+                               run_scenarios, simulate_tracking, table6_scenarios, tracking_errors)
 
 Q0 = np.radians(PAPER_Q_START_DEG)
 Q1 = np.radians(PAPER_Q_END_DEG)
@@ -80,9 +85,11 @@ def test_perfect_model_stays_at_integrator_noise(results):
     assert r.t[0] == 0.0 and r.t[-1] == pytest.approx(T) and np.allclose(np.diff(r.t), 1e-3)
 
 
-def test_perfect_model_error_is_critically_damped(arm_c):
+@pytest.mark.parametrize("engine", ["c", "scipy"])
+def test_perfect_model_error_is_critically_damped(arm_c, engine):
     e0 = np.array([0.01, -0.02, 0.015])
-    r = simulate_tracking(arm_c, q0=Q0 - e0, t_final=1.0)
+    r = simulate_tracking(arm_c, q0=Q0 - e0, t_final=1.0, engine=engine)
+    assert r.settings["engine"] == engine
     t = r.t[:, None]
     analytic = e0 * (1.0 + 20.0 * t) * np.exp(-20.0 * t)
     np.testing.assert_allclose(r.errors["joint"], analytic, rtol=0, atol=1e-9)
@@ -167,6 +174,155 @@ def test_scenarios_perturb_only_the_plant():
     assert fixed.inertia == prm.inertia
 
 
+# ------------------------------------------------------------------ C engine vs SciPy reference
+# Measured on the paper's settings: identical accepted/rejected step counts and nfev, step end
+# times within 3e-8 s (the step-size controller amplifies ulp differences of the error
+# estimate), states within 1.2e-14 of max |y|, error series within 2e-15 (rad, m), metrics
+# within 6.3e-13 relative (or 1e-13 absolute where the metric itself is integrator noise,
+# ~1e-14 deg).  With loose tolerances (rtol 1e-3 ... 1e-6): states within 5e-13 of max |y|.
+# The two differ only by the summation order inside NumPy's BLAS calls.
+STATE_TOL = 1e-12      # of max |y|
+ERROR_TOL = 1e-12      # absolute, rad and m
+METRIC_RTOL = 1e-11
+METRIC_ATOL = 1e-12    # deg / cm: floor for noise-level metrics (nominal scenario)
+STEP_T_TOL = 1e-6      # s
+
+
+def assert_engines_agree(a, b):
+    assert a.settings["engine"] == "scipy" and b.settings["engine"] == "c"
+    assert (a.n_steps, a.n_rejected, a.nfev) == (b.n_steps, b.n_rejected, b.nfev)
+    assert a.nfev == 2 + 6 * (a.n_steps + a.n_rejected)
+    np.testing.assert_allclose(b.step_t, a.step_t, rtol=0, atol=STEP_T_TOL)
+    assert b.step_t[-1] == a.step_t[-1] == a.t[-1]
+    np.testing.assert_array_equal(a.t, b.t)
+    ya, yb = np.hstack([a.q, a.qd]), np.hstack([b.q, b.qd])
+    assert np.max(np.abs(ya - yb)) <= STATE_TOL * np.max(np.abs(ya))
+    for k in a.errors:
+        np.testing.assert_allclose(b.errors[k], a.errors[k], rtol=0, atol=ERROR_TOL, err_msg=k)
+    for k, v in a.metrics.items():
+        np.testing.assert_allclose(b.metrics[k], v, rtol=METRIC_RTOL, atol=METRIC_ATOL, err_msg=k)
+
+
+@pytest.mark.parametrize("name", ["nominal", "flat_ground", "mass_plus_5pct",
+                                  "mass_plus_5pct_payload_plus_2kg_imu_pitch_1deg"])
+def test_c_engine_equals_scipy_reference_on_scenarios(results, arm_c, name):
+    sc = table6_scenarios(arm_c.params)[name]
+    ref = simulate_tracking(arm_c, p_plant=sc.p_plant, g_plant=sc.g_plant, p_model=sc.p_model,
+                            g_model=sc.g_model, engine="scipy")
+    assert results[name].settings["engine"] == "c"      # the default for a 'c' arm
+    assert_engines_agree(ref, results[name])
+
+
+@pytest.mark.parametrize("kwargs", [
+    dict(rtol=1e-5, atol=1e-7, max_step=0.05),
+    dict(rtol=1e-3, atol=1e-6, max_step=1.0, t_final=6.0),                 # rejections, hold
+    dict(Kp=np.array([[400.0, 20.0, 0.0], [10.0, 300.0, 5.0], [0.0, -10.0, 500.0]]),
+         Kd=[30.0, 40.0, 50.0], q0=np.radians([22.0, -78.0, 55.0]), qd0=[0.1, -0.2, 0.05],
+         t_final=5.3, dt=0.0007),                                          # grid not dividing t
+    dict(T=2.0, t_final=2.5, dt=0.01, rtol=1e-6, atol=1e-9, max_step=0.1,
+         g_model=np.array([0.0, 0.0, -9.81])),
+])
+def test_c_engine_equals_scipy_reference_other_settings(arm_c, kwargs):
+    a = simulate_tracking(arm_c, engine="scipy", **kwargs)
+    b = simulate_tracking(arm_c, engine="c", **kwargs)
+    assert_engines_agree(a, b)
+
+
+def test_default_engine_follows_backend(arm_c, arm_casadi):
+    r = simulate_tracking(arm_casadi, t_final=0.05)
+    assert r.settings["engine"] == "scipy" and r.settings["backend"] == "casadi"
+    c = simulate_tracking(arm_casadi, t_final=0.05, engine="c")    # explicit: C with any arm
+    assert c.n_steps == r.n_steps
+    np.testing.assert_allclose(c.q, r.q, rtol=0, atol=1e-12)
+    assert simulate_tracking(arm_c, t_final=0.05).settings["engine"] == "c"
+
+
+def test_tiny_rtol_warns_like_solve_ivp(arm_c):
+    for engine in ("c", "scipy"):
+        with pytest.warns(UserWarning, match="rtol"):
+            simulate_tracking(arm_c, rtol=1e-17, t_final=1e-3, dt=1e-3, engine=engine)
+
+
+def test_c_engine_reports_model_failure(arm_c):
+    """A failing model call inside the C loop surfaces as RuntimeError with the C status."""
+    p_bad = arm_c.p.copy()
+    p_bad[0] = -1.0           # the public wrapper rejects this first (next test); bypass it
+    with pytest.raises(RuntimeError, match=r"computed-torque simulation failed: a parameter is "
+                                           r"out of range.*C status 3"):
+        _integrate_c(np.concatenate([Q0, np.zeros(3)]), 1.0, np.array([0.0, 1.0]), Q0, Q1, T,
+                     np.eye(3), np.eye(3), arm_c.p, np.array([0.0, 0.0, -9.81]), p_bad,
+                     np.array([0.0, 0.0, -9.81]), 1e-8, 1e-10, 0.01)
+
+
+def test_step_time_buffer_regrows(arm_c, monkeypatch):
+    """More accepted steps than the first guess of the step-time buffer: rerun, same result."""
+    import slopesim.tracking as tr
+    a = simulate_tracking(arm_c, t_final=1.0)
+    monkeypatch.setattr(tr, "_step_buffer_size", lambda t_final, max_step: 16)
+    b = simulate_tracking(arm_c, t_final=1.0)
+    assert b.n_steps == a.n_steps and np.array_equal(b.step_t, a.step_t)
+    np.testing.assert_array_equal(b.q, a.q)
+
+
+def test_sim_library_cached_and_strict(tmp_path, monkeypatch):
+    from slopesim import cbuild
+    monkeypatch.setenv("SLOPESIM_CACHE", str(tmp_path))
+    first = cbuild.build_sim_library()
+    mtime = first.stat().st_mtime_ns
+    assert cbuild.build_sim_library() == first and first.stat().st_mtime_ns == mtime
+    assert first.parent.parent == tmp_path and first != cbuild.build_shared_library()
+    assert {"-std=c99", "-Wall", "-Wextra", "-Werror", "-pedantic"} <= set(cbuild.CFLAGS)
+    monkeypatch.setenv("CC", "/nonexistent/cc")
+    monkeypatch.setenv("SLOPESIM_CACHE", str(tmp_path / "other"))
+    with pytest.raises(RuntimeError, match="C compiler"):
+        cbuild.build_sim_library()
+
+
+def _ctc_args(arm, **over):
+    """Arguments of slopesim_ctc_simulate for a short paper run, with overrides."""
+    g = np.array([0.0, 0.0, -9.81])
+    a = dict(q_start=Q0, q_end=Q1, T=T, Kp=400.0 * np.eye(3), Kd=40.0 * np.eye(3),
+             p_model=arm.p, g_model=g, p_plant=arm.p, g_plant=g, t0=0.0, t_final=0.1,
+             y0=np.concatenate([Q0, np.zeros(3)]), rtol=1e-8, atol=1e-10, max_step=0.01,
+             t_eval=np.linspace(0.0, 0.1, 11))
+    a.update(over)
+    return a
+
+
+def _call_ctc(args):
+    from slopesim.cbuild import sim_library
+    f = lambda x: np.ascontiguousarray(x, dtype=float)  # noqa: E731
+    te = f(args["t_eval"])
+    y = np.zeros((te.size, 6))
+    steps = np.zeros(64)
+    stats = np.zeros(3, dtype=np.dtype(ctypes.c_long))
+    st = sim_library().slopesim_ctc_simulate(
+        f(args["q_start"]), f(args["q_end"]), args["T"], f(args["Kp"]), f(args["Kd"]),
+        f(args["p_model"]), f(args["g_model"]), f(args["p_plant"]), f(args["g_plant"]),
+        args["t0"], args["t_final"], f(args["y0"]), args["rtol"], args["atol"], args["max_step"],
+        te.size, te, y, steps.size, steps, stats)
+    return st, y, stats
+
+
+@pytest.mark.parametrize("over, status", [
+    ({}, 0),
+    ({"T": 0.0}, 6), ({"t_final": 0.0}, 6), ({"rtol": 0.0}, 6), ({"atol": -1.0}, 6),
+    ({"max_step": 0.0}, 6),
+    ({"t_eval": np.array([0.0, 0.05, 0.05])}, 6),          # not strictly increasing
+    ({"t_eval": np.array([0.0, 0.2])}, 6),                 # beyond t_final
+    ({"y0": np.array([0.0, 0.0, np.nan, 0.0, 0.0, 0.0])}, 2),
+    ({"Kp": np.full(9, np.inf)}, 2),
+    ({"p_plant": np.where(np.arange(14) == 6, 0.0, default_params().vector())}, 3),
+])
+def test_c_simulate_validates_its_inputs(arm_c, over, status):
+    st, y, stats = _call_ctc(_ctc_args(arm_c, **over))
+    assert st == status
+    if status:
+        assert np.all(np.isnan(y))               # outputs are NaN on any error
+    else:
+        assert np.all(np.isfinite(y)) and stats[0] >= 10 and stats[2] == 2 + 6 * (stats[0] + stats[1])
+
+
 # ------------------------------------------------------------------ bad inputs
 @pytest.mark.parametrize("kwargs, message", [
     ({"T": 0.0}, "T: must be > 0"),
@@ -182,6 +338,10 @@ def test_scenarios_perturb_only_the_plant():
     ({"dt": 0.0}, "dt: must be > 0"),
     ({"t_final": -5.0}, "t_final: must be > 0"),
     ({"max_step": 0.0}, "max_step: must be > 0"),
+    ({"engine": "fortran"}, "engine: expected one of 'c', 'scipy', got 'fortran'"),
+    ({"p_plant": np.where(np.arange(14) == 1, -2.0, 1.0)}, r"p_plant: m2 = p\[1\] must be > 0"),
+    ({"p_model": np.where(np.arange(14) == 10, -1.0, 1.0)}, r"p_model: I2 = p\[10\] must be >= 0"),
+    ({"p_model": np.full(14, np.nan)}, "p_model: must be finite"),
 ])
 def test_simulate_bad_inputs(arm_c, kwargs, message):
     with pytest.raises(ValueError, match=message):
