@@ -8,7 +8,10 @@ against the independent reference like every other path.
 - ``gravity_update(q, pitch, roll, params)``: g^S from the attitude, then
   G = -sum_k m_k J_ck^T g^S (eq. 4);
 - ``full_terms(q, qd, pitch, roll, params)``: D = sum_k (m_k J_ck^T J_ck + I_k a_k a_k^T),
-  h = sum_k m_k J_ck^T (J_ck_dot qd), and G;
+  h = sum_k m_k J_ck^T (J_ck_dot qd), and G; ``all_terms(q, qd, g_s, params)`` is the
+  same for a given swing-frame gravity vector;
+- ``forward_dynamics(q, qd, tau, g_s, params)``: qdd = D^-1 (tau - h - G) by
+  ``numpy.linalg.solve``;
 - ``closed_form_ik``: the two-link solution plus the tool angle.
 """
 
@@ -16,7 +19,7 @@ import math
 
 import numpy as np
 
-__all__ = ["gravity_update", "full_terms", "closed_form_ik"]
+__all__ = ["gravity_update", "full_terms", "all_terms", "forward_dynamics", "closed_form_ik"]
 
 
 def _chain(q, params):
@@ -53,7 +56,12 @@ def gravity_update(q, pitch, roll, params):
 
 
 def full_terms(q, qd, pitch, roll, params):
-    """Full recompute: (D, h, G) for one state."""
+    """Full recompute: (D, h, G) for one state, g^S from (pitch, roll) [rad]."""
+    return all_terms(q, qd, _g_swing(pitch, roll, params.g), params)
+
+
+def all_terms(q, qd, g_s, params):
+    """(D, h, G) for one state and a swing-frame gravity vector g_s (3,) [m/s^2]."""
     q = np.asarray(q, dtype=float)
     qd = np.asarray(qd, dtype=float)
     phi, u, _, J = _chain(q, params)
@@ -67,8 +75,14 @@ def full_terms(q, qd, pitch, roll, params):
         # J_dot qd: centripetal acceleration of CoM k, -sum_l r_kl u_l phid_l^2
         acc = -sum((c[l] if l == k else L[l]) * u[l] * phid[l] ** 2 for l in range(k + 1))
         h += m[k] * J[k].T @ acc
-    G = _gravity(J, _g_swing(pitch, roll, params.g), params)
+    G = _gravity(J, np.asarray(g_s, dtype=float), params)
     return D, h, G
+
+
+def forward_dynamics(q, qd, tau, g_s, params):
+    """qdd = D^-1 (tau - h - G) [rad/s^2] for one state (``numpy.linalg.solve``)."""
+    D, h, G = all_terms(q, qd, g_s, params)
+    return np.linalg.solve(D, np.asarray(tau, dtype=float) - h - G)
 
 
 def closed_form_ik(x, z, phi, params, elbow_up=True):

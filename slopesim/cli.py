@@ -1,4 +1,4 @@
-"""Command line: ``slopesim eval``, ``slopesim reproduce``, ``slopesim params``.
+"""Command line: ``slopesim eval``, ``slopesim reproduce``, ``slopesim bench``, ``slopesim params``, ….
 
 Angles on the command line are in degrees; rates in rad/s; every output is SI
 with angles in radians (keys say so).
@@ -95,6 +95,19 @@ def build_parser():
     tr.add_argument("--threshold", type=_finite("--threshold"), default=0.10, help="rho threshold (default 0.10)")
     tr.add_argument("--params", metavar="FILE", help="parameter TOML (default: shipped E20 set)")
 
+    bn = sub.add_parser("bench", help="side-by-side speed benchmark of every evaluation path",
+                        description="Time the gravity-only update, the full D+h+G recompute, closed-form IK "
+                                    "and forward dynamics through plain Python, CasADi, the C library from "
+                                    "Python (one state per call and batched), a C loop (generated and "
+                                    "hand-written) and Pinocchio if installed; medians over interleaved "
+                                    "rounds (docs/PERFORMANCE.md).")
+    bn.add_argument("--json", metavar="FILE", help="also write the records and provenance as JSON (atomically)")
+    bn.add_argument("--quick", action="store_true", help="few rounds, small batches: a smoke run of seconds")
+    bn.add_argument("--c-loop", metavar="PATH",
+                    help="the built C harness (bench/c_loop.c; `make bench` builds it); default: build it "
+                         "into the cache, or skip the C-loop rows with a note if there is no C compiler")
+    bn.add_argument("--params", metavar="FILE", help="parameter TOML (default: shipped E20 set)")
+
     pr = sub.add_parser("params", help="print the default parameter file (TOML)")
     pr.add_argument("--params", metavar="FILE", help="validate FILE and print it instead")
     return ap
@@ -181,6 +194,9 @@ def main(argv=None):
             arm = ArmModel(args.params, backend="c")
             print(json.dumps({"grid_points_per_joint": args.grid, "threshold": args.threshold,
                               "trigger_deg": trigger_pitch(arm, args.threshold, n=args.grid)}))
+        elif args.command == "bench":
+            from .bench import main_bench
+            main_bench(args.json, quick=args.quick, c_loop=args.c_loop, params=args.params)
         elif args.command == "params":
             from .params import default_params_text, load_params
             if args.params:
