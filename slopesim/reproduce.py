@@ -85,7 +85,13 @@ def _median_us(fn, number, repeat=7):
 
 
 def _runtime(arm_c, arm_ca, params, quick):
-    """Table 7 in the paper's sense (plain Python, one state per call) beside our generated paths."""
+    """Table 7 in the paper's sense (plain Python, one state per call) beside our generated paths.
+
+    ``c_from_python`` is :class:`slopesim.fast.FastArm` (the low-overhead path);
+    ``armmodel_c`` and ``casadi`` are :class:`ArmModel` with its Python-side
+    validation.  The full side-by-side benchmark is ``slopesim bench``.
+    """
+    from .fast import FastArm
     rng = np.random.default_rng(0)
     qs = rng.uniform(params.limits_array[:, 0], params.limits_array[:, 1], (64, 3))
     qds = rng.uniform(-1, 1, (64, 3))
@@ -93,7 +99,7 @@ def _runtime(arm_c, arm_ca, params, quick):
     cycle = itertools.cycle(range(len(qs)))  # vary the input every call
 
     xz = [(*arm_c.tool_point(q), q.sum()) for q in qs]
-    number = 200 if quick else 1000
+    number = 100 if quick else 300
     out = {"python_baseline": {
         "gravity_only": _median_us(
             lambda: baseline.gravity_update(qs[(i := next(cycle))], pitches[i], 0.0, params), number),
@@ -101,13 +107,23 @@ def _runtime(arm_c, arm_ca, params, quick):
             lambda: baseline.full_terms(qs[(i := next(cycle))], qds[i], pitches[i], 0.0, params), number),
         "closed_form_ik": _median_us(lambda: baseline.closed_form_ik(*xz[next(cycle)], params), number),
     }}
-    for name, arm in (("casadi", arm_ca), ("c_from_python", arm_c)):
+    for name, arm in (("casadi", arm_ca), ("armmodel_c", arm_c)):
         out[name] = {
             "gravity_only": _median_us(
                 lambda: arm.gravity_torque(qs[(i := next(cycle))], arm.gravity_vector(pitches[i])), number),
             "full_D_h_G": _median_us(
                 lambda: arm.all_terms(qs[(i := next(cycle))], qds[i], arm.gravity_vector(pitches[i])), number),
         }
+    fast = FastArm(params)
+    g_s = [arm_c.gravity_vector(a) for a in pitches]
+    n_fast = 100 * number
+    out["c_from_python"] = {
+        "gravity_only": _median_us(
+            lambda: fast.gravity_update(qs[(i := next(cycle))], pitches[i], 0.0), n_fast),
+        "full_D_h_G": _median_us(
+            lambda: fast.all_terms(qs[(i := next(cycle))], qds[i], g_s[i]), n_fast),
+        "closed_form_ik": _median_us(lambda: fast.inverse_kinematics(*xz[next(cycle)]), n_fast),
+    }
     for v in out.values():
         v["gravity_over_full_ratio"] = v["gravity_only"] / v["full_D_h_G"]
     return out
