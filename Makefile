@@ -6,7 +6,7 @@ STAMP  := $(VENV)/.installed-stamp
 CC     ?= cc
 CSTRICT := -std=c99 -Wall -Wextra -Werror -pedantic
 
-.PHONY: all test reproduce derive check-generated c-check lib examples c-test bench clean help
+.PHONY: all test reproduce derive check-generated c-check lib examples c-test bench clean help FORCE
 
 help:
 	@echo "make reproduce        main job: reproduce the paper's Tables 3-7 and Figures 3-5 into results/"
@@ -79,7 +79,13 @@ lib: $(LIBDIR)/libslopesim.a $(LIBDIR)/libslopesim.so
 	@cp $(LIB_HDR) $(LIBDIR)/
 	@echo "lib: $(LIBDIR)/libslopesim.a, $(LIBDIR)/libslopesim.so and headers ($(PRECISION))"
 
-$(LIBDIR)/obj/%.o: generated/%.c $(LIB_HDR)
+# Rebuild the objects when the compiler or flags change, not only the sources.
+LIB_FLAGS_STAMP := $(LIBDIR)/obj/.flags
+$(LIB_FLAGS_STAMP): FORCE
+	@mkdir -p $(dir $@)
+	@echo '$(CC) $(LIB_CFLAGS)' | cmp -s - $@ || echo '$(CC) $(LIB_CFLAGS)' > $@
+
+$(LIBDIR)/obj/%.o: generated/%.c $(LIB_HDR) $(LIB_FLAGS_STAMP)
 	@mkdir -p $(dir $@)
 	$(CC) $(LIB_CFLAGS) -c $< -o $@
 
