@@ -8,6 +8,10 @@ swing-frame vector ``g_s``.
 
 The trig symbols of :mod:`derive.geometry` are bound here: one sin/cos pair
 per absolute link angle, relative-angle terms by the difference identities.
+D, h and G are evaluated in absolute link coordinates (M, h_abs, G_abs of
+:mod:`derive.terms`, parameter combinations factored and shared) and taken
+to joint space in the graph: w = S qd and phi = S q are prefix sums,
+S^T x is a suffix sum from the tip, D = S^T M S two of them.
 """
 
 import hashlib
@@ -20,7 +24,7 @@ import casadi as ca
 import sympy as sp
 
 from . import attitude, geometry as geo
-from .kinematics import com_jacobians, com_positions, tool_jacobian, tool_point
+from .kinematics import com_jacobians, com_positions, tool_jacobian, tool_point, w as w_sym
 from .capi import CG_PREFIX, api_name, api_sources
 from .terms import derive_terms
 
@@ -119,10 +123,105 @@ def _trig_syms():
     return list(geo.S) + list(geo.C) + list(geo.Cd.values()) + list(geo.Sd.values())
 
 
+_GEOMETRIC_PARAMS = [geo.P[f"{x}{k + 1}"] for x in ("L", "c") for k in range(geo.NQ)]
+
+
+def _factor_params(c):
+    """A parameter polynomial with its products factored: L1*m2 + L1*m3 -> L1*(m2 + m3)."""
+    return sp.collect(sp.expand(c), _GEOMETRIC_PARAMS, func=sp.factor)
+
+
+def _moment_combinations(b):
+    """Named parameter combinations from the first moments b_k of :mod:`derive.terms`.
+
+    b_k = m_k c_k + L_k sum_{i>k} m_i (factored by :func:`_factor_params`) and
+    each of its terms get a symbol.  Returns the definitions, in dependency
+    order, and the rewrite that puts them into a factored coefficient: the
+    inertia coefficients become a_jk = L_j b_k and the diagonal
+    M_kk = I_k + c_k (m_k c_k) + L_k (L_k sum_{i>k} m_i), sharing the products
+    of the gravity moments.
+    """
+    defs, whole, parts = [], [], []
+    for k, bk in enumerate(b):
+        f = _factor_params(bk)
+        terms = list(f.args) if f.is_Add else []
+        names = [sp.Symbol(f"b{k + 1}_{i + 1}", real=True) for i in range(len(terms))]
+        defs += list(zip(names, terms))
+        sym = sp.Symbol(f"b{k + 1}", real=True)
+        defs.append((sym, sp.Add(*names) if terms else f))
+        whole.append((f, sym))
+        parts += list(zip(terms, names))
+
+    def rewrite(c):
+        out = _factor_params(c).subs(whole).subs(parts)
+        unfolded = out
+        for sym, e in reversed(defs):
+            unfolded = unfolded.xreplace({sym: e})
+        if sp.expand(unfolded - c) != 0:
+            raise AssertionError(f"parameter rewrite changed {c} into {out}")
+        return out
+    return defs, rewrite
+
+
+def _structure_params(e, rewrite):
+    """Group a polynomial in the state (trig, rates, gravity) by its parameter coefficients.
+
+    Monomials whose coefficients agree up to sign share one coefficient,
+    factored and rewritten through the first moments (:func:`_moment_combinations`):
+    b_k (gx S_k - gz C_k), a_jk Cd_jk, a_jk Sd_jk w_k^2, so CSE sees b_k and
+    the inertia coefficients a_jk as common subexpressions of M, h_abs and G_abs.
+    """
+    state = [s for s in _trig_syms() + list(w_sym) + list(geo.qd) + list(geo.g_s) if e.has(s)]
+    if not state:
+        return rewrite(e)
+    groups = {}
+    for mono, coeff in sp.Poly(sp.expand(e), *state).terms():
+        sign = -1 if coeff.could_extract_minus_sign() else 1
+        key = sp.expand(sign * coeff)
+        term = sign * sp.Mul(*[s ** k for s, k in zip(state, mono)])
+        groups.setdefault(key, []).append(term)
+    return sp.Add(*[rewrite(c) * sp.Add(*terms) for c, terms in groups.items()])
+
+
 # ----------------------------------------------------------------- numeric building blocks
-def _trig_bindings(q):
+def _prefix_sums(x):
+    """S x for the lower-triangular ones S of phi = S q: (x1, x1 + x2, x1 + x2 + x3)."""
+    out = [x[0]]
+    for i in range(1, len(x)):
+        out.append(out[-1] + x[i])
+    return out
+
+
+def _suffix_sums(x):
+    """S^T x: (x1 + x2 + x3, x2 + x3, x3), summed from the tip so the partial sums are shared."""
+    out = [x[-1]]
+    for i in reversed(range(len(x) - 1)):
+        out.insert(0, x[i] + out[0])
+    return out
+
+
+def _congruence(M):
+    """S^T M S for a symmetric 3x3 SX M: suffix sums down the columns, then along the rows."""
+    n = M.shape[0]
+    cols = [_suffix_sums([M[i, j] for i in range(n)]) for j in range(n)]  # cols[j][i] = (S^T M)_ij
+    rows = [_suffix_sums([cols[j][i] for j in range(n)]) for i in range(n)]  # rows[i][j] = D_ij
+    # D is symmetric: evaluate the upper half only and mirror it.
+    return ca.vertcat(*[ca.horzcat(*[rows[min(i, j)][max(i, j)] for j in range(n)]) for i in range(n)])
+
+
+def _transpose_apply(v):
+    """S^T v for an SX column v: the joint-space generalised force of an absolute-coordinate one."""
+    return ca.vertcat(*_suffix_sums(ca.vertsplit(v)))
+
+
+def _check_chain(S):
+    """The prefix/suffix sums above are S and S^T only for this S."""
+    if S != sp.Matrix(geo.NQ, geo.NQ, lambda i, j: 1 if j <= i else 0):
+        raise AssertionError("link angles are not phi = S q with S lower-triangular ones")
+
+
+def _trig_bindings(phi):
     """SX values of the trig symbols: one sin/cos per absolute angle, identities for the rest."""
-    phi = [q[0], q[0] + q[1], q[0] + q[1] + q[2]]
     b = {}
     for k in range(geo.NQ):
         b[geo.S[k]] = ca.sin(phi[k])
@@ -162,31 +261,40 @@ def build_functions():
     p = ca.SX.sym("p", np_)
     g_s = ca.SX.sym("g_s", 3)
 
-    bind = _trig_bindings(q)
+    _check_chain(terms.S)
+    phi = _prefix_sums([q[i] for i in range(nq)])  # absolute link angles phi = S q
+    bind = _trig_bindings(phi)
     bind.update({geo.qd[i]: qd[i] for i in range(nq)})
+    bind.update({w_sym[i]: wi for i, wi in enumerate(_prefix_sums([qd[i] for i in range(nq)]))})
     bind.update({geo.p[i]: p[i] for i in range(np_)})
     bind.update({geo.g_s[i]: g_s[i] for i in range(3)})
+    moments, rewrite = _moment_combinations(terms.b)
+    tr = _Translator(bind)
+    for sym, e in moments:
+        bind[sym] = tr.memo[sym] = tr(e)
 
-    D_e = terms.D.applyfunc(_structure)
-    h_e = terms.h.applyfunc(_structure)
+    M_e = terms.M.applyfunc(lambda e: _structure_params(e, rewrite))
+    h_abs_e = terms.h_abs.applyfunc(lambda e: _structure_params(e, rewrite))
+    G_abs_e = terms.G_abs.applyfunc(lambda e: _structure_params(e, rewrite))
     C_e = terms.C.applyfunc(_structure)
-    G_e = terms.G.applyfunc(_structure)
 
     def sx(*exprs):
         return _to_sx(list(exprs), bind)
 
-    D, = sx(D_e)
-    h, = sx(h_e)
-    G, = sx(G_e)
+    # Joint space: D = S^T M S, h = S^T h_abs(w = S qd), G = S^T G_abs.
+    D = _congruence(sx(M_e)[0])
+    h = _transpose_apply(sx(h_abs_e)[0])
+    G = _transpose_apply(sx(G_abs_e)[0])
     Cm, = sx(C_e)
-    D_all, h_all, G_all = sx(D_e, h_e, G_e)
+    M_all, h_abs_all, G_abs_all = sx(M_e, h_abs_e, G_abs_e)
+    D_all, h_all, G_all = _congruence(M_all), _transpose_apply(h_abs_all), _transpose_apply(G_abs_all)
     T, = sx(sp.Matrix([_structure(terms.T)]))
     V, = sx(sp.Matrix([_structure(terms.V)]))
     pcs = com_positions()
     Jcs = com_jacobians()
     pc_mat, J1, J2, J3 = sx(sp.Matrix.hstack(*pcs), *Jcs)
     tip, Jtip = sx(tool_point(), tool_jacobian())
-    phi_tool = q[0] + q[1] + q[2]
+    phi_tool = phi[2]
     qdd = _ldlt_solve(D_all, tau - h_all - G_all)
 
     # Attitude -> g^S.

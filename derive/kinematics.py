@@ -2,7 +2,9 @@
 
 Swing frame S: x forward, y left, z up; the arm moves in the x-z plane.
 Joint angles are relative; the absolute angle of link k is
-``phi_k = q_1 + ... + q_k``, measured from +x toward +z.  Joint 1 (boom pivot)
+``phi_k = q_1 + ... + q_k``, measured from +x toward +z, i.e. ``phi = S q``
+with S the lower-triangular matrix of ones (:func:`link_rate_matrix`); the
+absolute link rates are ``w = S qd``.  Joint 1 (boom pivot)
 sits at ``(bx, 0, bz)``; joint k+1 is ``L_k`` further along link k; the CoM of
 link k is ``c_k`` along it; the tool point is the far end of link 3.
 """
@@ -10,7 +12,7 @@ link k is ``c_k`` along it; the tool point is the far end of link 3.
 import sympy as sp
 
 from .geometry import NQ, P, S, C
-from .trig import diff_q
+from .trig import diff_phi, diff_q
 
 __all__ = [
     "link_direction",
@@ -21,7 +23,14 @@ __all__ = [
     "tool_jacobian",
     "tool_orientation",
     "link_rate_selectors",
+    "link_rate_matrix",
+    "w",
+    "com_jacobians_abs",
 ]
+
+# Absolute link rates w_k = d(phi_k)/dt = qd_1 + ... + qd_k: the generalised
+# velocities of the chain in absolute link coordinates (see derive.terms).
+w = sp.Matrix(sp.symbols("w1:4", real=True))
 
 
 def link_direction(k):
@@ -46,6 +55,15 @@ def com_positions():
 
 def _jacobian(point):
     return sp.Matrix.hstack(*[point.applyfunc(lambda e, i=i: diff_q(e, i)) for i in range(NQ)])
+
+
+def _jacobian_abs(point):
+    return sp.Matrix.hstack(*[point.applyfunc(lambda e, k=k: diff_phi(e, k)) for k in range(NQ)])
+
+
+def com_jacobians_abs():
+    """d p_ck / d phi, the CoM Jacobians in absolute link angles (v_ck = J w)."""
+    return [_jacobian_abs(pc) for pc in com_positions()]
 
 
 def com_jacobians():
@@ -74,3 +92,8 @@ def tool_orientation(qvec):
 def link_rate_selectors():
     """Rows a_k with phi_k_dot = a_k . qd (link angular rate about the plane normal)."""
     return [sp.Matrix([[1 if i <= k else 0 for i in range(NQ)]]) for k in range(NQ)]
+
+
+def link_rate_matrix():
+    """S with phi = S q and w = S qd: the rows of :func:`link_rate_selectors` (lower-triangular ones)."""
+    return sp.Matrix.vstack(*link_rate_selectors())

@@ -12,7 +12,7 @@ import sympy as sp
 
 from .geometry import NQ, S, C, Cd, Sd, q, qd
 
-__all__ = ["diff_phi", "diff_q", "time_derivative", "to_relative", "TRIG_SYMBOLS"]
+__all__ = ["diff_phi", "diff_q", "time_derivative", "time_derivative_phi", "to_relative", "TRIG_SYMBOLS"]
 
 TRIG_SYMBOLS = tuple(S) + tuple(C) + tuple(Cd.values()) + tuple(Sd.values())
 
@@ -54,6 +54,10 @@ def time_derivative(expr):
     """d/dt of an expression in the trig symbols and q̇ along q̇ (q̈ terms excluded)."""
     return sum((diff_q(expr, i) * qd[i] for i in range(NQ)), sp.Integer(0))
 
+
+def time_derivative_phi(expr, rates):
+    """d/dt of an expression in the trig symbols along the absolute link rates ``rates`` = dphi/dt."""
+    return sum((diff_phi(expr, k) * rates[k] for k in range(NQ)), sp.Integer(0))
 
 
 def to_relative(expr):

@@ -76,7 +76,7 @@ int slopesim_gravity_torque(const slopesim_real q[SLOPESIM_NQ], const slopesim_r
   const casadi_real *arg[3];
   casadi_real *res[1];
   casadi_int iw[1];
-  casadi_real w[13];
+  casadi_real w[8];
   int st = SLOPESIM_OK;
   if (!G || !q || !p || !g_s) {
     ss_nan(G, 3);
@@ -121,7 +121,7 @@ int slopesim_inertia_matrix(const slopesim_real q[SLOPESIM_NQ], const slopesim_r
   const casadi_real *arg[2];
   casadi_real *res[1];
   casadi_int iw[1];
-  casadi_real w[17];
+  casadi_real w[14];
   int st = SLOPESIM_OK;
   if (!D || !q || !p) {
     ss_nan(D, 9);
@@ -165,7 +165,7 @@ int slopesim_coriolis_vector(const slopesim_real q[SLOPESIM_NQ], const slopesim_
   const casadi_real *arg[3];
   casadi_real *res[1];
   casadi_int iw[1];
-  casadi_real w[21];
+  casadi_real w[14];
   int st = SLOPESIM_OK;
   if (!h || !q || !qd || !p) {
     ss_nan(h, 3);
@@ -255,7 +255,7 @@ int slopesim_all_terms(const slopesim_real q[SLOPESIM_NQ], const slopesim_real q
   const casadi_real *arg[4];
   casadi_real *res[3];
   casadi_int iw[1];
-  casadi_real w[30];
+  casadi_real w[21];
   int st = SLOPESIM_OK;
   if (!D || !h || !G || !q || !qd || !p || !g_s) {
     ss_nan(D, 9);
@@ -309,7 +309,7 @@ int slopesim_forward_dynamics(const slopesim_real q[SLOPESIM_NQ], const slopesim
   const casadi_real *arg[5];
   casadi_real *res[1];
   casadi_int iw[1];
-  casadi_real w[36];
+  casadi_real w[28];
   int st = SLOPESIM_OK;
   if (!qdd || !q || !qd || !tau || !p || !g_s) {
     ss_nan(qdd, 3);
@@ -412,7 +412,7 @@ int slopesim_tool_kinematics(const slopesim_real q[SLOPESIM_NQ], const slopesim_
   const casadi_real *arg[2];
   casadi_real *res[3];
   casadi_int iw[1];
-  casadi_real w[12];
+  casadi_real w[10];
   int st = SLOPESIM_OK;
   if (!x_tool || !J_tool || !phi_tool || !q || !p) {
     ss_nan(x_tool, 2);
@@ -464,7 +464,7 @@ int slopesim_kinetic_energy(const slopesim_real q[SLOPESIM_NQ], const slopesim_r
   const casadi_real *arg[3];
   casadi_real *res[1];
   casadi_int iw[1];
-  casadi_real w[27];
+  casadi_real w[26];
   int st = SLOPESIM_OK;
   if (!T || !q || !qd || !p) {
     ss_nan(T, 1);
@@ -645,7 +645,7 @@ int slopesim_gravity_update(const slopesim_real q[SLOPESIM_NQ], const slopesim_r
   const casadi_real *arg[4];
   casadi_real *res[1];
   casadi_int iw[1];
-  casadi_real w[13];
+  casadi_real w[8];
   slopesim_real gs_local[3];
   slopesim_real *gs = g_s ? g_s : gs_local;
   int st = SLOPESIM_OK;

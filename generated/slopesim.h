@@ -46,7 +46,7 @@ extern "C" {
 typedef SLOPESIM_REAL slopesim_real;
 
 /* sha256 of the derive/ sources this code was generated from. */
-#define SLOPESIM_DERIVE_SHA256 "82b3ae0ce645923336f1c203cd1e4614f905ee668db3539dbfb8689f89ee5642"
+#define SLOPESIM_DERIVE_SHA256 "3b87ebf7425e17910694e49c87ffd3e488042eb5909893456358c7eeaad13706"
 
 /* Return codes of every slopesim_* function. */
 enum slopesim_status {

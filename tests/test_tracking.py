@@ -179,16 +179,18 @@ def test_scenarios_perturb_only_the_plant():
 # times within 3e-8 s (the step-size controller amplifies ulp differences of the error
 # estimate), states within 1.2e-14 of max |y|, error series within 2e-15 (rad, m), metrics
 # within 6.3e-13 relative (or 1e-13 absolute where the metric itself is integrator noise,
-# ~1e-14 deg).  With loose tolerances (rtol 1e-3 ... 1e-6): states within 5e-13 of max |y|.
+# ~1e-14 deg).  With loose tolerances (rtol 1e-3 ... 1e-6): states within 1.7e-12 of max |y|
+# (this moves with any last-bit change of the kernels: the step-size controller amplifies it).
 # The two differ only by the summation order inside NumPy's BLAS calls.
-STATE_TOL = 1e-12      # of max |y|
+STATE_TOL = 1e-12      # of max |y|, paper settings
+LOOSE_STATE_TOL = 1e-11  # of max |y|, other (looser) integrator settings
 ERROR_TOL = 1e-12      # absolute, rad and m
 METRIC_RTOL = 1e-11
 METRIC_ATOL = 1e-12    # deg / cm: floor for noise-level metrics (nominal scenario)
 STEP_T_TOL = 1e-6      # s
 
 
-def assert_engines_agree(a, b):
+def assert_engines_agree(a, b, state_tol=STATE_TOL):
     assert a.settings["engine"] == "scipy" and b.settings["engine"] == "c"
     assert (a.n_steps, a.n_rejected, a.nfev) == (b.n_steps, b.n_rejected, b.nfev)
     assert a.nfev == 2 + 6 * (a.n_steps + a.n_rejected)
@@ -196,7 +198,7 @@ def assert_engines_agree(a, b):
     assert b.step_t[-1] == a.step_t[-1] == a.t[-1]
     np.testing.assert_array_equal(a.t, b.t)
     ya, yb = np.hstack([a.q, a.qd]), np.hstack([b.q, b.qd])
-    assert np.max(np.abs(ya - yb)) <= STATE_TOL * np.max(np.abs(ya))
+    assert np.max(np.abs(ya - yb)) <= state_tol * np.max(np.abs(ya))
     for k in a.errors:
         np.testing.assert_allclose(b.errors[k], a.errors[k], rtol=0, atol=ERROR_TOL, err_msg=k)
     for k, v in a.metrics.items():
@@ -225,7 +227,7 @@ def test_c_engine_equals_scipy_reference_on_scenarios(results, arm_c, name):
 def test_c_engine_equals_scipy_reference_other_settings(arm_c, kwargs):
     a = simulate_tracking(arm_c, engine="scipy", **kwargs)
     b = simulate_tracking(arm_c, engine="c", **kwargs)
-    assert_engines_agree(a, b)
+    assert_engines_agree(a, b, state_tol=LOOSE_STATE_TOL)
 
 
 def test_default_engine_follows_backend(arm_c, arm_casadi):
