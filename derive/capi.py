@@ -336,14 +336,40 @@ def _batch_body(f):
         b.append(f"    ss_nan({n}, n * {kk});")
     b.append("    return st;")
     b.append("  }")
-    b.append("  for (k = 0; k < n; ++k) {")
-    call = []
+    # Same checks as the one-state function, but inputs broadcast to every sample
+    # (stride 0) are checked once, and the kernel is called directly.
+    has_p = any(n == "p" for n, _ in ins)
+    b.insert(1, f"  const casadi_real *arg[{max(f.sz_arg(), 1)}];")
+    b.insert(2, f"  casadi_real *res[{max(f.sz_res(), 1)}];")
+    b.insert(3, f"  casadi_int iw[{max(f.sz_iw(), 1)}];")
+    b.insert(4, f"  casadi_real w[{max(f.sz_w(), 1)}];")
+    b.insert(5, "  slopesim_real z, z_shared = 0;")
+    if has_p:
+        b.insert(6, "  int p_ranges_ok = 1;")
     for n, kk in ins:
-        call.append(f"{'*' if kk == 1 else ''}({n} + k * {n}_stride)")
-    for n, kk in outs:
-        call.append(f"{n} + k * {kk}")
-    b.append(f"    st = {name}({', '.join(call)});")
-    b.append("    if (st && !first) first = st;")
+        b.append(f"  if ({n}_stride == 0) z_shared += ss_zero({n}, {kk});")
+    if has_p:
+        b.append("  if (p_stride == 0 && z_shared == 0) p_ranges_ok = ss_ranges_ok(p);")
+    b.append("  for (k = 0; k < n; ++k) {")
+    for i, (n, kk) in enumerate(ins):
+        b.append(f"    arg[{i}] = {n} + k * {n}_stride;")
+    for i, (n, kk) in enumerate(outs):
+        b.append(f"    res[{i}] = {n} + k * {kk};")
+    b.append("    z = z_shared;")
+    for i, (n, kk) in enumerate(ins):
+        b.append(f"    if ({n}_stride) z += ss_zero(arg[{i}], {kk});")
+    b.append("    if (z != 0) st = SLOPESIM_E_NONFINITE;")
+    if has_p:
+        pi = [n for n, _ in ins].index("p")
+        b.append(f"    else if (!(p_stride ? ss_ranges_ok(arg[{pi}]) : p_ranges_ok)) st = SLOPESIM_E_PARAM;")
+    b.append(f"    else if ({f.name()}(arg, res, iw, w, 0)) st = SLOPESIM_E_RESULT;")
+    check = " + ".join(f"ss_zero(res[{i}], {kk})" for i, (n, kk) in enumerate(outs))
+    b.append(f"    else st = ({check} != 0) ? SLOPESIM_E_RESULT : SLOPESIM_OK;")
+    b.append("    if (st) {")
+    for i, (n, kk) in enumerate(outs):
+        b.append(f"      ss_nan(res[{i}], {kk});")
+    b.append("      if (!first) first = st;")
+    b.append("    }")
     b.append("  }")
     b.append("  return first;")
     b.append("}")

@@ -99,6 +99,12 @@ int slopesim_gravity_torque(const slopesim_real q[SLOPESIM_NQ], const slopesim_r
 }
 
 int slopesim_gravity_torque_batch(long n, const slopesim_real *q, long q_stride, const slopesim_real *p, long p_stride, const slopesim_real *g_s, long g_s_stride, slopesim_real *G) {
+  const casadi_real *arg[3];
+  casadi_real *res[1];
+  casadi_int iw[1];
+  casadi_real w[8];
+  slopesim_real z, z_shared = 0;
+  int p_ranges_ok = 1;
   long k;
   int st, first = SLOPESIM_OK;
   if (n < 0) return SLOPESIM_E_ARG;  /* no output size to fill */
@@ -110,9 +116,27 @@ int slopesim_gravity_torque_batch(long n, const slopesim_real *q, long q_stride,
     ss_nan(G, n * 3);
     return st;
   }
+  if (q_stride == 0) z_shared += ss_zero(q, 3);
+  if (p_stride == 0) z_shared += ss_zero(p, 14);
+  if (g_s_stride == 0) z_shared += ss_zero(g_s, 3);
+  if (p_stride == 0 && z_shared == 0) p_ranges_ok = ss_ranges_ok(p);
   for (k = 0; k < n; ++k) {
-    st = slopesim_gravity_torque((q + k * q_stride), (p + k * p_stride), (g_s + k * g_s_stride), G + k * 3);
-    if (st && !first) first = st;
+    arg[0] = q + k * q_stride;
+    arg[1] = p + k * p_stride;
+    arg[2] = g_s + k * g_s_stride;
+    res[0] = G + k * 3;
+    z = z_shared;
+    if (q_stride) z += ss_zero(arg[0], 3);
+    if (p_stride) z += ss_zero(arg[1], 14);
+    if (g_s_stride) z += ss_zero(arg[2], 3);
+    if (z != 0) st = SLOPESIM_E_NONFINITE;
+    else if (!(p_stride ? ss_ranges_ok(arg[1]) : p_ranges_ok)) st = SLOPESIM_E_PARAM;
+    else if (slopesim_cg_gravity_torque(arg, res, iw, w, 0)) st = SLOPESIM_E_RESULT;
+    else st = (ss_zero(res[0], 3) != 0) ? SLOPESIM_E_RESULT : SLOPESIM_OK;
+    if (st) {
+      ss_nan(res[0], 3);
+      if (!first) first = st;
+    }
   }
   return first;
 }
@@ -143,6 +167,12 @@ int slopesim_inertia_matrix(const slopesim_real q[SLOPESIM_NQ], const slopesim_r
 }
 
 int slopesim_inertia_matrix_batch(long n, const slopesim_real *q, long q_stride, const slopesim_real *p, long p_stride, slopesim_real *D) {
+  const casadi_real *arg[2];
+  casadi_real *res[1];
+  casadi_int iw[1];
+  casadi_real w[14];
+  slopesim_real z, z_shared = 0;
+  int p_ranges_ok = 1;
   long k;
   int st, first = SLOPESIM_OK;
   if (n < 0) return SLOPESIM_E_ARG;  /* no output size to fill */
@@ -154,9 +184,24 @@ int slopesim_inertia_matrix_batch(long n, const slopesim_real *q, long q_stride,
     ss_nan(D, n * 9);
     return st;
   }
+  if (q_stride == 0) z_shared += ss_zero(q, 3);
+  if (p_stride == 0) z_shared += ss_zero(p, 14);
+  if (p_stride == 0 && z_shared == 0) p_ranges_ok = ss_ranges_ok(p);
   for (k = 0; k < n; ++k) {
-    st = slopesim_inertia_matrix((q + k * q_stride), (p + k * p_stride), D + k * 9);
-    if (st && !first) first = st;
+    arg[0] = q + k * q_stride;
+    arg[1] = p + k * p_stride;
+    res[0] = D + k * 9;
+    z = z_shared;
+    if (q_stride) z += ss_zero(arg[0], 3);
+    if (p_stride) z += ss_zero(arg[1], 14);
+    if (z != 0) st = SLOPESIM_E_NONFINITE;
+    else if (!(p_stride ? ss_ranges_ok(arg[1]) : p_ranges_ok)) st = SLOPESIM_E_PARAM;
+    else if (slopesim_cg_inertia_matrix(arg, res, iw, w, 0)) st = SLOPESIM_E_RESULT;
+    else st = (ss_zero(res[0], 9) != 0) ? SLOPESIM_E_RESULT : SLOPESIM_OK;
+    if (st) {
+      ss_nan(res[0], 9);
+      if (!first) first = st;
+    }
   }
   return first;
 }
@@ -188,6 +233,12 @@ int slopesim_coriolis_vector(const slopesim_real q[SLOPESIM_NQ], const slopesim_
 }
 
 int slopesim_coriolis_vector_batch(long n, const slopesim_real *q, long q_stride, const slopesim_real *qd, long qd_stride, const slopesim_real *p, long p_stride, slopesim_real *h) {
+  const casadi_real *arg[3];
+  casadi_real *res[1];
+  casadi_int iw[1];
+  casadi_real w[14];
+  slopesim_real z, z_shared = 0;
+  int p_ranges_ok = 1;
   long k;
   int st, first = SLOPESIM_OK;
   if (n < 0) return SLOPESIM_E_ARG;  /* no output size to fill */
@@ -199,9 +250,27 @@ int slopesim_coriolis_vector_batch(long n, const slopesim_real *q, long q_stride
     ss_nan(h, n * 3);
     return st;
   }
+  if (q_stride == 0) z_shared += ss_zero(q, 3);
+  if (qd_stride == 0) z_shared += ss_zero(qd, 3);
+  if (p_stride == 0) z_shared += ss_zero(p, 14);
+  if (p_stride == 0 && z_shared == 0) p_ranges_ok = ss_ranges_ok(p);
   for (k = 0; k < n; ++k) {
-    st = slopesim_coriolis_vector((q + k * q_stride), (qd + k * qd_stride), (p + k * p_stride), h + k * 3);
-    if (st && !first) first = st;
+    arg[0] = q + k * q_stride;
+    arg[1] = qd + k * qd_stride;
+    arg[2] = p + k * p_stride;
+    res[0] = h + k * 3;
+    z = z_shared;
+    if (q_stride) z += ss_zero(arg[0], 3);
+    if (qd_stride) z += ss_zero(arg[1], 3);
+    if (p_stride) z += ss_zero(arg[2], 14);
+    if (z != 0) st = SLOPESIM_E_NONFINITE;
+    else if (!(p_stride ? ss_ranges_ok(arg[2]) : p_ranges_ok)) st = SLOPESIM_E_PARAM;
+    else if (slopesim_cg_coriolis_vector(arg, res, iw, w, 0)) st = SLOPESIM_E_RESULT;
+    else st = (ss_zero(res[0], 3) != 0) ? SLOPESIM_E_RESULT : SLOPESIM_OK;
+    if (st) {
+      ss_nan(res[0], 3);
+      if (!first) first = st;
+    }
   }
   return first;
 }
@@ -233,6 +302,12 @@ int slopesim_coriolis_matrix(const slopesim_real q[SLOPESIM_NQ], const slopesim_
 }
 
 int slopesim_coriolis_matrix_batch(long n, const slopesim_real *q, long q_stride, const slopesim_real *qd, long qd_stride, const slopesim_real *p, long p_stride, slopesim_real *C) {
+  const casadi_real *arg[3];
+  casadi_real *res[1];
+  casadi_int iw[1];
+  casadi_real w[16];
+  slopesim_real z, z_shared = 0;
+  int p_ranges_ok = 1;
   long k;
   int st, first = SLOPESIM_OK;
   if (n < 0) return SLOPESIM_E_ARG;  /* no output size to fill */
@@ -244,9 +319,27 @@ int slopesim_coriolis_matrix_batch(long n, const slopesim_real *q, long q_stride
     ss_nan(C, n * 9);
     return st;
   }
+  if (q_stride == 0) z_shared += ss_zero(q, 3);
+  if (qd_stride == 0) z_shared += ss_zero(qd, 3);
+  if (p_stride == 0) z_shared += ss_zero(p, 14);
+  if (p_stride == 0 && z_shared == 0) p_ranges_ok = ss_ranges_ok(p);
   for (k = 0; k < n; ++k) {
-    st = slopesim_coriolis_matrix((q + k * q_stride), (qd + k * qd_stride), (p + k * p_stride), C + k * 9);
-    if (st && !first) first = st;
+    arg[0] = q + k * q_stride;
+    arg[1] = qd + k * qd_stride;
+    arg[2] = p + k * p_stride;
+    res[0] = C + k * 9;
+    z = z_shared;
+    if (q_stride) z += ss_zero(arg[0], 3);
+    if (qd_stride) z += ss_zero(arg[1], 3);
+    if (p_stride) z += ss_zero(arg[2], 14);
+    if (z != 0) st = SLOPESIM_E_NONFINITE;
+    else if (!(p_stride ? ss_ranges_ok(arg[2]) : p_ranges_ok)) st = SLOPESIM_E_PARAM;
+    else if (slopesim_cg_coriolis_matrix(arg, res, iw, w, 0)) st = SLOPESIM_E_RESULT;
+    else st = (ss_zero(res[0], 9) != 0) ? SLOPESIM_E_RESULT : SLOPESIM_OK;
+    if (st) {
+      ss_nan(res[0], 9);
+      if (!first) first = st;
+    }
   }
   return first;
 }
@@ -285,6 +378,12 @@ int slopesim_all_terms(const slopesim_real q[SLOPESIM_NQ], const slopesim_real q
 }
 
 int slopesim_all_terms_batch(long n, const slopesim_real *q, long q_stride, const slopesim_real *qd, long qd_stride, const slopesim_real *p, long p_stride, const slopesim_real *g_s, long g_s_stride, slopesim_real *D, slopesim_real *h, slopesim_real *G) {
+  const casadi_real *arg[4];
+  casadi_real *res[3];
+  casadi_int iw[1];
+  casadi_real w[21];
+  slopesim_real z, z_shared = 0;
+  int p_ranges_ok = 1;
   long k;
   int st, first = SLOPESIM_OK;
   if (n < 0) return SLOPESIM_E_ARG;  /* no output size to fill */
@@ -298,9 +397,34 @@ int slopesim_all_terms_batch(long n, const slopesim_real *q, long q_stride, cons
     ss_nan(G, n * 3);
     return st;
   }
+  if (q_stride == 0) z_shared += ss_zero(q, 3);
+  if (qd_stride == 0) z_shared += ss_zero(qd, 3);
+  if (p_stride == 0) z_shared += ss_zero(p, 14);
+  if (g_s_stride == 0) z_shared += ss_zero(g_s, 3);
+  if (p_stride == 0 && z_shared == 0) p_ranges_ok = ss_ranges_ok(p);
   for (k = 0; k < n; ++k) {
-    st = slopesim_all_terms((q + k * q_stride), (qd + k * qd_stride), (p + k * p_stride), (g_s + k * g_s_stride), D + k * 9, h + k * 3, G + k * 3);
-    if (st && !first) first = st;
+    arg[0] = q + k * q_stride;
+    arg[1] = qd + k * qd_stride;
+    arg[2] = p + k * p_stride;
+    arg[3] = g_s + k * g_s_stride;
+    res[0] = D + k * 9;
+    res[1] = h + k * 3;
+    res[2] = G + k * 3;
+    z = z_shared;
+    if (q_stride) z += ss_zero(arg[0], 3);
+    if (qd_stride) z += ss_zero(arg[1], 3);
+    if (p_stride) z += ss_zero(arg[2], 14);
+    if (g_s_stride) z += ss_zero(arg[3], 3);
+    if (z != 0) st = SLOPESIM_E_NONFINITE;
+    else if (!(p_stride ? ss_ranges_ok(arg[2]) : p_ranges_ok)) st = SLOPESIM_E_PARAM;
+    else if (slopesim_cg_all_terms(arg, res, iw, w, 0)) st = SLOPESIM_E_RESULT;
+    else st = (ss_zero(res[0], 9) + ss_zero(res[1], 3) + ss_zero(res[2], 3) != 0) ? SLOPESIM_E_RESULT : SLOPESIM_OK;
+    if (st) {
+      ss_nan(res[0], 9);
+      ss_nan(res[1], 3);
+      ss_nan(res[2], 3);
+      if (!first) first = st;
+    }
   }
   return first;
 }
@@ -334,6 +458,12 @@ int slopesim_forward_dynamics(const slopesim_real q[SLOPESIM_NQ], const slopesim
 }
 
 int slopesim_forward_dynamics_batch(long n, const slopesim_real *q, long q_stride, const slopesim_real *qd, long qd_stride, const slopesim_real *tau, long tau_stride, const slopesim_real *p, long p_stride, const slopesim_real *g_s, long g_s_stride, slopesim_real *qdd) {
+  const casadi_real *arg[5];
+  casadi_real *res[1];
+  casadi_int iw[1];
+  casadi_real w[28];
+  slopesim_real z, z_shared = 0;
+  int p_ranges_ok = 1;
   long k;
   int st, first = SLOPESIM_OK;
   if (n < 0) return SLOPESIM_E_ARG;  /* no output size to fill */
@@ -345,9 +475,33 @@ int slopesim_forward_dynamics_batch(long n, const slopesim_real *q, long q_strid
     ss_nan(qdd, n * 3);
     return st;
   }
+  if (q_stride == 0) z_shared += ss_zero(q, 3);
+  if (qd_stride == 0) z_shared += ss_zero(qd, 3);
+  if (tau_stride == 0) z_shared += ss_zero(tau, 3);
+  if (p_stride == 0) z_shared += ss_zero(p, 14);
+  if (g_s_stride == 0) z_shared += ss_zero(g_s, 3);
+  if (p_stride == 0 && z_shared == 0) p_ranges_ok = ss_ranges_ok(p);
   for (k = 0; k < n; ++k) {
-    st = slopesim_forward_dynamics((q + k * q_stride), (qd + k * qd_stride), (tau + k * tau_stride), (p + k * p_stride), (g_s + k * g_s_stride), qdd + k * 3);
-    if (st && !first) first = st;
+    arg[0] = q + k * q_stride;
+    arg[1] = qd + k * qd_stride;
+    arg[2] = tau + k * tau_stride;
+    arg[3] = p + k * p_stride;
+    arg[4] = g_s + k * g_s_stride;
+    res[0] = qdd + k * 3;
+    z = z_shared;
+    if (q_stride) z += ss_zero(arg[0], 3);
+    if (qd_stride) z += ss_zero(arg[1], 3);
+    if (tau_stride) z += ss_zero(arg[2], 3);
+    if (p_stride) z += ss_zero(arg[3], 14);
+    if (g_s_stride) z += ss_zero(arg[4], 3);
+    if (z != 0) st = SLOPESIM_E_NONFINITE;
+    else if (!(p_stride ? ss_ranges_ok(arg[3]) : p_ranges_ok)) st = SLOPESIM_E_PARAM;
+    else if (slopesim_cg_forward_dynamics(arg, res, iw, w, 0)) st = SLOPESIM_E_RESULT;
+    else st = (ss_zero(res[0], 3) != 0) ? SLOPESIM_E_RESULT : SLOPESIM_OK;
+    if (st) {
+      ss_nan(res[0], 3);
+      if (!first) first = st;
+    }
   }
   return first;
 }
@@ -387,6 +541,12 @@ int slopesim_com_kinematics(const slopesim_real q[SLOPESIM_NQ], const slopesim_r
 }
 
 int slopesim_com_kinematics_batch(long n, const slopesim_real *q, long q_stride, const slopesim_real *p, long p_stride, slopesim_real *p_c, slopesim_real *J_c1, slopesim_real *J_c2, slopesim_real *J_c3) {
+  const casadi_real *arg[2];
+  casadi_real *res[4];
+  casadi_int iw[1];
+  casadi_real w[17];
+  slopesim_real z, z_shared = 0;
+  int p_ranges_ok = 1;
   long k;
   int st, first = SLOPESIM_OK;
   if (n < 0) return SLOPESIM_E_ARG;  /* no output size to fill */
@@ -401,9 +561,30 @@ int slopesim_com_kinematics_batch(long n, const slopesim_real *q, long q_stride,
     ss_nan(J_c3, n * 9);
     return st;
   }
+  if (q_stride == 0) z_shared += ss_zero(q, 3);
+  if (p_stride == 0) z_shared += ss_zero(p, 14);
+  if (p_stride == 0 && z_shared == 0) p_ranges_ok = ss_ranges_ok(p);
   for (k = 0; k < n; ++k) {
-    st = slopesim_com_kinematics((q + k * q_stride), (p + k * p_stride), p_c + k * 9, J_c1 + k * 9, J_c2 + k * 9, J_c3 + k * 9);
-    if (st && !first) first = st;
+    arg[0] = q + k * q_stride;
+    arg[1] = p + k * p_stride;
+    res[0] = p_c + k * 9;
+    res[1] = J_c1 + k * 9;
+    res[2] = J_c2 + k * 9;
+    res[3] = J_c3 + k * 9;
+    z = z_shared;
+    if (q_stride) z += ss_zero(arg[0], 3);
+    if (p_stride) z += ss_zero(arg[1], 14);
+    if (z != 0) st = SLOPESIM_E_NONFINITE;
+    else if (!(p_stride ? ss_ranges_ok(arg[1]) : p_ranges_ok)) st = SLOPESIM_E_PARAM;
+    else if (slopesim_cg_com_kinematics(arg, res, iw, w, 0)) st = SLOPESIM_E_RESULT;
+    else st = (ss_zero(res[0], 9) + ss_zero(res[1], 9) + ss_zero(res[2], 9) + ss_zero(res[3], 9) != 0) ? SLOPESIM_E_RESULT : SLOPESIM_OK;
+    if (st) {
+      ss_nan(res[0], 9);
+      ss_nan(res[1], 9);
+      ss_nan(res[2], 9);
+      ss_nan(res[3], 9);
+      if (!first) first = st;
+    }
   }
   return first;
 }
@@ -440,6 +621,12 @@ int slopesim_tool_kinematics(const slopesim_real q[SLOPESIM_NQ], const slopesim_
 }
 
 int slopesim_tool_kinematics_batch(long n, const slopesim_real *q, long q_stride, const slopesim_real *p, long p_stride, slopesim_real *x_tool, slopesim_real *J_tool, slopesim_real *phi_tool) {
+  const casadi_real *arg[2];
+  casadi_real *res[3];
+  casadi_int iw[1];
+  casadi_real w[10];
+  slopesim_real z, z_shared = 0;
+  int p_ranges_ok = 1;
   long k;
   int st, first = SLOPESIM_OK;
   if (n < 0) return SLOPESIM_E_ARG;  /* no output size to fill */
@@ -453,9 +640,28 @@ int slopesim_tool_kinematics_batch(long n, const slopesim_real *q, long q_stride
     ss_nan(phi_tool, n * 1);
     return st;
   }
+  if (q_stride == 0) z_shared += ss_zero(q, 3);
+  if (p_stride == 0) z_shared += ss_zero(p, 14);
+  if (p_stride == 0 && z_shared == 0) p_ranges_ok = ss_ranges_ok(p);
   for (k = 0; k < n; ++k) {
-    st = slopesim_tool_kinematics((q + k * q_stride), (p + k * p_stride), x_tool + k * 2, J_tool + k * 6, phi_tool + k * 1);
-    if (st && !first) first = st;
+    arg[0] = q + k * q_stride;
+    arg[1] = p + k * p_stride;
+    res[0] = x_tool + k * 2;
+    res[1] = J_tool + k * 6;
+    res[2] = phi_tool + k * 1;
+    z = z_shared;
+    if (q_stride) z += ss_zero(arg[0], 3);
+    if (p_stride) z += ss_zero(arg[1], 14);
+    if (z != 0) st = SLOPESIM_E_NONFINITE;
+    else if (!(p_stride ? ss_ranges_ok(arg[1]) : p_ranges_ok)) st = SLOPESIM_E_PARAM;
+    else if (slopesim_cg_tool_kinematics(arg, res, iw, w, 0)) st = SLOPESIM_E_RESULT;
+    else st = (ss_zero(res[0], 2) + ss_zero(res[1], 6) + ss_zero(res[2], 1) != 0) ? SLOPESIM_E_RESULT : SLOPESIM_OK;
+    if (st) {
+      ss_nan(res[0], 2);
+      ss_nan(res[1], 6);
+      ss_nan(res[2], 1);
+      if (!first) first = st;
+    }
   }
   return first;
 }
@@ -487,6 +693,12 @@ int slopesim_kinetic_energy(const slopesim_real q[SLOPESIM_NQ], const slopesim_r
 }
 
 int slopesim_kinetic_energy_batch(long n, const slopesim_real *q, long q_stride, const slopesim_real *qd, long qd_stride, const slopesim_real *p, long p_stride, slopesim_real *T) {
+  const casadi_real *arg[3];
+  casadi_real *res[1];
+  casadi_int iw[1];
+  casadi_real w[26];
+  slopesim_real z, z_shared = 0;
+  int p_ranges_ok = 1;
   long k;
   int st, first = SLOPESIM_OK;
   if (n < 0) return SLOPESIM_E_ARG;  /* no output size to fill */
@@ -498,9 +710,27 @@ int slopesim_kinetic_energy_batch(long n, const slopesim_real *q, long q_stride,
     ss_nan(T, n * 1);
     return st;
   }
+  if (q_stride == 0) z_shared += ss_zero(q, 3);
+  if (qd_stride == 0) z_shared += ss_zero(qd, 3);
+  if (p_stride == 0) z_shared += ss_zero(p, 14);
+  if (p_stride == 0 && z_shared == 0) p_ranges_ok = ss_ranges_ok(p);
   for (k = 0; k < n; ++k) {
-    st = slopesim_kinetic_energy((q + k * q_stride), (qd + k * qd_stride), (p + k * p_stride), T + k * 1);
-    if (st && !first) first = st;
+    arg[0] = q + k * q_stride;
+    arg[1] = qd + k * qd_stride;
+    arg[2] = p + k * p_stride;
+    res[0] = T + k * 1;
+    z = z_shared;
+    if (q_stride) z += ss_zero(arg[0], 3);
+    if (qd_stride) z += ss_zero(arg[1], 3);
+    if (p_stride) z += ss_zero(arg[2], 14);
+    if (z != 0) st = SLOPESIM_E_NONFINITE;
+    else if (!(p_stride ? ss_ranges_ok(arg[2]) : p_ranges_ok)) st = SLOPESIM_E_PARAM;
+    else if (slopesim_cg_kinetic_energy(arg, res, iw, w, 0)) st = SLOPESIM_E_RESULT;
+    else st = (ss_zero(res[0], 1) != 0) ? SLOPESIM_E_RESULT : SLOPESIM_OK;
+    if (st) {
+      ss_nan(res[0], 1);
+      if (!first) first = st;
+    }
   }
   return first;
 }
@@ -532,6 +762,12 @@ int slopesim_potential_energy(const slopesim_real q[SLOPESIM_NQ], const slopesim
 }
 
 int slopesim_potential_energy_batch(long n, const slopesim_real *q, long q_stride, const slopesim_real *p, long p_stride, const slopesim_real *g_s, long g_s_stride, slopesim_real *V) {
+  const casadi_real *arg[3];
+  casadi_real *res[1];
+  casadi_int iw[1];
+  casadi_real w[13];
+  slopesim_real z, z_shared = 0;
+  int p_ranges_ok = 1;
   long k;
   int st, first = SLOPESIM_OK;
   if (n < 0) return SLOPESIM_E_ARG;  /* no output size to fill */
@@ -543,9 +779,27 @@ int slopesim_potential_energy_batch(long n, const slopesim_real *q, long q_strid
     ss_nan(V, n * 1);
     return st;
   }
+  if (q_stride == 0) z_shared += ss_zero(q, 3);
+  if (p_stride == 0) z_shared += ss_zero(p, 14);
+  if (g_s_stride == 0) z_shared += ss_zero(g_s, 3);
+  if (p_stride == 0 && z_shared == 0) p_ranges_ok = ss_ranges_ok(p);
   for (k = 0; k < n; ++k) {
-    st = slopesim_potential_energy((q + k * q_stride), (p + k * p_stride), (g_s + k * g_s_stride), V + k * 1);
-    if (st && !first) first = st;
+    arg[0] = q + k * q_stride;
+    arg[1] = p + k * p_stride;
+    arg[2] = g_s + k * g_s_stride;
+    res[0] = V + k * 1;
+    z = z_shared;
+    if (q_stride) z += ss_zero(arg[0], 3);
+    if (p_stride) z += ss_zero(arg[1], 14);
+    if (g_s_stride) z += ss_zero(arg[2], 3);
+    if (z != 0) st = SLOPESIM_E_NONFINITE;
+    else if (!(p_stride ? ss_ranges_ok(arg[1]) : p_ranges_ok)) st = SLOPESIM_E_PARAM;
+    else if (slopesim_cg_potential_energy(arg, res, iw, w, 0)) st = SLOPESIM_E_RESULT;
+    else st = (ss_zero(res[0], 1) != 0) ? SLOPESIM_E_RESULT : SLOPESIM_OK;
+    if (st) {
+      ss_nan(res[0], 1);
+      if (!first) first = st;
+    }
   }
   return first;
 }
@@ -576,6 +830,11 @@ int slopesim_gravity_swing_from_rotation(const slopesim_real R_bw[9], slopesim_r
 }
 
 int slopesim_gravity_swing_from_rotation_batch(long n, const slopesim_real *R_bw, long R_bw_stride, const slopesim_real *swing, long swing_stride, const slopesim_real *g, long g_stride, slopesim_real *g_s) {
+  const casadi_real *arg[3];
+  casadi_real *res[1];
+  casadi_int iw[1];
+  casadi_real w[7];
+  slopesim_real z, z_shared = 0;
   long k;
   int st, first = SLOPESIM_OK;
   if (n < 0) return SLOPESIM_E_ARG;  /* no output size to fill */
@@ -587,9 +846,25 @@ int slopesim_gravity_swing_from_rotation_batch(long n, const slopesim_real *R_bw
     ss_nan(g_s, n * 3);
     return st;
   }
+  if (R_bw_stride == 0) z_shared += ss_zero(R_bw, 9);
+  if (swing_stride == 0) z_shared += ss_zero(swing, 1);
+  if (g_stride == 0) z_shared += ss_zero(g, 1);
   for (k = 0; k < n; ++k) {
-    st = slopesim_gravity_swing_from_rotation((R_bw + k * R_bw_stride), *(swing + k * swing_stride), *(g + k * g_stride), g_s + k * 3);
-    if (st && !first) first = st;
+    arg[0] = R_bw + k * R_bw_stride;
+    arg[1] = swing + k * swing_stride;
+    arg[2] = g + k * g_stride;
+    res[0] = g_s + k * 3;
+    z = z_shared;
+    if (R_bw_stride) z += ss_zero(arg[0], 9);
+    if (swing_stride) z += ss_zero(arg[1], 1);
+    if (g_stride) z += ss_zero(arg[2], 1);
+    if (z != 0) st = SLOPESIM_E_NONFINITE;
+    else if (slopesim_cg_gravity_swing_from_rotation(arg, res, iw, w, 0)) st = SLOPESIM_E_RESULT;
+    else st = (ss_zero(res[0], 3) != 0) ? SLOPESIM_E_RESULT : SLOPESIM_OK;
+    if (st) {
+      ss_nan(res[0], 3);
+      if (!first) first = st;
+    }
   }
   return first;
 }
@@ -621,6 +896,11 @@ int slopesim_gravity_swing_from_pitch_roll(slopesim_real pitch, slopesim_real ro
 }
 
 int slopesim_gravity_swing_from_pitch_roll_batch(long n, const slopesim_real *pitch, long pitch_stride, const slopesim_real *roll, long roll_stride, const slopesim_real *swing, long swing_stride, const slopesim_real *g, long g_stride, slopesim_real *g_s) {
+  const casadi_real *arg[4];
+  casadi_real *res[1];
+  casadi_int iw[1];
+  casadi_real w[8];
+  slopesim_real z, z_shared = 0;
   long k;
   int st, first = SLOPESIM_OK;
   if (n < 0) return SLOPESIM_E_ARG;  /* no output size to fill */
@@ -632,9 +912,28 @@ int slopesim_gravity_swing_from_pitch_roll_batch(long n, const slopesim_real *pi
     ss_nan(g_s, n * 3);
     return st;
   }
+  if (pitch_stride == 0) z_shared += ss_zero(pitch, 1);
+  if (roll_stride == 0) z_shared += ss_zero(roll, 1);
+  if (swing_stride == 0) z_shared += ss_zero(swing, 1);
+  if (g_stride == 0) z_shared += ss_zero(g, 1);
   for (k = 0; k < n; ++k) {
-    st = slopesim_gravity_swing_from_pitch_roll(*(pitch + k * pitch_stride), *(roll + k * roll_stride), *(swing + k * swing_stride), *(g + k * g_stride), g_s + k * 3);
-    if (st && !first) first = st;
+    arg[0] = pitch + k * pitch_stride;
+    arg[1] = roll + k * roll_stride;
+    arg[2] = swing + k * swing_stride;
+    arg[3] = g + k * g_stride;
+    res[0] = g_s + k * 3;
+    z = z_shared;
+    if (pitch_stride) z += ss_zero(arg[0], 1);
+    if (roll_stride) z += ss_zero(arg[1], 1);
+    if (swing_stride) z += ss_zero(arg[2], 1);
+    if (g_stride) z += ss_zero(arg[3], 1);
+    if (z != 0) st = SLOPESIM_E_NONFINITE;
+    else if (slopesim_cg_gravity_swing_from_pitch_roll(arg, res, iw, w, 0)) st = SLOPESIM_E_RESULT;
+    else st = (ss_zero(res[0], 3) != 0) ? SLOPESIM_E_RESULT : SLOPESIM_OK;
+    if (st) {
+      ss_nan(res[0], 3);
+      if (!first) first = st;
+    }
   }
   return first;
 }

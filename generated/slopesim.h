@@ -46,7 +46,7 @@ extern "C" {
 typedef SLOPESIM_REAL slopesim_real;
 
 /* sha256 of the derive/ sources this code was generated from. */
-#define SLOPESIM_DERIVE_SHA256 "3b87ebf7425e17910694e49c87ffd3e488042eb5909893456358c7eeaad13706"
+#define SLOPESIM_DERIVE_SHA256 "2c36fb59621b20a18387ab618de5f73e4821cdca71abccbf01fd516f080b6031"
 
 /* Return codes of every slopesim_* function. */
 enum slopesim_status {
