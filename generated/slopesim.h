@@ -46,7 +46,7 @@ extern "C" {
 typedef SLOPESIM_REAL slopesim_real;
 
 /* sha256 of the derive/ sources this code was generated from. */
-#define SLOPESIM_DERIVE_SHA256 "2c36fb59621b20a18387ab618de5f73e4821cdca71abccbf01fd516f080b6031"
+#define SLOPESIM_DERIVE_SHA256 "7311409e01efdbce3c83e46766a2ee6c7aae60865f36dde00316b75af552f484"
 
 /* Return codes of every slopesim_* function. */
 enum slopesim_status {

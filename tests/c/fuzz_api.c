@@ -8,7 +8,8 @@
  * -0.0, subnormals, +-DBL_MAX, +-1e300, +-1e6 rad, random exponents, random bit
  * patterns), whole inputs scaled to huge or tiny magnitudes, invalid parameter
  * vectors (negative, zero, huge, tiny, subnormal entries), NULL pointers, bad IK
- * branches, and for the batch forms random n (negative, 0, 1..6) and strides
+ * branches, and for the batch forms random n (negative, 0, mostly 1..6, one in
+ * ten up to 150, i.e. across the library's 64-sample blocks) and strides
  * (natural, 0, padded, negative).  Every call is checked against the contract
  * (api_table.h states the precedence of the codes):
  *   - the status is a valid slopesim_status, and one the contract allows for
@@ -20,8 +21,8 @@
  *     or both NaN) the one-state call on that sample's inputs, and the status
  *     is the first non-OK status of the samples;
  *   - gravity_update equals gravity_swing_from_pitch_roll + gravity_torque.
- * Known deviation (counted, reported, not a failure): a batch rejected as a
- * whole (E_ARG for a negative stride, E_NULL) leaves its outputs untouched.
+ *   - a batch rejected as a whole (E_ARG for a negative stride with n > 0,
+ *     E_NULL): every non-NULL output is NaN over all n samples.
  * Exits non-zero on the first 1000 contract violations (the first 20 printed).
  */
 #include <float.h>
@@ -36,8 +37,9 @@
 #include "slopesim.h"
 #include "api_table.h"
 
-#define BUF 160            /* elements per input buffer: (6 - 1) * (14 + 3) + 14 < BUF */
-#define NMAX 6             /* largest batch */
+#define NMAX 150           /* largest batch: more than two of the library's 64-sample blocks */
+#define NSMALL 6           /* most batches are small (1..NSMALL) */
+#define BUF ((NMAX - 1) * (14 + 3) + 14 + 1)  /* elements per input buffer */
 #define OUT_SENTINEL ((slopesim_real)7.25)
 
 /* ---------------------------------------------------------------- PRNG */
@@ -147,7 +149,7 @@ static int fill_sample(const api_fn *f, int i, slopesim_real *x, int mode) {
 }
 
 /* ---------------------------------------------------------------- bookkeeping */
-static long n_calls, n_replays, n_violations, n_untouched, n_status[API_N_STATUS];
+static long n_calls, n_replays, n_violations, n_status[API_N_STATUS];
 static long fn_calls[API_N_FN + 2][2];   /* [function][batch?] */
 
 static void violation(const api_fn *f, const char *what, int st, const slopesim_real *const *in, int n_in_w) {
@@ -276,7 +278,8 @@ static void fuzz_batch(const api_fn *f) {
   if (r < 3) n = -(long)(1 + rnd_int(3));
   else if (r < 4) n = LONG_MIN;
   else if (r < 9) n = 0;
-  else n = 1 + rnd_int(NMAX);
+  else if (r < 90) n = 1 + rnd_int(NSMALL);
+  else n = 1 + rnd_int(NMAX);   /* several blocks, with and without failing samples */
   for (i = 0; i < f->n_in; ++i) {
     int w = f->in_width[i];
     r = rnd_int(100);
@@ -306,10 +309,9 @@ static void fuzz_batch(const api_fn *f) {
   if (pre >= 0) {
     if (st != pre) violation(f, "batch: wrong status for n/stride/NULL", st, NULL, 0);
     if (pre != SLOPESIM_OK) {
-      int untouched = 0;
       for (j = 0; j < f->n_out; ++j)
-        if (out[j] && n > 0 && !api_all_nan(out[j], f->out_width[j])) untouched = 1;
-      n_untouched += untouched;   /* known deviation */
+        if (out[j] && n > 0 && !api_all_nan(out[j], n * f->out_width[j]))
+          violation(f, "batch rejected as a whole: an output is not NaN", st, NULL, 0);
     } else {
       for (j = 0; j < f->n_out; ++j)
         if (out[j] && out[j][0] != OUT_SENTINEL) violation(f, "batch n == 0 wrote an output", st, NULL, 0);
@@ -393,8 +395,6 @@ int main(int argc, char **argv) {
   printf("\n  calls per function (one-state / batch):\n");
   for (f_i = 0; f_i < API_N_FN; ++f_i)
     printf("    %-30s %8ld / %8ld\n", api_table[f_i].name, fn_calls[f_i][0], fn_calls[f_i][1]);
-  printf("  known deviation: %ld batch calls rejected as a whole (E_ARG/E_NULL) left outputs untouched\n",
-         n_untouched);
   printf("fuzz_api: %ld contract violations\n", n_violations);
   return n_violations ? 1 : 0;
 }
