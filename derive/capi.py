@@ -224,30 +224,11 @@ _C_PRELUDE = r"""/* slopesim.c -- public C API of the slopesim arm model (see sl
 
 typedef char slopesim_real_matches_casadi_real[(sizeof(slopesim_real) == sizeof(casadi_real)) ? 1 : -1];
 
-/* 0 if all n values are finite, NaN otherwise: x * 0 is 0 for finite x and NaN
- * for NaN/inf.  Four accumulators keep the dependency chain short; callers add
- * the results of all their inputs and test once. */
-static slopesim_real ss_zero(const slopesim_real *x, long n) {
-  slopesim_real a0 = 0, a1 = 0, a2 = 0, a3 = 0;
-  long i;
-  for (i = 0; i + 3 < n; i += 4) {
-    a0 += x[i] * 0;
-    a1 += x[i + 1] * 0;
-    a2 += x[i + 2] * 0;
-    a3 += x[i + 3] * 0;
-  }
-  for (; i < n; ++i) a0 += x[i] * 0;
-  return (a0 + a1) + (a2 + a3);
-}
-
-static int ss_finite(const slopesim_real *x, long n) {
-  return ss_zero(x, n) == 0;
-}
-
-/* The same test on the bit patterns, for long arrays: an all-ones exponent
+/* 1 if all n values are finite.  On the bit patterns: an all-ones exponent
  * (NaN, inf) plus one exponent step carries into the sign bit.  Integer ORs
- * are associative, so the compiler vectorises this loop. */
-static int ss_all_finite(const slopesim_real *x, long n) {
+ * have no rounding and are associative, so this is cheap (no floating-point
+ * dependency chain) and the compiler vectorises it over long arrays. */
+static inline int ss_finite(const slopesim_real *x, long n) {
   long i;
   if (sizeof(slopesim_real) == sizeof(uint64_t)) {
     uint64_t acc = 0, b;
@@ -275,7 +256,7 @@ static void ss_nan(slopesim_real *x, long n) {
 }
 
 /* Physical ranges of a finite parameter vector; & instead of && avoids branches. */
-static int ss_ranges_ok(const slopesim_real *p) {
+static inline int ss_ranges_ok(const slopesim_real *p) {
   return (p[SLOPESIM_P_M1] > 0) & (p[SLOPESIM_P_M2] > 0) & (p[SLOPESIM_P_M3] > 0) &
          (p[SLOPESIM_P_L1] > 0) & (p[SLOPESIM_P_L2] > 0) & (p[SLOPESIM_P_L3] > 0) &
          (p[SLOPESIM_P_I1] >= 0) & (p[SLOPESIM_P_I2] >= 0) & (p[SLOPESIM_P_I3] >= 0);
@@ -322,8 +303,8 @@ def _one_body(f):
     b.append("    return SLOPESIM_E_NULL;")
     b.append("  }")
     # one test over every input; then the parameter ranges
-    zeros = [f"ss_zero({n}, {k})" if k > 1 else f"{n} * 0" for n, k in ins]
-    b.append(f"  if ({' + '.join(zeros)} != 0) st = SLOPESIM_E_NONFINITE;")
+    finite = [f"ss_finite({n}, {k})" if k > 1 else f"ss_finite(&{n}, 1)" for n, k in ins]
+    b.append(f"  if (!({' & '.join(finite)})) st = SLOPESIM_E_NONFINITE;")
     if any(n == "p" for n, _ in ins):
         b.append("  else if (!ss_ranges_ok(p)) st = SLOPESIM_E_PARAM;")
     b.append("  if (!st) {")
@@ -332,8 +313,8 @@ def _one_body(f):
     for i, (n, k) in enumerate(outs):
         b.append(f"    res[{i}] = {n};")
     b.append(f"    if ({cg}(arg, res, iw, w, 0)) st = SLOPESIM_E_RESULT;")
-    check = " + ".join(f"ss_zero({n}, {k})" for n, k in outs)
-    b.append(f"    else if ({check} != 0) st = SLOPESIM_E_RESULT;")
+    check = " & ".join(f"ss_finite({n}, {k})" for n, k in outs)
+    b.append(f"    else if (!({check})) st = SLOPESIM_E_RESULT;")
     b.append("  }")
     b.append("  if (st) {")
     for n, k in outs:
@@ -369,7 +350,7 @@ def _batch_body(f):
     b.insert(2, f"  casadi_real *res[{max(f.sz_res(), 1)}];")
     b.insert(3, f"  casadi_int iw[{max(f.sz_iw(), 1)}];")
     b.insert(4, f"  casadi_real w[{max(f.sz_w(), 1)}];")
-    b.insert(5, "  slopesim_real z, z_shared = 0;")
+    b.insert(5, "  int ok;")
     if has_p:
         b.insert(6, "  int p_ranges_ok = 1;")
     # Blocks of SS_BLOCK samples.  A block of contiguous or broadcast inputs is
@@ -382,17 +363,15 @@ def _batch_body(f):
     b.append("  plain = " + " && ".join(f"({n}_stride == 0 || {n}_stride == {kk})" for n, kk in ins) + ";")
     for n, kk in ins:
         b.append(f"  if ({n}_stride == 0) {{")
-        b.append(f"    z_shared += ss_zero({n}, {kk});")
-        b.append(f"    shared_ok &= ss_all_finite({n}, {kk});")
+        b.append(f"    shared_ok &= ss_finite({n}, {kk});")
         b.append("  }")
     if has_p:
-        b.append("  if (p_stride == 0 && z_shared == 0) p_ranges_ok = ss_ranges_ok(p);")
-        b.append("  if (p_stride == 0) shared_ok &= p_ranges_ok;")
+        b.append("  if (p_stride == 0 && shared_ok) p_ranges_ok = ss_ranges_ok(p);")
     b.append("  for (k0 = 0; k0 < n; k0 += SS_BLOCK) {")
     b.append("    m = n - k0 < SS_BLOCK ? n - k0 : SS_BLOCK;")
-    b.append("    fast = plain && shared_ok;")
+    b.append("    fast = plain && shared_ok" + (" && p_ranges_ok;" if has_p else ";"))
     for n, kk in ins:
-        b.append(f"    if (fast && {n}_stride) fast = ss_all_finite({n} + k0 * {kk}, m * {kk});")
+        b.append(f"    if (fast && {n}_stride) fast = ss_finite({n} + k0 * {kk}, m * {kk});")
     if has_p:
         b.append("    for (k = k0; fast && p_stride && k < k0 + m; ++k) fast = ss_ranges_ok(p + k * p_stride);")
     b.append("    if (fast) {")
@@ -403,7 +382,7 @@ def _batch_body(f):
         b.append(f"        res[{i}] = {n} + k * {kk};")
     b.append(f"        if ({f.name()}(arg, res, iw, w, 0)) fast = 0;")
     b.append("      }")
-    outs_ok = " && ".join(f"ss_all_finite({n} + k0 * {kk}, m * {kk})" for n, kk in outs)
+    outs_ok = " && ".join(f"ss_finite({n} + k0 * {kk}, m * {kk})" for n, kk in outs)
     b.append(f"      if (fast && {outs_ok}) continue;")
     b.append("    }")
     b.append("    for (k = k0; k < k0 + m; ++k) {  /* per sample, as the one-state function */")
@@ -411,16 +390,16 @@ def _batch_body(f):
         b.append(f"      arg[{i}] = {n} + k * {n}_stride;")
     for i, (n, kk) in enumerate(outs):
         b.append(f"      res[{i}] = {n} + k * {kk};")
-    b.append("      z = z_shared;")
+    b.append("      ok = shared_ok;")
     for i, (n, kk) in enumerate(ins):
-        b.append(f"      if ({n}_stride) z += ss_zero(arg[{i}], {kk});")
-    b.append("      if (z != 0) st = SLOPESIM_E_NONFINITE;")
+        b.append(f"      if ({n}_stride) ok &= ss_finite(arg[{i}], {kk});")
+    b.append("      if (!ok) st = SLOPESIM_E_NONFINITE;")
     if has_p:
         pi = [n for n, _ in ins].index("p")
         b.append(f"      else if (!(p_stride ? ss_ranges_ok(arg[{pi}]) : p_ranges_ok)) st = SLOPESIM_E_PARAM;")
     b.append(f"      else if ({f.name()}(arg, res, iw, w, 0)) st = SLOPESIM_E_RESULT;")
-    check = " + ".join(f"ss_zero(res[{i}], {kk})" for i, (n, kk) in enumerate(outs))
-    b.append(f"      else st = ({check} != 0) ? SLOPESIM_E_RESULT : SLOPESIM_OK;")
+    check = " & ".join(f"ss_finite(res[{i}], {kk})" for i, (n, kk) in enumerate(outs))
+    b.append(f"      else st = ({check}) ? SLOPESIM_OK : SLOPESIM_E_RESULT;")
     b.append("      if (st) {")
     for i, (n, kk) in enumerate(outs):
         b.append(f"        ss_nan(res[{i}], {kk});")
@@ -505,7 +484,8 @@ def _gravity_update_body(f_gs, f_g):
     ss_nan(g_s, 3);
     return SLOPESIM_E_NULL;
   }}
-  if (ss_zero(q, 3) + ss_zero(p, 14) + (pitch * 0 + roll * 0) + (swing * 0 + g * 0) != 0)
+  if (!(ss_finite(q, 3) & ss_finite(p, 14) & ss_finite(&pitch, 1) & ss_finite(&roll, 1) &
+        ss_finite(&swing, 1) & ss_finite(&g, 1)))
     st = SLOPESIM_E_NONFINITE;
   else if (!ss_ranges_ok(p)) st = SLOPESIM_E_PARAM;
   else {{
@@ -521,7 +501,7 @@ def _gravity_update_body(f_gs, f_g):
       arg[2] = gs;
       res[0] = G;
       if ({f_g.name()}(arg, res, iw, w, 0)) st = SLOPESIM_E_RESULT;
-      else if (ss_zero(gs, 3) + ss_zero(G, 3) != 0) st = SLOPESIM_E_RESULT;
+      else if (!(ss_finite(gs, 3) & ss_finite(G, 3))) st = SLOPESIM_E_RESULT;
     }}
   }}
   if (st) {{

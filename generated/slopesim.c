@@ -17,30 +17,11 @@
 
 typedef char slopesim_real_matches_casadi_real[(sizeof(slopesim_real) == sizeof(casadi_real)) ? 1 : -1];
 
-/* 0 if all n values are finite, NaN otherwise: x * 0 is 0 for finite x and NaN
- * for NaN/inf.  Four accumulators keep the dependency chain short; callers add
- * the results of all their inputs and test once. */
-static slopesim_real ss_zero(const slopesim_real *x, long n) {
-  slopesim_real a0 = 0, a1 = 0, a2 = 0, a3 = 0;
-  long i;
-  for (i = 0; i + 3 < n; i += 4) {
-    a0 += x[i] * 0;
-    a1 += x[i + 1] * 0;
-    a2 += x[i + 2] * 0;
-    a3 += x[i + 3] * 0;
-  }
-  for (; i < n; ++i) a0 += x[i] * 0;
-  return (a0 + a1) + (a2 + a3);
-}
-
-static int ss_finite(const slopesim_real *x, long n) {
-  return ss_zero(x, n) == 0;
-}
-
-/* The same test on the bit patterns, for long arrays: an all-ones exponent
+/* 1 if all n values are finite.  On the bit patterns: an all-ones exponent
  * (NaN, inf) plus one exponent step carries into the sign bit.  Integer ORs
- * are associative, so the compiler vectorises this loop. */
-static int ss_all_finite(const slopesim_real *x, long n) {
+ * have no rounding and are associative, so this is cheap (no floating-point
+ * dependency chain) and the compiler vectorises it over long arrays. */
+static inline int ss_finite(const slopesim_real *x, long n) {
   long i;
   if (sizeof(slopesim_real) == sizeof(uint64_t)) {
     uint64_t acc = 0, b;
@@ -68,7 +49,7 @@ static void ss_nan(slopesim_real *x, long n) {
 }
 
 /* Physical ranges of a finite parameter vector; & instead of && avoids branches. */
-static int ss_ranges_ok(const slopesim_real *p) {
+static inline int ss_ranges_ok(const slopesim_real *p) {
   return (p[SLOPESIM_P_M1] > 0) & (p[SLOPESIM_P_M2] > 0) & (p[SLOPESIM_P_M3] > 0) &
          (p[SLOPESIM_P_L1] > 0) & (p[SLOPESIM_P_L2] > 0) & (p[SLOPESIM_P_L3] > 0) &
          (p[SLOPESIM_P_I1] >= 0) & (p[SLOPESIM_P_I2] >= 0) & (p[SLOPESIM_P_I3] >= 0);
@@ -108,7 +89,7 @@ int slopesim_gravity_torque(const slopesim_real q[SLOPESIM_NQ], const slopesim_r
     ss_nan(G, 3);
     return SLOPESIM_E_NULL;
   }
-  if (ss_zero(q, 3) + ss_zero(p, 14) + ss_zero(g_s, 3) != 0) st = SLOPESIM_E_NONFINITE;
+  if (!(ss_finite(q, 3) & ss_finite(p, 14) & ss_finite(g_s, 3))) st = SLOPESIM_E_NONFINITE;
   else if (!ss_ranges_ok(p)) st = SLOPESIM_E_PARAM;
   if (!st) {
     arg[0] = q;
@@ -116,7 +97,7 @@ int slopesim_gravity_torque(const slopesim_real q[SLOPESIM_NQ], const slopesim_r
     arg[2] = g_s;
     res[0] = G;
     if (slopesim_cg_gravity_torque(arg, res, iw, w, 0)) st = SLOPESIM_E_RESULT;
-    else if (ss_zero(G, 3) != 0) st = SLOPESIM_E_RESULT;
+    else if (!(ss_finite(G, 3))) st = SLOPESIM_E_RESULT;
   }
   if (st) {
     ss_nan(G, 3);
@@ -129,7 +110,7 @@ int slopesim_gravity_torque_batch(long n, const slopesim_real *q, long q_stride,
   casadi_real *res[1];
   casadi_int iw[1];
   casadi_real w[8];
-  slopesim_real z, z_shared = 0;
+  int ok;
   int p_ranges_ok = 1;
   int plain, shared_ok = 1, fast;
   long k0, m;
@@ -146,25 +127,21 @@ int slopesim_gravity_torque_batch(long n, const slopesim_real *q, long q_stride,
   }
   plain = (q_stride == 0 || q_stride == 3) && (p_stride == 0 || p_stride == 14) && (g_s_stride == 0 || g_s_stride == 3);
   if (q_stride == 0) {
-    z_shared += ss_zero(q, 3);
-    shared_ok &= ss_all_finite(q, 3);
+    shared_ok &= ss_finite(q, 3);
   }
   if (p_stride == 0) {
-    z_shared += ss_zero(p, 14);
-    shared_ok &= ss_all_finite(p, 14);
+    shared_ok &= ss_finite(p, 14);
   }
   if (g_s_stride == 0) {
-    z_shared += ss_zero(g_s, 3);
-    shared_ok &= ss_all_finite(g_s, 3);
+    shared_ok &= ss_finite(g_s, 3);
   }
-  if (p_stride == 0 && z_shared == 0) p_ranges_ok = ss_ranges_ok(p);
-  if (p_stride == 0) shared_ok &= p_ranges_ok;
+  if (p_stride == 0 && shared_ok) p_ranges_ok = ss_ranges_ok(p);
   for (k0 = 0; k0 < n; k0 += SS_BLOCK) {
     m = n - k0 < SS_BLOCK ? n - k0 : SS_BLOCK;
-    fast = plain && shared_ok;
-    if (fast && q_stride) fast = ss_all_finite(q + k0 * 3, m * 3);
-    if (fast && p_stride) fast = ss_all_finite(p + k0 * 14, m * 14);
-    if (fast && g_s_stride) fast = ss_all_finite(g_s + k0 * 3, m * 3);
+    fast = plain && shared_ok && p_ranges_ok;
+    if (fast && q_stride) fast = ss_finite(q + k0 * 3, m * 3);
+    if (fast && p_stride) fast = ss_finite(p + k0 * 14, m * 14);
+    if (fast && g_s_stride) fast = ss_finite(g_s + k0 * 3, m * 3);
     for (k = k0; fast && p_stride && k < k0 + m; ++k) fast = ss_ranges_ok(p + k * p_stride);
     if (fast) {
       for (k = k0; k < k0 + m; ++k) {
@@ -174,21 +151,21 @@ int slopesim_gravity_torque_batch(long n, const slopesim_real *q, long q_stride,
         res[0] = G + k * 3;
         if (slopesim_cg_gravity_torque(arg, res, iw, w, 0)) fast = 0;
       }
-      if (fast && ss_all_finite(G + k0 * 3, m * 3)) continue;
+      if (fast && ss_finite(G + k0 * 3, m * 3)) continue;
     }
     for (k = k0; k < k0 + m; ++k) {  /* per sample, as the one-state function */
       arg[0] = q + k * q_stride;
       arg[1] = p + k * p_stride;
       arg[2] = g_s + k * g_s_stride;
       res[0] = G + k * 3;
-      z = z_shared;
-      if (q_stride) z += ss_zero(arg[0], 3);
-      if (p_stride) z += ss_zero(arg[1], 14);
-      if (g_s_stride) z += ss_zero(arg[2], 3);
-      if (z != 0) st = SLOPESIM_E_NONFINITE;
+      ok = shared_ok;
+      if (q_stride) ok &= ss_finite(arg[0], 3);
+      if (p_stride) ok &= ss_finite(arg[1], 14);
+      if (g_s_stride) ok &= ss_finite(arg[2], 3);
+      if (!ok) st = SLOPESIM_E_NONFINITE;
       else if (!(p_stride ? ss_ranges_ok(arg[1]) : p_ranges_ok)) st = SLOPESIM_E_PARAM;
       else if (slopesim_cg_gravity_torque(arg, res, iw, w, 0)) st = SLOPESIM_E_RESULT;
-      else st = (ss_zero(res[0], 3) != 0) ? SLOPESIM_E_RESULT : SLOPESIM_OK;
+      else st = (ss_finite(res[0], 3)) ? SLOPESIM_OK : SLOPESIM_E_RESULT;
       if (st) {
         ss_nan(res[0], 3);
         if (!first) first = st;
@@ -208,14 +185,14 @@ int slopesim_inertia_matrix(const slopesim_real q[SLOPESIM_NQ], const slopesim_r
     ss_nan(D, 9);
     return SLOPESIM_E_NULL;
   }
-  if (ss_zero(q, 3) + ss_zero(p, 14) != 0) st = SLOPESIM_E_NONFINITE;
+  if (!(ss_finite(q, 3) & ss_finite(p, 14))) st = SLOPESIM_E_NONFINITE;
   else if (!ss_ranges_ok(p)) st = SLOPESIM_E_PARAM;
   if (!st) {
     arg[0] = q;
     arg[1] = p;
     res[0] = D;
     if (slopesim_cg_inertia_matrix(arg, res, iw, w, 0)) st = SLOPESIM_E_RESULT;
-    else if (ss_zero(D, 9) != 0) st = SLOPESIM_E_RESULT;
+    else if (!(ss_finite(D, 9))) st = SLOPESIM_E_RESULT;
   }
   if (st) {
     ss_nan(D, 9);
@@ -228,7 +205,7 @@ int slopesim_inertia_matrix_batch(long n, const slopesim_real *q, long q_stride,
   casadi_real *res[1];
   casadi_int iw[1];
   casadi_real w[14];
-  slopesim_real z, z_shared = 0;
+  int ok;
   int p_ranges_ok = 1;
   int plain, shared_ok = 1, fast;
   long k0, m;
@@ -245,20 +222,17 @@ int slopesim_inertia_matrix_batch(long n, const slopesim_real *q, long q_stride,
   }
   plain = (q_stride == 0 || q_stride == 3) && (p_stride == 0 || p_stride == 14);
   if (q_stride == 0) {
-    z_shared += ss_zero(q, 3);
-    shared_ok &= ss_all_finite(q, 3);
+    shared_ok &= ss_finite(q, 3);
   }
   if (p_stride == 0) {
-    z_shared += ss_zero(p, 14);
-    shared_ok &= ss_all_finite(p, 14);
+    shared_ok &= ss_finite(p, 14);
   }
-  if (p_stride == 0 && z_shared == 0) p_ranges_ok = ss_ranges_ok(p);
-  if (p_stride == 0) shared_ok &= p_ranges_ok;
+  if (p_stride == 0 && shared_ok) p_ranges_ok = ss_ranges_ok(p);
   for (k0 = 0; k0 < n; k0 += SS_BLOCK) {
     m = n - k0 < SS_BLOCK ? n - k0 : SS_BLOCK;
-    fast = plain && shared_ok;
-    if (fast && q_stride) fast = ss_all_finite(q + k0 * 3, m * 3);
-    if (fast && p_stride) fast = ss_all_finite(p + k0 * 14, m * 14);
+    fast = plain && shared_ok && p_ranges_ok;
+    if (fast && q_stride) fast = ss_finite(q + k0 * 3, m * 3);
+    if (fast && p_stride) fast = ss_finite(p + k0 * 14, m * 14);
     for (k = k0; fast && p_stride && k < k0 + m; ++k) fast = ss_ranges_ok(p + k * p_stride);
     if (fast) {
       for (k = k0; k < k0 + m; ++k) {
@@ -267,19 +241,19 @@ int slopesim_inertia_matrix_batch(long n, const slopesim_real *q, long q_stride,
         res[0] = D + k * 9;
         if (slopesim_cg_inertia_matrix(arg, res, iw, w, 0)) fast = 0;
       }
-      if (fast && ss_all_finite(D + k0 * 9, m * 9)) continue;
+      if (fast && ss_finite(D + k0 * 9, m * 9)) continue;
     }
     for (k = k0; k < k0 + m; ++k) {  /* per sample, as the one-state function */
       arg[0] = q + k * q_stride;
       arg[1] = p + k * p_stride;
       res[0] = D + k * 9;
-      z = z_shared;
-      if (q_stride) z += ss_zero(arg[0], 3);
-      if (p_stride) z += ss_zero(arg[1], 14);
-      if (z != 0) st = SLOPESIM_E_NONFINITE;
+      ok = shared_ok;
+      if (q_stride) ok &= ss_finite(arg[0], 3);
+      if (p_stride) ok &= ss_finite(arg[1], 14);
+      if (!ok) st = SLOPESIM_E_NONFINITE;
       else if (!(p_stride ? ss_ranges_ok(arg[1]) : p_ranges_ok)) st = SLOPESIM_E_PARAM;
       else if (slopesim_cg_inertia_matrix(arg, res, iw, w, 0)) st = SLOPESIM_E_RESULT;
-      else st = (ss_zero(res[0], 9) != 0) ? SLOPESIM_E_RESULT : SLOPESIM_OK;
+      else st = (ss_finite(res[0], 9)) ? SLOPESIM_OK : SLOPESIM_E_RESULT;
       if (st) {
         ss_nan(res[0], 9);
         if (!first) first = st;
@@ -299,7 +273,7 @@ int slopesim_coriolis_vector(const slopesim_real q[SLOPESIM_NQ], const slopesim_
     ss_nan(h, 3);
     return SLOPESIM_E_NULL;
   }
-  if (ss_zero(q, 3) + ss_zero(qd, 3) + ss_zero(p, 14) != 0) st = SLOPESIM_E_NONFINITE;
+  if (!(ss_finite(q, 3) & ss_finite(qd, 3) & ss_finite(p, 14))) st = SLOPESIM_E_NONFINITE;
   else if (!ss_ranges_ok(p)) st = SLOPESIM_E_PARAM;
   if (!st) {
     arg[0] = q;
@@ -307,7 +281,7 @@ int slopesim_coriolis_vector(const slopesim_real q[SLOPESIM_NQ], const slopesim_
     arg[2] = p;
     res[0] = h;
     if (slopesim_cg_coriolis_vector(arg, res, iw, w, 0)) st = SLOPESIM_E_RESULT;
-    else if (ss_zero(h, 3) != 0) st = SLOPESIM_E_RESULT;
+    else if (!(ss_finite(h, 3))) st = SLOPESIM_E_RESULT;
   }
   if (st) {
     ss_nan(h, 3);
@@ -320,7 +294,7 @@ int slopesim_coriolis_vector_batch(long n, const slopesim_real *q, long q_stride
   casadi_real *res[1];
   casadi_int iw[1];
   casadi_real w[14];
-  slopesim_real z, z_shared = 0;
+  int ok;
   int p_ranges_ok = 1;
   int plain, shared_ok = 1, fast;
   long k0, m;
@@ -337,25 +311,21 @@ int slopesim_coriolis_vector_batch(long n, const slopesim_real *q, long q_stride
   }
   plain = (q_stride == 0 || q_stride == 3) && (qd_stride == 0 || qd_stride == 3) && (p_stride == 0 || p_stride == 14);
   if (q_stride == 0) {
-    z_shared += ss_zero(q, 3);
-    shared_ok &= ss_all_finite(q, 3);
+    shared_ok &= ss_finite(q, 3);
   }
   if (qd_stride == 0) {
-    z_shared += ss_zero(qd, 3);
-    shared_ok &= ss_all_finite(qd, 3);
+    shared_ok &= ss_finite(qd, 3);
   }
   if (p_stride == 0) {
-    z_shared += ss_zero(p, 14);
-    shared_ok &= ss_all_finite(p, 14);
+    shared_ok &= ss_finite(p, 14);
   }
-  if (p_stride == 0 && z_shared == 0) p_ranges_ok = ss_ranges_ok(p);
-  if (p_stride == 0) shared_ok &= p_ranges_ok;
+  if (p_stride == 0 && shared_ok) p_ranges_ok = ss_ranges_ok(p);
   for (k0 = 0; k0 < n; k0 += SS_BLOCK) {
     m = n - k0 < SS_BLOCK ? n - k0 : SS_BLOCK;
-    fast = plain && shared_ok;
-    if (fast && q_stride) fast = ss_all_finite(q + k0 * 3, m * 3);
-    if (fast && qd_stride) fast = ss_all_finite(qd + k0 * 3, m * 3);
-    if (fast && p_stride) fast = ss_all_finite(p + k0 * 14, m * 14);
+    fast = plain && shared_ok && p_ranges_ok;
+    if (fast && q_stride) fast = ss_finite(q + k0 * 3, m * 3);
+    if (fast && qd_stride) fast = ss_finite(qd + k0 * 3, m * 3);
+    if (fast && p_stride) fast = ss_finite(p + k0 * 14, m * 14);
     for (k = k0; fast && p_stride && k < k0 + m; ++k) fast = ss_ranges_ok(p + k * p_stride);
     if (fast) {
       for (k = k0; k < k0 + m; ++k) {
@@ -365,21 +335,21 @@ int slopesim_coriolis_vector_batch(long n, const slopesim_real *q, long q_stride
         res[0] = h + k * 3;
         if (slopesim_cg_coriolis_vector(arg, res, iw, w, 0)) fast = 0;
       }
-      if (fast && ss_all_finite(h + k0 * 3, m * 3)) continue;
+      if (fast && ss_finite(h + k0 * 3, m * 3)) continue;
     }
     for (k = k0; k < k0 + m; ++k) {  /* per sample, as the one-state function */
       arg[0] = q + k * q_stride;
       arg[1] = qd + k * qd_stride;
       arg[2] = p + k * p_stride;
       res[0] = h + k * 3;
-      z = z_shared;
-      if (q_stride) z += ss_zero(arg[0], 3);
-      if (qd_stride) z += ss_zero(arg[1], 3);
-      if (p_stride) z += ss_zero(arg[2], 14);
-      if (z != 0) st = SLOPESIM_E_NONFINITE;
+      ok = shared_ok;
+      if (q_stride) ok &= ss_finite(arg[0], 3);
+      if (qd_stride) ok &= ss_finite(arg[1], 3);
+      if (p_stride) ok &= ss_finite(arg[2], 14);
+      if (!ok) st = SLOPESIM_E_NONFINITE;
       else if (!(p_stride ? ss_ranges_ok(arg[2]) : p_ranges_ok)) st = SLOPESIM_E_PARAM;
       else if (slopesim_cg_coriolis_vector(arg, res, iw, w, 0)) st = SLOPESIM_E_RESULT;
-      else st = (ss_zero(res[0], 3) != 0) ? SLOPESIM_E_RESULT : SLOPESIM_OK;
+      else st = (ss_finite(res[0], 3)) ? SLOPESIM_OK : SLOPESIM_E_RESULT;
       if (st) {
         ss_nan(res[0], 3);
         if (!first) first = st;
@@ -399,7 +369,7 @@ int slopesim_coriolis_matrix(const slopesim_real q[SLOPESIM_NQ], const slopesim_
     ss_nan(C, 9);
     return SLOPESIM_E_NULL;
   }
-  if (ss_zero(q, 3) + ss_zero(qd, 3) + ss_zero(p, 14) != 0) st = SLOPESIM_E_NONFINITE;
+  if (!(ss_finite(q, 3) & ss_finite(qd, 3) & ss_finite(p, 14))) st = SLOPESIM_E_NONFINITE;
   else if (!ss_ranges_ok(p)) st = SLOPESIM_E_PARAM;
   if (!st) {
     arg[0] = q;
@@ -407,7 +377,7 @@ int slopesim_coriolis_matrix(const slopesim_real q[SLOPESIM_NQ], const slopesim_
     arg[2] = p;
     res[0] = C;
     if (slopesim_cg_coriolis_matrix(arg, res, iw, w, 0)) st = SLOPESIM_E_RESULT;
-    else if (ss_zero(C, 9) != 0) st = SLOPESIM_E_RESULT;
+    else if (!(ss_finite(C, 9))) st = SLOPESIM_E_RESULT;
   }
   if (st) {
     ss_nan(C, 9);
@@ -420,7 +390,7 @@ int slopesim_coriolis_matrix_batch(long n, const slopesim_real *q, long q_stride
   casadi_real *res[1];
   casadi_int iw[1];
   casadi_real w[16];
-  slopesim_real z, z_shared = 0;
+  int ok;
   int p_ranges_ok = 1;
   int plain, shared_ok = 1, fast;
   long k0, m;
@@ -437,25 +407,21 @@ int slopesim_coriolis_matrix_batch(long n, const slopesim_real *q, long q_stride
   }
   plain = (q_stride == 0 || q_stride == 3) && (qd_stride == 0 || qd_stride == 3) && (p_stride == 0 || p_stride == 14);
   if (q_stride == 0) {
-    z_shared += ss_zero(q, 3);
-    shared_ok &= ss_all_finite(q, 3);
+    shared_ok &= ss_finite(q, 3);
   }
   if (qd_stride == 0) {
-    z_shared += ss_zero(qd, 3);
-    shared_ok &= ss_all_finite(qd, 3);
+    shared_ok &= ss_finite(qd, 3);
   }
   if (p_stride == 0) {
-    z_shared += ss_zero(p, 14);
-    shared_ok &= ss_all_finite(p, 14);
+    shared_ok &= ss_finite(p, 14);
   }
-  if (p_stride == 0 && z_shared == 0) p_ranges_ok = ss_ranges_ok(p);
-  if (p_stride == 0) shared_ok &= p_ranges_ok;
+  if (p_stride == 0 && shared_ok) p_ranges_ok = ss_ranges_ok(p);
   for (k0 = 0; k0 < n; k0 += SS_BLOCK) {
     m = n - k0 < SS_BLOCK ? n - k0 : SS_BLOCK;
-    fast = plain && shared_ok;
-    if (fast && q_stride) fast = ss_all_finite(q + k0 * 3, m * 3);
-    if (fast && qd_stride) fast = ss_all_finite(qd + k0 * 3, m * 3);
-    if (fast && p_stride) fast = ss_all_finite(p + k0 * 14, m * 14);
+    fast = plain && shared_ok && p_ranges_ok;
+    if (fast && q_stride) fast = ss_finite(q + k0 * 3, m * 3);
+    if (fast && qd_stride) fast = ss_finite(qd + k0 * 3, m * 3);
+    if (fast && p_stride) fast = ss_finite(p + k0 * 14, m * 14);
     for (k = k0; fast && p_stride && k < k0 + m; ++k) fast = ss_ranges_ok(p + k * p_stride);
     if (fast) {
       for (k = k0; k < k0 + m; ++k) {
@@ -465,21 +431,21 @@ int slopesim_coriolis_matrix_batch(long n, const slopesim_real *q, long q_stride
         res[0] = C + k * 9;
         if (slopesim_cg_coriolis_matrix(arg, res, iw, w, 0)) fast = 0;
       }
-      if (fast && ss_all_finite(C + k0 * 9, m * 9)) continue;
+      if (fast && ss_finite(C + k0 * 9, m * 9)) continue;
     }
     for (k = k0; k < k0 + m; ++k) {  /* per sample, as the one-state function */
       arg[0] = q + k * q_stride;
       arg[1] = qd + k * qd_stride;
       arg[2] = p + k * p_stride;
       res[0] = C + k * 9;
-      z = z_shared;
-      if (q_stride) z += ss_zero(arg[0], 3);
-      if (qd_stride) z += ss_zero(arg[1], 3);
-      if (p_stride) z += ss_zero(arg[2], 14);
-      if (z != 0) st = SLOPESIM_E_NONFINITE;
+      ok = shared_ok;
+      if (q_stride) ok &= ss_finite(arg[0], 3);
+      if (qd_stride) ok &= ss_finite(arg[1], 3);
+      if (p_stride) ok &= ss_finite(arg[2], 14);
+      if (!ok) st = SLOPESIM_E_NONFINITE;
       else if (!(p_stride ? ss_ranges_ok(arg[2]) : p_ranges_ok)) st = SLOPESIM_E_PARAM;
       else if (slopesim_cg_coriolis_matrix(arg, res, iw, w, 0)) st = SLOPESIM_E_RESULT;
-      else st = (ss_zero(res[0], 9) != 0) ? SLOPESIM_E_RESULT : SLOPESIM_OK;
+      else st = (ss_finite(res[0], 9)) ? SLOPESIM_OK : SLOPESIM_E_RESULT;
       if (st) {
         ss_nan(res[0], 9);
         if (!first) first = st;
@@ -501,7 +467,7 @@ int slopesim_all_terms(const slopesim_real q[SLOPESIM_NQ], const slopesim_real q
     ss_nan(G, 3);
     return SLOPESIM_E_NULL;
   }
-  if (ss_zero(q, 3) + ss_zero(qd, 3) + ss_zero(p, 14) + ss_zero(g_s, 3) != 0) st = SLOPESIM_E_NONFINITE;
+  if (!(ss_finite(q, 3) & ss_finite(qd, 3) & ss_finite(p, 14) & ss_finite(g_s, 3))) st = SLOPESIM_E_NONFINITE;
   else if (!ss_ranges_ok(p)) st = SLOPESIM_E_PARAM;
   if (!st) {
     arg[0] = q;
@@ -512,7 +478,7 @@ int slopesim_all_terms(const slopesim_real q[SLOPESIM_NQ], const slopesim_real q
     res[1] = h;
     res[2] = G;
     if (slopesim_cg_all_terms(arg, res, iw, w, 0)) st = SLOPESIM_E_RESULT;
-    else if (ss_zero(D, 9) + ss_zero(h, 3) + ss_zero(G, 3) != 0) st = SLOPESIM_E_RESULT;
+    else if (!(ss_finite(D, 9) & ss_finite(h, 3) & ss_finite(G, 3))) st = SLOPESIM_E_RESULT;
   }
   if (st) {
     ss_nan(D, 9);
@@ -527,7 +493,7 @@ int slopesim_all_terms_batch(long n, const slopesim_real *q, long q_stride, cons
   casadi_real *res[3];
   casadi_int iw[1];
   casadi_real w[21];
-  slopesim_real z, z_shared = 0;
+  int ok;
   int p_ranges_ok = 1;
   int plain, shared_ok = 1, fast;
   long k0, m;
@@ -546,30 +512,25 @@ int slopesim_all_terms_batch(long n, const slopesim_real *q, long q_stride, cons
   }
   plain = (q_stride == 0 || q_stride == 3) && (qd_stride == 0 || qd_stride == 3) && (p_stride == 0 || p_stride == 14) && (g_s_stride == 0 || g_s_stride == 3);
   if (q_stride == 0) {
-    z_shared += ss_zero(q, 3);
-    shared_ok &= ss_all_finite(q, 3);
+    shared_ok &= ss_finite(q, 3);
   }
   if (qd_stride == 0) {
-    z_shared += ss_zero(qd, 3);
-    shared_ok &= ss_all_finite(qd, 3);
+    shared_ok &= ss_finite(qd, 3);
   }
   if (p_stride == 0) {
-    z_shared += ss_zero(p, 14);
-    shared_ok &= ss_all_finite(p, 14);
+    shared_ok &= ss_finite(p, 14);
   }
   if (g_s_stride == 0) {
-    z_shared += ss_zero(g_s, 3);
-    shared_ok &= ss_all_finite(g_s, 3);
+    shared_ok &= ss_finite(g_s, 3);
   }
-  if (p_stride == 0 && z_shared == 0) p_ranges_ok = ss_ranges_ok(p);
-  if (p_stride == 0) shared_ok &= p_ranges_ok;
+  if (p_stride == 0 && shared_ok) p_ranges_ok = ss_ranges_ok(p);
   for (k0 = 0; k0 < n; k0 += SS_BLOCK) {
     m = n - k0 < SS_BLOCK ? n - k0 : SS_BLOCK;
-    fast = plain && shared_ok;
-    if (fast && q_stride) fast = ss_all_finite(q + k0 * 3, m * 3);
-    if (fast && qd_stride) fast = ss_all_finite(qd + k0 * 3, m * 3);
-    if (fast && p_stride) fast = ss_all_finite(p + k0 * 14, m * 14);
-    if (fast && g_s_stride) fast = ss_all_finite(g_s + k0 * 3, m * 3);
+    fast = plain && shared_ok && p_ranges_ok;
+    if (fast && q_stride) fast = ss_finite(q + k0 * 3, m * 3);
+    if (fast && qd_stride) fast = ss_finite(qd + k0 * 3, m * 3);
+    if (fast && p_stride) fast = ss_finite(p + k0 * 14, m * 14);
+    if (fast && g_s_stride) fast = ss_finite(g_s + k0 * 3, m * 3);
     for (k = k0; fast && p_stride && k < k0 + m; ++k) fast = ss_ranges_ok(p + k * p_stride);
     if (fast) {
       for (k = k0; k < k0 + m; ++k) {
@@ -582,7 +543,7 @@ int slopesim_all_terms_batch(long n, const slopesim_real *q, long q_stride, cons
         res[2] = G + k * 3;
         if (slopesim_cg_all_terms(arg, res, iw, w, 0)) fast = 0;
       }
-      if (fast && ss_all_finite(D + k0 * 9, m * 9) && ss_all_finite(h + k0 * 3, m * 3) && ss_all_finite(G + k0 * 3, m * 3)) continue;
+      if (fast && ss_finite(D + k0 * 9, m * 9) && ss_finite(h + k0 * 3, m * 3) && ss_finite(G + k0 * 3, m * 3)) continue;
     }
     for (k = k0; k < k0 + m; ++k) {  /* per sample, as the one-state function */
       arg[0] = q + k * q_stride;
@@ -592,15 +553,15 @@ int slopesim_all_terms_batch(long n, const slopesim_real *q, long q_stride, cons
       res[0] = D + k * 9;
       res[1] = h + k * 3;
       res[2] = G + k * 3;
-      z = z_shared;
-      if (q_stride) z += ss_zero(arg[0], 3);
-      if (qd_stride) z += ss_zero(arg[1], 3);
-      if (p_stride) z += ss_zero(arg[2], 14);
-      if (g_s_stride) z += ss_zero(arg[3], 3);
-      if (z != 0) st = SLOPESIM_E_NONFINITE;
+      ok = shared_ok;
+      if (q_stride) ok &= ss_finite(arg[0], 3);
+      if (qd_stride) ok &= ss_finite(arg[1], 3);
+      if (p_stride) ok &= ss_finite(arg[2], 14);
+      if (g_s_stride) ok &= ss_finite(arg[3], 3);
+      if (!ok) st = SLOPESIM_E_NONFINITE;
       else if (!(p_stride ? ss_ranges_ok(arg[2]) : p_ranges_ok)) st = SLOPESIM_E_PARAM;
       else if (slopesim_cg_all_terms(arg, res, iw, w, 0)) st = SLOPESIM_E_RESULT;
-      else st = (ss_zero(res[0], 9) + ss_zero(res[1], 3) + ss_zero(res[2], 3) != 0) ? SLOPESIM_E_RESULT : SLOPESIM_OK;
+      else st = (ss_finite(res[0], 9) & ss_finite(res[1], 3) & ss_finite(res[2], 3)) ? SLOPESIM_OK : SLOPESIM_E_RESULT;
       if (st) {
         ss_nan(res[0], 9);
         ss_nan(res[1], 3);
@@ -622,7 +583,7 @@ int slopesim_forward_dynamics(const slopesim_real q[SLOPESIM_NQ], const slopesim
     ss_nan(qdd, 3);
     return SLOPESIM_E_NULL;
   }
-  if (ss_zero(q, 3) + ss_zero(qd, 3) + ss_zero(tau, 3) + ss_zero(p, 14) + ss_zero(g_s, 3) != 0) st = SLOPESIM_E_NONFINITE;
+  if (!(ss_finite(q, 3) & ss_finite(qd, 3) & ss_finite(tau, 3) & ss_finite(p, 14) & ss_finite(g_s, 3))) st = SLOPESIM_E_NONFINITE;
   else if (!ss_ranges_ok(p)) st = SLOPESIM_E_PARAM;
   if (!st) {
     arg[0] = q;
@@ -632,7 +593,7 @@ int slopesim_forward_dynamics(const slopesim_real q[SLOPESIM_NQ], const slopesim
     arg[4] = g_s;
     res[0] = qdd;
     if (slopesim_cg_forward_dynamics(arg, res, iw, w, 0)) st = SLOPESIM_E_RESULT;
-    else if (ss_zero(qdd, 3) != 0) st = SLOPESIM_E_RESULT;
+    else if (!(ss_finite(qdd, 3))) st = SLOPESIM_E_RESULT;
   }
   if (st) {
     ss_nan(qdd, 3);
@@ -645,7 +606,7 @@ int slopesim_forward_dynamics_batch(long n, const slopesim_real *q, long q_strid
   casadi_real *res[1];
   casadi_int iw[1];
   casadi_real w[28];
-  slopesim_real z, z_shared = 0;
+  int ok;
   int p_ranges_ok = 1;
   int plain, shared_ok = 1, fast;
   long k0, m;
@@ -662,35 +623,29 @@ int slopesim_forward_dynamics_batch(long n, const slopesim_real *q, long q_strid
   }
   plain = (q_stride == 0 || q_stride == 3) && (qd_stride == 0 || qd_stride == 3) && (tau_stride == 0 || tau_stride == 3) && (p_stride == 0 || p_stride == 14) && (g_s_stride == 0 || g_s_stride == 3);
   if (q_stride == 0) {
-    z_shared += ss_zero(q, 3);
-    shared_ok &= ss_all_finite(q, 3);
+    shared_ok &= ss_finite(q, 3);
   }
   if (qd_stride == 0) {
-    z_shared += ss_zero(qd, 3);
-    shared_ok &= ss_all_finite(qd, 3);
+    shared_ok &= ss_finite(qd, 3);
   }
   if (tau_stride == 0) {
-    z_shared += ss_zero(tau, 3);
-    shared_ok &= ss_all_finite(tau, 3);
+    shared_ok &= ss_finite(tau, 3);
   }
   if (p_stride == 0) {
-    z_shared += ss_zero(p, 14);
-    shared_ok &= ss_all_finite(p, 14);
+    shared_ok &= ss_finite(p, 14);
   }
   if (g_s_stride == 0) {
-    z_shared += ss_zero(g_s, 3);
-    shared_ok &= ss_all_finite(g_s, 3);
+    shared_ok &= ss_finite(g_s, 3);
   }
-  if (p_stride == 0 && z_shared == 0) p_ranges_ok = ss_ranges_ok(p);
-  if (p_stride == 0) shared_ok &= p_ranges_ok;
+  if (p_stride == 0 && shared_ok) p_ranges_ok = ss_ranges_ok(p);
   for (k0 = 0; k0 < n; k0 += SS_BLOCK) {
     m = n - k0 < SS_BLOCK ? n - k0 : SS_BLOCK;
-    fast = plain && shared_ok;
-    if (fast && q_stride) fast = ss_all_finite(q + k0 * 3, m * 3);
-    if (fast && qd_stride) fast = ss_all_finite(qd + k0 * 3, m * 3);
-    if (fast && tau_stride) fast = ss_all_finite(tau + k0 * 3, m * 3);
-    if (fast && p_stride) fast = ss_all_finite(p + k0 * 14, m * 14);
-    if (fast && g_s_stride) fast = ss_all_finite(g_s + k0 * 3, m * 3);
+    fast = plain && shared_ok && p_ranges_ok;
+    if (fast && q_stride) fast = ss_finite(q + k0 * 3, m * 3);
+    if (fast && qd_stride) fast = ss_finite(qd + k0 * 3, m * 3);
+    if (fast && tau_stride) fast = ss_finite(tau + k0 * 3, m * 3);
+    if (fast && p_stride) fast = ss_finite(p + k0 * 14, m * 14);
+    if (fast && g_s_stride) fast = ss_finite(g_s + k0 * 3, m * 3);
     for (k = k0; fast && p_stride && k < k0 + m; ++k) fast = ss_ranges_ok(p + k * p_stride);
     if (fast) {
       for (k = k0; k < k0 + m; ++k) {
@@ -702,7 +657,7 @@ int slopesim_forward_dynamics_batch(long n, const slopesim_real *q, long q_strid
         res[0] = qdd + k * 3;
         if (slopesim_cg_forward_dynamics(arg, res, iw, w, 0)) fast = 0;
       }
-      if (fast && ss_all_finite(qdd + k0 * 3, m * 3)) continue;
+      if (fast && ss_finite(qdd + k0 * 3, m * 3)) continue;
     }
     for (k = k0; k < k0 + m; ++k) {  /* per sample, as the one-state function */
       arg[0] = q + k * q_stride;
@@ -711,16 +666,16 @@ int slopesim_forward_dynamics_batch(long n, const slopesim_real *q, long q_strid
       arg[3] = p + k * p_stride;
       arg[4] = g_s + k * g_s_stride;
       res[0] = qdd + k * 3;
-      z = z_shared;
-      if (q_stride) z += ss_zero(arg[0], 3);
-      if (qd_stride) z += ss_zero(arg[1], 3);
-      if (tau_stride) z += ss_zero(arg[2], 3);
-      if (p_stride) z += ss_zero(arg[3], 14);
-      if (g_s_stride) z += ss_zero(arg[4], 3);
-      if (z != 0) st = SLOPESIM_E_NONFINITE;
+      ok = shared_ok;
+      if (q_stride) ok &= ss_finite(arg[0], 3);
+      if (qd_stride) ok &= ss_finite(arg[1], 3);
+      if (tau_stride) ok &= ss_finite(arg[2], 3);
+      if (p_stride) ok &= ss_finite(arg[3], 14);
+      if (g_s_stride) ok &= ss_finite(arg[4], 3);
+      if (!ok) st = SLOPESIM_E_NONFINITE;
       else if (!(p_stride ? ss_ranges_ok(arg[3]) : p_ranges_ok)) st = SLOPESIM_E_PARAM;
       else if (slopesim_cg_forward_dynamics(arg, res, iw, w, 0)) st = SLOPESIM_E_RESULT;
-      else st = (ss_zero(res[0], 3) != 0) ? SLOPESIM_E_RESULT : SLOPESIM_OK;
+      else st = (ss_finite(res[0], 3)) ? SLOPESIM_OK : SLOPESIM_E_RESULT;
       if (st) {
         ss_nan(res[0], 3);
         if (!first) first = st;
@@ -743,7 +698,7 @@ int slopesim_com_kinematics(const slopesim_real q[SLOPESIM_NQ], const slopesim_r
     ss_nan(J_c3, 9);
     return SLOPESIM_E_NULL;
   }
-  if (ss_zero(q, 3) + ss_zero(p, 14) != 0) st = SLOPESIM_E_NONFINITE;
+  if (!(ss_finite(q, 3) & ss_finite(p, 14))) st = SLOPESIM_E_NONFINITE;
   else if (!ss_ranges_ok(p)) st = SLOPESIM_E_PARAM;
   if (!st) {
     arg[0] = q;
@@ -753,7 +708,7 @@ int slopesim_com_kinematics(const slopesim_real q[SLOPESIM_NQ], const slopesim_r
     res[2] = J_c2;
     res[3] = J_c3;
     if (slopesim_cg_com_kinematics(arg, res, iw, w, 0)) st = SLOPESIM_E_RESULT;
-    else if (ss_zero(p_c, 9) + ss_zero(J_c1, 9) + ss_zero(J_c2, 9) + ss_zero(J_c3, 9) != 0) st = SLOPESIM_E_RESULT;
+    else if (!(ss_finite(p_c, 9) & ss_finite(J_c1, 9) & ss_finite(J_c2, 9) & ss_finite(J_c3, 9))) st = SLOPESIM_E_RESULT;
   }
   if (st) {
     ss_nan(p_c, 9);
@@ -769,7 +724,7 @@ int slopesim_com_kinematics_batch(long n, const slopesim_real *q, long q_stride,
   casadi_real *res[4];
   casadi_int iw[1];
   casadi_real w[17];
-  slopesim_real z, z_shared = 0;
+  int ok;
   int p_ranges_ok = 1;
   int plain, shared_ok = 1, fast;
   long k0, m;
@@ -789,20 +744,17 @@ int slopesim_com_kinematics_batch(long n, const slopesim_real *q, long q_stride,
   }
   plain = (q_stride == 0 || q_stride == 3) && (p_stride == 0 || p_stride == 14);
   if (q_stride == 0) {
-    z_shared += ss_zero(q, 3);
-    shared_ok &= ss_all_finite(q, 3);
+    shared_ok &= ss_finite(q, 3);
   }
   if (p_stride == 0) {
-    z_shared += ss_zero(p, 14);
-    shared_ok &= ss_all_finite(p, 14);
+    shared_ok &= ss_finite(p, 14);
   }
-  if (p_stride == 0 && z_shared == 0) p_ranges_ok = ss_ranges_ok(p);
-  if (p_stride == 0) shared_ok &= p_ranges_ok;
+  if (p_stride == 0 && shared_ok) p_ranges_ok = ss_ranges_ok(p);
   for (k0 = 0; k0 < n; k0 += SS_BLOCK) {
     m = n - k0 < SS_BLOCK ? n - k0 : SS_BLOCK;
-    fast = plain && shared_ok;
-    if (fast && q_stride) fast = ss_all_finite(q + k0 * 3, m * 3);
-    if (fast && p_stride) fast = ss_all_finite(p + k0 * 14, m * 14);
+    fast = plain && shared_ok && p_ranges_ok;
+    if (fast && q_stride) fast = ss_finite(q + k0 * 3, m * 3);
+    if (fast && p_stride) fast = ss_finite(p + k0 * 14, m * 14);
     for (k = k0; fast && p_stride && k < k0 + m; ++k) fast = ss_ranges_ok(p + k * p_stride);
     if (fast) {
       for (k = k0; k < k0 + m; ++k) {
@@ -814,7 +766,7 @@ int slopesim_com_kinematics_batch(long n, const slopesim_real *q, long q_stride,
         res[3] = J_c3 + k * 9;
         if (slopesim_cg_com_kinematics(arg, res, iw, w, 0)) fast = 0;
       }
-      if (fast && ss_all_finite(p_c + k0 * 9, m * 9) && ss_all_finite(J_c1 + k0 * 9, m * 9) && ss_all_finite(J_c2 + k0 * 9, m * 9) && ss_all_finite(J_c3 + k0 * 9, m * 9)) continue;
+      if (fast && ss_finite(p_c + k0 * 9, m * 9) && ss_finite(J_c1 + k0 * 9, m * 9) && ss_finite(J_c2 + k0 * 9, m * 9) && ss_finite(J_c3 + k0 * 9, m * 9)) continue;
     }
     for (k = k0; k < k0 + m; ++k) {  /* per sample, as the one-state function */
       arg[0] = q + k * q_stride;
@@ -823,13 +775,13 @@ int slopesim_com_kinematics_batch(long n, const slopesim_real *q, long q_stride,
       res[1] = J_c1 + k * 9;
       res[2] = J_c2 + k * 9;
       res[3] = J_c3 + k * 9;
-      z = z_shared;
-      if (q_stride) z += ss_zero(arg[0], 3);
-      if (p_stride) z += ss_zero(arg[1], 14);
-      if (z != 0) st = SLOPESIM_E_NONFINITE;
+      ok = shared_ok;
+      if (q_stride) ok &= ss_finite(arg[0], 3);
+      if (p_stride) ok &= ss_finite(arg[1], 14);
+      if (!ok) st = SLOPESIM_E_NONFINITE;
       else if (!(p_stride ? ss_ranges_ok(arg[1]) : p_ranges_ok)) st = SLOPESIM_E_PARAM;
       else if (slopesim_cg_com_kinematics(arg, res, iw, w, 0)) st = SLOPESIM_E_RESULT;
-      else st = (ss_zero(res[0], 9) + ss_zero(res[1], 9) + ss_zero(res[2], 9) + ss_zero(res[3], 9) != 0) ? SLOPESIM_E_RESULT : SLOPESIM_OK;
+      else st = (ss_finite(res[0], 9) & ss_finite(res[1], 9) & ss_finite(res[2], 9) & ss_finite(res[3], 9)) ? SLOPESIM_OK : SLOPESIM_E_RESULT;
       if (st) {
         ss_nan(res[0], 9);
         ss_nan(res[1], 9);
@@ -854,7 +806,7 @@ int slopesim_tool_kinematics(const slopesim_real q[SLOPESIM_NQ], const slopesim_
     ss_nan(phi_tool, 1);
     return SLOPESIM_E_NULL;
   }
-  if (ss_zero(q, 3) + ss_zero(p, 14) != 0) st = SLOPESIM_E_NONFINITE;
+  if (!(ss_finite(q, 3) & ss_finite(p, 14))) st = SLOPESIM_E_NONFINITE;
   else if (!ss_ranges_ok(p)) st = SLOPESIM_E_PARAM;
   if (!st) {
     arg[0] = q;
@@ -863,7 +815,7 @@ int slopesim_tool_kinematics(const slopesim_real q[SLOPESIM_NQ], const slopesim_
     res[1] = J_tool;
     res[2] = phi_tool;
     if (slopesim_cg_tool_kinematics(arg, res, iw, w, 0)) st = SLOPESIM_E_RESULT;
-    else if (ss_zero(x_tool, 2) + ss_zero(J_tool, 6) + ss_zero(phi_tool, 1) != 0) st = SLOPESIM_E_RESULT;
+    else if (!(ss_finite(x_tool, 2) & ss_finite(J_tool, 6) & ss_finite(phi_tool, 1))) st = SLOPESIM_E_RESULT;
   }
   if (st) {
     ss_nan(x_tool, 2);
@@ -878,7 +830,7 @@ int slopesim_tool_kinematics_batch(long n, const slopesim_real *q, long q_stride
   casadi_real *res[3];
   casadi_int iw[1];
   casadi_real w[10];
-  slopesim_real z, z_shared = 0;
+  int ok;
   int p_ranges_ok = 1;
   int plain, shared_ok = 1, fast;
   long k0, m;
@@ -897,20 +849,17 @@ int slopesim_tool_kinematics_batch(long n, const slopesim_real *q, long q_stride
   }
   plain = (q_stride == 0 || q_stride == 3) && (p_stride == 0 || p_stride == 14);
   if (q_stride == 0) {
-    z_shared += ss_zero(q, 3);
-    shared_ok &= ss_all_finite(q, 3);
+    shared_ok &= ss_finite(q, 3);
   }
   if (p_stride == 0) {
-    z_shared += ss_zero(p, 14);
-    shared_ok &= ss_all_finite(p, 14);
+    shared_ok &= ss_finite(p, 14);
   }
-  if (p_stride == 0 && z_shared == 0) p_ranges_ok = ss_ranges_ok(p);
-  if (p_stride == 0) shared_ok &= p_ranges_ok;
+  if (p_stride == 0 && shared_ok) p_ranges_ok = ss_ranges_ok(p);
   for (k0 = 0; k0 < n; k0 += SS_BLOCK) {
     m = n - k0 < SS_BLOCK ? n - k0 : SS_BLOCK;
-    fast = plain && shared_ok;
-    if (fast && q_stride) fast = ss_all_finite(q + k0 * 3, m * 3);
-    if (fast && p_stride) fast = ss_all_finite(p + k0 * 14, m * 14);
+    fast = plain && shared_ok && p_ranges_ok;
+    if (fast && q_stride) fast = ss_finite(q + k0 * 3, m * 3);
+    if (fast && p_stride) fast = ss_finite(p + k0 * 14, m * 14);
     for (k = k0; fast && p_stride && k < k0 + m; ++k) fast = ss_ranges_ok(p + k * p_stride);
     if (fast) {
       for (k = k0; k < k0 + m; ++k) {
@@ -921,7 +870,7 @@ int slopesim_tool_kinematics_batch(long n, const slopesim_real *q, long q_stride
         res[2] = phi_tool + k * 1;
         if (slopesim_cg_tool_kinematics(arg, res, iw, w, 0)) fast = 0;
       }
-      if (fast && ss_all_finite(x_tool + k0 * 2, m * 2) && ss_all_finite(J_tool + k0 * 6, m * 6) && ss_all_finite(phi_tool + k0 * 1, m * 1)) continue;
+      if (fast && ss_finite(x_tool + k0 * 2, m * 2) && ss_finite(J_tool + k0 * 6, m * 6) && ss_finite(phi_tool + k0 * 1, m * 1)) continue;
     }
     for (k = k0; k < k0 + m; ++k) {  /* per sample, as the one-state function */
       arg[0] = q + k * q_stride;
@@ -929,13 +878,13 @@ int slopesim_tool_kinematics_batch(long n, const slopesim_real *q, long q_stride
       res[0] = x_tool + k * 2;
       res[1] = J_tool + k * 6;
       res[2] = phi_tool + k * 1;
-      z = z_shared;
-      if (q_stride) z += ss_zero(arg[0], 3);
-      if (p_stride) z += ss_zero(arg[1], 14);
-      if (z != 0) st = SLOPESIM_E_NONFINITE;
+      ok = shared_ok;
+      if (q_stride) ok &= ss_finite(arg[0], 3);
+      if (p_stride) ok &= ss_finite(arg[1], 14);
+      if (!ok) st = SLOPESIM_E_NONFINITE;
       else if (!(p_stride ? ss_ranges_ok(arg[1]) : p_ranges_ok)) st = SLOPESIM_E_PARAM;
       else if (slopesim_cg_tool_kinematics(arg, res, iw, w, 0)) st = SLOPESIM_E_RESULT;
-      else st = (ss_zero(res[0], 2) + ss_zero(res[1], 6) + ss_zero(res[2], 1) != 0) ? SLOPESIM_E_RESULT : SLOPESIM_OK;
+      else st = (ss_finite(res[0], 2) & ss_finite(res[1], 6) & ss_finite(res[2], 1)) ? SLOPESIM_OK : SLOPESIM_E_RESULT;
       if (st) {
         ss_nan(res[0], 2);
         ss_nan(res[1], 6);
@@ -957,7 +906,7 @@ int slopesim_kinetic_energy(const slopesim_real q[SLOPESIM_NQ], const slopesim_r
     ss_nan(T, 1);
     return SLOPESIM_E_NULL;
   }
-  if (ss_zero(q, 3) + ss_zero(qd, 3) + ss_zero(p, 14) != 0) st = SLOPESIM_E_NONFINITE;
+  if (!(ss_finite(q, 3) & ss_finite(qd, 3) & ss_finite(p, 14))) st = SLOPESIM_E_NONFINITE;
   else if (!ss_ranges_ok(p)) st = SLOPESIM_E_PARAM;
   if (!st) {
     arg[0] = q;
@@ -965,7 +914,7 @@ int slopesim_kinetic_energy(const slopesim_real q[SLOPESIM_NQ], const slopesim_r
     arg[2] = p;
     res[0] = T;
     if (slopesim_cg_kinetic_energy(arg, res, iw, w, 0)) st = SLOPESIM_E_RESULT;
-    else if (ss_zero(T, 1) != 0) st = SLOPESIM_E_RESULT;
+    else if (!(ss_finite(T, 1))) st = SLOPESIM_E_RESULT;
   }
   if (st) {
     ss_nan(T, 1);
@@ -978,7 +927,7 @@ int slopesim_kinetic_energy_batch(long n, const slopesim_real *q, long q_stride,
   casadi_real *res[1];
   casadi_int iw[1];
   casadi_real w[26];
-  slopesim_real z, z_shared = 0;
+  int ok;
   int p_ranges_ok = 1;
   int plain, shared_ok = 1, fast;
   long k0, m;
@@ -995,25 +944,21 @@ int slopesim_kinetic_energy_batch(long n, const slopesim_real *q, long q_stride,
   }
   plain = (q_stride == 0 || q_stride == 3) && (qd_stride == 0 || qd_stride == 3) && (p_stride == 0 || p_stride == 14);
   if (q_stride == 0) {
-    z_shared += ss_zero(q, 3);
-    shared_ok &= ss_all_finite(q, 3);
+    shared_ok &= ss_finite(q, 3);
   }
   if (qd_stride == 0) {
-    z_shared += ss_zero(qd, 3);
-    shared_ok &= ss_all_finite(qd, 3);
+    shared_ok &= ss_finite(qd, 3);
   }
   if (p_stride == 0) {
-    z_shared += ss_zero(p, 14);
-    shared_ok &= ss_all_finite(p, 14);
+    shared_ok &= ss_finite(p, 14);
   }
-  if (p_stride == 0 && z_shared == 0) p_ranges_ok = ss_ranges_ok(p);
-  if (p_stride == 0) shared_ok &= p_ranges_ok;
+  if (p_stride == 0 && shared_ok) p_ranges_ok = ss_ranges_ok(p);
   for (k0 = 0; k0 < n; k0 += SS_BLOCK) {
     m = n - k0 < SS_BLOCK ? n - k0 : SS_BLOCK;
-    fast = plain && shared_ok;
-    if (fast && q_stride) fast = ss_all_finite(q + k0 * 3, m * 3);
-    if (fast && qd_stride) fast = ss_all_finite(qd + k0 * 3, m * 3);
-    if (fast && p_stride) fast = ss_all_finite(p + k0 * 14, m * 14);
+    fast = plain && shared_ok && p_ranges_ok;
+    if (fast && q_stride) fast = ss_finite(q + k0 * 3, m * 3);
+    if (fast && qd_stride) fast = ss_finite(qd + k0 * 3, m * 3);
+    if (fast && p_stride) fast = ss_finite(p + k0 * 14, m * 14);
     for (k = k0; fast && p_stride && k < k0 + m; ++k) fast = ss_ranges_ok(p + k * p_stride);
     if (fast) {
       for (k = k0; k < k0 + m; ++k) {
@@ -1023,21 +968,21 @@ int slopesim_kinetic_energy_batch(long n, const slopesim_real *q, long q_stride,
         res[0] = T + k * 1;
         if (slopesim_cg_kinetic_energy(arg, res, iw, w, 0)) fast = 0;
       }
-      if (fast && ss_all_finite(T + k0 * 1, m * 1)) continue;
+      if (fast && ss_finite(T + k0 * 1, m * 1)) continue;
     }
     for (k = k0; k < k0 + m; ++k) {  /* per sample, as the one-state function */
       arg[0] = q + k * q_stride;
       arg[1] = qd + k * qd_stride;
       arg[2] = p + k * p_stride;
       res[0] = T + k * 1;
-      z = z_shared;
-      if (q_stride) z += ss_zero(arg[0], 3);
-      if (qd_stride) z += ss_zero(arg[1], 3);
-      if (p_stride) z += ss_zero(arg[2], 14);
-      if (z != 0) st = SLOPESIM_E_NONFINITE;
+      ok = shared_ok;
+      if (q_stride) ok &= ss_finite(arg[0], 3);
+      if (qd_stride) ok &= ss_finite(arg[1], 3);
+      if (p_stride) ok &= ss_finite(arg[2], 14);
+      if (!ok) st = SLOPESIM_E_NONFINITE;
       else if (!(p_stride ? ss_ranges_ok(arg[2]) : p_ranges_ok)) st = SLOPESIM_E_PARAM;
       else if (slopesim_cg_kinetic_energy(arg, res, iw, w, 0)) st = SLOPESIM_E_RESULT;
-      else st = (ss_zero(res[0], 1) != 0) ? SLOPESIM_E_RESULT : SLOPESIM_OK;
+      else st = (ss_finite(res[0], 1)) ? SLOPESIM_OK : SLOPESIM_E_RESULT;
       if (st) {
         ss_nan(res[0], 1);
         if (!first) first = st;
@@ -1057,7 +1002,7 @@ int slopesim_potential_energy(const slopesim_real q[SLOPESIM_NQ], const slopesim
     ss_nan(V, 1);
     return SLOPESIM_E_NULL;
   }
-  if (ss_zero(q, 3) + ss_zero(p, 14) + ss_zero(g_s, 3) != 0) st = SLOPESIM_E_NONFINITE;
+  if (!(ss_finite(q, 3) & ss_finite(p, 14) & ss_finite(g_s, 3))) st = SLOPESIM_E_NONFINITE;
   else if (!ss_ranges_ok(p)) st = SLOPESIM_E_PARAM;
   if (!st) {
     arg[0] = q;
@@ -1065,7 +1010,7 @@ int slopesim_potential_energy(const slopesim_real q[SLOPESIM_NQ], const slopesim
     arg[2] = g_s;
     res[0] = V;
     if (slopesim_cg_potential_energy(arg, res, iw, w, 0)) st = SLOPESIM_E_RESULT;
-    else if (ss_zero(V, 1) != 0) st = SLOPESIM_E_RESULT;
+    else if (!(ss_finite(V, 1))) st = SLOPESIM_E_RESULT;
   }
   if (st) {
     ss_nan(V, 1);
@@ -1078,7 +1023,7 @@ int slopesim_potential_energy_batch(long n, const slopesim_real *q, long q_strid
   casadi_real *res[1];
   casadi_int iw[1];
   casadi_real w[13];
-  slopesim_real z, z_shared = 0;
+  int ok;
   int p_ranges_ok = 1;
   int plain, shared_ok = 1, fast;
   long k0, m;
@@ -1095,25 +1040,21 @@ int slopesim_potential_energy_batch(long n, const slopesim_real *q, long q_strid
   }
   plain = (q_stride == 0 || q_stride == 3) && (p_stride == 0 || p_stride == 14) && (g_s_stride == 0 || g_s_stride == 3);
   if (q_stride == 0) {
-    z_shared += ss_zero(q, 3);
-    shared_ok &= ss_all_finite(q, 3);
+    shared_ok &= ss_finite(q, 3);
   }
   if (p_stride == 0) {
-    z_shared += ss_zero(p, 14);
-    shared_ok &= ss_all_finite(p, 14);
+    shared_ok &= ss_finite(p, 14);
   }
   if (g_s_stride == 0) {
-    z_shared += ss_zero(g_s, 3);
-    shared_ok &= ss_all_finite(g_s, 3);
+    shared_ok &= ss_finite(g_s, 3);
   }
-  if (p_stride == 0 && z_shared == 0) p_ranges_ok = ss_ranges_ok(p);
-  if (p_stride == 0) shared_ok &= p_ranges_ok;
+  if (p_stride == 0 && shared_ok) p_ranges_ok = ss_ranges_ok(p);
   for (k0 = 0; k0 < n; k0 += SS_BLOCK) {
     m = n - k0 < SS_BLOCK ? n - k0 : SS_BLOCK;
-    fast = plain && shared_ok;
-    if (fast && q_stride) fast = ss_all_finite(q + k0 * 3, m * 3);
-    if (fast && p_stride) fast = ss_all_finite(p + k0 * 14, m * 14);
-    if (fast && g_s_stride) fast = ss_all_finite(g_s + k0 * 3, m * 3);
+    fast = plain && shared_ok && p_ranges_ok;
+    if (fast && q_stride) fast = ss_finite(q + k0 * 3, m * 3);
+    if (fast && p_stride) fast = ss_finite(p + k0 * 14, m * 14);
+    if (fast && g_s_stride) fast = ss_finite(g_s + k0 * 3, m * 3);
     for (k = k0; fast && p_stride && k < k0 + m; ++k) fast = ss_ranges_ok(p + k * p_stride);
     if (fast) {
       for (k = k0; k < k0 + m; ++k) {
@@ -1123,21 +1064,21 @@ int slopesim_potential_energy_batch(long n, const slopesim_real *q, long q_strid
         res[0] = V + k * 1;
         if (slopesim_cg_potential_energy(arg, res, iw, w, 0)) fast = 0;
       }
-      if (fast && ss_all_finite(V + k0 * 1, m * 1)) continue;
+      if (fast && ss_finite(V + k0 * 1, m * 1)) continue;
     }
     for (k = k0; k < k0 + m; ++k) {  /* per sample, as the one-state function */
       arg[0] = q + k * q_stride;
       arg[1] = p + k * p_stride;
       arg[2] = g_s + k * g_s_stride;
       res[0] = V + k * 1;
-      z = z_shared;
-      if (q_stride) z += ss_zero(arg[0], 3);
-      if (p_stride) z += ss_zero(arg[1], 14);
-      if (g_s_stride) z += ss_zero(arg[2], 3);
-      if (z != 0) st = SLOPESIM_E_NONFINITE;
+      ok = shared_ok;
+      if (q_stride) ok &= ss_finite(arg[0], 3);
+      if (p_stride) ok &= ss_finite(arg[1], 14);
+      if (g_s_stride) ok &= ss_finite(arg[2], 3);
+      if (!ok) st = SLOPESIM_E_NONFINITE;
       else if (!(p_stride ? ss_ranges_ok(arg[1]) : p_ranges_ok)) st = SLOPESIM_E_PARAM;
       else if (slopesim_cg_potential_energy(arg, res, iw, w, 0)) st = SLOPESIM_E_RESULT;
-      else st = (ss_zero(res[0], 1) != 0) ? SLOPESIM_E_RESULT : SLOPESIM_OK;
+      else st = (ss_finite(res[0], 1)) ? SLOPESIM_OK : SLOPESIM_E_RESULT;
       if (st) {
         ss_nan(res[0], 1);
         if (!first) first = st;
@@ -1157,14 +1098,14 @@ int slopesim_gravity_swing_from_rotation(const slopesim_real R_bw[9], slopesim_r
     ss_nan(g_s, 3);
     return SLOPESIM_E_NULL;
   }
-  if (ss_zero(R_bw, 9) + swing * 0 + g * 0 != 0) st = SLOPESIM_E_NONFINITE;
+  if (!(ss_finite(R_bw, 9) & ss_finite(&swing, 1) & ss_finite(&g, 1))) st = SLOPESIM_E_NONFINITE;
   if (!st) {
     arg[0] = R_bw;
     arg[1] = &swing;
     arg[2] = &g;
     res[0] = g_s;
     if (slopesim_cg_gravity_swing_from_rotation(arg, res, iw, w, 0)) st = SLOPESIM_E_RESULT;
-    else if (ss_zero(g_s, 3) != 0) st = SLOPESIM_E_RESULT;
+    else if (!(ss_finite(g_s, 3))) st = SLOPESIM_E_RESULT;
   }
   if (st) {
     ss_nan(g_s, 3);
@@ -1177,7 +1118,7 @@ int slopesim_gravity_swing_from_rotation_batch(long n, const slopesim_real *R_bw
   casadi_real *res[1];
   casadi_int iw[1];
   casadi_real w[7];
-  slopesim_real z, z_shared = 0;
+  int ok;
   int plain, shared_ok = 1, fast;
   long k0, m;
   long k;
@@ -1193,23 +1134,20 @@ int slopesim_gravity_swing_from_rotation_batch(long n, const slopesim_real *R_bw
   }
   plain = (R_bw_stride == 0 || R_bw_stride == 9) && (swing_stride == 0 || swing_stride == 1) && (g_stride == 0 || g_stride == 1);
   if (R_bw_stride == 0) {
-    z_shared += ss_zero(R_bw, 9);
-    shared_ok &= ss_all_finite(R_bw, 9);
+    shared_ok &= ss_finite(R_bw, 9);
   }
   if (swing_stride == 0) {
-    z_shared += ss_zero(swing, 1);
-    shared_ok &= ss_all_finite(swing, 1);
+    shared_ok &= ss_finite(swing, 1);
   }
   if (g_stride == 0) {
-    z_shared += ss_zero(g, 1);
-    shared_ok &= ss_all_finite(g, 1);
+    shared_ok &= ss_finite(g, 1);
   }
   for (k0 = 0; k0 < n; k0 += SS_BLOCK) {
     m = n - k0 < SS_BLOCK ? n - k0 : SS_BLOCK;
     fast = plain && shared_ok;
-    if (fast && R_bw_stride) fast = ss_all_finite(R_bw + k0 * 9, m * 9);
-    if (fast && swing_stride) fast = ss_all_finite(swing + k0 * 1, m * 1);
-    if (fast && g_stride) fast = ss_all_finite(g + k0 * 1, m * 1);
+    if (fast && R_bw_stride) fast = ss_finite(R_bw + k0 * 9, m * 9);
+    if (fast && swing_stride) fast = ss_finite(swing + k0 * 1, m * 1);
+    if (fast && g_stride) fast = ss_finite(g + k0 * 1, m * 1);
     if (fast) {
       for (k = k0; k < k0 + m; ++k) {
         arg[0] = R_bw + k * R_bw_stride;
@@ -1218,20 +1156,20 @@ int slopesim_gravity_swing_from_rotation_batch(long n, const slopesim_real *R_bw
         res[0] = g_s + k * 3;
         if (slopesim_cg_gravity_swing_from_rotation(arg, res, iw, w, 0)) fast = 0;
       }
-      if (fast && ss_all_finite(g_s + k0 * 3, m * 3)) continue;
+      if (fast && ss_finite(g_s + k0 * 3, m * 3)) continue;
     }
     for (k = k0; k < k0 + m; ++k) {  /* per sample, as the one-state function */
       arg[0] = R_bw + k * R_bw_stride;
       arg[1] = swing + k * swing_stride;
       arg[2] = g + k * g_stride;
       res[0] = g_s + k * 3;
-      z = z_shared;
-      if (R_bw_stride) z += ss_zero(arg[0], 9);
-      if (swing_stride) z += ss_zero(arg[1], 1);
-      if (g_stride) z += ss_zero(arg[2], 1);
-      if (z != 0) st = SLOPESIM_E_NONFINITE;
+      ok = shared_ok;
+      if (R_bw_stride) ok &= ss_finite(arg[0], 9);
+      if (swing_stride) ok &= ss_finite(arg[1], 1);
+      if (g_stride) ok &= ss_finite(arg[2], 1);
+      if (!ok) st = SLOPESIM_E_NONFINITE;
       else if (slopesim_cg_gravity_swing_from_rotation(arg, res, iw, w, 0)) st = SLOPESIM_E_RESULT;
-      else st = (ss_zero(res[0], 3) != 0) ? SLOPESIM_E_RESULT : SLOPESIM_OK;
+      else st = (ss_finite(res[0], 3)) ? SLOPESIM_OK : SLOPESIM_E_RESULT;
       if (st) {
         ss_nan(res[0], 3);
         if (!first) first = st;
@@ -1251,7 +1189,7 @@ int slopesim_gravity_swing_from_pitch_roll(slopesim_real pitch, slopesim_real ro
     ss_nan(g_s, 3);
     return SLOPESIM_E_NULL;
   }
-  if (pitch * 0 + roll * 0 + swing * 0 + g * 0 != 0) st = SLOPESIM_E_NONFINITE;
+  if (!(ss_finite(&pitch, 1) & ss_finite(&roll, 1) & ss_finite(&swing, 1) & ss_finite(&g, 1))) st = SLOPESIM_E_NONFINITE;
   if (!st) {
     arg[0] = &pitch;
     arg[1] = &roll;
@@ -1259,7 +1197,7 @@ int slopesim_gravity_swing_from_pitch_roll(slopesim_real pitch, slopesim_real ro
     arg[3] = &g;
     res[0] = g_s;
     if (slopesim_cg_gravity_swing_from_pitch_roll(arg, res, iw, w, 0)) st = SLOPESIM_E_RESULT;
-    else if (ss_zero(g_s, 3) != 0) st = SLOPESIM_E_RESULT;
+    else if (!(ss_finite(g_s, 3))) st = SLOPESIM_E_RESULT;
   }
   if (st) {
     ss_nan(g_s, 3);
@@ -1272,7 +1210,7 @@ int slopesim_gravity_swing_from_pitch_roll_batch(long n, const slopesim_real *pi
   casadi_real *res[1];
   casadi_int iw[1];
   casadi_real w[8];
-  slopesim_real z, z_shared = 0;
+  int ok;
   int plain, shared_ok = 1, fast;
   long k0, m;
   long k;
@@ -1288,28 +1226,24 @@ int slopesim_gravity_swing_from_pitch_roll_batch(long n, const slopesim_real *pi
   }
   plain = (pitch_stride == 0 || pitch_stride == 1) && (roll_stride == 0 || roll_stride == 1) && (swing_stride == 0 || swing_stride == 1) && (g_stride == 0 || g_stride == 1);
   if (pitch_stride == 0) {
-    z_shared += ss_zero(pitch, 1);
-    shared_ok &= ss_all_finite(pitch, 1);
+    shared_ok &= ss_finite(pitch, 1);
   }
   if (roll_stride == 0) {
-    z_shared += ss_zero(roll, 1);
-    shared_ok &= ss_all_finite(roll, 1);
+    shared_ok &= ss_finite(roll, 1);
   }
   if (swing_stride == 0) {
-    z_shared += ss_zero(swing, 1);
-    shared_ok &= ss_all_finite(swing, 1);
+    shared_ok &= ss_finite(swing, 1);
   }
   if (g_stride == 0) {
-    z_shared += ss_zero(g, 1);
-    shared_ok &= ss_all_finite(g, 1);
+    shared_ok &= ss_finite(g, 1);
   }
   for (k0 = 0; k0 < n; k0 += SS_BLOCK) {
     m = n - k0 < SS_BLOCK ? n - k0 : SS_BLOCK;
     fast = plain && shared_ok;
-    if (fast && pitch_stride) fast = ss_all_finite(pitch + k0 * 1, m * 1);
-    if (fast && roll_stride) fast = ss_all_finite(roll + k0 * 1, m * 1);
-    if (fast && swing_stride) fast = ss_all_finite(swing + k0 * 1, m * 1);
-    if (fast && g_stride) fast = ss_all_finite(g + k0 * 1, m * 1);
+    if (fast && pitch_stride) fast = ss_finite(pitch + k0 * 1, m * 1);
+    if (fast && roll_stride) fast = ss_finite(roll + k0 * 1, m * 1);
+    if (fast && swing_stride) fast = ss_finite(swing + k0 * 1, m * 1);
+    if (fast && g_stride) fast = ss_finite(g + k0 * 1, m * 1);
     if (fast) {
       for (k = k0; k < k0 + m; ++k) {
         arg[0] = pitch + k * pitch_stride;
@@ -1319,7 +1253,7 @@ int slopesim_gravity_swing_from_pitch_roll_batch(long n, const slopesim_real *pi
         res[0] = g_s + k * 3;
         if (slopesim_cg_gravity_swing_from_pitch_roll(arg, res, iw, w, 0)) fast = 0;
       }
-      if (fast && ss_all_finite(g_s + k0 * 3, m * 3)) continue;
+      if (fast && ss_finite(g_s + k0 * 3, m * 3)) continue;
     }
     for (k = k0; k < k0 + m; ++k) {  /* per sample, as the one-state function */
       arg[0] = pitch + k * pitch_stride;
@@ -1327,14 +1261,14 @@ int slopesim_gravity_swing_from_pitch_roll_batch(long n, const slopesim_real *pi
       arg[2] = swing + k * swing_stride;
       arg[3] = g + k * g_stride;
       res[0] = g_s + k * 3;
-      z = z_shared;
-      if (pitch_stride) z += ss_zero(arg[0], 1);
-      if (roll_stride) z += ss_zero(arg[1], 1);
-      if (swing_stride) z += ss_zero(arg[2], 1);
-      if (g_stride) z += ss_zero(arg[3], 1);
-      if (z != 0) st = SLOPESIM_E_NONFINITE;
+      ok = shared_ok;
+      if (pitch_stride) ok &= ss_finite(arg[0], 1);
+      if (roll_stride) ok &= ss_finite(arg[1], 1);
+      if (swing_stride) ok &= ss_finite(arg[2], 1);
+      if (g_stride) ok &= ss_finite(arg[3], 1);
+      if (!ok) st = SLOPESIM_E_NONFINITE;
       else if (slopesim_cg_gravity_swing_from_pitch_roll(arg, res, iw, w, 0)) st = SLOPESIM_E_RESULT;
-      else st = (ss_zero(res[0], 3) != 0) ? SLOPESIM_E_RESULT : SLOPESIM_OK;
+      else st = (ss_finite(res[0], 3)) ? SLOPESIM_OK : SLOPESIM_E_RESULT;
       if (st) {
         ss_nan(res[0], 3);
         if (!first) first = st;
@@ -1359,7 +1293,8 @@ int slopesim_gravity_update(const slopesim_real q[SLOPESIM_NQ], const slopesim_r
     ss_nan(g_s, 3);
     return SLOPESIM_E_NULL;
   }
-  if (ss_zero(q, 3) + ss_zero(p, 14) + (pitch * 0 + roll * 0) + (swing * 0 + g * 0) != 0)
+  if (!(ss_finite(q, 3) & ss_finite(p, 14) & ss_finite(&pitch, 1) & ss_finite(&roll, 1) &
+        ss_finite(&swing, 1) & ss_finite(&g, 1)))
     st = SLOPESIM_E_NONFINITE;
   else if (!ss_ranges_ok(p)) st = SLOPESIM_E_PARAM;
   else {
@@ -1375,7 +1310,7 @@ int slopesim_gravity_update(const slopesim_real q[SLOPESIM_NQ], const slopesim_r
       arg[2] = gs;
       res[0] = G;
       if (slopesim_cg_gravity_torque(arg, res, iw, w, 0)) st = SLOPESIM_E_RESULT;
-      else if (ss_zero(gs, 3) + ss_zero(G, 3) != 0) st = SLOPESIM_E_RESULT;
+      else if (!(ss_finite(gs, 3) & ss_finite(G, 3))) st = SLOPESIM_E_RESULT;
     }
   }
   if (st) {

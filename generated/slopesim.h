@@ -46,7 +46,7 @@ extern "C" {
 typedef SLOPESIM_REAL slopesim_real;
 
 /* sha256 of the derive/ sources this code was generated from. */
-#define SLOPESIM_DERIVE_SHA256 "7311409e01efdbce3c83e46766a2ee6c7aae60865f36dde00316b75af552f484"
+#define SLOPESIM_DERIVE_SHA256 "cb0c79bf7e0bfbfe52a925e8206c083bb849456fe75393e5406bcbc64cd85a59"
 
 /* Return codes of every slopesim_* function. */
 enum slopesim_status {
