@@ -54,9 +54,11 @@ import numpy as np
 __all__ = ["OPERATIONS", "PATHS", "EXPECTED", "run_bench", "format_table", "build_c_loop",
            "pinocchio_arm", "main_bench"]
 
-OPERATIONS = ("gravity_update", "full_terms", "ik", "forward_dynamics", "gravity_torque")
+OPERATIONS = ("gravity_update", "full_terms", "ik", "forward_dynamics", "gravity_torque",
+              "monte_carlo", "ctc_simulation")
 PATHS = ("python_baseline", "casadi", "armmodel_c", "c_from_python", "c_from_python_ctypes",
-         "batched", "c_loop", "c_loop_raw", "c_handwritten", "pinocchio")
+         "batched", "c_loop", "c_loop_raw", "c_handwritten", "pinocchio",
+         "c_engine", "python_reference")
 
 _CORE = ("gravity_update", "full_terms", "forward_dynamics")
 #: The (operation, path) rows of a run with every tool present.
@@ -71,6 +73,10 @@ EXPECTED = {
     "c_loop_raw": ("gravity_update", "gravity_torque", "full_terms", "forward_dynamics"),
     "c_handwritten": ("gravity_update", "gravity_torque", "full_terms", "forward_dynamics"),
     "pinocchio": _CORE,
+    # whole analyses, per run: Monte Carlo at the mid-range posture (N samples, no bootstrap) and
+    # one 5 s computed-torque simulation at the paper's RK45 settings
+    "c_engine": ("monte_carlo", "ctc_simulation"),
+    "python_reference": ("monte_carlo", "ctc_simulation"),
 }
 
 #: Compiler flags of the C harness when ``slopesim bench`` builds it (as ``make bench``).
@@ -300,6 +306,44 @@ def _batched_records(params, n, rounds, seed):
     return [_record(k, "batched", v, n, unit="sample") for k, v in times.items()]
 
 
+def _analysis_records(params, quick):
+    """Whole analyses per run: their C engines beside the NumPy/SciPy reference paths.
+
+    ``monte_carlo``: :func:`slopesim.montecarlo.monte_carlo` at the mid-range
+    posture, N = 10^6 samples (10^4 with ``quick``), no bootstrap (sampling,
+    the seven metrics, p95/max/mean).  ``ctc_simulation``: one 5 s
+    :func:`slopesim.tracking.simulate_tracking` at the paper's settings (RK45,
+    rtol 1e-8, atol 1e-10, max step 0.01 s, metrics on the 1 ms grid).
+    """
+    from .model import ArmModel
+    from .montecarlo import monte_carlo
+    from .postures import MIDRANGE_DEG
+    from .tracking import simulate_tracking
+    arm = ArmModel(params, backend="c")
+    q = np.radians(MIDRANGE_DEG)
+    n_mc = 10**4 if quick else 10**6
+    runs = {
+        ("monte_carlo", "c_engine"): (lambda: monte_carlo(arm, q, n=n_mc, n_boot=0, engine="c"),
+                                      1 if quick else 5, n_mc),
+        ("monte_carlo", "python_reference"): (
+            lambda: monte_carlo(arm, q, n=n_mc, n_boot=0, engine="numpy"), 1 if quick else 3, n_mc),
+        ("ctc_simulation", "c_engine"): (lambda: simulate_tracking(arm, engine="c"),
+                                         2 if quick else 11, 1),
+        ("ctc_simulation", "python_reference"): (lambda: simulate_tracking(arm, engine="scipy"),
+                                                 1 if quick else 3, 1),
+    }
+    out = []
+    for (op, path), (fn, rounds, n) in runs.items():
+        fn()  # warm up: builds and loads the C library, touches the memory
+        times = []
+        for _ in range(rounds):
+            t0 = time.perf_counter_ns()
+            fn()
+            times.append(time.perf_counter_ns() - t0)
+        out.append(_record(op, path, times, n, unit="run"))
+    return out
+
+
 def _python_profile(rounds, round_s):
     """Costs of the calling machinery itself: the Python loop, an empty ctypes call."""
     from .cbuild import build_shared_library
@@ -438,6 +482,9 @@ def run_bench(params=None, quick=False, c_loop=None, progress=None, seed=0):
     say(f"batched: one *_batch call over {cfg['batch_n']} states")
     records += _batched_records(prm, cfg["batch_n"], cfg["batch_rounds"], seed + 1)
 
+    say("analyses: Monte Carlo and computed-torque simulation, C engine vs NumPy/SciPy reference")
+    records += _analysis_records(prm, quick)
+
     c_meta = {}
     try:
         exe = Path(c_loop) if c_loop else build_c_loop()
@@ -503,6 +550,8 @@ def _comparisons(records):
 def _fmt(ns):
     if ns is None:
         return "-"
+    if ns >= 1e9:
+        return f"{ns / 1e9:.2f} s"
     if ns >= 1e6:
         return f"{ns / 1e6:.2f} ms"
     if ns >= 1e3:
@@ -513,14 +562,14 @@ def _fmt(ns):
 def format_table(result):
     """The benchmark as Markdown tables (text)."""
     recs = result["records"]
-    lines = ["| operation | path | median | min | max | speed-up vs python_baseline | n |",
+    lines = ["| operation | path | median | min | max | speed-up vs python_baseline (or _reference) | n |",
              "|---|---|---:|---:|---:|---:|---:|"]
     order = {p: i for i, p in enumerate(PATHS)}
     for op in OPERATIONS:
-        base = _median(recs, op, "python_baseline")
+        base = _median(recs, op, "python_baseline") or _median(recs, op, "python_reference")
         for r in sorted((r for r in recs if r["operation"] == op), key=lambda r: order.get(r["path"], 99)):
             sp = f"{base / r['median_ns']:.0f}x" if base and r["median_ns"] > 0 else "-"
-            per = " /sample" if r.get("per") == "sample" else ""
+            per = {"sample": " /sample", "run": " /run"}.get(r.get("per"), "")
             lines.append(f"| {op} | {r['path']} | {_fmt(r['median_ns'])}{per} | {_fmt(r['min_ns'])} | "
                          f"{_fmt(r['max_ns'])} | {sp} | {r['n']} |")
     cmp_ = result["comparisons"]
