@@ -11,7 +11,9 @@ naming the status.  Python only checks what it must to fill the buffers
 
 The single-state methods return **views of buffers owned by the FastArm**,
 overwritten by the next call of the same method (like Pinocchio's ``data.g``):
-copy a result to keep it.  The ``*_batch`` methods return new arrays.
+copy a result to keep it.  The ``*_batch`` methods return new arrays.  For
+the same reason one FastArm must not be shared between threads: give each
+thread its own (they are cheap; the compiled code itself is reentrant).
 
 Two implementations of the single-state calls, chosen by measurement
 (docs/PERFORMANCE.md):

@@ -130,6 +130,32 @@ def test_results_are_reused_buffers(impl):
     assert D.shape == (3, 3) and np.allclose(D, D.T)
 
 
+def test_keyword_arguments_as_documented(impl):
+    fa = FastArm(impl=impl)
+    q, qd, gs = [0.1, -0.5, 0.2], [0.1, 0.2, 0.3], [0.0, 0.0, -9.81]
+    G = fa.gravity_update(q, 0.1, 0.02).copy()
+    np.testing.assert_array_equal(fa.gravity_update(q=q, pitch=0.1, roll=0.02), G)
+    np.testing.assert_array_equal(fa.gravity_update(q, roll=0.02, pitch=0.1), G)
+    Gt = fa.gravity_torque(q, gs).copy()
+    np.testing.assert_array_equal(fa.gravity_torque(q, g_s=gs), Gt)
+    D = fa.all_terms(q, qd, gs)[0].copy()
+    np.testing.assert_array_equal(fa.all_terms(q=q, qd=qd, g_s=gs)[0], D)
+    qdd = fa.forward_dynamics(q, qd, [1.0, 2.0, 3.0], gs).copy()
+    np.testing.assert_array_equal(fa.forward_dynamics(q, qd, tau=[1.0, 2.0, 3.0], g_s=gs), qdd)
+    up = fa.inverse_kinematics(2.5, 0.5, 0.0).copy()
+    down = fa.inverse_kinematics(2.5, 0.5, 0.0, branch="down").copy()
+    assert up[1] < 0 < down[1]
+    np.testing.assert_array_equal(fa.inverse_kinematics(x=2.5, z=0.5, phi=0.0, branch="up"), up)
+    with pytest.raises(TypeError, match="unexpected keyword argument 'pich'"):
+        fa.gravity_update(q, pich=0.1, roll=0.0)
+    with pytest.raises(TypeError, match="multiple values for argument 'q'"):
+        fa.gravity_update(q, 0.1, 0.0, q=q)
+    with pytest.raises(TypeError, match="missing .*required.* argument.*'roll'"):
+        fa.gravity_update(q, 0.1)
+    with pytest.raises(TypeError):
+        fa.gravity_update(q, 0.1, 0.0, 0.0)
+
+
 def test_error_status_is_named(impl):
     fa = FastArm(impl=impl)
     with pytest.raises(SlopesimError, match="SLOPESIM_E_NONFINITE.*NaN or infinite") as info:

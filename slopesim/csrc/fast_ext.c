@@ -21,6 +21,15 @@ typedef struct {
 
 static double *out(Arm *self, int k) { return (double *)self->buf[k].buf; }
 
+/* Arm objects are made by FastArm; one built without __init__ has no buffers. */
+static int ready(Arm *self) {
+  if (self->nbuf != NOUT || !self->on_error) {
+    PyErr_SetString(PyExc_RuntimeError, "_slopesim_fast.Arm is not initialised (use slopesim.fast.FastArm)");
+    return 0;
+  }
+  return 1;
+}
+
 static PyObject *fail(Arm *self, const char *function, int status) {
   PyObject *r = PyObject_CallFunction(self->on_error, "si", function, status);
   if (r) {
@@ -87,11 +96,36 @@ static int num(PyObject *o, double *x, const char *name) {
   return 0;
 }
 
-static int nargs_ok(const char *fn, Py_ssize_t nargs, Py_ssize_t lo, Py_ssize_t hi) {
-  if (nargs < lo || nargs > hi) {
-    PyErr_Format(PyExc_TypeError, "%s() takes %zd arguments (%zd given)", fn, lo, nargs);
+/* Positional and keyword arguments (METH_FASTCALL | METH_KEYWORDS) into a[0..n)
+ * by parameter name, as a Python signature f(names[0], ..., names[n-1]) whose
+ * first `required` parameters have no default; missing optional ones are NULL. */
+static int bind_args(const char *fn, PyObject *const *args, Py_ssize_t nargs, PyObject *kwnames,
+                     const char *const *names, Py_ssize_t n, Py_ssize_t required, PyObject **a) {
+  Py_ssize_t i, j, nkw = kwnames ? PyTuple_GET_SIZE(kwnames) : 0;
+  if (nargs > n) {
+    PyErr_Format(PyExc_TypeError, "%s() takes at most %zd arguments (%zd given)", fn, n, nargs);
     return 0;
   }
+  for (i = 0; i < n; ++i) a[i] = i < nargs ? args[i] : NULL;
+  for (j = 0; j < nkw; ++j) {
+    PyObject *key = PyTuple_GET_ITEM(kwnames, j);
+    for (i = 0; i < n; ++i)
+      if (!PyUnicode_CompareWithASCIIString(key, names[i])) break;
+    if (i == n) {
+      PyErr_Format(PyExc_TypeError, "%s() got an unexpected keyword argument %R", fn, key);
+      return 0;
+    }
+    if (a[i]) {
+      PyErr_Format(PyExc_TypeError, "%s() got multiple values for argument '%s'", fn, names[i]);
+      return 0;
+    }
+    a[i] = args[nargs + j];
+  }
+  for (i = 0; i < required; ++i)
+    if (!a[i]) {
+      PyErr_Format(PyExc_TypeError, "%s() missing required argument '%s'", fn, names[i]);
+      return 0;
+    }
   return 1;
 }
 
@@ -100,58 +134,68 @@ static PyObject *ret(Arm *self, int k) {
   return self->ret[k];
 }
 
-static PyObject *gravity_update(Arm *self, PyObject *const *args, Py_ssize_t nargs) {
+static PyObject *gravity_update(Arm *self, PyObject *const *args, Py_ssize_t nargs, PyObject *kwnames) {
+  static const char *const names[] = {"q", "pitch", "roll"};
+  PyObject *a[3];
   double q[3], pitch, roll;
   int st;
-  if (!nargs_ok("gravity_update", nargs, 3, 3) || vec(args[0], q, 3, "q") ||
-      num(args[1], &pitch, "pitch") || num(args[2], &roll, "roll"))
+  if (!ready(self) || !bind_args("gravity_update", args, nargs, kwnames, names, 3, 3, a) || vec(a[0], q, 3, "q") ||
+      num(a[1], &pitch, "pitch") || num(a[2], &roll, "roll"))
     return NULL;
   st = slopesim_gravity_update(q, self->p, pitch, roll, self->swing, self->g, out(self, 0), NULL);
   return st ? fail(self, "slopesim_gravity_update", st) : ret(self, 0);
 }
 
-static PyObject *gravity_torque(Arm *self, PyObject *const *args, Py_ssize_t nargs) {
+static PyObject *gravity_torque(Arm *self, PyObject *const *args, Py_ssize_t nargs, PyObject *kwnames) {
+  static const char *const names[] = {"q", "g_s"};
+  PyObject *a[2];
   double q[3], gs[3];
   int st;
-  if (!nargs_ok("gravity_torque", nargs, 2, 2) || vec(args[0], q, 3, "q") || vec(args[1], gs, 3, "g_s"))
+  if (!ready(self) || !bind_args("gravity_torque", args, nargs, kwnames, names, 2, 2, a) || vec(a[0], q, 3, "q") || vec(a[1], gs, 3, "g_s"))
     return NULL;
   st = slopesim_gravity_torque(q, self->p, gs, out(self, 1));
   return st ? fail(self, "slopesim_gravity_torque", st) : ret(self, 1);
 }
 
-static PyObject *all_terms(Arm *self, PyObject *const *args, Py_ssize_t nargs) {
+static PyObject *all_terms(Arm *self, PyObject *const *args, Py_ssize_t nargs, PyObject *kwnames) {
+  static const char *const names[] = {"q", "qd", "g_s"};
+  PyObject *a[3];
   double q[3], qd[3], gs[3];
   int st;
-  if (!nargs_ok("all_terms", nargs, 3, 3) || vec(args[0], q, 3, "q") || vec(args[1], qd, 3, "qd") ||
-      vec(args[2], gs, 3, "g_s"))
+  if (!ready(self) || !bind_args("all_terms", args, nargs, kwnames, names, 3, 3, a) || vec(a[0], q, 3, "q") || vec(a[1], qd, 3, "qd") ||
+      vec(a[2], gs, 3, "g_s"))
     return NULL;
   st = slopesim_all_terms(q, qd, self->p, gs, out(self, 2), out(self, 3), out(self, 4));
   return st ? fail(self, "slopesim_all_terms", st) : ret(self, 2);
 }
 
-static PyObject *forward_dynamics(Arm *self, PyObject *const *args, Py_ssize_t nargs) {
+static PyObject *forward_dynamics(Arm *self, PyObject *const *args, Py_ssize_t nargs, PyObject *kwnames) {
+  static const char *const names[] = {"q", "qd", "tau", "g_s"};
+  PyObject *a[4];
   double q[3], qd[3], tau[3], gs[3];
   int st;
-  if (!nargs_ok("forward_dynamics", nargs, 4, 4) || vec(args[0], q, 3, "q") ||
-      vec(args[1], qd, 3, "qd") || vec(args[2], tau, 3, "tau") || vec(args[3], gs, 3, "g_s"))
+  if (!ready(self) || !bind_args("forward_dynamics", args, nargs, kwnames, names, 4, 4, a) || vec(a[0], q, 3, "q") ||
+      vec(a[1], qd, 3, "qd") || vec(a[2], tau, 3, "tau") || vec(a[3], gs, 3, "g_s"))
     return NULL;
   st = slopesim_forward_dynamics(q, qd, tau, self->p, gs, out(self, 5));
   return st ? fail(self, "slopesim_forward_dynamics", st) : ret(self, 3);
 }
 
-static PyObject *inverse_kinematics(Arm *self, PyObject *const *args, Py_ssize_t nargs) {
+static PyObject *inverse_kinematics(Arm *self, PyObject *const *args, Py_ssize_t nargs, PyObject *kwnames) {
+  static const char *const names[] = {"x", "z", "phi", "branch"};
+  PyObject *a[4];
   double x[2], phi;
   int st, branch = SLOPESIM_BRANCH_UP;
-  if (!nargs_ok("inverse_kinematics", nargs, 3, 4) || num(args[0], &x[0], "x") ||
-      num(args[1], &x[1], "z") || num(args[2], &phi, "phi"))
+  if (!ready(self) || !bind_args("inverse_kinematics", args, nargs, kwnames, names, 4, 3, a) || num(a[0], &x[0], "x") ||
+      num(a[1], &x[1], "z") || num(a[2], &phi, "phi"))
     return NULL;
-  if (nargs == 4) {
-    if (PyUnicode_Check(args[3]) && !PyUnicode_CompareWithASCIIString(args[3], "up")) {
+  if (a[3]) {
+    if (PyUnicode_Check(a[3]) && !PyUnicode_CompareWithASCIIString(a[3], "up")) {
       branch = SLOPESIM_BRANCH_UP;
-    } else if (PyUnicode_Check(args[3]) && !PyUnicode_CompareWithASCIIString(args[3], "down")) {
+    } else if (PyUnicode_Check(a[3]) && !PyUnicode_CompareWithASCIIString(a[3], "down")) {
       branch = SLOPESIM_BRANCH_DOWN;
     } else {
-      PyErr_Format(PyExc_ValueError, "branch: expected 'up' or 'down', got %R", args[3]);
+      PyErr_Format(PyExc_ValueError, "branch: expected 'up' or 'down', got %R", a[3]);
       return NULL;
     }
   }
@@ -201,7 +245,7 @@ static void arm_dealloc(Arm *self) {
   Py_DECREF(tp);
 }
 
-#define FAST(name) {#name, (PyCFunction)(void (*)(void))name, METH_FASTCALL, NULL}
+#define FAST(name) {#name, (PyCFunction)(void (*)(void))name, METH_FASTCALL | METH_KEYWORDS, NULL}
 static PyMethodDef arm_methods[] = {
     FAST(gravity_update), FAST(gravity_torque), FAST(all_terms), FAST(forward_dynamics),
     FAST(inverse_kinematics), {NULL, NULL, 0, NULL}};
