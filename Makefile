@@ -108,13 +108,13 @@ $(EXDIR)/%: examples/c/%.c lib
 # tests/c/: test_api.c unit-tests every public function against reference vectors
 # from the Python/CasADi side (tests/c/export_vectors.py, committed as
 # tests/c/reference_vectors.h; tests/test_c_vectors.py keeps them current) and the
-# error contract; fuzz_api.c feeds FUZZ_CALLS seeded random/extreme calls and checks
+# error contract; fuzz_api.c feeds FUZZ_INPUTS seeded random/extreme inputs to every function and checks
 # the contract on each; float_accuracy.c measures the float library against the
 # double references.  Plain -O2, under ASan+UBSan, and under valgrind memcheck.
 C_TEST_DIR := build/c-test
 C_TEST_INC := -Igenerated -Itests/c
 SAN_FLAGS  := -O1 -g -fno-omit-frame-pointer -fsanitize=address,undefined -fno-sanitize-recover=all
-FUZZ_CALLS ?= 2000000
+FUZZ_INPUTS ?= 1000000
 VALGRIND   := valgrind --error-exitcode=1 --leak-check=full --errors-for-leak-kinds=all -q
 
 c-test: examples
@@ -124,7 +124,7 @@ c-test: examples
 	$(CC) $(CSTRICT) $(SAN_FLAGS) $(C_TEST_INC) tests/c/test_api.c $(LIB_SRC) -lm -o $(C_TEST_DIR)/test_api_san
 	$(C_TEST_DIR)/test_api_san
 	$(CC) $(CSTRICT) $(SAN_FLAGS) $(C_TEST_INC) tests/c/fuzz_api.c $(LIB_SRC) -lm -o $(C_TEST_DIR)/fuzz_api_san
-	$(C_TEST_DIR)/fuzz_api_san $(FUZZ_CALLS)
+	$(C_TEST_DIR)/fuzz_api_san $(FUZZ_INPUTS)
 	@$(MAKE) --no-print-directory lib PRECISION=float
 	$(CC) $(CSTRICT) -O2 -DSLOPESIM_REAL=float -Dcasadi_real=float -Ibuild/lib-float -Itests/c \
 	  tests/c/float_accuracy.c build/lib-float/libslopesim.a -lm -o $(C_TEST_DIR)/float_accuracy

@@ -385,6 +385,22 @@ _ARG_READ = re.compile(r"arg\[(\d+)\]\? arg\[\1\]\[(\d+)\] : 0")
 _RES_GUARD = re.compile(r"if \(res\[(\d+)\]!=0\) (res\[\1\]\[\d+\]=)")
 
 
+_PRECISION_KNOB = """/* One precision knob for the whole library: SLOPESIM_REAL (slopesim.h) sets
+ * casadi_real here too, so the two files cannot disagree. */
+#if defined(SLOPESIM_REAL) && !defined(casadi_real)
+#define casadi_real SLOPESIM_REAL
+#endif
+"""
+
+
+def _precision_knob(src):
+    """Let ``-DSLOPESIM_REAL=float`` alone select the kernels' precision as well."""
+    marker = "#ifndef casadi_real\n"
+    if src.count(marker) != 1:
+        raise RuntimeError("CasADi output changed: expected one '#ifndef casadi_real'")
+    return src.replace(marker, _PRECISION_KNOB + marker)
+
+
 def _strip_null_tests(c_src):
     """Drop CasADi's per-element NULL tests on ``arg``/``res`` in the kernels.
 
@@ -473,13 +489,13 @@ def emit(outdir):
     for s in specs:
         cg.add(s.function)
         s.function.save(str(outdir / "casadi" / f"{s.function.name()}.casadi"))
-    c_code = _strip_null_tests(_silence_unused(cg.dump()))
+    c_code = _precision_knob(_strip_null_tests(_silence_unused(cg.dump())))
     _write_atomic(outdir / f"{CG_NAME}.c", c_code)
     # The header of the same generator: regenerate to a scratch dir, copy in.
     tmpdir = outdir / ".cg_tmp"
     tmpdir.mkdir(exist_ok=True)
     cg.generate(str(tmpdir) + "/")
-    _write_atomic(outdir / f"{CG_NAME}.h", (tmpdir / f"{CG_NAME}.h").read_text())
+    _write_atomic(outdir / f"{CG_NAME}.h", _precision_knob((tmpdir / f"{CG_NAME}.h").read_text()))
     for f in tmpdir.iterdir():
         f.unlink()
     tmpdir.rmdir()

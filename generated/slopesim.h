@@ -19,7 +19,10 @@
  * *_batch(n, x, x_stride, ..., out...) loops over n samples; input x of
  * sample k is x + k * x_stride (stride 0 broadcasts one value); outputs are
  * contiguous, sample after sample.  Every sample is computed; failing samples
- * get NaN outputs and the first error code is returned.
+ * get NaN outputs and the first error code is returned.  A batch rejected as
+ * a whole returns SLOPESIM_E_ARG (negative stride, or a size or stride whose
+ * offsets would overflow a long) or SLOPESIM_E_NULL, with every output NaN;
+ * for n < 0 (or n beyond LONG_MAX / width) nothing is written.
  *
  * Precision: slopesim_real is double unless the library and every file
  * including this header are built with -DSLOPESIM_REAL=float
@@ -46,7 +49,7 @@ extern "C" {
 typedef SLOPESIM_REAL slopesim_real;
 
 /* sha256 of the derive/ sources this code was generated from. */
-#define SLOPESIM_DERIVE_SHA256 "cb0c79bf7e0bfbfe52a925e8206c083bb849456fe75393e5406bcbc64cd85a59"
+#define SLOPESIM_DERIVE_SHA256 "4066d1d3283d1edf6ef650a9ea35d752e3da6e23715c503bbca4499a8565f19a"
 
 /* Return codes of every slopesim_* function. */
 enum slopesim_status {
@@ -68,7 +71,9 @@ enum slopesim_ik_branch {
 /* A static, human-readable description of a status code. */
 const char *slopesim_status_string(int status);
 
-/* sizeof(slopesim_real) the library was built with: 8 (double) or 4 (float). */
+/* sizeof(slopesim_real) the library was built with: 8 (double) or 4 (float);
+ * 0 if its two files were built with different precisions (a broken build).
+ * Check it against sizeof(slopesim_real) at start-up. */
 int slopesim_real_size(void);
 
 /* SLOPESIM_OK if p is a valid parameter vector, else SLOPESIM_E_NULL,

@@ -9,6 +9,11 @@
 extern "C" {
 #endif
 
+/* One precision knob for the whole library: SLOPESIM_REAL (slopesim.h) sets
+ * casadi_real here too, so the two files cannot disagree. */
+#if defined(SLOPESIM_REAL) && !defined(casadi_real)
+#define casadi_real SLOPESIM_REAL
+#endif
 #ifndef casadi_real
 #define casadi_real double
 #endif

@@ -16,7 +16,8 @@
  *       E_NULL (q: nothing written; x_tool, p: q NaN) > E_ARG (branch)
  *       > E_NONFINITE (x_tool, phi, p) > E_PARAM > {OK, E_UNREACHABLE, E_RESULT}
  *   *_batch:
- *       E_ARG (n < 0 or any stride < 0) > OK if n == 0 > E_NULL (any pointer)
+ *       E_ARG (n < 0 or n * width overflowing a long: nothing written; any stride
+ *       < 0 or (n - 1) * stride overflowing) > OK if n == 0 > E_NULL (any pointer)
  *       > the first non-OK status of the samples, each computed as one call;
  *       rejected as a whole (E_ARG with n >= 0, E_NULL): every non-NULL output
  *       is NaN over all n samples
@@ -25,6 +26,7 @@
 #ifndef SLOPESIM_TEST_API_TABLE_H
 #define SLOPESIM_TEST_API_TABLE_H
 
+#include <limits.h>
 #include <math.h>
 #include <stddef.h>
 
@@ -268,10 +270,14 @@ API_MAYBE_UNUSED static unsigned api_allowed(const api_fn *f, const slopesim_rea
  * E_ARG, OK (n == 0), E_NULL, or -1 (the samples decide). */
 API_MAYBE_UNUSED static int api_batch_precheck(const api_fn *f, long n, const slopesim_real *const *in, const long *stride,
                               slopesim_real *const *out) {
-  int i;
-  if (n < 0) return SLOPESIM_E_ARG;
+  int i, maxw = 1;
   for (i = 0; i < f->n_in; ++i)
-    if (stride[i] < 0) return SLOPESIM_E_ARG;
+    if (f->in_width[i] > maxw) maxw = f->in_width[i];
+  for (i = 0; i < f->n_out; ++i)
+    if (f->out_width[i] > maxw) maxw = f->out_width[i];
+  if (n < 0 || n > LONG_MAX / maxw) return SLOPESIM_E_ARG;
+  for (i = 0; i < f->n_in; ++i)
+    if (stride[i] < 0 || (stride[i] > 0 && n - 1 > LONG_MAX / stride[i])) return SLOPESIM_E_ARG;
   if (n == 0) return SLOPESIM_OK;
   for (i = 0; i < f->n_in; ++i)
     if (!in[i]) return SLOPESIM_E_NULL;

@@ -1,7 +1,7 @@
 /* fuzz_api.c -- seeded random and extreme inputs to every public function of slopesim.h.
  *
  *   make c-test     (built with -fsanitize=address,undefined -fno-sanitize-recover=all)
- *   ./fuzz_api_san [calls (default 1000000)] [seed]
+ *   ./fuzz_api_san [inputs per function (default 1000000)] [seed]
  *
  * Every call draws fresh inputs from a deterministic PRNG (splitmix64): ordinary
  * values, or ordinary values with elements replaced by extremes (NaN, +-inf,
@@ -150,6 +150,7 @@ static int fill_sample(const api_fn *f, int i, slopesim_real *x, int mode) {
 
 /* ---------------------------------------------------------------- bookkeeping */
 static long n_calls, n_replays, n_violations, n_status[API_N_STATUS];
+static long fn_inputs[API_N_FN + 2];   /* inputs fed to each function: calls + batch samples */
 static long fn_calls[API_N_FN + 2][2];   /* [function][batch?] */
 
 static void violation(const api_fn *f, const char *what, int st, const slopesim_real *const *in, int n_in_w) {
@@ -250,6 +251,7 @@ static void fuzz_single(const api_fn *f) {
   st = f->call(in, out, aux);
   ++n_calls;
   ++fn_calls[f - api_table][0];
+  ++fn_inputs[f - api_table];
   count_status(st);
   check_single(f, in, out, aux, st, ordinary_inputs);
   if (f->kind == API_GRAVITY_UPDATE && st == SLOPESIM_OK) {
@@ -300,6 +302,7 @@ static void fuzz_batch(const api_fn *f) {
   st = f->batch(n, in, stride, out);
   ++n_calls;
   ++fn_calls[f - api_table][1];
+  fn_inputs[f - api_table] += n > 0 ? n : 1;
   count_status(st);
   if (!api_valid_status(st)) {
     violation(f, "batch: invalid status code", st, NULL, 0);
@@ -372,29 +375,36 @@ static void fuzz_misc(void) {
 }
 
 int main(int argc, char **argv) {
-  long iterations = argc > 1 ? atol(argv[1]) : 1000000L, it;
+  long quota = argc > 1 ? atol(argv[1]) : 1000000L;   /* random inputs per function */
   uint64_t seed = argc > 2 ? (uint64_t)strtoull(argv[2], NULL, 0) : UINT64_C(20260505);
-  int n_batch_fn = 0, f_i, s;
-  const api_fn *batch_fns[API_N_FN];
+  int f_i, s, open;
+  const api_fn *todo[API_N_FN];
   clock_t t0 = clock();
   double secs;
   rng_state = seed;
-  for (f_i = 0; f_i < API_N_FN; ++f_i)
-    if (api_table[f_i].batch) batch_fns[n_batch_fn++] = &api_table[f_i];
-  for (it = 0; it < iterations; ++it) {
-    int r = rnd_int(100);
-    if (r < 55) fuzz_single(&api_table[rnd_int(API_N_FN)]);
-    else if (r < 97) fuzz_batch(batch_fns[rnd_int(n_batch_fn)]);
-    else fuzz_misc();
+  /* until every function has had `quota` inputs (one-state calls plus batch samples) */
+  for (;;) {
+    open = 0;
+    for (f_i = 0; f_i < API_N_FN; ++f_i)
+      if (fn_inputs[f_i] < quota) todo[open++] = &api_table[f_i];
+    if (!open) break;
+    {
+      const api_fn *f = todo[rnd_int(open)];
+      int r = rnd_int(100);
+      if (r < 3) fuzz_misc();
+      else if (f->batch && r < 50) fuzz_batch(f);
+      else fuzz_single(f);
+    }
   }
   secs = (double)(clock() - t0) / CLOCKS_PER_SEC;
   printf("fuzz_api: %ld calls (+ %ld one-state replays) in %.1f s, seed %llu\n", n_calls, n_replays, secs,
          (unsigned long long)seed);
   printf("  statuses:");
   for (s = 0; s < API_N_STATUS; ++s) printf(" %d:%ld", s, n_status[s]);
-  printf("\n  calls per function (one-state / batch):\n");
+  printf("\n  per function: one-state calls / batch calls / inputs (calls + batch samples):\n");
   for (f_i = 0; f_i < API_N_FN; ++f_i)
-    printf("    %-30s %8ld / %8ld\n", api_table[f_i].name, fn_calls[f_i][0], fn_calls[f_i][1]);
+    printf("    %-30s %8ld / %8ld / %9ld\n", api_table[f_i].name, fn_calls[f_i][0], fn_calls[f_i][1],
+           fn_inputs[f_i]);
   printf("fuzz_api: %ld contract violations\n", n_violations);
   return n_violations ? 1 : 0;
 }

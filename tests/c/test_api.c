@@ -452,6 +452,10 @@ static void test_batch_arguments(void) {
     }
     CHECK_STATUS(f->batch(-1, in, stride, out), SLOPESIM_E_ARG, "%s_batch n = -1", f->name);
     CHECK_STATUS(f->batch(LONG_MIN, in, stride, out), SLOPESIM_E_ARG, "%s_batch n = LONG_MIN", f->name);
+    batch_outputs_reset(f);
+    CHECK_STATUS(f->batch(LONG_MAX, in, stride, out), SLOPESIM_E_ARG, "%s_batch n = LONG_MAX", f->name);
+    for (j = 0; j < f->n_out; ++j)
+      CHECK(b_out[j][0] == SENTINEL, "%s_batch n = LONG_MAX writes nothing", f->name);
 
     for (i = 0; i < f->n_in; ++i) {
       long keep = stride[i];
@@ -467,6 +471,14 @@ static void test_batch_arguments(void) {
       stride[i] = LONG_MIN;
       CHECK_STATUS(f->batch(2, in, stride, out), SLOPESIM_E_ARG, "%s_batch %s_stride = LONG_MIN", f->name,
                    f->in_name[i]);
+      stride[i] = LONG_MAX / 2 + 1; /* (n - 1) * stride overflows a long for n = 3 */
+      batch_outputs_reset(f);
+      CHECK(api_batch_precheck(f, 3, in, stride, out) == SLOPESIM_E_ARG, "contract model: stride overflow");
+      CHECK_STATUS(f->batch(3, in, stride, out), SLOPESIM_E_ARG, "%s_batch %s_stride overflowing", f->name,
+                   f->in_name[i]);
+      for (j = 0; j < f->n_out; ++j)
+        CHECK(api_all_nan(b_out[j], 3 * f->out_width[j]),
+              "%s_batch overflowing stride: output %s not set to NaN", f->name, f->out_name[j]);
       stride[i] = keep;
     }
     for (i = 0; i < f->n_in; ++i) {
@@ -914,6 +926,47 @@ static void test_inverse_kinematics(void) {
   }
 }
 
+/* A batch longer than the library's 64-sample blocks, with per-sample parameters and failing
+ * samples in later blocks: every sample equals its one-state call, bitwise; the failing ones
+ * are NaN with the others untouched, and the first error (in sample order) is returned. */
+#define MB_N 150
+static void test_batch_multiple_blocks(void) {
+  static slopesim_real q[MB_N * 3], qd[MB_N * 3], tau[MB_N * 3], p[MB_N * 14], gs[MB_N * 3];
+  static slopesim_real G[MB_N * 3], qdd[MB_N * 3];
+  slopesim_real G1[3], qdd1[3];
+  long k;
+  int j, st, st1, order;
+  for (order = 0; order < 2; ++order) {
+    for (k = 0; k < MB_N; ++k) {
+      int c = (int)(k % REF_N);
+      memcpy(q + 3 * k, ref_in_q + 3 * c, 3 * sizeof q[0]);
+      memcpy(qd + 3 * k, ref_in_qd + 3 * c, 3 * sizeof q[0]);
+      memcpy(tau + 3 * k, ref_in_tau + 3 * c, 3 * sizeof q[0]);
+      memcpy(p + 14 * k, ref_in_p + 14 * c, 14 * sizeof p[0]);
+      memcpy(gs + 3 * k, ref_in_g_s + 3 * c, 3 * sizeof q[0]);
+    }
+    /* block 2: a bad mass; block 3: a NaN joint angle (order 1: the other way round) */
+    p[14 * (order ? 130 : 70) + SLOPESIM_P_M2] = -1.0;
+    q[3 * (order ? 70 : 130) + 1] = nan_v();
+    st = slopesim_gravity_torque_batch(MB_N, q, 3, p, 14, gs, 3, G);
+    CHECK_STATUS(st, order ? SLOPESIM_E_NONFINITE : SLOPESIM_E_PARAM, "gravity_torque_batch, 150 samples");
+    st = slopesim_forward_dynamics_batch(MB_N, q, 3, qd, 3, tau, 3, p, 14, gs, 3, qdd);
+    CHECK_STATUS(st, order ? SLOPESIM_E_NONFINITE : SLOPESIM_E_PARAM, "forward_dynamics_batch, 150 samples");
+    for (k = 0; k < MB_N; ++k) {
+      int fail = k == 70 || k == 130;
+      st1 = slopesim_gravity_torque(q + 3 * k, p + 14 * k, gs + 3 * k, G1);
+      CHECK((st1 != SLOPESIM_OK) == fail, "sample %ld: one-state status %d", k, st1);
+      for (j = 0; j < 3; ++j)
+        CHECK(fail ? (isnan(G[3 * k + j]) && isnan(G1[j])) : G[3 * k + j] == G1[j],
+              "gravity_torque_batch sample %ld [%d] differs from the one-state call", k, j);
+      slopesim_forward_dynamics(q + 3 * k, qd + 3 * k, tau + 3 * k, p + 14 * k, gs + 3 * k, qdd1);
+      for (j = 0; j < 3; ++j)
+        CHECK(fail ? (isnan(qdd[3 * k + j]) && isnan(qdd1[j])) : qdd[3 * k + j] == qdd1[j],
+              "forward_dynamics_batch sample %ld [%d] differs from the one-state call", k, j);
+    }
+  }
+}
+
 /* No hidden state: interleaved calls give bitwise the same results. */
 static void test_stateless(void) {
   slopesim_real a1[3], a2[3], b[3];
@@ -937,6 +990,7 @@ static const struct { const char *name; void (*fn)(void); } tests[] = {
   {"identities", test_identities},
   {"gravity", test_gravity},
   {"inverse_kinematics", test_inverse_kinematics},
+  {"batch_multiple_blocks", test_batch_multiple_blocks},
   {"stateless", test_stateless},
 };
 
