@@ -43,7 +43,7 @@ const char *slopesim_sim_status_string(int status);
  *   in  t0, t_final, y0[6]:      time span (t_final > t0) and initial state
  *   in  rtol, atol, max_step:    RK45 settings (> 0; rtol below 100 eps is raised to
  *                                100 eps as SciPy does)
- *   in  n_eval, t_eval:          output times, non-decreasing within [t0, t_final]
+ *   in  n_eval, t_eval:          output times, strictly increasing within [t0, t_final] (as SciPy)
  *   out y_eval[6 * n_eval]:      state at t_eval[k] (row k), from the dense output
  *   in  max_record:              capacity of t_steps (>= 0)
  *   out t_steps[max_record]:     end times of the first max_record accepted steps
