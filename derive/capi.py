@@ -337,7 +337,6 @@ def _one_body(f):
 
 def _batch_body(f):
     ins, outs = _io(f)
-    name = api_name(f.name())
     b = [_batch_signature(f) + " {"]
     b.append("  long k;")
     b.append("  int st, first = SLOPESIM_OK;")

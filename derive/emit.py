@@ -453,7 +453,7 @@ def _layout_header(specs):
     lines += ["};", "", "/* Generated functions (CasADi calling convention, see slopesim_arm.h):"]
     for s in specs:
         f = s.function
-        lines.append(f" *")
+        lines.append(" *")
         lines.append(f" * {f.name()}: {s.doc}")
         for i in range(f.n_in()):
             n = f.name_in(i)

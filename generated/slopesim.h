@@ -49,7 +49,7 @@ extern "C" {
 typedef SLOPESIM_REAL slopesim_real;
 
 /* sha256 of the derive/ sources this code was generated from. */
-#define SLOPESIM_DERIVE_SHA256 "4066d1d3283d1edf6ef650a9ea35d752e3da6e23715c503bbca4499a8565f19a"
+#define SLOPESIM_DERIVE_SHA256 "932da77449c37b167bca1eb3d0217a48e57291695d6047d794f836fe336d7689"
 
 /* Return codes of every slopesim_* function. */
 enum slopesim_status {

@@ -387,40 +387,20 @@ def build_c_loop():
     compiler are missing or the build fails.
     """
     import hashlib
-    import tempfile
 
-    from .cbuild import cache_dir
+    from .cbuild import compile_cached
     from .generated import generated_dir, manifest_hash
     bench_dir = _source_root() / "bench"
     srcs = [bench_dir / "c_loop.c", bench_dir / "handwritten.c"]
     if not all(p.is_file() for p in srcs + [bench_dir / "handwritten.h"]):
         raise RuntimeError(f"the C harness sources are not in {bench_dir} (not a source checkout)")
-    cc = os.environ.get("CC", "cc")
     digest = hashlib.sha256()
-    for part in (manifest_hash(), cc, " ".join(C_LOOP_CFLAGS),
-                 *(p.read_text() for p in srcs + [bench_dir / "handwritten.h"])):
-        digest.update(part.encode())
-    out = cache_dir() / f"bench-{digest.hexdigest()[:20]}" / "c_loop"
-    if out.is_file():
-        return out
-    out.parent.mkdir(parents=True, exist_ok=True)
+    for p in srcs + [bench_dir / "handwritten.h"]:
+        digest.update(p.read_bytes())
     gen = generated_dir()
-    fd, tmp = tempfile.mkstemp(dir=out.parent)
-    os.close(fd)
-    cmd = [*shlex.split(cc), *C_LOOP_CFLAGS, f"-DBENCH_CFLAGS=\"{' '.join(C_LOOP_CFLAGS)}\"",
-           f"-I{gen}", *map(str, srcs), str(gen / "slopesim_arm.c"), str(gen / "slopesim.c"), "-lm",
-           "-o", tmp]
-    try:
-        proc = subprocess.run(cmd, capture_output=True, text=True)
-    except FileNotFoundError:
-        os.unlink(tmp)
-        raise RuntimeError(f"C compiler {cc!r} not found") from None
-    if proc.returncode != 0:
-        os.unlink(tmp)
-        raise RuntimeError(f"building the C harness failed:\n$ {shlex.join(cmd)}\n{proc.stderr}")
-    os.chmod(tmp, 0o755)
-    os.replace(tmp, out)
-    return out
+    flags = (*C_LOOP_CFLAGS, f"-DBENCH_CFLAGS=\"{' '.join(C_LOOP_CFLAGS)}\"", f"-I{gen}")
+    return compile_cached("c_loop", [*srcs, gen / "slopesim_arm.c", gen / "slopesim.c"], flags,
+                          "bench" + manifest_hash() + digest.hexdigest(), "the C harness", shared=False)
 
 
 def _run_c_loop(path, args):

@@ -29,7 +29,7 @@ import numpy as np
 
 from .generated import generated_dir, manifest_hash
 
-__all__ = ["CFLAGS", "SOURCES", "SIM_SOURCES", "SIM_CFLAGS", "build_shared_library",
+__all__ = ["CFLAGS", "SOURCES", "SIM_SOURCES", "SIM_CFLAGS", "build_shared_library", "compile_cached",
            "build_sim_library", "sim_library", "sim_status_string", "cache_dir", "csrc_dir"]
 
 CFLAGS = ("-std=c99", "-O3", "-fPIC", "-fno-semantic-interposition", "-Wall", "-Wextra", "-Werror", "-pedantic")
@@ -50,26 +50,61 @@ def csrc_dir():
     return Path(__file__).resolve().parent / "csrc"
 
 
-def _compile(name, sources, flags, key_material, what="the generated C"):
-    """Build ``name`` from ``sources`` with ``flags`` unless a cached build with the same key exists."""
+def compile_cached(name, sources, flags, key_material, what="the generated C", shared=True):
+    """Build ``name`` from ``sources`` unless a cached build with the same key exists.
+
+    The cache key covers ``key_material`` (the caller's description of the
+    sources), the compiler (``$CC``, default ``cc``) and ``flags``.  The build
+    goes to a temporary name in the cache folder and is renamed into place, so
+    concurrent or interrupted builds never leave a broken file.
+
+    Parameters
+    ----------
+    name : str
+        File name of the product (a shared library, or an executable with
+        ``shared=False``).
+    sources : sequence of path
+        C sources to compile and link in one command (with ``-lm``).
+    flags : sequence of str
+        Compiler flags.
+    key_material : str
+        Identifies the sources' content (e.g. the manifest hash plus a digest).
+    what : str
+        What is being built, for error messages.
+    shared : bool
+        Link with ``-shared`` (default) or as an executable.
+
+    Returns
+    -------
+    pathlib.Path
+        The cached product.
+
+    Raises
+    ------
+    RuntimeError
+        No C compiler, or the build failed (the message carries the command
+        and the compiler's output).
+    """
     cc = os.environ.get("CC", "cc")
     key = hashlib.sha256((key_material + cc + " ".join(flags)).encode()).hexdigest()[:20]
     out = cache_dir() / key / name
     if out.is_file():
         return out
     out.parent.mkdir(parents=True, exist_ok=True)
-    fd, tmp = tempfile.mkstemp(suffix=".so", dir=out.parent)
+    fd, tmp = tempfile.mkstemp(suffix=Path(name).suffix, dir=out.parent)
     os.close(fd)
-    cmd = [*shlex.split(cc), *flags, "-shared", "-o", tmp, *(str(s) for s in sources), "-lm"]
+    cmd = [*shlex.split(cc), *flags, *(["-shared"] if shared else []), "-o", tmp,
+           *(str(s) for s in sources), "-lm"]
     try:
         proc = subprocess.run(cmd, capture_output=True, text=True)
     except FileNotFoundError:
         os.unlink(tmp)
-        raise RuntimeError(f"C compiler {cc!r} not found: install gcc or set CC, "
-                           "or use backend='casadi'") from None
+        raise RuntimeError(f"C compiler {cc!r} not found: install gcc or set CC") from None
     if proc.returncode != 0:
         os.unlink(tmp)
-        raise RuntimeError(f"compiling {what} failed:\n$ {' '.join(cmd)}\n{proc.stderr}")
+        raise RuntimeError(f"compiling {what} failed:\n$ {shlex.join(cmd)}\n{proc.stderr}")
+    if not shared:
+        os.chmod(tmp, 0o755)
     os.replace(tmp, out)
     return out
 
@@ -77,7 +112,7 @@ def _compile(name, sources, flags, key_material, what="the generated C"):
 def build_shared_library():
     """Path of the compiled library for the current generated/ tree (built if missing)."""
     gen = generated_dir()
-    return _compile("libslopesim_arm.so", [gen / s for s in SOURCES], CFLAGS, manifest_hash())
+    return compile_cached("libslopesim_arm.so", [gen / s for s in SOURCES], CFLAGS, manifest_hash())
 
 
 def build_sim_library():
@@ -87,7 +122,7 @@ def build_sim_library():
     for f in (*SIM_SOURCES, *SIM_HEADERS):
         digest.update(f.encode() + b"\0" + (src / f).read_bytes())
     flags = (*CFLAGS, *SIM_CFLAGS, f"-I{gen}", f"-I{src}")
-    return _compile("libslopesim_sim.so",
+    return compile_cached("libslopesim_sim.so",
                     [*(gen / s for s in SOURCES), *(src / s for s in SIM_SOURCES)],
                     flags, manifest_hash() + digest.hexdigest(),
                     "the generated C with the slopesim/csrc kernels")

@@ -46,13 +46,8 @@ Example
 
 import ctypes
 import functools
-import hashlib
 import importlib.util
-import os
-import shlex
-import subprocess
 import sysconfig
-import tempfile
 from pathlib import Path
 
 import numpy as np
@@ -103,7 +98,7 @@ class SlopesimError(RuntimeError):
 
 
 _EXT_NAME = "_slopesim_fast"
-_EXT_CFLAGS = ("-O3", "-fPIC", "-shared", "-Wall", "-Wextra")
+_EXT_CFLAGS = ("-O3", "-fPIC", "-Wall", "-Wextra")
 _EXT_SOURCE_FILE = Path(__file__).resolve().parent / "csrc" / "fast_ext.c"
 
 
@@ -119,41 +114,17 @@ def build_extension():
     RuntimeError
         If there is no C compiler or no Python headers, or compiling fails.
     """
-    from .cbuild import cache_dir
+    from .cbuild import compile_cached
     from .generated import generated_dir, manifest_hash
-    cc = os.environ.get("CC", "cc")
     include = sysconfig.get_paths()["include"]
     suffix = sysconfig.get_config_var("EXT_SUFFIX") or ".so"
-    ext_source = _EXT_SOURCE_FILE.read_text()
-    key = hashlib.sha256("\0".join((manifest_hash(), cc, " ".join(_EXT_CFLAGS), ext_source, include,
-                                     suffix)).encode()).hexdigest()[:20]
-    out = cache_dir() / key / f"{_EXT_NAME}{suffix}"
-    if out.is_file():
-        return out
     if not (Path(include) / "Python.h").is_file():
         raise RuntimeError(f"Python headers not found ({include}/Python.h): install the Python "
                            "development package, or use impl='ctypes'")
-    out.parent.mkdir(parents=True, exist_ok=True)
     gen = generated_dir()
-    src = out.parent / f"{_EXT_NAME}.c"
-    fd, tmp_src = tempfile.mkstemp(suffix=".c", dir=out.parent)
-    with os.fdopen(fd, "w") as fh:
-        fh.write(ext_source)
-    os.replace(tmp_src, src)
-    fd, tmp = tempfile.mkstemp(suffix=suffix, dir=out.parent)
-    os.close(fd)
-    cmd = [*shlex.split(cc), *_EXT_CFLAGS, f"-I{include}", f"-I{gen}", "-o", tmp, str(src),
-           str(gen / "slopesim.c"), str(gen / "slopesim_arm.c"), "-lm"]
-    try:
-        proc = subprocess.run(cmd, capture_output=True, text=True)
-    except FileNotFoundError:
-        os.unlink(tmp)
-        raise RuntimeError(f"C compiler {cc!r} not found: install gcc or set CC") from None
-    if proc.returncode != 0:
-        os.unlink(tmp)
-        raise RuntimeError(f"compiling the FastArm extension failed:\n$ {' '.join(cmd)}\n{proc.stderr}")
-    os.replace(tmp, out)
-    return out
+    key = "\0".join((manifest_hash(), _EXT_SOURCE_FILE.read_text(), include, suffix))
+    return compile_cached(f"{_EXT_NAME}{suffix}", [_EXT_SOURCE_FILE, gen / "slopesim.c", gen / "slopesim_arm.c"],
+                          (*_EXT_CFLAGS, f"-I{include}", f"-I{gen}"), key, "the FastArm extension")
 
 
 _ext_module = None

@@ -44,54 +44,13 @@
 #include "slopesim.h"
 #include "api_table.h"
 #include "reference_vectors.h"
+#include "reference_lookup.h"
 
 typedef char float_accuracy_needs_float[(sizeof(slopesim_real) == sizeof(float)) ? 1 : -1];
 
 #define BOUND 1e-5
 #define WIDE_BOUND 1e-4
 
-static const double *ref_input(const char *name) {
-  static const struct { const char *name; const double *v; } t[] = {
-    {"q", ref_in_q}, {"qd", ref_in_qd}, {"tau", ref_in_tau}, {"p", ref_in_p}, {"g_s", ref_in_g_s},
-    {"pitch", ref_in_pitch}, {"roll", ref_in_roll}, {"swing", ref_in_swing}, {"g", ref_in_g},
-    {"R_bw", ref_in_R_bw}, {"x_tool", ref_tool_kinematics_x_tool}, {"phi_tool", ref_tool_kinematics_phi_tool},
-  };
-  size_t i;
-  for (i = 0; i < sizeof t / sizeof t[0]; ++i)
-    if (!strcmp(t[i].name, name)) return t[i].v;
-  return NULL;
-}
-
-static const double *ref_output(const api_fn *f, int j, int aux) {
-  static const struct { const char *fn, *out; const double *v; } t[] = {
-    {"gravity_torque", "G", ref_gravity_torque_G},
-    {"inertia_matrix", "D", ref_inertia_matrix_D},
-    {"coriolis_vector", "h", ref_coriolis_vector_h},
-    {"coriolis_matrix", "C", ref_coriolis_matrix_C},
-    {"all_terms", "D", ref_all_terms_D},
-    {"all_terms", "h", ref_all_terms_h},
-    {"all_terms", "G", ref_all_terms_G},
-    {"forward_dynamics", "qdd", ref_forward_dynamics_qdd},
-    {"com_kinematics", "p_c", ref_com_kinematics_p_c},
-    {"com_kinematics", "J_c1", ref_com_kinematics_J_c1},
-    {"com_kinematics", "J_c2", ref_com_kinematics_J_c2},
-    {"com_kinematics", "J_c3", ref_com_kinematics_J_c3},
-    {"tool_kinematics", "x_tool", ref_tool_kinematics_x_tool},
-    {"tool_kinematics", "J_tool", ref_tool_kinematics_J_tool},
-    {"tool_kinematics", "phi_tool", ref_tool_kinematics_phi_tool},
-    {"kinetic_energy", "T", ref_kinetic_energy_T},
-    {"potential_energy", "V", ref_potential_energy_V},
-    {"gravity_swing_from_rotation", "g_s", ref_gravity_swing_from_rotation_g_s},
-    {"gravity_swing_from_pitch_roll", "g_s", ref_gravity_swing_from_pitch_roll_g_s},
-    {"gravity_update", "G", ref_gravity_update_G},
-    {"gravity_update", "g_s", ref_gravity_update_g_s},
-  };
-  size_t i;
-  if (f->kind == API_IK) return aux == SLOPESIM_BRANCH_UP ? ref_inverse_kinematics_up_q : ref_inverse_kinematics_down_q;
-  for (i = 0; i < sizeof t / sizeof t[0]; ++i)
-    if (!strcmp(t[i].fn, f->name) && !strcmp(t[i].out, f->out_name[j])) return t[i].v;
-  return NULL;
-}
 
 static double rel_err(const slopesim_real *got, const double *ref, int n) {
   double scale = 0, e = 0;
