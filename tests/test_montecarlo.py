@@ -5,7 +5,6 @@ tool point) and closed-form gravity vectors / rotations written out here.
 """
 
 import math
-import time
 
 import numpy as np
 import pytest

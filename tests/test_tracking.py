@@ -10,7 +10,7 @@ import math
 import numpy as np
 import pytest
 
-from slopesim import ArmModel, default_params
+from slopesim import default_params
 from slopesim.tracking import (PAPER_Q_END_DEG, PAPER_Q_START_DEG, SCENARIO_NAMES, _integrate_c,
                                computed_torque, gain_matrix, minimum_jerk, perturbed_params,
                                run_scenarios, simulate_tracking, table6_scenarios, tracking_errors)
