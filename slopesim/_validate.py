@@ -1,8 +1,24 @@
-"""Input checks shared by the Python layer: clear errors that name the argument."""
+"""Input checks shared by the Python layer: clear errors that name the argument.
+
+Every check raises ``ValueError`` whose message starts with the argument's
+name and, for a range check, states the valid range.
+"""
+
+import math
+import numbers
 
 import numpy as np
 
-__all__ = ["as_finite_array", "as_rows"]
+__all__ = [
+    "as_finite_array",
+    "as_rows",
+    "finite_number",
+    "positive_number",
+    "nonnegative_number",
+    "integer_at_least",
+    "joint_limit_violation",
+    "within_joint_limits",
+]
 
 
 def as_finite_array(name, value):
@@ -36,3 +52,192 @@ def as_rows(name, value, width):
     if arr.ndim == 2 and arr.shape[1] == width and arr.shape[0] >= 1:
         return np.ascontiguousarray(arr), False
     raise ValueError(f"{name}: expected shape ({width},) or (N, {width}) with N >= 1, got {arr.shape}")
+
+
+def _unit(unit):
+    return f" {unit}" if unit else ""
+
+
+def finite_number(name, value):
+    """A real scalar as a finite float.
+
+    Parameters
+    ----------
+    name : str
+        Argument name used in the error message.
+    value : numbers.Real
+        Any real number (``int``, ``float``, NumPy integer or floating
+        scalar, ...) except ``bool``.  Strings, arrays and other objects are
+        rejected, not converted.
+
+    Returns
+    -------
+    float
+
+    Raises
+    ------
+    ValueError
+        ``"{name}: expected a real number, got ..."`` for a bool or a
+        non-real value; ``"{name}: must be finite (no NaN or inf), got ..."``
+        for NaN or +/-inf.
+    """
+    if isinstance(value, bool) or not isinstance(value, numbers.Real):
+        raise ValueError(f"{name}: expected a real number, got {value!r}")
+    value = float(value)
+    if not math.isfinite(value):
+        raise ValueError(f"{name}: must be finite (no NaN or inf), got {value!r}")
+    return value
+
+
+def positive_number(name, value, unit=""):
+    """A finite float > 0.
+
+    Parameters
+    ----------
+    name : str
+        Argument name used in the error message.
+    value : numbers.Real
+        As for :func:`finite_number`.
+    unit : str, optional
+        Unit shown in the message (e.g. ``"kg"``); empty for none.
+
+    Returns
+    -------
+    float
+
+    Raises
+    ------
+    ValueError
+        The errors of :func:`finite_number`, or
+        ``"{name}: must be > 0 {unit} (valid range (0, inf)), got {value}"``.
+    """
+    value = finite_number(name, value)
+    if value <= 0:
+        raise ValueError(f"{name}: must be > 0{_unit(unit)} (valid range (0, inf)), got {value:g}")
+    return value
+
+
+def nonnegative_number(name, value, unit=""):
+    """A finite float >= 0: as :func:`positive_number`, but 0 is accepted.
+
+    Raises
+    ------
+    ValueError
+        The errors of :func:`finite_number`, or
+        ``"{name}: must be >= 0 {unit} (valid range [0, inf)), got {value}"``.
+    """
+    value = finite_number(name, value)
+    if value < 0:
+        raise ValueError(f"{name}: must be >= 0{_unit(unit)} (valid range [0, inf)), got {value:g}")
+    return value
+
+
+def integer_at_least(name, value, minimum):
+    """An integer >= ``minimum``, as a Python ``int``.
+
+    Parameters
+    ----------
+    name : str
+        Argument name used in the error message.
+    value : numbers.Integral
+        ``int`` or NumPy integer; ``bool`` and non-integral values (even
+        ``2.0``) are rejected.
+    minimum : int
+        Smallest accepted value.
+
+    Returns
+    -------
+    int
+
+    Raises
+    ------
+    ValueError
+        ``"{name}: expected an integer >= {minimum}, got ..."`` for a
+        non-integer; ``"{name}: must be an integer >= {minimum}, got ..."``
+        for one below ``minimum``.
+    """
+    if isinstance(value, bool) or not isinstance(value, numbers.Integral):
+        raise ValueError(f"{name}: expected an integer >= {minimum}, got {value!r}")
+    value = int(value)
+    if value < minimum:
+        raise ValueError(f"{name}: must be an integer >= {minimum}, got {value}")
+    return value
+
+
+def joint_limit_violation(q, limits, tol=0.0):
+    """Index of the first joint angle outside its limits, or None.
+
+    Parameters
+    ----------
+    q : array_like, shape (..., n)
+        Joint angles, one posture or a batch (last axis: joints).
+    limits : array_like, shape (n, 2)
+        (lower, upper) per joint, in the unit of ``q``.
+    tol : float, optional
+        Slack: angles in ``[lower - tol, upper + tol]`` are inside.
+
+    Returns
+    -------
+    tuple of int or None
+        ``None`` if every angle is inside (NaN never is); otherwise the index
+        into ``q`` of the first violation in C order, ``(joint,)`` for one
+        posture, ``(sample, joint)`` for a batch of shape (N, n).
+
+    Raises
+    ------
+    ValueError
+        If ``limits`` is not of shape (n, 2) with n the length of ``q``'s last axis.
+    """
+    q = np.asarray(q, dtype=float)
+    lim = np.asarray(limits, dtype=float)
+    if q.ndim == 0 or lim.shape != (q.shape[-1], 2):
+        raise ValueError(f"limits: expected shape (n, 2) for q of shape (..., n), got limits "
+                         f"{lim.shape} and q {q.shape}")
+    inside = (q >= lim[:, 0] - tol) & (q <= lim[:, 1] + tol)
+    if inside.all():
+        return None
+    return tuple(int(i) for i in np.argwhere(~inside)[0])
+
+
+def within_joint_limits(name, q, limits, joints=None, *, tol=0.0, hint=""):
+    """Joint angles [rad], checked against their limits [rad].
+
+    Parameters
+    ----------
+    name : str
+        Argument name used in the error message.
+    q : array_like, shape (..., n)
+        Joint angles [rad], one posture or a batch; must be finite.
+    limits : array_like, shape (n, 2)
+        (lower, upper) per joint [rad], e.g. ``ArmParams.limits``.
+    joints : sequence of str, optional
+        Joint names for the message (e.g. ``LINKS``); default ``joint 0``, ...
+    tol : float, optional
+        Slack [rad], as for :func:`joint_limit_violation`.
+    hint : str, optional
+        Appended to the message in parentheses (e.g. how to disable the check).
+
+    Returns
+    -------
+    ndarray
+        ``q`` as a float array.
+
+    Raises
+    ------
+    ValueError
+        The errors of :func:`as_finite_array`, or, for the first angle
+        outside its limits, ``"{name}: {joint} angle {name}[{index}] =
+        {angle} deg is outside its joint limits [{lower}, {upper}] deg
+        ({hint})"``.
+    """
+    q = as_finite_array(name, q)
+    bad = joint_limit_violation(q, limits, tol)
+    if bad is None:
+        return q
+    j = bad[-1]
+    lo, hi = (float(v) for v in np.asarray(limits, dtype=float)[j])
+    joint = f"joint {j}" if joints is None else joints[j]
+    raise ValueError(
+        f"{name}: {joint} angle {name}[{', '.join(map(str, bad))}] = {math.degrees(q[bad]):.4f} deg "
+        f"is outside its joint limits [{math.degrees(lo):g}, {math.degrees(hi):g}] deg"
+        + (f" ({hint})" if hint else ""))

@@ -15,12 +15,13 @@ solutions outside the joint limits when ``check_limits`` is true.
 
 import numpy as np
 
-from ._validate import as_finite_array
+from ._validate import as_finite_array, joint_limit_violation
 from .params import LINKS
 
 __all__ = ["inverse_kinematics", "forward_kinematics"]
 
 _REACH_TOL = 1e-12
+_LIMIT_TOL = 1e-12   # [rad] slack on the joint limits (rounding of the closed form)
 
 
 def forward_kinematics(q, params):
@@ -75,13 +76,11 @@ def inverse_kinematics(x, z, phi, params, branch="up", check_limits=True):
     q = np.stack([q1, q2, q3], axis=-1)
     if check_limits:
         lim = params.limits_array
-        out = (q < lim[:, 0] - 1e-12) | (q > lim[:, 1] + 1e-12)
-        if np.any(out):
-            idx = np.argwhere(np.atleast_2d(out))[0]
-            k, j = int(idx[0]), int(idx[1])
-            val = np.atleast_2d(q)[k, j]
+        bad = joint_limit_violation(q, lim, tol=_LIMIT_TOL)
+        if bad is not None:
+            *sample, j = bad
             raise ValueError(
-                f"IK solution outside the joint limits: {LINKS[j]} = {np.degrees(val):.4f} deg, "
+                f"IK solution outside the joint limits: {LINKS[j]} = {np.degrees(q[bad]):.4f} deg, "
                 f"limits [{np.degrees(lim[j, 0]):g}, {np.degrees(lim[j, 1]):g}] deg"
-                + (f" (sample {k})" if q.ndim == 2 else "") + f"; branch={branch!r}")
+                + (f" (sample {', '.join(map(str, sample))})" if sample else "") + f"; branch={branch!r}")
     return q

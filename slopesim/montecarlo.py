@@ -112,12 +112,12 @@ Example
 """
 
 import math
-import numbers
 import time
 
 import numpy as np
 
-from ._validate import as_finite_array
+from ._validate import (as_finite_array, finite_number, integer_at_least, nonnegative_number,
+                        positive_number, within_joint_limits)
 from .attitude import rotation_from_pitch_roll
 from .model import ArmModel
 from .params import LINKS, PARAM_NAMES
@@ -159,33 +159,8 @@ _BOOT_CHUNK_ELEMENTS = 1 << 22  # resample indices held at once (int32: 16 MB)
 
 
 # ---------------------------------------------------------------------- validation
-def _check_int(name, value, minimum):
-    if isinstance(value, bool) or not isinstance(value, numbers.Integral):
-        raise ValueError(f"{name}: expected an integer >= {minimum}, got {value!r}")
-    value = int(value)
-    if value < minimum:
-        raise ValueError(f"{name}: must be an integer >= {minimum}, got {value}")
-    return value
-
-
-def _check_real(name, value):
-    if isinstance(value, bool) or not isinstance(value, numbers.Real):
-        raise ValueError(f"{name}: expected a real number, got {value!r}")
-    value = float(value)
-    if not math.isfinite(value):
-        raise ValueError(f"{name}: must be finite (no NaN or inf), got {value!r}")
-    return value
-
-
-def _check_nonneg(name, value, unit=""):
-    value = _check_real(name, value)
-    if value < 0:
-        raise ValueError(f"{name}: must be >= 0{unit} (valid range [0, inf)), got {value:g}")
-    return value
-
-
 def _check_rel(name, value):
-    value = _check_real(name, value)
+    value = finite_number(name, value)
     if not 0.0 <= value < 1.0:
         raise ValueError(f"{name}: relative bound must be in [0, 1) so the sampled values stay "
                          f"positive, got {value:g}")
@@ -193,16 +168,9 @@ def _check_rel(name, value):
 
 
 def _check_open_unit(name, value, scale=1.0):
-    value = _check_real(name, value)
+    value = finite_number(name, value)
     if not 0.0 < value < scale:
         raise ValueError(f"{name}: must be in (0, {scale:g}), got {value:g}")
-    return value
-
-
-def _positive(name, value, unit=""):
-    value = _check_real(name, value)
-    if value <= 0:
-        raise ValueError(f"{name}: must be > 0{unit} (valid range (0, inf)), got {value:g}")
     return value
 
 
@@ -211,12 +179,12 @@ def _check_priors(mass_rel, com_rel, payload_mean, payload_sd, attitude_sd_deg,
     pr = {
         "mass_rel": _check_rel("mass_rel", mass_rel),
         "com_rel": _check_rel("com_rel", com_rel),
-        "payload_mean": _positive("payload_mean", payload_mean, " kg"),
-        "payload_sd": _check_nonneg("payload_sd", payload_sd, " kg"),
-        "attitude_sd_deg": _check_nonneg("attitude_sd_deg", attitude_sd_deg, " deg"),
+        "payload_mean": positive_number("payload_mean", payload_mean, "kg"),
+        "payload_sd": nonnegative_number("payload_sd", payload_sd, "kg"),
+        "attitude_sd_deg": nonnegative_number("attitude_sd_deg", attitude_sd_deg, "deg"),
     }
     for name, value in (("pitch_sd_deg", pitch_sd_deg), ("roll_sd_deg", roll_sd_deg)):
-        pr[name] = pr["attitude_sd_deg"] if value is None else _check_nonneg(name, value, " deg")
+        pr[name] = pr["attitude_sd_deg"] if value is None else nonnegative_number(name, value, "deg")
     return pr
 
 
@@ -232,18 +200,13 @@ def _check_q(arm, q, check_limits):
         raise ValueError(f"q: expected one posture of shape (3,) in radians (boom, stick, tool), "
                          f"got shape {q.shape}")
     if check_limits:
-        for k, link in enumerate(LINKS):
-            lo, hi = arm.params.limits[k]
-            if not lo <= q[k] <= hi:
-                raise ValueError(
-                    f"q: {link} angle q[{k}] = {math.degrees(q[k]):.4f} deg is outside its joint "
-                    f"limits [{math.degrees(lo):g}, {math.degrees(hi):g}] deg (q is in radians; "
-                    f"pass check_limits=False to allow it)")
+        within_joint_limits("q", q, arm.params.limits, LINKS,
+                            hint="q is in radians; pass check_limits=False to allow it")
     return q
 
 
 def _check_pitch(pitch_deg):
-    pitch_deg = _check_real("pitch_deg", pitch_deg)
+    pitch_deg = finite_number("pitch_deg", pitch_deg)
     if not -90.0 < pitch_deg < 90.0:
         raise ValueError(f"pitch_deg: nominal pitch must be in (-90, 90) deg, got {pitch_deg:g}")
     return pitch_deg
@@ -290,8 +253,8 @@ def sample_priors(arm, n=1000, seed=42, *, mass_rel=0.05, com_rel=0.05, payload_
         prior), or a sampled CoM distance beyond its link length.
     """
     _check_arm(arm)
-    n = _check_int("n", n, 1)
-    seed = _check_int("seed", seed, 0)
+    n = integer_at_least("n", n, 1)
+    seed = integer_at_least("seed", seed, 0)
     pr = _check_priors(mass_rel, com_rel, payload_mean, payload_sd, attitude_sd_deg,
                        pitch_sd_deg, roll_sd_deg)
 
@@ -397,8 +360,8 @@ def bootstrap_percentile(x, percentile=95.0, n_boot=2000, seed=42, ci_level=0.95
     if x.ndim not in (1, 2) or x.shape[0] < 1:
         raise ValueError(f"x: expected shape (n,) or (n, m) with n >= 1, got {x.shape}")
     percentile = _check_open_unit("percentile", percentile, 100.0)
-    n_boot = _check_int("n_boot", n_boot, 1)
-    seed = _check_int("seed", seed, 0)
+    n_boot = integer_at_least("n_boot", n_boot, 1)
+    seed = integer_at_least("seed", seed, 0)
     ci_level = _check_open_unit("ci_level", ci_level)
 
     single = x.ndim == 1
@@ -584,12 +547,12 @@ def monte_carlo(arm, q, n=1000, seed=42, pitch_deg=10.0, *, mass_rel=0.05, com_r
     """
     _check_arm(arm)
     q = _check_q(arm, q, check_limits)
-    n = _check_int("n", n, 1)
-    seed = _check_int("seed", seed, 0)
+    n = integer_at_least("n", n, 1)
+    seed = integer_at_least("seed", seed, 0)
     pitch_deg = _check_pitch(pitch_deg)
     priors = _check_priors(mass_rel, com_rel, payload_mean, payload_sd, attitude_sd_deg,
                            pitch_sd_deg, roll_sd_deg)
-    n_boot = _check_int("n_boot", n_boot, 0)
+    n_boot = integer_at_least("n_boot", n_boot, 0)
     percentile = _check_open_unit("percentile", percentile, 100.0)
     ci_level = _check_open_unit("ci_level", ci_level)
     if engine is None:
@@ -673,7 +636,7 @@ def p95_convergence(arm, q, ns=(1000, 10000, 100000), seed=42, *, n_boot=2000, *
         raise ValueError(f"ns: expected a sequence of integers >= 1, got {ns!r}") from None
     if not ns:
         raise ValueError("ns: expected at least one sample size")
-    ns = [_check_int("ns", v, 1) for v in ns]
+    ns = [integer_at_least("ns", v, 1) for v in ns]
     out = {"n": ns, "summary": {m: [] for m in METRICS}, "timing_s": []}
     for v in ns:
         res = monte_carlo(arm, q, v, seed, n_boot=n_boot, **kwargs)

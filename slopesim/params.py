@@ -15,6 +15,8 @@ from pathlib import Path
 
 import numpy as np
 
+from ._validate import finite_number, positive_number
+
 __all__ = [
     "ArmParams",
     "LINKS",
@@ -97,19 +99,15 @@ class ArmParams:
 
 
 def _number(value, key):
+    """A finite float from a TOML number: ``int`` or ``float`` (incl. subclasses such as
+    ``numpy.float64``) only; bool, str and other NumPy scalars are rejected."""
     if isinstance(value, bool) or not isinstance(value, (int, float)):
         raise ValueError(f"{key}: expected a number, got {value!r}")
-    value = float(value)
-    if not math.isfinite(value):
-        raise ValueError(f"{key}: must be finite, got {value!r}")
-    return value
+    return finite_number(key, value)
 
 
 def _positive(value, key, unit):
-    value = _number(value, key)
-    if value <= 0:
-        raise ValueError(f"{key}: must be > 0 {unit} (valid range (0, inf)), got {value:g}")
-    return value
+    return positive_number(key, _number(value, key), unit)
 
 
 def _com(value, length, link):

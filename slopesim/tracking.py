@@ -51,7 +51,7 @@ from dataclasses import dataclass, field
 import numpy as np
 from scipy.integrate import solve_ivp
 
-from ._validate import as_finite_array
+from ._validate import as_finite_array, positive_number
 from .attitude import gravity_swing_from_pitch_roll
 from .model import NP, NQ, ArmModel
 from .params import LINKS, PARAM_NAMES, ArmParams
@@ -108,15 +108,13 @@ side (the reference)."""
 
 # ---------------------------------------------------------------------- validation
 def _positive_scalar(name, value, unit=""):
-    """A finite float > 0, or ValueError naming ``name``."""
+    """A finite float > 0 from a scalar or 0-d array_like (not bool), or ValueError naming ``name``."""
     if isinstance(value, bool):
         raise ValueError(f"{name}: expected a number, got {value!r}")
     arr = as_finite_array(name, value)
     if arr.ndim != 0:
         raise ValueError(f"{name}: expected a scalar, got shape {arr.shape}")
-    if not arr > 0:
-        raise ValueError(f"{name}: must be > 0{(' ' + unit) if unit else ''}, got {float(arr):g}")
-    return float(arr)
+    return positive_number(name, float(arr), unit)
 
 
 def _vector(name, value, n):
