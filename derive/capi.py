@@ -362,7 +362,6 @@ def _batch_body(f):
     b.insert(2, f"  casadi_real *res[{max(f.sz_res(), 1)}];")
     b.insert(3, f"  casadi_int iw[{max(f.sz_iw(), 1)}];")
     b.insert(4, f"  casadi_real w[{max(f.sz_w(), 1)}];")
-    b.insert(5, "  int ok;")
     if has_p:
         b.insert(6, "  int p_ranges_ok = 1;")
     # Blocks of SS_BLOCK samples.  A block of contiguous or broadcast inputs is
@@ -397,26 +396,13 @@ def _batch_body(f):
     outs_ok = " && ".join(f"ss_finite({n} + k0 * {kk}, m * {kk})" for n, kk in outs)
     b.append(f"      if (fast && {outs_ok}) continue;")
     b.append("    }")
-    b.append("    for (k = k0; k < k0 + m; ++k) {  /* per sample, as the one-state function */")
-    for i, (n, kk) in enumerate(ins):
-        b.append(f"      arg[{i}] = {n} + k * {n}_stride;")
-    for i, (n, kk) in enumerate(outs):
-        b.append(f"      res[{i}] = {n} + k * {kk};")
-    b.append("      ok = shared_ok;")
-    for i, (n, kk) in enumerate(ins):
-        b.append(f"      if ({n}_stride) ok &= ss_finite(arg[{i}], {kk});")
-    b.append("      if (!ok) st = SLOPESIM_E_NONFINITE;")
-    if has_p:
-        pi = [n for n, _ in ins].index("p")
-        b.append(f"      else if (!(p_stride ? ss_ranges_ok(arg[{pi}]) : p_ranges_ok)) st = SLOPESIM_E_PARAM;")
-    b.append(f"      else if ({f.name()}(arg, res, iw, w, 0)) st = SLOPESIM_E_RESULT;")
-    check = " & ".join(f"ss_finite(res[{i}], {kk})" for i, (n, kk) in enumerate(outs))
-    b.append(f"      else st = ({check}) ? SLOPESIM_OK : SLOPESIM_E_RESULT;")
-    b.append("      if (st) {")
-    for i, (n, kk) in enumerate(outs):
-        b.append(f"        ss_nan(res[{i}], {kk});")
-    b.append("        if (!first) first = st;")
-    b.append("      }")
+    # A block with a finding goes through the one-state function itself, sample
+    # by sample: same checks, same status, NaN outputs for the failing ones.
+    call = [f"{'*' if kk == 1 else ''}({n} + k * {n}_stride)" for n, kk in ins]
+    call += [f"{n} + k * {kk}" for n, kk in outs]
+    b.append("    for (k = k0; k < k0 + m; ++k) {")
+    b.append(f"      st = {api_name(f.name())}({', '.join(call)});")
+    b.append("      if (st && !first) first = st;")
     b.append("    }")
     b.append("  }")
     b.append("  return first;")

@@ -114,11 +114,10 @@ int slopesim_gravity_torque_batch(long n, const slopesim_real *q, long q_stride,
   casadi_real *res[1];
   casadi_int iw[1];
   casadi_real w[8];
-  int ok;
+  long k;
   int p_ranges_ok = 1;
   int plain, shared_ok = 1, fast;
   long k0, m;
-  long k;
   int st, first = SLOPESIM_OK;
   /* n < 0, or so large that n * 14 overflows a long: nothing can be written */
   if (n < 0 || n > LONG_MAX / 14) return SLOPESIM_E_ARG;
@@ -158,23 +157,9 @@ int slopesim_gravity_torque_batch(long n, const slopesim_real *q, long q_stride,
       }
       if (fast && ss_finite(G + k0 * 3, m * 3)) continue;
     }
-    for (k = k0; k < k0 + m; ++k) {  /* per sample, as the one-state function */
-      arg[0] = q + k * q_stride;
-      arg[1] = p + k * p_stride;
-      arg[2] = g_s + k * g_s_stride;
-      res[0] = G + k * 3;
-      ok = shared_ok;
-      if (q_stride) ok &= ss_finite(arg[0], 3);
-      if (p_stride) ok &= ss_finite(arg[1], 14);
-      if (g_s_stride) ok &= ss_finite(arg[2], 3);
-      if (!ok) st = SLOPESIM_E_NONFINITE;
-      else if (!(p_stride ? ss_ranges_ok(arg[1]) : p_ranges_ok)) st = SLOPESIM_E_PARAM;
-      else if (slopesim_cg_gravity_torque(arg, res, iw, w, 0)) st = SLOPESIM_E_RESULT;
-      else st = (ss_finite(res[0], 3)) ? SLOPESIM_OK : SLOPESIM_E_RESULT;
-      if (st) {
-        ss_nan(res[0], 3);
-        if (!first) first = st;
-      }
+    for (k = k0; k < k0 + m; ++k) {
+      st = slopesim_gravity_torque((q + k * q_stride), (p + k * p_stride), (g_s + k * g_s_stride), G + k * 3);
+      if (st && !first) first = st;
     }
   }
   return first;
@@ -210,11 +195,10 @@ int slopesim_inertia_matrix_batch(long n, const slopesim_real *q, long q_stride,
   casadi_real *res[1];
   casadi_int iw[1];
   casadi_real w[14];
-  int ok;
+  long k;
   int p_ranges_ok = 1;
   int plain, shared_ok = 1, fast;
   long k0, m;
-  long k;
   int st, first = SLOPESIM_OK;
   /* n < 0, or so large that n * 14 overflows a long: nothing can be written */
   if (n < 0 || n > LONG_MAX / 14) return SLOPESIM_E_ARG;
@@ -249,21 +233,9 @@ int slopesim_inertia_matrix_batch(long n, const slopesim_real *q, long q_stride,
       }
       if (fast && ss_finite(D + k0 * 9, m * 9)) continue;
     }
-    for (k = k0; k < k0 + m; ++k) {  /* per sample, as the one-state function */
-      arg[0] = q + k * q_stride;
-      arg[1] = p + k * p_stride;
-      res[0] = D + k * 9;
-      ok = shared_ok;
-      if (q_stride) ok &= ss_finite(arg[0], 3);
-      if (p_stride) ok &= ss_finite(arg[1], 14);
-      if (!ok) st = SLOPESIM_E_NONFINITE;
-      else if (!(p_stride ? ss_ranges_ok(arg[1]) : p_ranges_ok)) st = SLOPESIM_E_PARAM;
-      else if (slopesim_cg_inertia_matrix(arg, res, iw, w, 0)) st = SLOPESIM_E_RESULT;
-      else st = (ss_finite(res[0], 9)) ? SLOPESIM_OK : SLOPESIM_E_RESULT;
-      if (st) {
-        ss_nan(res[0], 9);
-        if (!first) first = st;
-      }
+    for (k = k0; k < k0 + m; ++k) {
+      st = slopesim_inertia_matrix((q + k * q_stride), (p + k * p_stride), D + k * 9);
+      if (st && !first) first = st;
     }
   }
   return first;
@@ -300,11 +272,10 @@ int slopesim_coriolis_vector_batch(long n, const slopesim_real *q, long q_stride
   casadi_real *res[1];
   casadi_int iw[1];
   casadi_real w[14];
-  int ok;
+  long k;
   int p_ranges_ok = 1;
   int plain, shared_ok = 1, fast;
   long k0, m;
-  long k;
   int st, first = SLOPESIM_OK;
   /* n < 0, or so large that n * 14 overflows a long: nothing can be written */
   if (n < 0 || n > LONG_MAX / 14) return SLOPESIM_E_ARG;
@@ -344,23 +315,9 @@ int slopesim_coriolis_vector_batch(long n, const slopesim_real *q, long q_stride
       }
       if (fast && ss_finite(h + k0 * 3, m * 3)) continue;
     }
-    for (k = k0; k < k0 + m; ++k) {  /* per sample, as the one-state function */
-      arg[0] = q + k * q_stride;
-      arg[1] = qd + k * qd_stride;
-      arg[2] = p + k * p_stride;
-      res[0] = h + k * 3;
-      ok = shared_ok;
-      if (q_stride) ok &= ss_finite(arg[0], 3);
-      if (qd_stride) ok &= ss_finite(arg[1], 3);
-      if (p_stride) ok &= ss_finite(arg[2], 14);
-      if (!ok) st = SLOPESIM_E_NONFINITE;
-      else if (!(p_stride ? ss_ranges_ok(arg[2]) : p_ranges_ok)) st = SLOPESIM_E_PARAM;
-      else if (slopesim_cg_coriolis_vector(arg, res, iw, w, 0)) st = SLOPESIM_E_RESULT;
-      else st = (ss_finite(res[0], 3)) ? SLOPESIM_OK : SLOPESIM_E_RESULT;
-      if (st) {
-        ss_nan(res[0], 3);
-        if (!first) first = st;
-      }
+    for (k = k0; k < k0 + m; ++k) {
+      st = slopesim_coriolis_vector((q + k * q_stride), (qd + k * qd_stride), (p + k * p_stride), h + k * 3);
+      if (st && !first) first = st;
     }
   }
   return first;
@@ -397,11 +354,10 @@ int slopesim_coriolis_matrix_batch(long n, const slopesim_real *q, long q_stride
   casadi_real *res[1];
   casadi_int iw[1];
   casadi_real w[16];
-  int ok;
+  long k;
   int p_ranges_ok = 1;
   int plain, shared_ok = 1, fast;
   long k0, m;
-  long k;
   int st, first = SLOPESIM_OK;
   /* n < 0, or so large that n * 14 overflows a long: nothing can be written */
   if (n < 0 || n > LONG_MAX / 14) return SLOPESIM_E_ARG;
@@ -441,23 +397,9 @@ int slopesim_coriolis_matrix_batch(long n, const slopesim_real *q, long q_stride
       }
       if (fast && ss_finite(C + k0 * 9, m * 9)) continue;
     }
-    for (k = k0; k < k0 + m; ++k) {  /* per sample, as the one-state function */
-      arg[0] = q + k * q_stride;
-      arg[1] = qd + k * qd_stride;
-      arg[2] = p + k * p_stride;
-      res[0] = C + k * 9;
-      ok = shared_ok;
-      if (q_stride) ok &= ss_finite(arg[0], 3);
-      if (qd_stride) ok &= ss_finite(arg[1], 3);
-      if (p_stride) ok &= ss_finite(arg[2], 14);
-      if (!ok) st = SLOPESIM_E_NONFINITE;
-      else if (!(p_stride ? ss_ranges_ok(arg[2]) : p_ranges_ok)) st = SLOPESIM_E_PARAM;
-      else if (slopesim_cg_coriolis_matrix(arg, res, iw, w, 0)) st = SLOPESIM_E_RESULT;
-      else st = (ss_finite(res[0], 9)) ? SLOPESIM_OK : SLOPESIM_E_RESULT;
-      if (st) {
-        ss_nan(res[0], 9);
-        if (!first) first = st;
-      }
+    for (k = k0; k < k0 + m; ++k) {
+      st = slopesim_coriolis_matrix((q + k * q_stride), (qd + k * qd_stride), (p + k * p_stride), C + k * 9);
+      if (st && !first) first = st;
     }
   }
   return first;
@@ -501,11 +443,10 @@ int slopesim_all_terms_batch(long n, const slopesim_real *q, long q_stride, cons
   casadi_real *res[3];
   casadi_int iw[1];
   casadi_real w[21];
-  int ok;
+  long k;
   int p_ranges_ok = 1;
   int plain, shared_ok = 1, fast;
   long k0, m;
-  long k;
   int st, first = SLOPESIM_OK;
   /* n < 0, or so large that n * 14 overflows a long: nothing can be written */
   if (n < 0 || n > LONG_MAX / 14) return SLOPESIM_E_ARG;
@@ -554,29 +495,9 @@ int slopesim_all_terms_batch(long n, const slopesim_real *q, long q_stride, cons
       }
       if (fast && ss_finite(D + k0 * 9, m * 9) && ss_finite(h + k0 * 3, m * 3) && ss_finite(G + k0 * 3, m * 3)) continue;
     }
-    for (k = k0; k < k0 + m; ++k) {  /* per sample, as the one-state function */
-      arg[0] = q + k * q_stride;
-      arg[1] = qd + k * qd_stride;
-      arg[2] = p + k * p_stride;
-      arg[3] = g_s + k * g_s_stride;
-      res[0] = D + k * 9;
-      res[1] = h + k * 3;
-      res[2] = G + k * 3;
-      ok = shared_ok;
-      if (q_stride) ok &= ss_finite(arg[0], 3);
-      if (qd_stride) ok &= ss_finite(arg[1], 3);
-      if (p_stride) ok &= ss_finite(arg[2], 14);
-      if (g_s_stride) ok &= ss_finite(arg[3], 3);
-      if (!ok) st = SLOPESIM_E_NONFINITE;
-      else if (!(p_stride ? ss_ranges_ok(arg[2]) : p_ranges_ok)) st = SLOPESIM_E_PARAM;
-      else if (slopesim_cg_all_terms(arg, res, iw, w, 0)) st = SLOPESIM_E_RESULT;
-      else st = (ss_finite(res[0], 9) & ss_finite(res[1], 3) & ss_finite(res[2], 3)) ? SLOPESIM_OK : SLOPESIM_E_RESULT;
-      if (st) {
-        ss_nan(res[0], 9);
-        ss_nan(res[1], 3);
-        ss_nan(res[2], 3);
-        if (!first) first = st;
-      }
+    for (k = k0; k < k0 + m; ++k) {
+      st = slopesim_all_terms((q + k * q_stride), (qd + k * qd_stride), (p + k * p_stride), (g_s + k * g_s_stride), D + k * 9, h + k * 3, G + k * 3);
+      if (st && !first) first = st;
     }
   }
   return first;
@@ -615,11 +536,10 @@ int slopesim_forward_dynamics_batch(long n, const slopesim_real *q, long q_strid
   casadi_real *res[1];
   casadi_int iw[1];
   casadi_real w[28];
-  int ok;
+  long k;
   int p_ranges_ok = 1;
   int plain, shared_ok = 1, fast;
   long k0, m;
-  long k;
   int st, first = SLOPESIM_OK;
   /* n < 0, or so large that n * 14 overflows a long: nothing can be written */
   if (n < 0 || n > LONG_MAX / 14) return SLOPESIM_E_ARG;
@@ -669,27 +589,9 @@ int slopesim_forward_dynamics_batch(long n, const slopesim_real *q, long q_strid
       }
       if (fast && ss_finite(qdd + k0 * 3, m * 3)) continue;
     }
-    for (k = k0; k < k0 + m; ++k) {  /* per sample, as the one-state function */
-      arg[0] = q + k * q_stride;
-      arg[1] = qd + k * qd_stride;
-      arg[2] = tau + k * tau_stride;
-      arg[3] = p + k * p_stride;
-      arg[4] = g_s + k * g_s_stride;
-      res[0] = qdd + k * 3;
-      ok = shared_ok;
-      if (q_stride) ok &= ss_finite(arg[0], 3);
-      if (qd_stride) ok &= ss_finite(arg[1], 3);
-      if (tau_stride) ok &= ss_finite(arg[2], 3);
-      if (p_stride) ok &= ss_finite(arg[3], 14);
-      if (g_s_stride) ok &= ss_finite(arg[4], 3);
-      if (!ok) st = SLOPESIM_E_NONFINITE;
-      else if (!(p_stride ? ss_ranges_ok(arg[3]) : p_ranges_ok)) st = SLOPESIM_E_PARAM;
-      else if (slopesim_cg_forward_dynamics(arg, res, iw, w, 0)) st = SLOPESIM_E_RESULT;
-      else st = (ss_finite(res[0], 3)) ? SLOPESIM_OK : SLOPESIM_E_RESULT;
-      if (st) {
-        ss_nan(res[0], 3);
-        if (!first) first = st;
-      }
+    for (k = k0; k < k0 + m; ++k) {
+      st = slopesim_forward_dynamics((q + k * q_stride), (qd + k * qd_stride), (tau + k * tau_stride), (p + k * p_stride), (g_s + k * g_s_stride), qdd + k * 3);
+      if (st && !first) first = st;
     }
   }
   return first;
@@ -734,11 +636,10 @@ int slopesim_com_kinematics_batch(long n, const slopesim_real *q, long q_stride,
   casadi_real *res[4];
   casadi_int iw[1];
   casadi_real w[17];
-  int ok;
+  long k;
   int p_ranges_ok = 1;
   int plain, shared_ok = 1, fast;
   long k0, m;
-  long k;
   int st, first = SLOPESIM_OK;
   /* n < 0, or so large that n * 14 overflows a long: nothing can be written */
   if (n < 0 || n > LONG_MAX / 14) return SLOPESIM_E_ARG;
@@ -779,27 +680,9 @@ int slopesim_com_kinematics_batch(long n, const slopesim_real *q, long q_stride,
       }
       if (fast && ss_finite(p_c + k0 * 9, m * 9) && ss_finite(J_c1 + k0 * 9, m * 9) && ss_finite(J_c2 + k0 * 9, m * 9) && ss_finite(J_c3 + k0 * 9, m * 9)) continue;
     }
-    for (k = k0; k < k0 + m; ++k) {  /* per sample, as the one-state function */
-      arg[0] = q + k * q_stride;
-      arg[1] = p + k * p_stride;
-      res[0] = p_c + k * 9;
-      res[1] = J_c1 + k * 9;
-      res[2] = J_c2 + k * 9;
-      res[3] = J_c3 + k * 9;
-      ok = shared_ok;
-      if (q_stride) ok &= ss_finite(arg[0], 3);
-      if (p_stride) ok &= ss_finite(arg[1], 14);
-      if (!ok) st = SLOPESIM_E_NONFINITE;
-      else if (!(p_stride ? ss_ranges_ok(arg[1]) : p_ranges_ok)) st = SLOPESIM_E_PARAM;
-      else if (slopesim_cg_com_kinematics(arg, res, iw, w, 0)) st = SLOPESIM_E_RESULT;
-      else st = (ss_finite(res[0], 9) & ss_finite(res[1], 9) & ss_finite(res[2], 9) & ss_finite(res[3], 9)) ? SLOPESIM_OK : SLOPESIM_E_RESULT;
-      if (st) {
-        ss_nan(res[0], 9);
-        ss_nan(res[1], 9);
-        ss_nan(res[2], 9);
-        ss_nan(res[3], 9);
-        if (!first) first = st;
-      }
+    for (k = k0; k < k0 + m; ++k) {
+      st = slopesim_com_kinematics((q + k * q_stride), (p + k * p_stride), p_c + k * 9, J_c1 + k * 9, J_c2 + k * 9, J_c3 + k * 9);
+      if (st && !first) first = st;
     }
   }
   return first;
@@ -841,11 +724,10 @@ int slopesim_tool_kinematics_batch(long n, const slopesim_real *q, long q_stride
   casadi_real *res[3];
   casadi_int iw[1];
   casadi_real w[10];
-  int ok;
+  long k;
   int p_ranges_ok = 1;
   int plain, shared_ok = 1, fast;
   long k0, m;
-  long k;
   int st, first = SLOPESIM_OK;
   /* n < 0, or so large that n * 14 overflows a long: nothing can be written */
   if (n < 0 || n > LONG_MAX / 14) return SLOPESIM_E_ARG;
@@ -884,25 +766,9 @@ int slopesim_tool_kinematics_batch(long n, const slopesim_real *q, long q_stride
       }
       if (fast && ss_finite(x_tool + k0 * 2, m * 2) && ss_finite(J_tool + k0 * 6, m * 6) && ss_finite(phi_tool + k0 * 1, m * 1)) continue;
     }
-    for (k = k0; k < k0 + m; ++k) {  /* per sample, as the one-state function */
-      arg[0] = q + k * q_stride;
-      arg[1] = p + k * p_stride;
-      res[0] = x_tool + k * 2;
-      res[1] = J_tool + k * 6;
-      res[2] = phi_tool + k * 1;
-      ok = shared_ok;
-      if (q_stride) ok &= ss_finite(arg[0], 3);
-      if (p_stride) ok &= ss_finite(arg[1], 14);
-      if (!ok) st = SLOPESIM_E_NONFINITE;
-      else if (!(p_stride ? ss_ranges_ok(arg[1]) : p_ranges_ok)) st = SLOPESIM_E_PARAM;
-      else if (slopesim_cg_tool_kinematics(arg, res, iw, w, 0)) st = SLOPESIM_E_RESULT;
-      else st = (ss_finite(res[0], 2) & ss_finite(res[1], 6) & ss_finite(res[2], 1)) ? SLOPESIM_OK : SLOPESIM_E_RESULT;
-      if (st) {
-        ss_nan(res[0], 2);
-        ss_nan(res[1], 6);
-        ss_nan(res[2], 1);
-        if (!first) first = st;
-      }
+    for (k = k0; k < k0 + m; ++k) {
+      st = slopesim_tool_kinematics((q + k * q_stride), (p + k * p_stride), x_tool + k * 2, J_tool + k * 6, phi_tool + k * 1);
+      if (st && !first) first = st;
     }
   }
   return first;
@@ -939,11 +805,10 @@ int slopesim_kinetic_energy_batch(long n, const slopesim_real *q, long q_stride,
   casadi_real *res[1];
   casadi_int iw[1];
   casadi_real w[26];
-  int ok;
+  long k;
   int p_ranges_ok = 1;
   int plain, shared_ok = 1, fast;
   long k0, m;
-  long k;
   int st, first = SLOPESIM_OK;
   /* n < 0, or so large that n * 14 overflows a long: nothing can be written */
   if (n < 0 || n > LONG_MAX / 14) return SLOPESIM_E_ARG;
@@ -983,23 +848,9 @@ int slopesim_kinetic_energy_batch(long n, const slopesim_real *q, long q_stride,
       }
       if (fast && ss_finite(T + k0 * 1, m * 1)) continue;
     }
-    for (k = k0; k < k0 + m; ++k) {  /* per sample, as the one-state function */
-      arg[0] = q + k * q_stride;
-      arg[1] = qd + k * qd_stride;
-      arg[2] = p + k * p_stride;
-      res[0] = T + k * 1;
-      ok = shared_ok;
-      if (q_stride) ok &= ss_finite(arg[0], 3);
-      if (qd_stride) ok &= ss_finite(arg[1], 3);
-      if (p_stride) ok &= ss_finite(arg[2], 14);
-      if (!ok) st = SLOPESIM_E_NONFINITE;
-      else if (!(p_stride ? ss_ranges_ok(arg[2]) : p_ranges_ok)) st = SLOPESIM_E_PARAM;
-      else if (slopesim_cg_kinetic_energy(arg, res, iw, w, 0)) st = SLOPESIM_E_RESULT;
-      else st = (ss_finite(res[0], 1)) ? SLOPESIM_OK : SLOPESIM_E_RESULT;
-      if (st) {
-        ss_nan(res[0], 1);
-        if (!first) first = st;
-      }
+    for (k = k0; k < k0 + m; ++k) {
+      st = slopesim_kinetic_energy((q + k * q_stride), (qd + k * qd_stride), (p + k * p_stride), T + k * 1);
+      if (st && !first) first = st;
     }
   }
   return first;
@@ -1036,11 +887,10 @@ int slopesim_potential_energy_batch(long n, const slopesim_real *q, long q_strid
   casadi_real *res[1];
   casadi_int iw[1];
   casadi_real w[13];
-  int ok;
+  long k;
   int p_ranges_ok = 1;
   int plain, shared_ok = 1, fast;
   long k0, m;
-  long k;
   int st, first = SLOPESIM_OK;
   /* n < 0, or so large that n * 14 overflows a long: nothing can be written */
   if (n < 0 || n > LONG_MAX / 14) return SLOPESIM_E_ARG;
@@ -1080,23 +930,9 @@ int slopesim_potential_energy_batch(long n, const slopesim_real *q, long q_strid
       }
       if (fast && ss_finite(V + k0 * 1, m * 1)) continue;
     }
-    for (k = k0; k < k0 + m; ++k) {  /* per sample, as the one-state function */
-      arg[0] = q + k * q_stride;
-      arg[1] = p + k * p_stride;
-      arg[2] = g_s + k * g_s_stride;
-      res[0] = V + k * 1;
-      ok = shared_ok;
-      if (q_stride) ok &= ss_finite(arg[0], 3);
-      if (p_stride) ok &= ss_finite(arg[1], 14);
-      if (g_s_stride) ok &= ss_finite(arg[2], 3);
-      if (!ok) st = SLOPESIM_E_NONFINITE;
-      else if (!(p_stride ? ss_ranges_ok(arg[1]) : p_ranges_ok)) st = SLOPESIM_E_PARAM;
-      else if (slopesim_cg_potential_energy(arg, res, iw, w, 0)) st = SLOPESIM_E_RESULT;
-      else st = (ss_finite(res[0], 1)) ? SLOPESIM_OK : SLOPESIM_E_RESULT;
-      if (st) {
-        ss_nan(res[0], 1);
-        if (!first) first = st;
-      }
+    for (k = k0; k < k0 + m; ++k) {
+      st = slopesim_potential_energy((q + k * q_stride), (p + k * p_stride), (g_s + k * g_s_stride), V + k * 1);
+      if (st && !first) first = st;
     }
   }
   return first;
@@ -1132,10 +968,9 @@ int slopesim_gravity_swing_from_rotation_batch(long n, const slopesim_real *R_bw
   casadi_real *res[1];
   casadi_int iw[1];
   casadi_real w[7];
-  int ok;
+  long k;
   int plain, shared_ok = 1, fast;
   long k0, m;
-  long k;
   int st, first = SLOPESIM_OK;
   /* n < 0, or so large that n * 9 overflows a long: nothing can be written */
   if (n < 0 || n > LONG_MAX / 9) return SLOPESIM_E_ARG;
@@ -1173,22 +1008,9 @@ int slopesim_gravity_swing_from_rotation_batch(long n, const slopesim_real *R_bw
       }
       if (fast && ss_finite(g_s + k0 * 3, m * 3)) continue;
     }
-    for (k = k0; k < k0 + m; ++k) {  /* per sample, as the one-state function */
-      arg[0] = R_bw + k * R_bw_stride;
-      arg[1] = swing + k * swing_stride;
-      arg[2] = g + k * g_stride;
-      res[0] = g_s + k * 3;
-      ok = shared_ok;
-      if (R_bw_stride) ok &= ss_finite(arg[0], 9);
-      if (swing_stride) ok &= ss_finite(arg[1], 1);
-      if (g_stride) ok &= ss_finite(arg[2], 1);
-      if (!ok) st = SLOPESIM_E_NONFINITE;
-      else if (slopesim_cg_gravity_swing_from_rotation(arg, res, iw, w, 0)) st = SLOPESIM_E_RESULT;
-      else st = (ss_finite(res[0], 3)) ? SLOPESIM_OK : SLOPESIM_E_RESULT;
-      if (st) {
-        ss_nan(res[0], 3);
-        if (!first) first = st;
-      }
+    for (k = k0; k < k0 + m; ++k) {
+      st = slopesim_gravity_swing_from_rotation((R_bw + k * R_bw_stride), *(swing + k * swing_stride), *(g + k * g_stride), g_s + k * 3);
+      if (st && !first) first = st;
     }
   }
   return first;
@@ -1225,10 +1047,9 @@ int slopesim_gravity_swing_from_pitch_roll_batch(long n, const slopesim_real *pi
   casadi_real *res[1];
   casadi_int iw[1];
   casadi_real w[8];
-  int ok;
+  long k;
   int plain, shared_ok = 1, fast;
   long k0, m;
-  long k;
   int st, first = SLOPESIM_OK;
   /* n < 0, or so large that n * 3 overflows a long: nothing can be written */
   if (n < 0 || n > LONG_MAX / 3) return SLOPESIM_E_ARG;
@@ -1271,24 +1092,9 @@ int slopesim_gravity_swing_from_pitch_roll_batch(long n, const slopesim_real *pi
       }
       if (fast && ss_finite(g_s + k0 * 3, m * 3)) continue;
     }
-    for (k = k0; k < k0 + m; ++k) {  /* per sample, as the one-state function */
-      arg[0] = pitch + k * pitch_stride;
-      arg[1] = roll + k * roll_stride;
-      arg[2] = swing + k * swing_stride;
-      arg[3] = g + k * g_stride;
-      res[0] = g_s + k * 3;
-      ok = shared_ok;
-      if (pitch_stride) ok &= ss_finite(arg[0], 1);
-      if (roll_stride) ok &= ss_finite(arg[1], 1);
-      if (swing_stride) ok &= ss_finite(arg[2], 1);
-      if (g_stride) ok &= ss_finite(arg[3], 1);
-      if (!ok) st = SLOPESIM_E_NONFINITE;
-      else if (slopesim_cg_gravity_swing_from_pitch_roll(arg, res, iw, w, 0)) st = SLOPESIM_E_RESULT;
-      else st = (ss_finite(res[0], 3)) ? SLOPESIM_OK : SLOPESIM_E_RESULT;
-      if (st) {
-        ss_nan(res[0], 3);
-        if (!first) first = st;
-      }
+    for (k = k0; k < k0 + m; ++k) {
+      st = slopesim_gravity_swing_from_pitch_roll(*(pitch + k * pitch_stride), *(roll + k * roll_stride), *(swing + k * swing_stride), *(g + k * g_stride), g_s + k * 3);
+      if (st && !first) first = st;
     }
   }
   return first;

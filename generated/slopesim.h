@@ -49,7 +49,7 @@ extern "C" {
 typedef SLOPESIM_REAL slopesim_real;
 
 /* sha256 of the derive/ sources this code was generated from. */
-#define SLOPESIM_DERIVE_SHA256 "932da77449c37b167bca1eb3d0217a48e57291695d6047d794f836fe336d7689"
+#define SLOPESIM_DERIVE_SHA256 "9daa767e67158b148ef1b58a4bf11c9e41ee8bc935e9a92fc58e02bb1715f382"
 
 /* Return codes of every slopesim_* function. */
 enum slopesim_status {
