@@ -6,12 +6,14 @@ STAMP  := $(VENV)/.installed-stamp
 CC     ?= cc
 CSTRICT := -std=c99 -Wall -Wextra -Werror -pedantic
 
-.PHONY: all test reproduce derive check-generated c-check lib examples c-test bench clean help FORCE
+.PHONY: all test reproduce derive native check-generated c-check lib examples c-test bench wheel clean help FORCE
 
 help:
 	@echo "make reproduce        main job: reproduce the paper's Tables 3-7 and Figures 3-5 into results/"
 	@echo "make test             run the test suite (installs into $(VENV))"
-	@echo "make derive           regenerate generated/ from derive/ (deterministic)"
+	@echo "make derive           regenerate generated/ from derive/ (deterministic), then rebuild the native module"
+	@echo "make native           rebuild slopesim/_native*.so in place (after a generated/ or slopesim/csrc/ change)"
+	@echo "make wheel            build the platform wheel and sdist into build/dist/"
 	@echo "make check-generated  fail if generated/ is stale"
 	@echo "make c-check          compile generated C with $(CSTRICT)"
 	@echo "make lib              static + shared C library into $(LIBDIR)/ (C compiler and make only;"
@@ -20,37 +22,58 @@ help:
 	@echo "make c-test           C unit tests, ASan+UBSan, fuzz, float accuracy, valgrind"
 	@echo "make bench            side-by-side speed benchmark (docs/PERFORMANCE.md)"
 
-$(STAMP): pyproject.toml
+$(STAMP): pyproject.toml setup.py
 	$(PYTHON) -m venv $(VENV)
 	$(PY) -m pip install --quiet --upgrade pip
 	$(PY) -m pip install --quiet -e ".[dev]"
 	touch $(STAMP)
 
-test: $(STAMP) check-generated c-check
+# The editable install builds slopesim/_native*.so in place; rebuild it whenever what it is
+# compiled from changes (make derive, an edit in slopesim/csrc/).
+NATIVE_DEPS  := $(wildcard generated/*.c generated/*.h slopesim/csrc/*.c slopesim/csrc/*.h) setup.py
+NATIVE_STAMP := build/native.stamp
+$(NATIVE_STAMP): $(STAMP) $(NATIVE_DEPS)
+	@mkdir -p build
+	$(PY) setup.py --quiet build_ext --inplace --build-temp build/native-tmp
+	@touch $@
+
+native: $(NATIVE_STAMP)
+
+test: $(NATIVE_STAMP) check-generated c-check
 	$(PY) -m pytest -q
 
-reproduce: $(STAMP)
+reproduce: $(NATIVE_STAMP)
 	$(VENV)/bin/slopesim reproduce --out results
 
 derive: $(STAMP)
 	PYTHONHASHSEED=0 $(PY) -m derive generated
+	@$(MAKE) --no-print-directory native
+
+wheel: $(STAMP)
+	rm -rf build/dist
+	$(PY) -m pip wheel --quiet --no-deps --wheel-dir build/dist .
+	$(PY) -m build --sdist --outdir build/dist . > /dev/null 2>&1 || echo "wheel: sdist skipped ('build' not installed)"
+	@ls build/dist
 
 check-generated: $(STAMP)
 	@rm -rf build/check-generated && mkdir -p build/check-generated
 	@PYTHONHASHSEED=0 $(PY) -m derive build/check-generated > /dev/null
-	@if diff -r generated build/check-generated > build/check-generated.diff; then \
+	@if diff -r -x __pycache__ generated build/check-generated > build/check-generated.diff; then \
 	  echo "check-generated: generated/ is up to date"; \
 	else \
 	  echo "check-generated: generated/ is STALE -- run 'make derive' and commit it"; \
 	  head -40 build/check-generated.diff; exit 1; \
 	fi
 
-c-check:
+c-check: $(STAMP)
 	@mkdir -p build/c-check
 	$(CC) $(CSTRICT) -O2 -c generated/slopesim_arm.c -o build/c-check/slopesim_arm.o
 	$(CC) $(CSTRICT) -O2 -c generated/slopesim.c -o build/c-check/slopesim.o
 	$(CC) $(CSTRICT) -O2 -Igenerated -c slopesim/csrc/ctc_sim.c -o build/c-check/ctc_sim.o
 	$(CC) $(CSTRICT) -O2 -Igenerated -c slopesim/csrc/mc_kernels.c -o build/c-check/mc_kernels.o
+	@# the extension glue: PyType_Slot stores function pointers as void * (not ISO C), so no -pedantic
+	$(CC) -std=c99 -Wall -Wextra -Werror -O2 -Igenerated -I"$$($(PY) -c 'import sysconfig; print(sysconfig.get_paths()["include"])')" \
+	  -c slopesim/csrc/native.c -o build/c-check/native.o
 	@echo "c-check: generated C and slopesim/csrc compile cleanly with $(CSTRICT)"
 
 # ---------------------------------------------------------------- C library
@@ -137,10 +160,10 @@ c-test: examples
 
 # ---------------------------------------------------------------- benchmark
 bench: BENCH_CFLAGS := -std=c99 -O3 -Wall -Wextra -Werror -pedantic
-bench: $(STAMP)
+bench: $(NATIVE_STAMP)
 	@mkdir -p build/bench
 	$(CC) $(BENCH_CFLAGS) -DBENCH_CFLAGS='"$(BENCH_CFLAGS)"' -Igenerated bench/c_loop.c bench/handwritten.c $(LIB_SRC) -lm -o build/bench/c_loop
-	$(VENV)/bin/slopesim bench --c-loop build/bench/c_loop --json build/bench/bench.json
+	$(PY) bench/run.py --c-loop build/bench/c_loop --json build/bench/bench.json
 
 clean:
-	rm -rf build results
+	rm -rf build results slopesim/_native*.so slopesim/_native*.pyd

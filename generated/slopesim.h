@@ -49,7 +49,7 @@ extern "C" {
 typedef SLOPESIM_REAL slopesim_real;
 
 /* sha256 of the derive/ sources this code was generated from. */
-#define SLOPESIM_DERIVE_SHA256 "9daa767e67158b148ef1b58a4bf11c9e41ee8bc935e9a92fc58e02bb1715f382"
+#define SLOPESIM_DERIVE_SHA256 "b0a99ce2816097af0d4b59c4da5128e404439566123bda588cf0888715cba1c1"
 
 /* Return codes of every slopesim_* function. */
 enum slopesim_status {

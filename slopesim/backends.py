@@ -1,23 +1,34 @@
-"""Two interchangeable evaluators of the generated functions.
+"""The two evaluators of the generated functions, chosen by ``backend=`` everywhere.
 
-``casadi``: the saved CasADi Functions (``generated/casadi/*.casadi``), batched
-with ``Function.map``.  ``c``: the generated C, compiled on first use
-(:mod:`slopesim.cbuild`) and called through ctypes with explicit argtypes;
-one C call loops over the whole batch.
+``'c'`` (default): the generated C compiled into the package's native module
+(:mod:`slopesim.native`); one C call loops over a whole batch.
+``'reference'``: the shipped CasADi Functions (``slopesim_cg_*.casadi``),
+batched with ``Function.map``; the independent twin the C is tested against.
 
 Both evaluate ``name`` on a batch: every input is an (N_i, nnz) float array
 with N_i either N or 1 (broadcast), matrices flattened column-major; the
-result is a list of (N, nnz) arrays.
+result is a list of (N, nnz) arrays.  The same ``backend`` switch chooses the
+Monte Carlo and computed-torque engines (:mod:`slopesim.montecarlo`,
+:mod:`slopesim.tracking`).
 """
 
-import ctypes
 import functools
 
 import numpy as np
 
 from .generated import generated_dir, manifest
 
-__all__ = ["BACKENDS", "CasadiBackend", "CBackend", "get_backend"]
+__all__ = ["BACKENDS", "CBackend", "ReferenceBackend", "check_backend", "get_backend"]
+
+#: Values of every ``backend=`` argument: the compiled C, and its reference twin.
+BACKENDS = ("c", "reference")
+
+
+def check_backend(backend):
+    """``backend`` itself if it is one of :data:`BACKENDS`, else a ValueError naming them."""
+    if backend not in BACKENDS:
+        raise ValueError(f"backend: expected one of {', '.join(map(repr, BACKENDS))}, got {backend!r}")
+    return backend
 
 
 def _nnz(shape):
@@ -41,10 +52,10 @@ class _Backend:
             raise KeyError(f"no generated function {fname!r}") from None
 
 
-class CasadiBackend(_Backend):
-    """Evaluate the saved CasADi Functions (no compiler needed)."""
+class ReferenceBackend(_Backend):
+    """Evaluate the shipped CasADi Functions (the reference twin of the C)."""
 
-    name = "casadi"
+    name = "reference"
 
     def __init__(self):
         super().__init__()
@@ -77,54 +88,41 @@ class CasadiBackend(_Backend):
 
 
 class CBackend(_Backend):
-    """Evaluate the generated C through a cached shared library.
+    """Evaluate the generated C of the native module.
 
     Each call is one ``slopesim_<name>_batch`` of the public C API
     (``generated/slopesim.h``); an input given once for the whole batch is
-    passed with stride 0 instead of being copied N times.
+    passed with stride 0 instead of being copied N times.  A non-zero status
+    raises :class:`slopesim.native.SlopesimError`.
     """
 
     name = "c"
 
     def __init__(self):
         super().__init__()
-        from .cbuild import build_shared_library
-        self.library_path = build_shared_library()
-        self._lib = ctypes.CDLL(str(self.library_path))
-        self._lib.slopesim_status_string.argtypes = [ctypes.c_int]
-        self._lib.slopesim_status_string.restype = ctypes.c_char_p
-        self._fns = {}
-        arr = np.ctypeslib.ndpointer(dtype=np.float64, flags="C_CONTIGUOUS")
-        for fname, info in manifest()["functions"].items():
-            ins, outs = self.signature(fname)
-            fn = getattr(self._lib, f"{info['c_api']}_batch")
-            fn.argtypes = ([ctypes.c_long] + [arr, ctypes.c_long] * len(ins) + [arr] * len(outs))
-            fn.restype = ctypes.c_int
-            self._fns[fname] = fn
+        from . import native
+        self._native = native
+        self._c_names = {fname: info["c_api"].removeprefix("slopesim_")
+                         for fname, info in manifest()["functions"].items()}
 
     def status_string(self, status):
         """The C library's description of a status code."""
-        return self._lib.slopesim_status_string(int(status)).decode()
+        return self._native.status_string(int(status))
 
     def evaluate(self, fname, inputs, n):
         ins, outs = self.signature(fname)
-        args = []
-        for x in inputs:
-            args += [x, x.shape[1] if x.shape[0] == n else 0]
+        strides = tuple(x.shape[1] if x.shape[0] == n else 0 for x in inputs)
         res = [np.empty((n, _nnz(s))) for s in outs]
-        status = self._fns[fname](n, *args, *res)
-        if status:
-            raise RuntimeError(f"{fname}: generated C returned status {status} "
-                               f"({self.status_string(status)})")
+        name = self._c_names[fname]
+        status = self._native.batch(name, n, tuple(inputs), strides, tuple(res))
+        self._native.raise_for_status(f"slopesim_{name}_batch", status)
         return res
 
 
-BACKENDS = {"casadi": CasadiBackend, "c": CBackend}
+_CLASSES = {"c": CBackend, "reference": ReferenceBackend}
 
 
 @functools.lru_cache(maxsize=None)
 def get_backend(name):
-    """A (shared, cached) backend instance by name: 'casadi' or 'c'."""
-    if name not in BACKENDS:
-        raise ValueError(f"backend: expected one of {', '.join(repr(b) for b in BACKENDS)}, got {name!r}")
-    return BACKENDS[name]()
+    """A (shared, cached) evaluator by name: ``'c'`` or ``'reference'``."""
+    return _CLASSES[check_backend(name)]()

@@ -1,4 +1,4 @@
-"""Command line: ``slopesim eval``, ``slopesim reproduce``, ``slopesim bench``, ``slopesim params``, ….
+"""Command line: ``slopesim eval``, ``slopesim reproduce``, ``slopesim mc``, ``slopesim params``, ….
 
 Angles on the command line are in degrees; rates in rad/s; every output is SI
 with angles in radians (keys say so).
@@ -38,8 +38,15 @@ def _finite(name):
 
 
 def build_parser():
+    from . import __version__
+    from .backends import BACKENDS
     ap = argparse.ArgumentParser(prog="slopesim", description=__doc__.splitlines()[0])
+    ap.add_argument("--version", action="version", version=f"slopesim {__version__}")
     sub = ap.add_subparsers(dest="command", required=True)
+
+    def backend_option(p, what):
+        p.add_argument("--backend", choices=BACKENDS, default="c",
+                       help=f"{what}: the compiled C (default) or its reference twin")
 
     ev = sub.add_parser("eval", help="evaluate D, h, G and tool kinematics at one state",
                         description="Evaluate D(q), h(q, qd), G(q; g^S) and the tool point at one state. "
@@ -55,8 +62,7 @@ def build_parser():
     ev.add_argument("--swing", type=_finite("--swing"), default=0.0, metavar="DEG",
                     help="swing angle about z_B [deg] (default 0)")
     ev.add_argument("--params", metavar="FILE", help="parameter TOML (default: shipped E20 set)")
-    ev.add_argument("--backend", choices=("casadi", "c"), default="casadi",
-                    help="evaluator: saved CasADi Functions or compiled generated C (default casadi)")
+    backend_option(ev, "evaluator (reference: the shipped CasADi Functions)")
     ev.add_argument("--json", action="store_true", help="print one JSON object instead of text")
 
     rp = sub.add_parser("reproduce", help="reproduce the paper's Tables 3-7 and Figures 3-5",
@@ -67,7 +73,7 @@ def build_parser():
     rp.add_argument("--params", metavar="FILE", help="parameter TOML (default: shipped E20 set)")
     rp.add_argument("--quick", action="store_true", help="coarser grids and smaller N for a fast look")
     rp.add_argument("--paper-values", metavar="FILE",
-                    help="paper_values.json to compare with (default ../shared/spec/paper_values.json)")
+                    help="the paper's printed values to compare with (default: the copy shipped with slopesim)")
 
     mc = sub.add_parser("mc", help="Monte Carlo uncertainty at one posture (Table 5 row)",
                         description="Monte Carlo gravity-torque and sensing-point uncertainty (paper Section 2.5).")
@@ -78,6 +84,7 @@ def build_parser():
     mc.add_argument("--attitude-sd-deg", type=_finite("--attitude-sd-deg"), default=0.25, metavar="DEG",
                     help="pitch/roll estimation error standard deviation [deg] (default 0.25)")
     mc.add_argument("--params", metavar="FILE", help="parameter TOML (default: shipped E20 set)")
+    backend_option(mc, "per-sample engine (reference: NumPy)")
 
     st = sub.add_parser("static", help="gravity torque vs pitch at one posture (Table 4, Figure 3)")
     st.add_argument("--q", required=True, type=_triple("--q"), metavar="B,S,T", help="joint angles [deg]")
@@ -89,24 +96,17 @@ def build_parser():
     ct.add_argument("--scenario", action="append", metavar="NAME",
                     help="scenario name (repeatable; default all): nominal, flat_ground, mass_plus_5pct, ...")
     ct.add_argument("--params", metavar="FILE", help="parameter TOML (default: shipped E20 set)")
+    backend_option(ct, "closed-loop engine (reference: SciPy solve_ivp)")
 
     tr = sub.add_parser("trigger", help="gravity-torque sensitivity trigger (eqs. 7-8)")
     tr.add_argument("--grid", type=int, default=33, help="grid points per joint (default 33)")
     tr.add_argument("--threshold", type=_finite("--threshold"), default=0.10, help="rho threshold (default 0.10)")
     tr.add_argument("--params", metavar="FILE", help="parameter TOML (default: shipped E20 set)")
 
-    bn = sub.add_parser("bench", help="side-by-side speed benchmark of every evaluation path",
-                        description="Time the gravity-only update, the full D+h+G recompute, closed-form IK "
-                                    "and forward dynamics through plain Python, CasADi, the C library from "
-                                    "Python (one state per call and batched), a C loop (generated and "
-                                    "hand-written) and Pinocchio if installed; medians over interleaved "
-                                    "rounds (docs/PERFORMANCE.md).")
-    bn.add_argument("--json", metavar="FILE", help="also write the records and provenance as JSON (atomically)")
-    bn.add_argument("--quick", action="store_true", help="few rounds, small batches: a smoke run of seconds")
-    bn.add_argument("--c-loop", metavar="PATH",
-                    help="the built C harness (bench/c_loop.c; `make bench` builds it); default: build it "
-                         "into the cache, or skip the C-loop rows with a note if there is no C compiler")
-    bn.add_argument("--params", metavar="FILE", help="parameter TOML (default: shipped E20 set)")
+    cs = sub.add_parser("c-sources", help="where the public C sources and headers are (to vendor them)",
+                        description="Print the folder that holds slopesim.h, slopesim.c, slopesim_arm.{c,h} "
+                                    "and slopesim_layout.h (docs/EMBEDDING.md), or copy them into DIR.")
+    cs.add_argument("--copy", metavar="DIR", help="copy the C sources and headers into DIR (created if needed)")
 
     pr = sub.add_parser("params", help="print the default parameter file (TOML)")
     pr.add_argument("--params", metavar="FILE", help="validate FILE and print it instead")
@@ -143,15 +143,30 @@ def _eval(args):
 def _mc(args):
     from .model import ArmModel
     from .montecarlo import monte_carlo
-    from .postures import POSTURE_NAMES, find_postures, posture
+    from .paper.postures import POSTURE_NAMES, find_postures, posture
     if args.posture not in POSTURE_NAMES:
         raise ValueError(f"--posture: unknown posture {args.posture!r} (valid: {', '.join(POSTURE_NAMES)})")
     arm = ArmModel(args.params, backend="c")
     found = find_postures(arm) if args.posture != "midrange" else None
     res = monte_carlo(arm, posture(args.posture, found), n=args.n, seed=args.seed, pitch_deg=args.pitch,
-                      attitude_sd_deg=args.attitude_sd_deg)
+                      attitude_sd_deg=args.attitude_sd_deg, backend=args.backend)
     summary = {k: {"p95": v["p95"], "ci95": list(v["ci"]), "max": v["max"]} for k, v in res["summary"].items()}
     print(json.dumps({"posture": args.posture, "config": res["config"], "summary": summary}))
+
+
+def _c_sources(args):
+    import shutil
+    from pathlib import Path
+    from .generated import C_HEADERS, C_SOURCES, c_sources_dir
+    src = c_sources_dir()
+    if not args.copy:
+        print(src)
+        return
+    dest = Path(args.copy)
+    dest.mkdir(parents=True, exist_ok=True)
+    for name in (*C_SOURCES, *C_HEADERS):
+        shutil.copyfile(src / name, dest / name)
+    print(f"copied {', '.join((*C_SOURCES, *C_HEADERS))} to {dest}/")
 
 
 def main(argv=None):
@@ -160,9 +175,9 @@ def main(argv=None):
         if args.command == "eval":
             _eval(args)
         elif args.command == "reproduce":
-            from .reproduce import reproduce
+            from .paper.reproduce import reproduce
             _, md = reproduce(args.out, args.params, quick=args.quick, progress=print,
-                              paper_values=args.paper_values)
+                              paper_values_file=args.paper_values)
             print(md)
             print(f"results written to {args.out}/")
         elif args.command == "mc":
@@ -179,14 +194,14 @@ def main(argv=None):
                               "boom_change_pct": float(tc["boom_pct"]), "norm_change_pct": float(tc["norm_pct"])}))
         elif args.command == "ctc":
             from .model import ArmModel
-            from .tracking import SCENARIO_NAMES, run_scenarios, table6_scenarios
+            from .paper.scenarios import SCENARIO_NAMES, run_scenarios, table6_scenarios
             names = args.scenario or list(SCENARIO_NAMES)
             for n in names:
                 if n not in SCENARIO_NAMES:
                     raise ValueError(f"--scenario: unknown scenario {n!r} (valid: {', '.join(SCENARIO_NAMES)})")
             arm = ArmModel(args.params, backend="c")
             scen = {k: v for k, v in table6_scenarios(arm.params).items() if k in names}
-            runs = run_scenarios(arm, scenarios=scen)
+            runs = run_scenarios(arm, scenarios=scen, backend=args.backend)
             print(json.dumps({k: r.metrics for k, r in runs.items()}))
         elif args.command == "trigger":
             from .model import ArmModel
@@ -194,9 +209,8 @@ def main(argv=None):
             arm = ArmModel(args.params, backend="c")
             print(json.dumps({"grid_points_per_joint": args.grid, "threshold": args.threshold,
                               "trigger_deg": trigger_pitch(arm, args.threshold, n=args.grid)}))
-        elif args.command == "bench":
-            from .bench import main_bench
-            main_bench(args.json, quick=args.quick, c_loop=args.c_loop, params=args.params)
+        elif args.command == "c-sources":
+            _c_sources(args)
         elif args.command == "params":
             from .params import default_params_text, load_params
             if args.params:

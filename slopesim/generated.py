@@ -1,25 +1,47 @@
-"""Where the generated artefacts live and what they promise (``generated/manifest.json``)."""
+"""The generated artefacts shipped inside the package (``slopesim._generated``).
+
+``make derive`` writes them to ``generated/`` in the source tree; the wheel
+carries that folder as the package data of ``slopesim._generated``: the
+``.casadi`` Functions, the public C sources and headers, and the manifest.
+:func:`c_sources_dir` is where a C user finds the files to vendor
+(``slopesim c-sources`` prints it).
+"""
 
 import functools
 import hashlib
 import json
-import os
 from pathlib import Path
 
 from .params import PARAM_NAMES
 
-__all__ = ["generated_dir", "manifest", "manifest_hash"]
+__all__ = ["generated_dir", "c_sources_dir", "C_SOURCES", "C_HEADERS", "manifest", "manifest_hash",
+           "casadi_function", "casadi_function_names"]
+
+#: The public C unit (compile both sources; include slopesim.h).
+C_SOURCES = ("slopesim.c", "slopesim_arm.c")
+C_HEADERS = ("slopesim.h", "slopesim_arm.h", "slopesim_layout.h")
 
 
+@functools.lru_cache(maxsize=None)
 def generated_dir():
-    """The ``generated/`` folder: ``$SLOPESIM_GENERATED`` or the one beside the package."""
-    env = os.environ.get("SLOPESIM_GENERATED")
-    path = Path(env) if env else Path(__file__).resolve().parent.parent / "generated"
+    """The folder of the generated artefacts inside the installed package.
+
+    Raises
+    ------
+    FileNotFoundError
+        If the package is incomplete (no ``manifest.json``).
+    """
+    from . import _generated
+    path = Path(next(iter(_generated.__path__))).resolve()
     if not (path / "manifest.json").is_file():
-        raise FileNotFoundError(
-            f"generated code not found at {path} (no manifest.json): run `make derive`, "
-            "or set SLOPESIM_GENERATED to a generated/ folder")
+        raise FileNotFoundError(f"slopesim is incomplete: no manifest.json in {path} "
+                                "(reinstall it; in a checkout run `make derive`)")
     return path
+
+
+def c_sources_dir():
+    """The folder holding the public C sources and headers (:data:`C_SOURCES`, :data:`C_HEADERS`)."""
+    return generated_dir()
 
 
 @functools.lru_cache(maxsize=None)
@@ -37,5 +59,24 @@ def manifest():
 
 
 def manifest_hash():
-    """sha256 of manifest.json: identifies one exact generated tree (used as a build-cache key)."""
+    """sha256 of manifest.json: identifies one exact generated tree."""
     return hashlib.sha256((generated_dir() / "manifest.json").read_bytes()).hexdigest()
+
+
+def casadi_function_names():
+    """Names of the shipped CasADi Functions (``slopesim_cg_*``), sorted."""
+    return sorted(manifest()["functions"])
+
+
+@functools.lru_cache(maxsize=None)
+def casadi_function(name):
+    """A shipped CasADi Function by name, e.g. ``'slopesim_cg_gravity_torque'``.
+
+    They are SX Functions with the parameter vector as an input: differentiable
+    (``jacobian``, ``Opti``) and embeddable like any CasADi Function.
+    """
+    import casadi as ca  # deferred: casadi import costs ~0.1 s
+    names = casadi_function_names()
+    if name not in names:
+        raise ValueError(f"name: expected one of {', '.join(names)}, got {name!r}")
+    return ca.Function.load(str(generated_dir() / "casadi" / f"{name}.casadi"))

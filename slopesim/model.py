@@ -11,7 +11,7 @@ Example
 -------
 >>> from slopesim import ArmModel
 >>> import numpy as np
->>> arm = ArmModel()                       # E20 parameters, CasADi backend
+>>> arm = ArmModel()                       # E20 parameters, compiled C backend
 >>> q = np.radians([35.0, -50.0, 10.0])
 >>> g_s = arm.gravity_vector(pitch=np.radians(10.0))
 >>> G = arm.gravity_torque(q, g_s)         # [N m]
@@ -38,12 +38,14 @@ class ArmModel:
     ----------
     params : ArmParams, str or path, optional
         Parameters, or a TOML file to load; default: the E20 set (Table 2).
-    backend : {'casadi', 'c'}
-        ``'casadi'`` evaluates the saved CasADi Functions; ``'c'`` compiles
-        the generated C on first use and calls it through ctypes.
+    backend : {'c', 'reference'}
+        ``'c'`` (default) calls the generated C compiled into the package's
+        native module, one C call per batch; ``'reference'`` evaluates the
+        shipped CasADi Functions, the independent twin the C is tested
+        against (:mod:`slopesim.backends`).
     """
 
-    def __init__(self, params=None, backend="casadi"):
+    def __init__(self, params=None, backend="c"):
         if params is None or not isinstance(params, ArmParams):
             params = load_params(params)
         self.params = params

@@ -85,17 +85,18 @@ row by row.  Hence:
 - the random numbers do not depend on the prior widths (they are scaled
   afterwards), so zero priors give exactly the nominal arm.
 
-The CasADi and C backends agree to rounding, not bit-for-bit; use one
-backend for reproducible numbers (``'c'`` is the fast one).
+The two ``ArmModel`` backends (C and the CasADi reference) agree to rounding,
+not bit-for-bit; use one backend for reproducible numbers (``'c'`` is the fast one).
 
 Speed
 -----
 On the ``'c'`` backend the per-sample work (three gravity torques, one tool
 point, the world-frame points, the seven metrics) runs in one pass of the C
 kernel ``slopesim_mc_evaluate`` (``slopesim/csrc/mc_kernels.c``,
-``engine='c'``); it mirrors the NumPy reference path (``engine='numpy'``, used
-for the CasADi backend) operation for operation and gives bit-identical
-results (tested).  ``monte_carlo(arm, q, n=10**6, n_boot=0)`` -- sampling, all
+``backend='c'``, the default); it mirrors the NumPy reference path
+(``backend='reference'``: batched calls of ``arm`` and NumPy) operation for
+operation; the two agree to 1e-12 relative (tested), and bit for bit where
+NumPy computes every elementary operation as the C does (tested where so).  ``monte_carlo(arm, q, n=10**6, n_boot=0)`` -- sampling, all
 metrics and their p95 / max / mean -- takes about 0.5 s on the 2-core test
 machine (target <= 1 s).  The bootstrap is not part of that figure: it costs
 ``n_boot * n`` bounded random integers plus their order statistics (about
@@ -116,6 +117,8 @@ import time
 
 import numpy as np
 
+from . import native
+from .backends import check_backend
 from ._validate import (as_finite_array, finite_number, integer_at_least, nonnegative_number,
                         positive_number, within_joint_limits)
 from .attitude import rotation_from_pitch_roll
@@ -286,24 +289,6 @@ def sample_priors(arm, n=1000, seed=42, *, mass_rel=0.05, com_rel=0.05, payload_
 
 
 # ---------------------------------------------------------------------- statistics
-_ORDER_STATS = []
-
-
-def _order_stats_library():
-    """The compiled kernels for the bootstrap's order statistics, or None without a C compiler.
-
-    Either way the bootstrap gives the same numbers (the k-th smallest of a set of
-    integers is unique); the kernel only makes it faster than ``numpy.partition``.
-    """
-    if not _ORDER_STATS:
-        try:
-            from .cbuild import sim_library
-            _ORDER_STATS.append(sim_library())
-        except (RuntimeError, OSError):
-            _ORDER_STATS.append(None)
-    return _ORDER_STATS[0]
-
-
 def _lerp(a, b, t):
     """numpy.percentile's 'linear' interpolation, written the same way (same rounding)."""
     diff = b - a
@@ -317,7 +302,7 @@ def _order_positions(n, percentile):
     return k0, min(k0 + 1, n - 1), h - k0
 
 
-def bootstrap_percentile(x, percentile=95.0, n_boot=2000, seed=42, ci_level=0.95):
+def bootstrap_percentile(x, percentile=95.0, n_boot=2000, seed=42, ci_level=0.95, backend="c"):
     """Percentile of ``x`` with a bootstrap percentile interval, vectorised.
 
     Parameters
@@ -332,6 +317,9 @@ def bootstrap_percentile(x, percentile=95.0, n_boot=2000, seed=42, ci_level=0.95
         The resamples come from ``numpy.random.default_rng([seed, 1])``.
     ci_level : float
         Coverage of the percentile interval, in (0, 1).
+    backend : {'c', 'reference'}
+        Selection of the order statistics: by counting in the native module
+        (default) or by ``numpy.partition``; the integers are the same.
 
     Returns
     -------
@@ -346,8 +334,8 @@ def bootstrap_percentile(x, percentile=95.0, n_boot=2000, seed=42, ci_level=0.95
     ``k`` is the sorted column at the ``k``-th smallest drawn position; one
     selection of the integer positions per resample serves every column
     (by counting in the compiled kernel ``slopesim_order_stats_i32`` of
-    ``slopesim/csrc/mc_kernels.c`` when a C compiler is available, else
-    ``numpy.partition``; both give the same integers).  (The columns'
+    ``slopesim/csrc/mc_kernels.c``, or by ``numpy.partition`` with
+    ``backend='reference'`` or for n >= 2**31; both give the same integers).  (The columns'
     resamples therefore share positions in sort order, not sample
     identities: each column's bootstrap is exact, joint statements across
     columns are not intended.)  The result equals
@@ -375,17 +363,16 @@ def bootstrap_percentile(x, percentile=95.0, n_boot=2000, seed=42, ci_level=0.95
     chunk = max(1, _BOOT_CHUNK_ELEMENTS // n)
     kth = (k0,) if k1 == k0 else (k0, k1)
     boot = np.empty((n_boot, xs.shape[1]))
-    lib = _order_stats_library() if dtype is np.int32 else None
-    if lib is not None:
-        work = np.empty(lib.slopesim_order_stats_work(n), dtype=np.int32)
+    native_counting = check_backend(backend) == "c" and dtype is np.int32
+    if native_counting:
+        work = np.empty(native.order_stats_work(n), dtype=np.int32)
         lo, hi = np.empty(chunk, dtype=np.int32), np.empty(chunk, dtype=np.int32)
     for start in range(0, n_boot, chunk):
         b = min(chunk, n_boot - start)
         pos = rng.integers(0, n, size=(b, n), dtype=dtype)
-        if lib is not None:   # the same two order statistics, by counting in C
-            status = lib.slopesim_order_stats_i32(b, n, pos, k0, k1, lo, hi, work, work.size)
-            if status:
-                raise RuntimeError(f"bootstrap order statistics: C status {status}")
+        if native_counting:   # the same two order statistics, by counting in C
+            native.raise_for_status("slopesim_order_stats_i32",
+                                    native.order_stats_i32(b, n, pos, k0, k1, lo, hi, work))
             i0, i1 = lo[:b], hi[:b]
         else:
             pos = np.partition(pos, kth, axis=1)
@@ -461,7 +448,6 @@ def _evaluate_c(arm, q, P, pitch, roll, g_all):
     The C mirrors every NumPy operation of the reference (same order, no FMA) and takes the
     trigonometric values from NumPy, so the results are bit-identical to it.
     """
-    from .cbuild import sim_library, sim_status_string
     n = P.shape[0]
     P = np.ascontiguousarray(P, dtype=float)
     p0 = np.ascontiguousarray(arm.p, dtype=float)
@@ -469,26 +455,23 @@ def _evaluate_c(arm, q, P, pitch, roll, g_all):
     G_model, world_model = np.empty(3), np.empty(3)
     G_true, world_true = np.empty((n, 3)), np.empty((n, 3))
     X = np.empty((n, len(METRICS)))
-    status = sim_library().slopesim_mc_evaluate(
+    status = native.mc_evaluate(
         n, np.ascontiguousarray(q, dtype=float), p0, P, P.shape[1],
-        np.ascontiguousarray(g_all), np.cos(a), np.sin(a), np.cos(roll), np.sin(roll),
+        np.ascontiguousarray(g_all, dtype=float), np.cos(a), np.sin(a), np.cos(roll), np.sin(roll),
         G_model, world_model, G_true, world_true, X)
     if status == _SIM_E_ZERO_NORM:
         raise _zero_norm_error()
-    if status:
-        raise RuntimeError(f"Monte Carlo evaluation: generated C returned status {status} "
-                           f"({sim_status_string(status)})")
+    native.raise_for_status("slopesim_mc_evaluate", status)
     return X, G_true, G_model, world_true, world_model
 
 
 _SIM_E_ZERO_NORM = 17       # slopesim_sim_status (csrc/ctc_sim.h)
-_MC_ENGINES = ("c", "numpy")
 
 
 def monte_carlo(arm, q, n=1000, seed=42, pitch_deg=10.0, *, mass_rel=0.05, com_rel=0.05,
                 payload_mean=15.0, payload_sd=0.5, attitude_sd_deg=0.25, pitch_sd_deg=None,
                 roll_sd_deg=None, n_boot=2000, percentile=95.0, ci_level=0.95, check_limits=True,
-                engine=None):
+                backend="c"):
     """Monte Carlo gravity-torque and sensing-point uncertainty at one posture (Table 5).
 
     Definitions of "true", "model" and every metric: module docstring.
@@ -518,12 +501,10 @@ def monte_carlo(arm, q, n=1000, seed=42, pitch_deg=10.0, *, mass_rel=0.05, com_r
         The reported percentile (95) and the interval coverage (0.95).
     check_limits : bool
         Reject postures outside the joint limits.
-    engine : {'c', 'numpy'}, optional
-        How the per-sample metrics are evaluated: ``'c'``, one pass of the
-        compiled kernel ``slopesim/csrc/mc_kernels.c`` (needs a C compiler);
-        ``'numpy'``, batched model calls through ``arm``'s backend and NumPy.
-        Default: ``'c'`` for an arm on the ``'c'`` backend, else ``'numpy'``.
-        On the ``'c'`` backend both give bit-identical results.
+    backend : {'c', 'reference'}
+        How the per-sample metrics are evaluated: ``'c'`` (default), one pass
+        of the compiled kernel ``slopesim/csrc/mc_kernels.c``;
+        ``'reference'``, batched model calls through ``arm`` and NumPy.
 
     Returns
     -------
@@ -555,11 +536,7 @@ def monte_carlo(arm, q, n=1000, seed=42, pitch_deg=10.0, *, mass_rel=0.05, com_r
     n_boot = integer_at_least("n_boot", n_boot, 0)
     percentile = _check_open_unit("percentile", percentile, 100.0)
     ci_level = _check_open_unit("ci_level", ci_level)
-    if engine is None:
-        engine = "c" if arm.backend.name == "c" else "numpy"
-    if engine not in _MC_ENGINES:
-        raise ValueError(f"engine: expected one of {', '.join(repr(e) for e in _MC_ENGINES)}, "
-                         f"got {engine!r}")
+    backend = check_backend(backend)
 
     t0 = time.perf_counter()
     smp = sample_priors(arm, n, seed, **priors)
@@ -570,14 +547,14 @@ def monte_carlo(arm, q, n=1000, seed=42, pitch_deg=10.0, *, mass_rel=0.05, com_r
     pitch = np.concatenate([[alpha0], alpha0 + smp["d_pitch"]])
     roll = np.concatenate([[0.0], smp["d_roll"]])
     g_all = arm.gravity_vector(pitch, roll)                            # (n+1, 3)
-    evaluate = _evaluate_c if engine == "c" else _evaluate_numpy
+    evaluate = _evaluate_c if backend == "c" else _evaluate_numpy
     X, G_true, G_model, world_true, world_model = evaluate(arm, q, smp["p"], pitch, roll, g_all)
     metrics = {m: X[:, j] for j, m in enumerate(METRICS)}
     t2 = time.perf_counter()
 
     k0, k1, t = _order_positions(n, percentile)
     if n_boot:
-        bs = bootstrap_percentile(X, percentile, n_boot, seed, ci_level)
+        bs = bootstrap_percentile(X, percentile, n_boot, seed, ci_level, backend=backend)
         est, cis = bs["estimate"], list(zip(bs["ci_low"], bs["ci_high"]))
     else:
         # only the two order statistics are needed: a partition gives them exactly
@@ -597,7 +574,7 @@ def monte_carlo(arm, q, n=1000, seed=42, pitch_deg=10.0, *, mass_rel=0.05, com_r
               "pitch_deg": pitch_deg, **priors, "n_boot": n_boot, "percentile": percentile,
               "ci_level": ci_level, "bootstrap_rng": f"numpy.random.default_rng([{seed}, {_BOOT_STREAM}])",
               "inertia": "nominal (G and the tool point do not depend on I_k)",
-              "backend": arm.backend.name, "engine": engine, "params_source": arm.params.source}
+              "arm_backend": arm.backend.name, "backend": backend, "params_source": arm.params.source}
     return {"metrics": metrics, "summary": summary, "samples": smp,
             "G_true": G_true, "G_model": G_model,
             "tip_world_true": world_true, "tip_world_model": world_model,

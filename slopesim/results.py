@@ -79,7 +79,10 @@ def check_writable_dir(path, name="--out"):
 
 
 def _git_commit():
+    """The checkout's commit when slopesim runs from a source checkout (editable), else None."""
     root = Path(__file__).resolve().parent.parent
+    if not ((root / ".git").exists() and (root / "derive").is_dir() and (root / "pyproject.toml").is_file()):
+        return None   # an installed wheel: its version and the manifest hash identify it
     try:
         out = subprocess.run(["git", "-C", str(root), "rev-parse", "HEAD"], capture_output=True,
                              text=True, timeout=5)

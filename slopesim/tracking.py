@@ -23,12 +23,13 @@ unless ``t_final`` asks for more, and the error metrics are evaluated on a
 uniform 1 ms grid through ``solve_ivp``'s ``t_eval`` (i.e. RK45's own
 4th-order dense interpolant inside each accepted step).
 
-Engines: ``engine='scipy'`` is ``solve_ivp`` over a Python right-hand side
-(the reference, ~0.3 s for the paper's 5 s run, dominated by per-call Python
-overhead); ``engine='c'`` (the default for an arm on the ``'c'`` backend) runs
-the reference, controller, plant and a port of SciPy's RK45 in one C call
-(``slopesim/csrc/ctc_sim.c``, ~1 ms of integration, ~3 ms with the metrics).
-Both take the same steps; results agree to rounding (see ``simulate_tracking``).
+Backends (the package-wide ``backend=`` switch): ``backend='c'`` (default)
+runs the reference, controller, plant and a port of SciPy's RK45 in one call
+of the native module (``slopesim/csrc/ctc_sim.c``, ~1 ms of integration, ~3 ms
+with the metrics); ``backend='reference'`` is ``solve_ivp`` over a Python
+right-hand side calling ``arm`` (~0.3 s for the paper's 5 s run, dominated by
+per-call Python overhead).  Both take the same steps; results agree to
+rounding (see ``simulate_tracking``).
 
 Table 6 scenarios (:func:`table6_scenarios`, run by :func:`run_scenarios`)
 perturb the *plant*; the internal model keeps the nominal parameters and, except
@@ -42,7 +43,6 @@ Example
 >>> results["flat_ground"].metrics["tip_err_max_cm"]         # doctest: +SKIP
 """
 
-import ctypes
 import math
 import time
 import warnings
@@ -51,6 +51,8 @@ from dataclasses import dataclass, field
 import numpy as np
 from scipy.integrate import solve_ivp
 
+from . import native
+from .backends import check_backend
 from ._validate import as_finite_array, positive_number
 from .attitude import gravity_swing_from_pitch_roll
 from .model import NP, NQ, ArmModel
@@ -63,8 +65,6 @@ __all__ = [
     "PAPER_KP",
     "PAPER_KD",
     "PAPER_PITCH_DEG",
-    "SCENARIO_NAMES",
-    "ENGINES",
     "minimum_jerk",
     "gain_matrix",
     "computed_torque",
@@ -72,9 +72,6 @@ __all__ = [
     "tracking_errors",
     "tracking_metrics",
     "perturbed_params",
-    "Scenario",
-    "table6_scenarios",
-    "run_scenarios",
     "TrackingResult",
 ]
 
@@ -91,22 +88,6 @@ PAPER_KD = 40.0
 PAPER_PITCH_DEG = 10.0
 """Chassis pitch of the plant in Table 6 and Figure 5 [deg]."""
 
-SCENARIO_NAMES = (
-    "nominal",
-    "flat_ground",
-    "mass_plus_5pct",
-    "mass_plus_5pct_payload_plus_2kg",
-    "mass_plus_5pct_payload_plus_2kg_imu_pitch_1deg",
-)
-"""Keys of :func:`table6_scenarios` (Table 6 rows plus the flat-ground model of Table 4 / Figure 5)."""
-
-ENGINES = ("c", "scipy")
-"""Integrators of :func:`simulate_tracking`: ``'c'``, the closed loop and a port of SciPy's RK45
-in C (``slopesim/csrc/ctc_sim.c``); ``'scipy'``, ``solve_ivp`` RK45 over a Python right-hand
-side (the reference)."""
-
-
-# ---------------------------------------------------------------------- validation
 def _positive_scalar(name, value, unit=""):
     """A finite float > 0 from a scalar or 0-d array_like (not bool), or ValueError naming ``name``."""
     if isinstance(value, bool):
@@ -267,7 +248,7 @@ class TrackingResult:
     wall_time_s : float
         Wall-clock time of the integration.
     settings : dict
-        Gains, tolerances, horizon, grid and engine actually used.
+        Gains, tolerances, horizon, grid and backend actually used.
     n_steps : int
         Accepted RK45 steps.
     n_rejected : int
@@ -406,9 +387,7 @@ def _step_buffer_size(t_final, max_step):
 
 def _integrate_c(y0, t_final, t_eval, q_start, q_end, T, Kp, Kd, p_model, g_model,
                  p_plant, g_plant, rtol, atol, max_step):
-    """The same integration in C (``slopesim/csrc/ctc_sim.c``), one ctypes call."""
-    from .cbuild import sim_library, sim_status_string
-    lib = sim_library()
+    """The same integration in C (``slopesim/csrc/ctc_sim.c``), one native call."""
     if rtol < 100 * np.finfo(float).eps:   # what solve_ivp does (common.validate_tol)
         warnings.warn("At least one element of `rtol` is too small. "
                       f"Setting `rtol = np.maximum(rtol, {100 * np.finfo(float).eps})`.",
@@ -421,24 +400,23 @@ def _integrate_c(y0, t_final, t_eval, q_start, q_end, T, Kp, Kd, p_model, g_mode
             f64(p_plant), f64(g_plant), 0.0, t_final, f64(y0), rtol, atol, max_step]
     t_eval = f64(t_eval)
     y_eval = np.empty((t_eval.size, 2 * NQ))
-    stats = np.zeros(3, dtype=np.dtype(ctypes.c_long))
     cap = _step_buffer_size(t_final, max_step)
     while True:
         step_t = np.empty(cap)
-        status = lib.slopesim_ctc_simulate(*args, t_eval.size, t_eval, y_eval, cap, step_t, stats)
-        if status or stats[0] <= cap:
+        status, accepted, rejected, nfev = native.ctc_simulate(*args, t_eval, y_eval, step_t)
+        if status or accepted <= cap:
             break
-        cap = int(stats[0])   # deterministic: the rerun takes the same steps
+        cap = accepted   # deterministic: the rerun takes the same steps
     if status:
-        raise RuntimeError(f"computed-torque simulation failed: {sim_status_string(status)} "
-                           f"(C status {status}, after {int(stats[0])} steps)")
-    return y_eval, int(stats[2]), step_t[:int(stats[0])].copy(), int(stats[1])
+        raise RuntimeError(f"computed-torque simulation failed: {native.status_string(status)} "
+                           f"(C status {status}, after {accepted} steps)")
+    return y_eval, nfev, step_t[:accepted].copy(), rejected
 
 
 def simulate_tracking(arm, *, p_plant=None, g_plant=None, p_model=None, g_model=None,
                       q_start=None, q_end=None, T=PAPER_T, t_final=None,
                       Kp=PAPER_KP, Kd=PAPER_KD, q0=None, qd0=None,
-                      rtol=1e-8, atol=1e-10, max_step=0.01, dt=1e-3, engine=None):
+                      rtol=1e-8, atol=1e-10, max_step=0.01, dt=1e-3, backend="c"):
     """Simulate computed-torque tracking of a minimum-jerk sweep (paper Sec. 2.6).
 
     The plant (true arm: ``p_plant`` on ``g_plant``) is integrated with RK45
@@ -446,22 +424,22 @@ def simulate_tracking(arm, *, p_plant=None, g_plant=None, p_model=None, g_model=
     ``g_model``).  Each right-hand-side evaluation makes one ``all_terms``
     call (model) and one ``forward_dynamics`` call (plant).
 
-    Two engines compute the same thing:
+    Two backends compute the same thing:
 
-    - ``'scipy'``: ``solve_ivp(method="RK45")`` over a Python right-hand side
-      that calls the model through ``arm`` (either backend): the reference;
+    - ``'reference'``: ``solve_ivp(method="RK45")`` over a Python right-hand
+      side that calls the model through ``arm`` (on its own backend);
     - ``'c'``: the whole closed loop in C (``slopesim/csrc/ctc_sim.c``): the
       right-hand side calls ``slopesim_all_terms`` / ``slopesim_forward_dynamics``
       of the generated C API, integrated by a port of SciPy's RK45 (same
       tableau, error norm, step-size control, initial step, max-step handling
       and dense output).  It takes the same steps as the reference; states and
       metrics agree to rounding (tests: same accepted and rejected step counts,
-      states to 1e-12 relative).  Needs a C compiler (built once, cached).
+      states to 1e-12 relative).
 
     Parameters
     ----------
     arm : ArmModel
-        Backend used for both model and plant by the ``'scipy'`` engine, and
+        Evaluates both model and plant for ``backend='reference'``, and
         for the tool kinematics of the metrics.
     p_plant, p_model : array_like, shape (14,), optional
         Plant / internal-model parameter vectors; default ``arm.p`` each.
@@ -488,8 +466,8 @@ def simulate_tracking(arm, *, p_plant=None, g_plant=None, p_model=None, g_model=
     dt : float
         Spacing of the uniform evaluation grid [s] (``t_eval``; RK45 dense
         interpolation inside each step).
-    engine : {'c', 'scipy'}, optional
-        Default: ``'c'`` for an arm on the ``'c'`` backend, ``'scipy'`` otherwise.
+    backend : {'c', 'reference'}
+        The native closed loop (default) or SciPy's ``solve_ivp`` reference.
 
     Returns
     -------
@@ -500,18 +478,14 @@ def simulate_tracking(arm, *, p_plant=None, g_plant=None, p_model=None, g_model=
     ValueError
         Bad shapes, non-finite values, non-positive ``T``, ``t_final``,
         ``dt``, ``rtol``, ``atol`` or ``max_step``, a parameter vector with a
-        mass or length <= 0 or an inertia < 0, or an unknown ``engine``; the
+        mass or length <= 0 or an inertia < 0, or an unknown ``backend``; the
         message names the argument.
     RuntimeError
-        If the integrator fails (or no C compiler is available for ``'c'``).
+        If the integrator fails.
     """
     if not isinstance(arm, ArmModel):
         raise ValueError(f"arm: expected an ArmModel, got {type(arm).__name__}")
-    if engine is None:
-        engine = "c" if arm.backend.name == "c" else "scipy"
-    if engine not in ENGINES:
-        raise ValueError(f"engine: expected one of {', '.join(repr(e) for e in ENGINES)}, "
-                         f"got {engine!r}")
+    backend = check_backend(backend)
     T = _positive_scalar("T", T, "s")
     t_final = T if t_final is None else _positive_scalar("t_final", t_final, "s")
     dt = _positive_scalar("dt", dt, "s")
@@ -536,7 +510,7 @@ def simulate_tracking(arm, *, p_plant=None, g_plant=None, p_model=None, g_model=
         else np.append(np.arange(0.0, t_final, dt), t_final)
     y0 = np.concatenate((q0, qd0))
     start = time.perf_counter()
-    if engine == "scipy":
+    if backend == "reference":
         y, nfev, step_t, n_rejected = _integrate_scipy(
             arm, y0, t_final, t_eval, q_start, q_end - q_start, T, Kp, Kd, p_model, g_model,
             p_plant, g_plant, rtol, atol, max_step)
@@ -556,7 +530,7 @@ def simulate_tracking(arm, *, p_plant=None, g_plant=None, p_model=None, g_model=
                 "q0_rad": q0.tolist(), "qd0_rad_s": qd0.tolist(),
                 "g_plant": g_plant.tolist(), "g_model": g_model.tolist(),
                 "p_plant": np.asarray(p_plant).tolist(), "p_model": np.asarray(p_model).tolist(),
-                "backend": arm.backend.name, "engine": engine}
+                "arm_backend": arm.backend.name, "backend": backend}
     return TrackingResult(t=t_eval, q=q, qd=qd, q_d=q_d, qd_d=qd_d, errors=errors,
                           metrics=tracking_metrics(errors), nfev=nfev, wall_time_s=wall,
                           settings=settings, n_steps=int(step_t.size), n_rejected=n_rejected,
@@ -604,130 +578,3 @@ def perturbed_params(params, mass_scale=1.0, links=LINKS, payload_delta_kg=0.0,
         inertia = tuple(i * m_new / m_old for i, m_new, m_old in zip(inertia, mass, params.mass))
     return params.replace(mass=tuple(mass), inertia=tuple(inertia),
                           source=f"{params.source} (perturbed)")
-
-
-@dataclass(frozen=True)
-class Scenario:
-    """One tracking case: the plant (true arm) and the controller's internal model.
-
-    Attributes
-    ----------
-    name, description : str
-    p_plant, p_model : ndarray, shape (14,)
-        Parameter vectors of the plant and of the internal model.
-    g_plant, g_model : ndarray, shape (3,)
-        True gravity and the gravity the model uses, swing frame [m/s^2].
-    plant_pitch_deg, model_pitch_deg : float
-        Chassis pitch behind ``g_plant`` and ``g_model`` [deg].
-    """
-
-    name: str
-    description: str
-    p_plant: np.ndarray
-    p_model: np.ndarray
-    g_plant: np.ndarray
-    g_model: np.ndarray
-    plant_pitch_deg: float
-    model_pitch_deg: float
-
-
-def table6_scenarios(params, pitch_deg=PAPER_PITCH_DEG, mass_links=LINKS,
-                     scale_inertia=True, imu_pitch_error_deg=1.0):
-    """The Table 6 scenarios plus the flat-ground model of Table 4 / Figure 5.
-
-    All perturbations are applied to the PLANT (the true arm); the internal
-    model always keeps the nominal parameters ``params``:
-
-    - ``nominal``: nominal plant on the slope, slope-aware nominal model.
-    - ``flat_ground``: nominal plant on the slope, model with level-ground
-      gravity (pitch 0).
-    - ``mass_plus_5pct``: plant masses of ``mass_links`` +5 % (default all
-      three, m1, m2 and m3: "Mass +5 percent" read literally), slope-aware model.
-    - ``mass_plus_5pct_payload_plus_2kg``: as above and then plant payload
-      m3 + 2 kg (default m3 = 1.05 * 15 + 2 = 17.75 kg).
-    - ``mass_plus_5pct_payload_plus_2kg_imu_pitch_1deg``: as above and the
-      model's gravity from pitch ``pitch_deg + imu_pitch_error_deg`` (the key
-      keeps its name whatever ``imu_pitch_error_deg`` is; the description and
-      ``model_pitch_deg`` say what was used).
-
-    Parameters
-    ----------
-    params : ArmParams
-        Nominal parameters (model, and plant before perturbation).
-    pitch_deg : float
-        True chassis pitch [deg].
-    mass_links : sequence of {'boom', 'stick', 'tool'}
-        Links whose plant mass gets the +5 %.  The default (all three) is the
-        reading under which our Table 6 rows agree with the paper's (within
-        ~6 %); ``('boom', 'stick')`` -- only the "mechanical masses" m1, m2 of
-        Sec. 2.5 -- gives a mass +5 % tip error ~40 % below the paper's and a
-        joint error that *drops* when the +2 kg payload error is added.
-    scale_inertia : bool
-        Whether the plant inertias scale with the perturbed masses
-        (see :func:`perturbed_params`).
-    imu_pitch_error_deg : float
-        Pitch error of the IMU row [deg] (model pitch = true + error).
-
-    Returns
-    -------
-    dict of str -> Scenario
-        Keyed by :data:`SCENARIO_NAMES`, in that order.
-    """
-    pitch_deg = float(as_finite_array("pitch_deg", pitch_deg))
-    imu_pitch_error_deg = float(as_finite_array("imu_pitch_error_deg", imu_pitch_error_deg))
-    p_nom = params.vector()
-
-    def g(pitch):
-        return gravity_swing_from_pitch_roll(math.radians(pitch), 0.0, 0.0, params.g)
-
-    mass5 = perturbed_params(params, 1.05, mass_links, 0.0, scale_inertia).vector()
-    mass5_2kg = perturbed_params(params, 1.05, mass_links, 2.0, scale_inertia).vector()
-    which = "+".join(f"m{LINKS.index(k) + 1}" for k in mass_links)
-    inertia = "inertias scaled with masses" if scale_inertia else "inertias nominal"
-    imu_pitch = pitch_deg + imu_pitch_error_deg
-    rows = [
-        ("nominal", "nominal plant, slope-aware nominal model", p_nom, pitch_deg),
-        ("flat_ground", "nominal plant, model with level-ground gravity (pitch 0)", p_nom, 0.0),
-        ("mass_plus_5pct", f"plant {which} +5 % ({inertia}), slope-aware nominal model",
-         mass5, pitch_deg),
-        ("mass_plus_5pct_payload_plus_2kg",
-         f"plant {which} +5 % and m3 + 2 kg ({inertia}), slope-aware nominal model",
-         mass5_2kg, pitch_deg),
-        ("mass_plus_5pct_payload_plus_2kg_imu_pitch_1deg",
-         f"plant {which} +5 % and m3 + 2 kg ({inertia}), nominal model with gravity from "
-         f"pitch {imu_pitch:g} deg (IMU error {imu_pitch_error_deg:+g} deg)", mass5_2kg, imu_pitch),
-    ]
-    g_true = g(pitch_deg)
-    return {name: Scenario(name=name, description=desc, p_plant=p_plant, p_model=p_nom.copy(),
-                           g_plant=g_true, g_model=g(model_pitch), plant_pitch_deg=pitch_deg,
-                           model_pitch_deg=model_pitch)
-            for name, desc, p_plant, model_pitch in rows}
-
-
-def run_scenarios(arm=None, backend="c", scenarios=None, **simulate_kw):
-    """Simulate every scenario; the Table 6 / Figure 5 numbers and time series.
-
-    Parameters
-    ----------
-    arm : ArmModel, optional
-        Default: the E20 model on ``backend``.
-    backend : {'c', 'casadi'}
-        Used only when ``arm`` is None.
-    scenarios : dict of str -> Scenario, optional
-        Default ``table6_scenarios(arm.params)``.
-    **simulate_kw
-        Passed to :func:`simulate_tracking` (gains, horizon, tolerances, ``engine``...).
-
-    Returns
-    -------
-    dict of str -> TrackingResult
-        Same keys as ``scenarios``; ``result.metrics`` holds the Table 6
-        columns, ``result.t`` / ``result.errors`` the series for Figure 5.
-    """
-    if arm is None:
-        arm = ArmModel(backend=backend)
-    if scenarios is None:
-        scenarios = table6_scenarios(arm.params)
-    return {name: simulate_tracking(arm, p_plant=sc.p_plant, g_plant=sc.g_plant,
-                                    p_model=sc.p_model, g_model=sc.g_model, **simulate_kw)
-            for name, sc in scenarios.items()}

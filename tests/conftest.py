@@ -19,8 +19,8 @@ def rng():
 
 
 @pytest.fixture(scope="session")
-def arm_casadi():
-    return ArmModel(backend="casadi")
+def arm_ref():
+    return ArmModel(backend="reference")
 
 
 @pytest.fixture(scope="session")
@@ -28,7 +28,7 @@ def arm_c():
     return ArmModel(backend="c")
 
 
-@pytest.fixture(scope="session", params=["casadi", "c"])
+@pytest.fixture(scope="session", params=["reference", "c"])
 def arm(request):
     """The E20 model on each backend in turn."""
     return ArmModel(backend=request.param)
@@ -45,6 +45,18 @@ def random_cases(rng, n):
     p = np.array([reference.random_params(rng) for _ in range(n)])
     g_s = np.array([reference.random_gravity(rng) for _ in range(n)])
     return q, qd, qdd, p, g_s
+
+
+def load_bench():
+    """bench/run.py of the checkout as a module (it is tooling, not part of the package)."""
+    import importlib.util
+    path = Path(__file__).resolve().parent.parent / "bench" / "run.py"
+    if not path.is_file():
+        pytest.skip("bench/run.py is not here (not a source checkout)")
+    spec = importlib.util.spec_from_file_location("slopesim_bench_run", path)
+    mod = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(mod)
+    return mod
 
 
 def rel_err(a, b):

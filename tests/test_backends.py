@@ -28,7 +28,7 @@ def _random_inputs(rng, fname, n):
 def test_c_equals_casadi(fname, rng):
     n = 400
     inputs = _random_inputs(rng, fname, n)
-    out_ca = get_backend("casadi").evaluate(fname, inputs, n)
+    out_ca = get_backend("reference").evaluate(fname, inputs, n)
     out_c = get_backend("c").evaluate(fname, inputs, n)
     assert len(out_ca) == len(out_c)
     for a, b in zip(out_c, out_ca):
@@ -63,23 +63,6 @@ def test_output_shapes(arm):
     assert tip.shape == (4, 2) and J.shape == (4, 2, 3) and phi.shape == (4,)
     assert arm.kinetic_energy(q, q).shape == (4,)
     assert np.ndim(arm.kinetic_energy(q[0], q[0])) == 0
-
-
-def test_c_library_is_cached_by_manifest_hash(tmp_path, monkeypatch):
-    from slopesim.cbuild import build_shared_library
-    monkeypatch.setenv("SLOPESIM_CACHE", str(tmp_path))
-    first = build_shared_library()
-    mtime = first.stat().st_mtime_ns
-    assert build_shared_library() == first and first.stat().st_mtime_ns == mtime
-    assert first.parent.parent == tmp_path
-
-
-def test_missing_compiler_is_a_clear_error(tmp_path, monkeypatch):
-    from slopesim.cbuild import build_shared_library
-    monkeypatch.setenv("SLOPESIM_CACHE", str(tmp_path))
-    monkeypatch.setenv("CC", "/nonexistent/cc")
-    with pytest.raises(RuntimeError, match="C compiler"):
-        build_shared_library()
 
 
 def test_strided_and_non_float_inputs(arm):

@@ -1,4 +1,4 @@
-"""slopesim bench: a quick smoke run produces every (operation, path) record (no timing is asserted)."""
+"""bench/run.py: a quick smoke run produces every (operation, path) record (no timing is asserted)."""
 
 import json
 import math
@@ -6,9 +6,12 @@ import math
 import numpy as np
 import pytest
 
+from conftest import load_bench
 from slopesim import default_params
-from slopesim.bench import EXPECTED, OPERATIONS, PATHS, format_table
-from slopesim.cli import main
+
+bench = load_bench()
+EXPECTED, OPERATIONS, PATHS, format_table, main = (bench.EXPECTED, bench.OPERATIONS, bench.PATHS,
+                                                   bench.format_table, bench.main)
 
 try:
     import pinocchio  # noqa: F401
@@ -20,7 +23,7 @@ except ImportError:
 @pytest.fixture(scope="module")
 def quick_run(tmp_path_factory):
     out = tmp_path_factory.mktemp("bench") / "bench.json"
-    assert main(["bench", "--quick", "--json", str(out)]) == 0
+    assert main(["--quick", "--json", str(out)]) == 0
     return json.loads(out.read_text())
 
 
@@ -68,16 +71,16 @@ def test_table_lists_every_row(quick_run):
 
 
 def test_bench_errors_exit_2(tmp_path, capsys):
-    assert main(["bench", "--quick", "--c-loop", str(tmp_path / "missing")]) == 2
+    assert main(["--quick", "--c-loop", str(tmp_path / "missing")]) == 2
     assert "--c-loop" in capsys.readouterr().err
-    assert main(["bench", "--quick", "--json", str(tmp_path / "no" / "such" / "dir.json")]) == 2
+    assert main(["--quick", "--json", str(tmp_path / "no" / "such" / "dir.json")]) == 2
     assert "--json" in capsys.readouterr().err
 
 
 def test_pinocchio_model_matches_ours():
     pin = pytest.importorskip("pinocchio")
     from slopesim import ArmModel
-    from slopesim.bench import _check_pinocchio, pinocchio_arm
+    _check_pinocchio, pinocchio_arm = bench._check_pinocchio, bench.pinocchio_arm
     prm = default_params()
     model, data = pinocchio_arm(prm, check=False)
     worst = _check_pinocchio(pin, model, data, prm)

@@ -16,7 +16,7 @@ def run(*args):
     return subprocess.run([sys.executable, "-m", "slopesim", *args], capture_output=True, text=True)
 
 
-@pytest.mark.parametrize("backend", ["casadi", "c"])
+@pytest.mark.parametrize("backend", ["reference", "c"])
 def test_eval_json(backend):
     res = run("eval", "--q", "35,-50,10", "--qd", "0.1,-0.05,0.02", "--pitch", "10",
               "--backend", backend, "--json")

@@ -1,4 +1,4 @@
-"""slopesim.fast (FastArm, both implementations) and the hand-written C of bench/ against the references."""
+"""slopesim.FastArm (the native module's one-state and batch calls) and the hand-written C of bench/ against the references."""
 
 import ctypes
 import dataclasses
@@ -10,7 +10,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from conftest import rel_err
+from conftest import load_bench, rel_err
 from slopesim import ArmModel, default_params
 from slopesim.fast import FastArm, SlopesimError
 
@@ -24,16 +24,6 @@ def _params_from_vector(p, g=9.81):
                                inertia=tuple(p[9:12]), base=tuple(p[12:14]), g=g, source="random")
 
 
-@pytest.fixture(scope="module", params=["ext", "ctypes"])
-def impl(request):
-    if request.param == "ext":
-        try:
-            FastArm(impl="ext")
-        except RuntimeError as exc:  # no Python headers or compiler
-            pytest.skip(f"FastArm extension unavailable: {exc}")
-    return request.param
-
-
 def _param_sets(rng, k=4):
     """The E20 set and k random parameter sets (with a random gravity magnitude)."""
     sets = [default_params()]
@@ -43,12 +33,11 @@ def _param_sets(rng, k=4):
     return sets
 
 
-def test_single_state_matches_casadi_and_rnea(impl, rng, ref):
+def test_single_state_matches_casadi_and_rnea(rng, ref):
     for prm in _param_sets(rng):
         swing = rng.uniform(-1.0, 1.0)
-        fa = FastArm(prm, swing=swing, impl=impl)
-        assert fa.impl == impl
-        arm = ArmModel(prm, backend="casadi")
+        fa = FastArm(prm, swing=swing)
+        arm = ArmModel(prm, backend="reference")
         p = prm.vector()
         q, qd, _ = ref.random_states(rng, 40)
         tau = rng.uniform(-2000, 2000, (40, 3))
@@ -71,10 +60,10 @@ def test_single_state_matches_casadi_and_rnea(impl, rng, ref):
             assert rel_err(tau_back, tau[k]) < 1e-9
 
 
-def test_inverse_kinematics_round_trip(impl, rng):
+def test_inverse_kinematics_round_trip(rng):
     prm = default_params()
-    fa = FastArm(prm, impl=impl)
-    arm = ArmModel(prm, backend="casadi")
+    fa = FastArm(prm)
+    arm = ArmModel(prm, backend="reference")
     lim = prm.limits_array
     q = rng.uniform(lim[:, 0], lim[:, 1], (200, 3))
     tip, _, phi = arm.tool_kinematics(q)
@@ -91,8 +80,8 @@ def test_inverse_kinematics_round_trip(impl, rng):
 
 def test_batches_match_single_state(rng, ref):
     prm = _params_from_vector(ref.random_params(rng))
-    fa = FastArm(prm, swing=0.3, impl="ctypes")
-    arm = ArmModel(prm, backend="casadi")
+    fa = FastArm(prm, swing=0.3)
+    arm = ArmModel(prm, backend="reference")
     n = 300
     q, qd, _ = ref.random_states(rng, n)
     tau = rng.uniform(-500, 500, (n, 3))
@@ -120,8 +109,8 @@ def test_batches_match_single_state(rng, ref):
     assert fa.gravity_torque_batch(np.empty((0, 3)), g_s[0]).shape == (0, 3)
 
 
-def test_results_are_reused_buffers(impl):
-    fa = FastArm(impl=impl)
+def test_results_are_reused_buffers():
+    fa = FastArm()
     a = fa.gravity_update([0.1, -0.5, 0.2], 0.0, 0.0)
     first = a.copy()
     b = fa.gravity_update([0.7, -1.0, 0.5], 0.2, 0.0)
@@ -130,8 +119,8 @@ def test_results_are_reused_buffers(impl):
     assert D.shape == (3, 3) and np.allclose(D, D.T)
 
 
-def test_keyword_arguments_as_documented(impl):
-    fa = FastArm(impl=impl)
+def test_keyword_arguments_as_documented():
+    fa = FastArm()
     q, qd, gs = [0.1, -0.5, 0.2], [0.1, 0.2, 0.3], [0.0, 0.0, -9.81]
     G = fa.gravity_update(q, 0.1, 0.02).copy()
     np.testing.assert_array_equal(fa.gravity_update(q=q, pitch=0.1, roll=0.02), G)
@@ -156,8 +145,8 @@ def test_keyword_arguments_as_documented(impl):
         fa.gravity_update(q, 0.1, 0.0, 0.0)
 
 
-def test_error_status_is_named(impl):
-    fa = FastArm(impl=impl)
+def test_error_status_is_named():
+    fa = FastArm()
     with pytest.raises(SlopesimError, match="SLOPESIM_E_NONFINITE.*NaN or infinite") as info:
         fa.gravity_update([math.nan, 0.0, 0.0], 0.0, 0.0)
     assert info.value.status == 2 and info.value.function == "slopesim_gravity_update"
@@ -172,11 +161,11 @@ def test_error_status_is_named(impl):
     # the outputs of a failed call are NaN (the C library's promise), never stale numbers
     with pytest.raises(SlopesimError):
         fa.gravity_torque([0.0, 0.0, math.nan], [0.0, 0.0, -9.81])
-    assert np.all(np.isnan(fa._Gt_v))
+    assert np.all(np.isnan(fa._Gt))
 
 
-def test_bad_input_is_a_clear_error(impl):
-    fa = FastArm(impl=impl)
+def test_bad_input_is_a_clear_error():
+    fa = FastArm()
     with pytest.raises(ValueError, match="q: expected 3 numbers"):
         fa.gravity_update([0.1, 0.2], 0.0, 0.0)
     with pytest.raises(ValueError, match="q: expected 3 numbers"):
@@ -189,8 +178,8 @@ def test_bad_input_is_a_clear_error(impl):
         fa.gravity_update([0.1, 0.2, 0.3], "10", 0.0)
     with pytest.raises(ValueError, match="branch"):
         fa.inverse_kinematics(2.0, 0.5, 0.0, "sideways")
-    with pytest.raises(ValueError, match="impl"):
-        FastArm(impl="cffi")
+    with pytest.raises(TypeError, match="swing"):
+        FastArm(swing="up")
 
 
 def test_bad_parameters_rejected_by_the_library():
@@ -243,10 +232,10 @@ def test_handwritten_equals_generated(handwritten, rng, ref):
             assert rel_err(qdd, arm.forward_dynamics(q[k], qd[k], tau[k], g_s)) < 1e-11
 
 
-def test_c_loop_harness_self_check():
-    from slopesim.bench import build_c_loop
+def test_c_loop_harness_self_check(tmp_path):
+    bench_run = load_bench()
     try:
-        exe = build_c_loop()
+        exe = bench_run.build_c_loop(tmp_path)
     except RuntimeError as exc:
         pytest.skip(str(exc))
     proc = subprocess.run([str(exe), "--check"], capture_output=True, text=True, timeout=120)
@@ -256,16 +245,3 @@ def test_c_loop_harness_self_check():
     assert set(meta["handwritten_max_rel_err"]) == {"gravity_torque", "gravity_update", "full_terms",
                                                     "forward_dynamics"}
     assert all(v <= TOL for v in meta["handwritten_max_rel_err"].values())
-
-
-def test_auto_falls_back_to_ctypes(monkeypatch):
-    import slopesim.fast as fast
-
-    def no_extension():
-        raise RuntimeError("no Python headers")
-    monkeypatch.setattr(fast, "_extension", no_extension)
-    fa = FastArm(impl="auto")
-    assert fa.impl == "ctypes" and "impl='ctypes'" in repr(fa)
-    assert np.all(np.isfinite(fa.gravity_update([0.1, -0.5, 0.2], 0.1, 0.0)))
-    with pytest.raises(RuntimeError, match="no Python headers"):
-        FastArm(impl="ext")

@@ -162,9 +162,9 @@ def test_inertia_cannot_affect_gravity_or_tip(arm_c):
     assert np.array_equal(arm_c.tool_point(Q_MID, s["p"]), arm_c.tool_point(Q_MID, P2))
 
 
-def test_backends_agree(arm_c, arm_casadi):
+def test_backends_agree(arm_c, arm_ref):
     a = monte_carlo(arm_c, Q_MID, n=200, n_boot=0)
-    b = monte_carlo(arm_casadi, Q_MID, n=200, n_boot=0)
+    b = monte_carlo(arm_ref, Q_MID, n=200, n_boot=0)
     for m in METRICS:
         np.testing.assert_allclose(a["metrics"][m], b["metrics"][m], rtol=1e-9, atol=1e-12)
 
@@ -183,13 +183,50 @@ def assert_bit_identical(a, b):
     assert a["samples"]["p"].tobytes() == b["samples"]["p"].tobytes()
 
 
+ENGINE_RTOL = 1e-12  # C engine vs NumPy reference, relative to each quantity's largest magnitude
+
+
+def assert_engines_agree(a, b):
+    """The C engine's results equal the NumPy reference's to ENGINE_RTOL (same samples exactly)."""
+    assert (a["config"]["backend"], b["config"]["backend"]) == ("reference", "c")
+    assert a["samples"]["p"].tobytes() == b["samples"]["p"].tobytes()
+    for m in METRICS:
+        scale = np.max(np.abs(a["metrics"][m]))
+        np.testing.assert_allclose(b["metrics"][m], a["metrics"][m], rtol=0, atol=ENGINE_RTOL * scale,
+                                   err_msg=m)
+        for k in ("p95", "max", "mean"):
+            assert abs(b["summary"][m][k] - a["summary"][m][k]) <= ENGINE_RTOL * scale, (m, k)
+        if a["summary"][m]["ci"] is not None:
+            np.testing.assert_allclose(b["summary"][m]["ci"], a["summary"][m]["ci"], rtol=0,
+                                       atol=ENGINE_RTOL * scale, err_msg=m)
+    for key in ("G_true", "G_model", "tip_world_true", "tip_world_model"):
+        ref = np.asarray(a[key])
+        np.testing.assert_allclose(b[key], ref, rtol=0, atol=ENGINE_RTOL * np.max(np.abs(ref)), err_msg=key)
+
+
+# The C kernel mirrors every NumPy operation of the reference (mc_kernels.h); with the NumPy it
+# was written against, the two agree bit for bit.  Other NumPy versions may round a vectorised
+# sin/cos, sqrt or reduction differently: there the tolerance check above is the contract.
+RECORDED_NUMPY = "2.4."
+bit_exact_numpy = pytest.mark.skipif(
+    not np.__version__.startswith(RECORDED_NUMPY),
+    reason=f"bit-exact C/NumPy agreement is recorded for NumPy {RECORDED_NUMPY}x, "
+           f"this is {np.__version__} (the 1e-12 tolerance tests still run)")
+
+
 @pytest.mark.parametrize("posture", list(POSTURES))
-def test_c_kernel_bit_identical_to_numpy_path_paper_setting(arm_c, posture):
-    """Table 5 setting (N = 1000, seed 42, 2000 resamples): the fast path changes no bit."""
-    a = monte_carlo(arm_c, POSTURES[posture], n=1000, seed=42, engine="numpy")
+def test_c_engine_equals_numpy_reference_paper_setting(arm_c, posture):
+    """Table 5 setting (N = 1000, seed 42, 2000 resamples)."""
+    a = monte_carlo(arm_c, POSTURES[posture], n=1000, seed=42, backend="reference")
     b = monte_carlo(arm_c, POSTURES[posture], n=1000, seed=42)
-    assert (a["config"]["engine"], b["config"]["engine"]) == ("numpy", "c")
-    assert_bit_identical(a, b)
+    assert_engines_agree(a, b)
+
+
+@bit_exact_numpy
+@pytest.mark.parametrize("posture", list(POSTURES))
+def test_c_engine_bit_identical_with_recorded_numpy(arm_c, posture):
+    assert_bit_identical(monte_carlo(arm_c, POSTURES[posture], n=1000, seed=42, backend="reference"),
+                         monte_carlo(arm_c, POSTURES[posture], n=1000, seed=42))
 
 
 @pytest.mark.parametrize("kwargs", [
@@ -199,9 +236,9 @@ def test_c_kernel_bit_identical_to_numpy_path_paper_setting(arm_c, posture):
     dict(n=500, n_boot=20, **ZERO),
     dict(n=1, n_boot=5),
 ])
-def test_c_kernel_bit_identical_to_numpy_path(arm_c, kwargs):
-    assert_bit_identical(monte_carlo(arm_c, Q_MID, engine="numpy", **kwargs),
-                         monte_carlo(arm_c, Q_MID, engine="c", **kwargs))
+def test_c_engine_equals_numpy_reference(arm_c, kwargs):
+    assert_engines_agree(monte_carlo(arm_c, Q_MID, backend="reference", **kwargs),
+                         monte_carlo(arm_c, Q_MID, backend="c", **kwargs))
 
 
 def test_table5_midrange_values_pinned(arm_c):
@@ -230,27 +267,24 @@ def test_evaluation_errors_same_in_both_paths(arm_c):
     P_bad = P.copy()
     P_bad[2, IDX["m2"]] = -1.0                # a model call fails: RuntimeError with the C status
     for evaluate in (mc._evaluate_numpy, mc._evaluate_c):
-        with pytest.raises(RuntimeError, match="status 3"):
+        with pytest.raises(RuntimeError, match=r"SLOPESIM_E_PARAM \(3\)"):
             evaluate(arm_c, Q_MID, P_bad, pitch, roll, g)
 
 
-def test_bootstrap_kernel_equals_partition(rng, monkeypatch):
+def test_bootstrap_kernel_equals_partition(rng):
     x = rng.gamma(2.0, size=(30_000, 3))
     fast = bootstrap_percentile(x, 95.0, n_boot=200, seed=7)
-    assert mc._order_stats_library() is not None
-    monkeypatch.setattr(mc, "_ORDER_STATS", [None])        # as without a C compiler
-    slow = bootstrap_percentile(x, 95.0, n_boot=200, seed=7)
+    slow = bootstrap_percentile(x, 95.0, n_boot=200, seed=7, backend="reference")
     assert fast["boot"].tobytes() == slow["boot"].tobytes()
     assert np.array_equal(fast["ci_low"], slow["ci_low"])
 
 
 def _order_stats(pos, k0, k1, work_len=None):
-    lib = mc._order_stats_library()
+    from slopesim import native
     b, n = pos.shape
-    work = np.empty(lib.slopesim_order_stats_work(n), dtype=np.int32)
+    work = np.empty(native.order_stats_work(n) if work_len is None else work_len, dtype=np.int32)
     lo, hi = np.empty(b, dtype=np.int32), np.empty(b, dtype=np.int32)
-    st = lib.slopesim_order_stats_i32(b, n, np.ascontiguousarray(pos, dtype=np.int32), k0, k1,
-                                      lo, hi, work, work.size if work_len is None else work_len)
+    st = native.order_stats_i32(b, n, np.ascontiguousarray(pos, dtype=np.int32), k0, k1, lo, hi, work)
     return st, lo, hi
 
 
@@ -273,7 +307,8 @@ def test_order_stats_kernel_bad_input():
     pos = np.array([[0, 5, 1]])
     assert _order_stats(pos, 0, 1)[0] == 6                  # value outside [0, n)
     assert _order_stats(np.zeros((1, 3)), 0, 3)[0] == 6     # rank outside [0, n)
-    assert _order_stats(np.zeros((1, 3)), 0, 1, work_len=1)[0] == 6
+    with pytest.raises(ValueError, match="work has 1 values, needs at least"):
+        _order_stats(np.zeros((1, 3)), 0, 1, work_len=1)
 
 
 # ---------------------------------------------------------------- priors
@@ -370,8 +405,8 @@ def test_convergence_helper(arm_c):
 def test_large_n_c_engine_equals_numpy_engine(arm_c):
     # speed is measured by `make bench`, never here; this checks the large-N path is right
     kwargs = dict(n=100_000, seed=7, n_boot=0)
-    assert_bit_identical(monte_carlo(arm_c, Q_MID, engine="numpy", **kwargs),
-                         monte_carlo(arm_c, Q_MID, engine="c", **kwargs))
+    assert_engines_agree(monte_carlo(arm_c, Q_MID, backend="reference", **kwargs),
+                         monte_carlo(arm_c, Q_MID, backend="c", **kwargs))
 
 
 # ---------------------------------------------------------------- bad input
@@ -427,8 +462,8 @@ def test_posture_outside_limits_allowed_on_request(arm_c):
 def test_other_bad_inputs(arm_c):
     with pytest.raises(ValueError, match="arm: expected a slopesim.ArmModel"):
         monte_carlo("e20", Q_MID)
-    with pytest.raises(ValueError, match="engine: expected one of 'c', 'numpy', got 'gpu'"):
-        monte_carlo(arm_c, Q_MID, n=10, engine="gpu")
+    with pytest.raises(ValueError, match="backend: expected one of 'c', 'reference', got 'gpu'"):
+        monte_carlo(arm_c, Q_MID, n=10, backend="gpu")
     with pytest.raises(ValueError, match=r"ns: must be an integer >= 1, got 0"):
         p95_convergence(arm_c, Q_MID, ns=(100, 0))
     with pytest.raises(ValueError, match="ns: expected a sequence"):

@@ -3,14 +3,15 @@
 import json
 import subprocess
 import sys
+from pathlib import Path
 
 import numpy as np
 import pytest
 
-from slopesim.reproduce import find_paper_values, reproduce
+from slopesim.paper.reproduce import paper_values, reproduce
 
-PAPER, _ = find_paper_values()
-needs_paper = pytest.mark.skipif(PAPER is None, reason="paper_values.json not found beside the repo")
+PAPER, PAPER_SOURCE = paper_values()     # the copy shipped in the package
+SPEC = Path(__file__).resolve().parent.parent.parent / "shared" / "spec" / "paper_values.json"
 
 
 @pytest.fixture(scope="module")
@@ -34,7 +35,6 @@ def test_writes_every_output(quick_run):
     assert (out / "fig3_gravity_vs_pitch.png").read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
 
 
-@needs_paper
 def test_has_every_paper_key(quick_run):
     _, tables, md = quick_run
 
@@ -50,9 +50,53 @@ def test_has_every_paper_key(quick_run):
     missing = [k for k in keys(PAPER) if k not in ours]
     assert not missing, missing
     assert "| table3_gravity_torque_diff_Nm.15 | 322.66 | 322.66 |" in md
+    assert f"Paper values: `{PAPER_SOURCE}`" in md and "not in the paper" not in md.split("extra")[0]
 
 
-@needs_paper
+def _flat(d, prefix=""):
+    for k, v in d.items():
+        if k.startswith("_"):
+            continue
+        if isinstance(v, dict):
+            yield from _flat(v, prefix + k + ".")
+        else:
+            yield prefix + k, v
+
+
+def test_every_paper_value_has_a_filled_paper_column(quick_run):
+    """Each printed figure of the shipped paper_values.json appears in tables.md beside ours."""
+    _, _, md = quick_run
+    rows = {line.split("|")[1].strip(): line.split("|")[3].strip() for line in md.splitlines()
+            if line.startswith("| table")}
+    for key, v in _flat(PAPER):
+        labels = [f"{key}[{j}]" for j in range(len(v))] if isinstance(v, list) else [key]
+        for label in labels:
+            assert label in rows and rows[label] not in ("", "–"), label
+
+
+@pytest.mark.skipif(not SPEC.is_file(), reason="no shared/spec/paper_values.json beside this checkout")
+def test_shipped_paper_values_are_the_specs():
+    assert PAPER == json.loads(SPEC.read_text())
+
+
+def test_paper_values_override_and_errors(tmp_path):
+    f = tmp_path / "pv.json"
+    f.write_text(json.dumps({"table3_gravity_torque_diff_Nm": {"15": 1.0}}))
+    data, src = paper_values(f)
+    assert data["table3_gravity_torque_diff_Nm"]["15"] == 1.0 and src == str(f)
+    with pytest.raises(ValueError, match=r"--paper-values: .*missing.json: no such file"):
+        paper_values(tmp_path / "missing.json")
+    (tmp_path / "bad.json").write_text("{not json")
+    with pytest.raises(ValueError, match=r"--paper-values: .*bad.json: not valid JSON"):
+        paper_values(tmp_path / "bad.json")
+    (tmp_path / "list.json").write_text("[1, 2]")
+    with pytest.raises(ValueError, match=r"--paper-values: .*list.json: expected a JSON object"):
+        paper_values(tmp_path / "list.json")
+    res = run("reproduce", "--quick", "--out", str(tmp_path / "o"), "--paper-values", str(tmp_path / "missing.json"))
+    assert res.returncode == 2 and "missing.json: no such file" in res.stderr
+    assert not (tmp_path / "o").exists()
+
+
 def test_deterministic_results_match_paper(quick_run):
     _, t, _ = quick_run
     for a, v in PAPER["table3_gravity_torque_diff_Nm"].items():
@@ -64,7 +108,6 @@ def test_deterministic_results_match_paper(quick_run):
     assert abs(t["table4"]["flat_ground_ctc_10deg_max_tip_error_cm"] - 0.5375) / 0.5375 < 0.01
 
 
-@needs_paper
 def test_table6_within_ten_percent(quick_run):
     _, t, _ = quick_run
     for scen, cols in PAPER["table6_ctc_10deg"].items():
@@ -78,7 +121,6 @@ def test_table6_within_ten_percent(quick_run):
                     assert abs(ours - theirs) <= 0.10 * theirs, (scen, col, ours, theirs)
 
 
-@needs_paper
 def test_monte_carlo_against_paper_within_our_bootstrap_interval(quick_run):
     """Tip p95 of all three postures lies inside our bootstrap CI; so does torque p95 for
     extended and tucked. Mid-range torque p95 does not (documented in docs/REPRODUCTION.md)."""

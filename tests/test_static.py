@@ -5,7 +5,7 @@ import pytest
 
 from conftest import rel_err
 from slopesim import ArmModel, default_params
-from slopesim import baseline
+from slopesim.paper import baseline
 from slopesim.static import gravity_vs_pitch, identical_command_displacement, table3, torque_change
 from slopesim.trigger import posture_grid, sensitivity_ratio, trigger_pitch
 

@@ -1,19 +1,19 @@
 """Computed-torque tracking (paper Sec. 2.6, Table 6, Table 4's CTC rows), computed not copied.
 
-The Table 6 checks run on the default engine of a 'c' arm (the closed loop and RK45 port in C);
-the engine-equality tests below hold it to the SciPy ``solve_ivp`` reference.
+The Table 6 checks run on the default backend 'c' (the closed loop and RK45 port in C);
+the backend-equality tests below hold it to the SciPy ``solve_ivp`` reference.
 """
 
-import ctypes
 import math
 
 import numpy as np
 import pytest
 
 from slopesim import default_params
-from slopesim.tracking import (PAPER_Q_END_DEG, PAPER_Q_START_DEG, SCENARIO_NAMES, _integrate_c,
-                               computed_torque, gain_matrix, minimum_jerk, perturbed_params,
-                               run_scenarios, simulate_tracking, table6_scenarios, tracking_errors)
+from slopesim.paper.scenarios import SCENARIO_NAMES, run_scenarios, table6_scenarios
+from slopesim.tracking import (PAPER_Q_END_DEG, PAPER_Q_START_DEG, _integrate_c, computed_torque,
+                               gain_matrix, minimum_jerk, perturbed_params, simulate_tracking,
+                               tracking_errors)
 
 Q0 = np.radians(PAPER_Q_START_DEG)
 Q1 = np.radians(PAPER_Q_END_DEG)
@@ -85,11 +85,11 @@ def test_perfect_model_stays_at_integrator_noise(results):
     assert r.t[0] == 0.0 and r.t[-1] == pytest.approx(T) and np.allclose(np.diff(r.t), 1e-3)
 
 
-@pytest.mark.parametrize("engine", ["c", "scipy"])
-def test_perfect_model_error_is_critically_damped(arm_c, engine):
+@pytest.mark.parametrize("backend", ["c", "reference"])
+def test_perfect_model_error_is_critically_damped(arm_c, backend):
     e0 = np.array([0.01, -0.02, 0.015])
-    r = simulate_tracking(arm_c, q0=Q0 - e0, t_final=1.0, engine=engine)
-    assert r.settings["engine"] == engine
+    r = simulate_tracking(arm_c, q0=Q0 - e0, t_final=1.0, backend=backend)
+    assert r.settings["backend"] == backend
     t = r.t[:, None]
     analytic = e0 * (1.0 + 20.0 * t) * np.exp(-20.0 * t)
     np.testing.assert_allclose(r.errors["joint"], analytic, rtol=0, atol=1e-9)
@@ -191,7 +191,7 @@ STEP_T_TOL = 1e-6      # s
 
 
 def assert_engines_agree(a, b, state_tol=STATE_TOL):
-    assert a.settings["engine"] == "scipy" and b.settings["engine"] == "c"
+    assert a.settings["backend"] == "reference" and b.settings["backend"] == "c"
     assert (a.n_steps, a.n_rejected, a.nfev) == (b.n_steps, b.n_rejected, b.nfev)
     assert a.nfev == 2 + 6 * (a.n_steps + a.n_rejected)
     np.testing.assert_allclose(b.step_t, a.step_t, rtol=0, atol=STEP_T_TOL)
@@ -210,8 +210,8 @@ def assert_engines_agree(a, b, state_tol=STATE_TOL):
 def test_c_engine_equals_scipy_reference_on_scenarios(results, arm_c, name):
     sc = table6_scenarios(arm_c.params)[name]
     ref = simulate_tracking(arm_c, p_plant=sc.p_plant, g_plant=sc.g_plant, p_model=sc.p_model,
-                            g_model=sc.g_model, engine="scipy")
-    assert results[name].settings["engine"] == "c"      # the default for a 'c' arm
+                            g_model=sc.g_model, backend="reference")
+    assert results[name].settings["backend"] == "c"      # the default
     assert_engines_agree(ref, results[name])
 
 
@@ -225,24 +225,25 @@ def test_c_engine_equals_scipy_reference_on_scenarios(results, arm_c, name):
          g_model=np.array([0.0, 0.0, -9.81])),
 ])
 def test_c_engine_equals_scipy_reference_other_settings(arm_c, kwargs):
-    a = simulate_tracking(arm_c, engine="scipy", **kwargs)
-    b = simulate_tracking(arm_c, engine="c", **kwargs)
+    a = simulate_tracking(arm_c, backend="reference", **kwargs)
+    b = simulate_tracking(arm_c, backend="c", **kwargs)
     assert_engines_agree(a, b, state_tol=LOOSE_STATE_TOL)
 
 
-def test_default_engine_follows_backend(arm_c, arm_casadi):
-    r = simulate_tracking(arm_casadi, t_final=0.05)
-    assert r.settings["engine"] == "scipy" and r.settings["backend"] == "casadi"
-    c = simulate_tracking(arm_casadi, t_final=0.05, engine="c")    # explicit: C with any arm
+def test_default_backend_is_c_whatever_the_arm(arm_c, arm_ref):
+    """The backend switch alone chooses the engine; the arm's own backend does not."""
+    r = simulate_tracking(arm_ref, t_final=0.05, backend="reference")
+    assert r.settings["backend"] == "reference" and r.settings["arm_backend"] == "reference"
+    c = simulate_tracking(arm_ref, t_final=0.05)
+    assert c.settings["backend"] == "c"
     assert c.n_steps == r.n_steps
     np.testing.assert_allclose(c.q, r.q, rtol=0, atol=1e-12)
-    assert simulate_tracking(arm_c, t_final=0.05).settings["engine"] == "c"
 
 
 def test_tiny_rtol_warns_like_solve_ivp(arm_c):
-    for engine in ("c", "scipy"):
+    for backend in ("c", "reference"):
         with pytest.warns(UserWarning, match="rtol"):
-            simulate_tracking(arm_c, rtol=1e-17, t_final=1e-3, dt=1e-3, engine=engine)
+            simulate_tracking(arm_c, rtol=1e-17, t_final=1e-3, dt=1e-3, backend=backend)
 
 
 def test_c_engine_reports_model_failure(arm_c):
@@ -266,20 +267,6 @@ def test_step_time_buffer_regrows(arm_c, monkeypatch):
     np.testing.assert_array_equal(b.q, a.q)
 
 
-def test_sim_library_cached_and_strict(tmp_path, monkeypatch):
-    from slopesim import cbuild
-    monkeypatch.setenv("SLOPESIM_CACHE", str(tmp_path))
-    first = cbuild.build_sim_library()
-    mtime = first.stat().st_mtime_ns
-    assert cbuild.build_sim_library() == first and first.stat().st_mtime_ns == mtime
-    assert first.parent.parent == tmp_path and first != cbuild.build_shared_library()
-    assert {"-std=c99", "-Wall", "-Wextra", "-Werror", "-pedantic"} <= set(cbuild.CFLAGS)
-    monkeypatch.setenv("CC", "/nonexistent/cc")
-    monkeypatch.setenv("SLOPESIM_CACHE", str(tmp_path / "other"))
-    with pytest.raises(RuntimeError, match="C compiler"):
-        cbuild.build_sim_library()
-
-
 def _ctc_args(arm, **over):
     """Arguments of slopesim_ctc_simulate for a short paper run, with overrides."""
     g = np.array([0.0, 0.0, -9.81])
@@ -292,18 +279,17 @@ def _ctc_args(arm, **over):
 
 
 def _call_ctc(args):
-    from slopesim.cbuild import sim_library
+    from slopesim import native
     f = lambda x: np.ascontiguousarray(x, dtype=float)  # noqa: E731
     te = f(args["t_eval"])
     y = np.zeros((te.size, 6))
     steps = np.zeros(64)
-    stats = np.zeros(3, dtype=np.dtype(ctypes.c_long))
-    st = sim_library().slopesim_ctc_simulate(
+    st, *stats = native.ctc_simulate(
         f(args["q_start"]), f(args["q_end"]), args["T"], f(args["Kp"]), f(args["Kd"]),
         f(args["p_model"]), f(args["g_model"]), f(args["p_plant"]), f(args["g_plant"]),
         args["t0"], args["t_final"], f(args["y0"]), args["rtol"], args["atol"], args["max_step"],
-        te.size, te, y, steps.size, steps, stats)
-    return st, y, stats
+        te, y, steps)
+    return st, y, np.array(stats)
 
 
 @pytest.mark.parametrize("over, status", [
@@ -340,7 +326,7 @@ def test_c_simulate_validates_its_inputs(arm_c, over, status):
     ({"dt": 0.0}, "dt: must be > 0"),
     ({"t_final": -5.0}, "t_final: must be > 0"),
     ({"max_step": 0.0}, "max_step: must be > 0"),
-    ({"engine": "fortran"}, "engine: expected one of 'c', 'scipy', got 'fortran'"),
+    ({"backend": "fortran"}, "backend: expected one of 'c', 'reference', got 'fortran'"),
     ({"p_plant": np.where(np.arange(14) == 1, -2.0, 1.0)}, r"p_plant: m2 = p\[1\] must be > 0"),
     ({"p_model": np.where(np.arange(14) == 10, -1.0, 1.0)}, r"p_model: I2 = p\[10\] must be >= 0"),
     ({"p_model": np.full(14, np.nan)}, "p_model: must be finite"),

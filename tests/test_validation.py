@@ -26,7 +26,7 @@ def test_bad_inputs(arm, call, message):
 
 
 def test_unknown_backend():
-    with pytest.raises(ValueError, match="backend: expected one of 'casadi', 'c', got 'fortran'"):
+    with pytest.raises(ValueError, match="backend: expected one of 'c', 'reference', got 'fortran'"):
         ArmModel(backend="fortran")
 
 

@@ -5,8 +5,8 @@
 The references come from the Python side, never from the C under test:
 
 - every generated function (slopesim_cg_*, wrapped by the public C API as
-  slopesim_<name>) is evaluated by the CasADi backend of
-  ``slopesim.ArmModel(backend="casadi")`` on the saved ``.casadi`` Functions;
+  slopesim_<name>) is evaluated by the reference (CasADi) backend of
+  ``slopesim.ArmModel(backend="reference")`` on the saved ``.casadi`` Functions;
 - g^S from ``slopesim.attitude`` (gravity_swing_from_pitch_roll and
   gravity_swing_frame of a random rotation from a random unit quaternion);
   the CasADi Functions of the same name must agree with it to 1e-14;
@@ -74,7 +74,7 @@ def _random_params(rng, e20, zero_inertia=False):
 def build_cases():
     """Inputs of every case, as a dict of (N, width) arrays."""
     rng = np.random.default_rng(SEED)
-    e20 = ArmModel(backend="casadi").p.copy()
+    e20 = ArmModel(backend="reference").p.copy()
     lo, hi = np.radians(LIMITS_DEG[:, 0]), np.radians(LIMITS_DEG[:, 1])
     p = np.empty((N, 14))
     q = np.empty((N, 3))
@@ -116,7 +116,7 @@ def compute(cases):
     manifest-ordered interface (inputs and outputs flattened column-major per sample),
     which is exactly the layout of the C API.
     """
-    backend = ArmModel(backend="casadi").backend
+    backend = ArmModel(backend="reference").backend
     out = {}
     for fname, info in sorted(manifest()["functions"].items()):
         api = info["c_api"][len("slopesim_"):]

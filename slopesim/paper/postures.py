@@ -21,10 +21,10 @@ the attitude error and the tool point, link lengths being nominal).
 
 import numpy as np
 
-from .attitude import rotation_from_pitch_roll
-from .montecarlo import sample_priors
-from .static import torque_change
-from .trigger import posture_grid
+from ..attitude import rotation_from_pitch_roll
+from ..montecarlo import sample_priors
+from ..static import torque_change
+from ..trigger import posture_grid
 
 __all__ = ["MIDRANGE_DEG", "POSTURE_NAMES", "tip_p95_cm", "find_postures", "posture"]
 

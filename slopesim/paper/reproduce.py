@@ -1,32 +1,38 @@
 """`slopesim reproduce`: compute paper Tables 3-7 and Figures 3-5, side by side with the paper.
 
 Everything is computed from the shipped (or given) parameters; the paper's
-printed values (``../shared/spec/paper_values.json``, or the copy path given)
-are read only to print them next to ours.  All results are computed first and
+printed values (shipped as ``slopesim/paper/paper_values.json``, or the file
+given) are read only to print them next to ours.  All results are computed first and
 then written, each file atomically, so a failed or interrupted run leaves no
 half-written output.
 """
 
 import itertools
 import json
+from importlib import resources
 import time
 import timeit
 from pathlib import Path
 
 import numpy as np
 
+from .. import __version__
 from . import baseline
-from .model import ArmModel
-from .montecarlo import monte_carlo, p95_convergence
-from .params import load_params
+from ..model import ArmModel
+from ..montecarlo import monte_carlo, p95_convergence
+from ..params import load_params
 from .postures import POSTURE_NAMES, find_postures, posture
-from .results import (atomic_write_bytes, atomic_write_csv, atomic_write_json, atomic_write_text,
+from ..results import (atomic_write_bytes, atomic_write_csv, atomic_write_json, atomic_write_text,
                       check_writable_dir, provenance)
-from .static import gravity_vs_pitch, identical_command_displacement, table3, torque_change
-from .tracking import SCENARIO_NAMES, run_scenarios
-from .trigger import trigger_vs_resolution
+from ..static import gravity_vs_pitch, identical_command_displacement, table3, torque_change
+from .scenarios import SCENARIO_NAMES, run_scenarios
+from ..trigger import trigger_vs_resolution
 
-__all__ = ["reproduce", "compute", "side_by_side_markdown", "find_paper_values", "NOTES"]
+__all__ = ["reproduce", "compute", "side_by_side_markdown", "paper_values", "NOTES",
+           "PAPER_VALUES_FILE"]
+
+#: The paper's printed figures of Tables 3-7, shipped as package data (slopesim/paper/).
+PAPER_VALUES_FILE = "paper_values.json"
 
 MC_SEED = 42
 Q_TABLE3_DEG = (35.0, -50.0, 10.0)
@@ -58,16 +64,37 @@ NOTES = {
 }
 
 
-def find_paper_values(path=None):
-    """The paper's printed values: ``path`` or ``../shared/spec/paper_values.json`` near the repo."""
-    candidates = [Path(path)] if path else [
-        Path(__file__).resolve().parent.parent.parent / "shared" / "spec" / "paper_values.json",
-        Path.cwd().parent / "shared" / "spec" / "paper_values.json",
-    ]
-    for c in candidates:
-        if c.is_file():
-            return json.loads(c.read_text()), str(c)
-    return None, None
+def paper_values(path=None):
+    """The paper's printed values: the copy shipped with slopesim, or the JSON file ``path``.
+
+    Returns
+    -------
+    (dict, str)
+        The values (keys as in ``slopesim/paper/paper_values.json``: one per
+        table, e.g. ``table5_mc_10deg_N1000_seed42``) and where they came from.
+
+    Raises
+    ------
+    ValueError
+        If ``path`` is given but missing, unreadable, not JSON, or not a JSON
+        object with at least one ``table...`` key; the message names the file.
+    """
+    if path is None:
+        text = resources.files(__package__).joinpath(PAPER_VALUES_FILE).read_text()
+        return json.loads(text), f"slopesim {__version__}: slopesim/paper/{PAPER_VALUES_FILE}"
+    p = Path(path)
+    try:
+        data = json.loads(p.read_text())
+    except FileNotFoundError:
+        raise ValueError(f"--paper-values: {p}: no such file") from None
+    except (OSError, UnicodeDecodeError) as e:
+        raise ValueError(f"--paper-values: {p}: cannot read it ({e})") from None
+    except json.JSONDecodeError as e:
+        raise ValueError(f"--paper-values: {p}: not valid JSON ({e})") from None
+    if not isinstance(data, dict) or not any(k.startswith("table") for k in data):
+        raise ValueError(f"--paper-values: {p}: expected a JSON object with 'table...' keys "
+                         "like slopesim/paper/paper_values.json")
+    return data, str(p)
 
 
 class _Progress:
@@ -91,7 +118,7 @@ def _runtime(arm_c, arm_ca, params, quick):
     ``armmodel_c`` and ``casadi`` are :class:`ArmModel` with its Python-side
     validation.  The full side-by-side benchmark is ``slopesim bench``.
     """
-    from .fast import FastArm
+    from ..fast import FastArm
     rng = np.random.default_rng(0)
     qs = rng.uniform(params.limits_array[:, 0], params.limits_array[:, 1], (64, 3))
     qds = rng.uniform(-1, 1, (64, 3))
@@ -140,7 +167,7 @@ def compute(params=None, quick=False, progress=print, backend="c"):
     say = _Progress(progress)
     prm = load_params(params) if not hasattr(params, "vector") else params
     arm = ArmModel(prm, backend=backend)
-    arm_ca = ArmModel(prm, backend="casadi")
+    arm_ca = ArmModel(prm, backend="reference")
     q3 = np.radians(Q_TABLE3_DEG)
     tables, extra, curves = {}, {}, {}
 
@@ -330,11 +357,11 @@ def _png(fig):
     return buf.getvalue()
 
 
-def reproduce(out="results", params=None, quick=False, progress=print, paper_values=None):
+def reproduce(out="results", params=None, quick=False, progress=print, paper_values_file=None):
     """Compute everything, then write tables.json, tables.md, CSVs, figures and provenance.json."""
     prm = load_params(params)  # validated before anything is created
+    paper, paper_path = paper_values(paper_values_file)
     outdir = check_writable_dir(out)
-    paper, paper_path = find_paper_values(paper_values)
     t0 = time.perf_counter()
     tables, curves, prm = compute(prm, quick=quick, progress=progress)
     figures = _figures(curves)

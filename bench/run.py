@@ -1,4 +1,6 @@
-"""Side-by-side speed benchmark of every evaluation path: ``slopesim bench``.
+"""Side-by-side speed benchmark of every evaluation path: ``make bench`` (``python bench/run.py``).
+
+Uses only public names of the installed slopesim package.
 
 One run times each operation through each path, with the rounds of all rows
 of a kind interleaved so drift of a shared machine hits every row alike, and
@@ -22,11 +24,10 @@ Operations
 
 Paths
 -----
-``python_baseline`` plain NumPy per sample (:mod:`slopesim.baseline`);
+``python_baseline`` plain NumPy per sample (:mod:`slopesim.paper.baseline`);
 ``casadi`` the saved CasADi Functions called from Python;
 ``armmodel_c`` :class:`~slopesim.ArmModel` with the C backend (validating);
-``c_from_python`` :class:`~slopesim.fast.FastArm` (its default, the extension);
-``c_from_python_ctypes`` FastArm with ``impl='ctypes'``;
+``c_from_python`` :class:`~slopesim.FastArm` (the native module's one-state calls);
 ``batched`` one ``*_batch`` C call over ``batch_n`` states (ns per sample);
 ``c_loop`` / ``c_loop_raw`` / ``c_handwritten`` the C harness ``bench/c_loop.c``:
 the public API, the CasADi-convention functions it wraps, and the hand-written
@@ -37,7 +38,7 @@ Single-call rows are ns per call including the Python loop that issues the
 calls (``profile`` in the JSON gives that loop's own cost).
 """
 
-import ctypes
+import argparse
 import itertools
 import json
 import math
@@ -56,7 +57,7 @@ __all__ = ["OPERATIONS", "PATHS", "EXPECTED", "run_bench", "format_table", "buil
 
 OPERATIONS = ("gravity_update", "full_terms", "ik", "forward_dynamics", "gravity_torque",
               "monte_carlo", "ctc_simulation")
-PATHS = ("python_baseline", "casadi", "armmodel_c", "c_from_python", "c_from_python_ctypes",
+PATHS = ("python_baseline", "casadi", "armmodel_c", "c_from_python",
          "batched", "c_loop", "c_loop_raw", "c_handwritten", "pinocchio",
          "c_engine", "python_reference")
 
@@ -67,7 +68,6 @@ EXPECTED = {
     "casadi": _CORE,
     "armmodel_c": _CORE,
     "c_from_python": ("gravity_update", "full_terms", "ik", "forward_dynamics"),
-    "c_from_python_ctypes": ("gravity_update", "full_terms", "ik", "forward_dynamics"),
     "batched": ("gravity_update", "gravity_torque", "full_terms", "forward_dynamics"),
     "c_loop": ("gravity_update", "gravity_torque", "full_terms", "forward_dynamics", "ik"),
     "c_loop_raw": ("gravity_update", "gravity_torque", "full_terms", "forward_dynamics"),
@@ -79,7 +79,7 @@ EXPECTED = {
     "python_reference": ("monte_carlo", "ctc_simulation"),
 }
 
-#: Compiler flags of the C harness when ``slopesim bench`` builds it (as ``make bench``).
+#: Compiler flags of the C harness when this script builds it (as ``make bench``).
 C_LOOP_CFLAGS = ("-std=c99", "-O3", "-Wall", "-Wextra", "-Werror", "-pedantic")
 
 _SETTINGS = {  # rounds, target seconds per round of a Python row, batch size
@@ -94,8 +94,7 @@ _SWING = 0.0
 # ---------------------------------------------------------------------- inputs
 def _inputs(params, n, seed):
     """n random states within the joint limits, attitudes, torques and reachable IK targets."""
-    from .attitude import gravity_swing_from_pitch_roll
-    from .ik import forward_kinematics
+    from slopesim import forward_kinematics, gravity_swing_from_pitch_roll
     rng = np.random.default_rng(seed)
     lim = params.limits_array
     q = rng.uniform(lim[:, 0], lim[:, 1], (n, 3))
@@ -112,10 +111,8 @@ def _inputs(params, n, seed):
 # ---------------------------------------------------------------------- paths
 def _python_rows(params, s):
     """{(operation, path): (function, list of argument tuples)} for the single-call Python paths."""
-    from . import baseline
-    from .backends import CasadiBackend
-    from .fast import FastArm
-    from .model import ArmModel
+    from slopesim import ArmModel, FastArm, casadi_function
+    from slopesim.paper import baseline
 
     n = len(s["pitch"])
     qs, qds, taus, gss = (list(s[k]) for k in ("q", "qd", "tau", "g_s"))  # (3,) arrays, as a user has
@@ -135,11 +132,10 @@ def _python_rows(params, s):
     rows["ik", "python_baseline"] = (
         lambda x_, z_, f, u: baseline.closed_form_ik(x_, z_, f, params, u), list(zip(x, z, phi, up)))
 
-    be = CasadiBackend()
-    f_gs = be._function("slopesim_cg_gravity_swing_from_pitch_roll")
-    f_G = be._function("slopesim_cg_gravity_torque")
-    f_at = be._function("slopesim_cg_all_terms")
-    f_fd = be._function("slopesim_cg_forward_dynamics")
+    f_gs = casadi_function("slopesim_cg_gravity_swing_from_pitch_roll")
+    f_G = casadi_function("slopesim_cg_gravity_torque")
+    f_at = casadi_function("slopesim_cg_all_terms")
+    f_fd = casadi_function("slopesim_cg_forward_dynamics")
     import casadi as ca
     p = ca.DM(params.vector())  # the constant parameter vector converted once; per-call inputs are numpy
     rows["gravity_update", "casadi"] = (lambda q, a, b: f_G(q, p, f_gs(a, b, _SWING, g)).full(), gu_args)
@@ -155,16 +151,13 @@ def _python_rows(params, s):
     rows["forward_dynamics", "armmodel_c"] = (arm.forward_dynamics, list(zip(qs, qds, taus, gss)))
 
     branch = ["up" if u else "down" for u in up]
-    impls = {}
-    for path, impl in (("c_from_python", "auto"), ("c_from_python_ctypes", "ctypes")):
-        fa = FastArm(params, swing=_SWING, impl=impl)
-        impls[path] = fa.impl
-        rows["gravity_update", path] = (fa.gravity_update, gu_args)
-        rows["full_terms", path] = (fa.all_terms, list(zip(qs, qds, gss)))
-        rows["forward_dynamics", path] = (fa.forward_dynamics, list(zip(qs, qds, taus, gss)))
-        rows["ik", path] = (fa.inverse_kinematics, list(zip(x, z, phi, branch)))
+    fa, path = FastArm(params, swing=_SWING), "c_from_python"
+    rows["gravity_update", path] = (fa.gravity_update, gu_args)
+    rows["full_terms", path] = (fa.all_terms, list(zip(qs, qds, gss)))
+    rows["forward_dynamics", path] = (fa.forward_dynamics, list(zip(qs, qds, taus, gss)))
+    rows["ik", path] = (fa.inverse_kinematics, list(zip(x, z, phi, branch)))
     assert all(len(a) == n for _, a in rows.values())
-    return rows, impls
+    return rows
 
 
 def _pinocchio_rows(params, s):
@@ -226,7 +219,7 @@ def pinocchio_arm(params, check=True):
 
 
 def _check_pinocchio(pin, model, data, params):
-    from .model import ArmModel
+    from slopesim import ArmModel
     arm = ArmModel(params, backend="casadi")
     s = _inputs(params, 64, seed=7)
     worst = {"G": 0.0, "D": 0.0, "h": 0.0, "qdd": 0.0}
@@ -283,8 +276,8 @@ def _record(operation, path, times, n, unit="call", **extra):
 
 
 def _batched_records(params, n, rounds, seed):
-    from .fast import FastArm
-    fa = FastArm(params, swing=_SWING, impl="ctypes")
+    from slopesim import FastArm
+    fa = FastArm(params, swing=_SWING)
     s = _inputs(params, n, seed)
     q, qd, tau, pitch, roll, g_s = (s[k] for k in ("q", "qd", "tau", "pitch", "roll", "g_s"))
     G, gs_work, qdd = np.empty((n, 3)), np.empty((n, 3)), np.empty((n, 3))
@@ -315,21 +308,21 @@ def _analysis_records(params, quick):
     :func:`slopesim.tracking.simulate_tracking` at the paper's settings (RK45,
     rtol 1e-8, atol 1e-10, max step 0.01 s, metrics on the 1 ms grid).
     """
-    from .model import ArmModel
-    from .montecarlo import monte_carlo
-    from .postures import MIDRANGE_DEG
-    from .tracking import simulate_tracking
+    from slopesim import ArmModel
+    from slopesim.montecarlo import monte_carlo
+    from slopesim.paper.postures import MIDRANGE_DEG
+    from slopesim.tracking import simulate_tracking
     arm = ArmModel(params, backend="c")
     q = np.radians(MIDRANGE_DEG)
     n_mc = 10**4 if quick else 10**6
     runs = {
-        ("monte_carlo", "c_engine"): (lambda: monte_carlo(arm, q, n=n_mc, n_boot=0, engine="c"),
+        ("monte_carlo", "c_engine"): (lambda: monte_carlo(arm, q, n=n_mc, n_boot=0, backend="c"),
                                       1 if quick else 5, n_mc),
         ("monte_carlo", "python_reference"): (
-            lambda: monte_carlo(arm, q, n=n_mc, n_boot=0, engine="numpy"), 1 if quick else 3, n_mc),
-        ("ctc_simulation", "c_engine"): (lambda: simulate_tracking(arm, engine="c"),
+            lambda: monte_carlo(arm, q, n=n_mc, n_boot=0, backend="reference"), 1 if quick else 3, n_mc),
+        ("ctc_simulation", "c_engine"): (lambda: simulate_tracking(arm, backend="c"),
                                          2 if quick else 11, 1),
-        ("ctc_simulation", "python_reference"): (lambda: simulate_tracking(arm, engine="scipy"),
+        ("ctc_simulation", "python_reference"): (lambda: simulate_tracking(arm, backend="reference"),
                                                  1 if quick else 3, 1),
     }
     out = []
@@ -345,31 +338,19 @@ def _analysis_records(params, quick):
 
 
 def _python_profile(rounds, round_s):
-    """Costs of the calling machinery itself: the Python loop, an empty ctypes call."""
-    from .cbuild import build_shared_library
-    lib = ctypes.PyDLL(str(build_shared_library()))
-    size = lib.slopesim_real_size
-    size.argtypes, size.restype = [], ctypes.c_int
-    check = lib.slopesim_check_params
-    check.argtypes, check.restype = None, ctypes.c_int
-    pbuf = (ctypes.c_double * 14)(*([1.0] * 14))
-    d = ctypes.c_double
+    """Costs of the calling machinery itself: the Python loop issuing the calls."""
 
     def noop(a, b, c):
         return None
 
     rows = {
         ("python_loop_3_args", "py_profile"): (noop, [(1.0, 2.0, 3.0)] * 16),
-        ("ctypes_call_no_args", "py_profile"): (size, [()] * 16),
-        ("ctypes_call_1_array", "py_profile"): (check, [(pbuf,)] * 16),
-        ("ctypes_make_2_c_double", "py_profile"): (lambda a, b: (d(a), d(b)), [(0.1, 0.2)] * 16),
     }
     return [_record(op, path, t, n) for (op, path), (t, n) in _time_rows(rows, rounds, round_s).items()]
 
 
 # ---------------------------------------------------------------------- the C harness
-def _source_root():
-    return Path(__file__).resolve().parent.parent
+_BENCH_DIR = Path(__file__).resolve().parent
 
 
 def _compiler_version(cc):
@@ -380,27 +361,29 @@ def _compiler_version(cc):
     return out.stdout.splitlines()[0] if out.returncode == 0 and out.stdout else None
 
 
-def build_c_loop():
-    """Build bench/c_loop.c + bench/handwritten.c + the generated C into the build cache.
+def build_c_loop(out_dir=None):
+    """Build bench/c_loop.c + bench/handwritten.c + the shipped generated C; the executable's path.
 
-    Returns the executable's path.  Raises RuntimeError if the sources or a C
-    compiler are missing or the build fails.
+    Built with ``$CC`` (default ``cc``) into ``out_dir`` (default ``build/bench``
+    beside this script).  Raises RuntimeError if there is no C compiler or the
+    build fails.
     """
-    import hashlib
-
-    from .cbuild import compile_cached
-    from .generated import generated_dir, manifest_hash
-    bench_dir = _source_root() / "bench"
-    srcs = [bench_dir / "c_loop.c", bench_dir / "handwritten.c"]
-    if not all(p.is_file() for p in srcs + [bench_dir / "handwritten.h"]):
-        raise RuntimeError(f"the C harness sources are not in {bench_dir} (not a source checkout)")
-    digest = hashlib.sha256()
-    for p in srcs + [bench_dir / "handwritten.h"]:
-        digest.update(p.read_bytes())
-    gen = generated_dir()
-    flags = (*C_LOOP_CFLAGS, f"-DBENCH_CFLAGS=\"{' '.join(C_LOOP_CFLAGS)}\"", f"-I{gen}")
-    return compile_cached("c_loop", [*srcs, gen / "slopesim_arm.c", gen / "slopesim.c"], flags,
-                          "bench" + manifest_hash() + digest.hexdigest(), "the C harness", shared=False)
+    from slopesim import c_sources_dir
+    gen = c_sources_dir()
+    out_dir = Path(out_dir) if out_dir else _BENCH_DIR.parent / "build" / "bench"
+    out_dir.mkdir(parents=True, exist_ok=True)
+    exe = out_dir / "c_loop"
+    cc = os.environ.get("CC", "cc")
+    cmd = [*shlex.split(cc), *C_LOOP_CFLAGS, f"-DBENCH_CFLAGS=\"{' '.join(C_LOOP_CFLAGS)}\"", f"-I{gen}",
+           str(_BENCH_DIR / "c_loop.c"), str(_BENCH_DIR / "handwritten.c"),
+           str(gen / "slopesim_arm.c"), str(gen / "slopesim.c"), "-lm", "-o", str(exe)]
+    try:
+        proc = subprocess.run(cmd, capture_output=True, text=True)
+    except FileNotFoundError:
+        raise RuntimeError(f"C compiler {cc!r} not found") from None
+    if proc.returncode != 0:
+        raise RuntimeError(f"building the C harness failed:\n$ {shlex.join(cmd)}\n{proc.stderr}")
+    return exe
 
 
 def _run_c_loop(path, args):
@@ -437,19 +420,16 @@ def run_bench(params=None, quick=False, c_loop=None, progress=None, seed=0):
     progress : callable, optional
         Called with a line of text per stage.
     """
-    from .params import load_params
-    from .results import provenance
+    from slopesim import load_params
+    from slopesim.results import provenance
     say = progress or (lambda msg: None)
     prm = params if hasattr(params, "vector") else load_params(params)
     cfg = _SETTINGS[bool(quick)]
     notes, records, profile = [], [], []
 
     s = _inputs(prm, _N_STATES, seed)
-    say("single-call Python paths (python_baseline, casadi, armmodel_c, c_from_python*)")
-    rows, impls = _python_rows(prm, s)
-    if impls["c_from_python"] != "ext":
-        notes.append("c_from_python: the FastArm extension did not build (no Python headers?); "
-                     "it fell back to ctypes")
+    say("single-call Python paths (python_baseline, casadi, armmodel_c, c_from_python)")
+    rows = _python_rows(prm, s)
     pin_rows, pin_note = _pinocchio_rows(prm, s)
     notes.append(pin_note)
     if pin_rows:
@@ -485,16 +465,10 @@ def run_bench(params=None, quick=False, c_loop=None, progress=None, seed=0):
         "benchmark": {"quick": bool(quick), "states_cycled": _N_STATES, **cfg, "seed": seed},
         "c_compiler": _compiler_version(cc),
         "c_loop": c_meta,
-        "fast_impl": impls,
         "python_implementation": platform.python_implementation(),
     }
-    try:
-        from .cbuild import CFLAGS
-        from .fast import _EXT_CFLAGS
-        extra["c_library_cflags"] = " ".join(CFLAGS)
-        extra["fast_extension_cflags"] = " ".join(_EXT_CFLAGS)
-    except ImportError:  # pragma: no cover
-        pass
+    import slopesim
+    extra["slopesim_native"] = slopesim.native_build_info()
     if pin_rows:
         import pinocchio
         extra["pinocchio_version"] = pinocchio.__version__
@@ -576,8 +550,8 @@ def format_table(result):
 
 
 def main_bench(json_path=None, quick=False, c_loop=None, params=None, echo=print):
-    """``slopesim bench``: run, print the table, optionally write the JSON atomically."""
-    from .results import atomic_write_json
+    """Run, print the table, optionally write the JSON atomically."""
+    from slopesim.results import atomic_write_json
     if json_path is not None:
         parent = Path(json_path).resolve().parent
         if not parent.is_dir():
@@ -591,3 +565,24 @@ def main_bench(json_path=None, quick=False, c_loop=None, params=None, echo=print
         atomic_write_json(json_path, result)
         echo(f"\nwritten to {json_path}")
     return result
+
+
+def main(argv=None):
+    ap = argparse.ArgumentParser(prog="bench/run.py", description=__doc__.splitlines()[0])
+    ap.add_argument("--json", metavar="FILE", help="also write the records and provenance as JSON (atomically)")
+    ap.add_argument("--quick", action="store_true", help="few rounds, small batches: a smoke run of seconds")
+    ap.add_argument("--c-loop", metavar="PATH",
+                    help="the built C harness (`make bench` builds it); default: build it into build/bench, "
+                         "or skip the C-loop rows with a note if there is no C compiler")
+    ap.add_argument("--params", metavar="FILE", help="parameter TOML (default: shipped E20 set)")
+    args = ap.parse_args(argv)
+    try:
+        main_bench(args.json, quick=args.quick, c_loop=args.c_loop, params=args.params)
+    except (ValueError, RuntimeError, OSError) as exc:
+        print(f"bench: error: {exc}", file=sys.stderr)
+        return 2
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,46 @@
+"""Build of slopesim's one native extension, ``slopesim._native`` (metadata: pyproject.toml).
+
+It is compiled from the generated C (``generated/``), the simulation kernels and the
+extension glue (``slopesim/csrc/``).  After ``make derive`` or an edit in ``slopesim/csrc/``,
+rebuild it in an editable checkout with ``make native`` (or ``pip install -e .`` again).
+"""
+
+from setuptools import Extension, setup
+from setuptools.command.build_ext import build_ext
+
+SOURCES = [
+    "slopesim/csrc/native.c",
+    "slopesim/csrc/ctc_sim.c",
+    "slopesim/csrc/mc_kernels.c",
+    "generated/slopesim.c",
+    "generated/slopesim_arm.c",
+]
+DEPENDS = [
+    "slopesim/csrc/ctc_sim.h",
+    "slopesim/csrc/mc_kernels.h",
+    "generated/slopesim.h",
+    "generated/slopesim_arm.h",
+    "generated/slopesim_layout.h",
+]
+
+# The kernels mirror NumPy/SciPy expressions operation by operation: no contraction
+# into FMAs, no fast-math (the C API relies on IEEE NaN semantics).
+UNIX_FLAGS = ["-std=c99", "-O3", "-ffp-contract=off", "-fno-strict-aliasing"]
+MSVC_FLAGS = ["/O2", "/fp:precise"]
+
+
+class BuildExt(build_ext):
+    """Compiler-specific flags (gcc/clang or MSVC)."""
+
+    def build_extensions(self):
+        flags = MSVC_FLAGS if self.compiler.compiler_type == "msvc" else UNIX_FLAGS
+        for ext in self.extensions:
+            ext.extra_compile_args = flags
+        super().build_extensions()
+
+
+setup(
+    ext_modules=[Extension("slopesim._native", sources=SOURCES, depends=DEPENDS,
+                           include_dirs=["generated", "slopesim/csrc"])],
+    cmdclass={"build_ext": BuildExt},
+)
