@@ -16,7 +16,7 @@ import functools
 
 import numpy as np
 
-from .generated import generated_dir, manifest
+from .generated import generated_dir, load_casadi_file, manifest
 
 __all__ = ["BACKENDS", "CBackend", "ReferenceBackend", "check_backend", "get_backend"]
 
@@ -63,8 +63,7 @@ class ReferenceBackend(_Backend):
 
     @functools.lru_cache(maxsize=None)
     def _function(self, fname):
-        import casadi as ca  # deferred: casadi import costs ~0.1 s
-        return ca.Function.load(str(self._gen / "casadi" / f"{fname}.casadi"))
+        return load_casadi_file(self._gen / "casadi" / f"{fname}.casadi")
 
     @functools.lru_cache(maxsize=64)
     def _mapped(self, fname, n):

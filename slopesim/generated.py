@@ -15,7 +15,7 @@ from pathlib import Path
 from .params import PARAM_NAMES
 
 __all__ = ["generated_dir", "c_sources_dir", "C_SOURCES", "C_HEADERS", "manifest", "manifest_hash",
-           "casadi_function", "casadi_function_names"]
+           "casadi_function", "casadi_function_names", "load_casadi_file", "CASADI_MIN_VERSION"]
 
 #: The public C unit (compile both sources; include slopesim.h).
 C_SOURCES = ("slopesim.c", "slopesim_arm.c")
@@ -75,8 +75,23 @@ def casadi_function(name):
     They are SX Functions with the parameter vector as an input: differentiable
     (``jacobian``, ``Opti``) and embeddable like any CasADi Function.
     """
-    import casadi as ca  # deferred: casadi import costs ~0.1 s
     names = casadi_function_names()
     if name not in names:
         raise ValueError(f"name: expected one of {', '.join(names)}, got {name!r}")
-    return ca.Function.load(str(generated_dir() / "casadi" / f"{name}.casadi"))
+    return load_casadi_file(generated_dir() / "casadi" / f"{name}.casadi")
+
+
+#: The oldest CasADi that reads the shipped .casadi files (serialisation format 9).
+CASADI_MIN_VERSION = "3.8.2"
+
+
+def load_casadi_file(path):
+    """``casadi.Function.load`` with a clear error when the installed CasADi is too old."""
+    import casadi as ca  # deferred: casadi import costs ~0.1 s
+    try:
+        return ca.Function.load(str(path))
+    except RuntimeError as exc:
+        if "DeSerialization" in str(exc) or "load_version" in str(exc):
+            raise RuntimeError(f"{path}: the shipped CasADi Functions need casadi >= {CASADI_MIN_VERSION}, "
+                               f"this is casadi {ca.__version__} (pip install -U casadi)") from None
+        raise

@@ -16,8 +16,10 @@ import subprocess
 import sys
 from pathlib import Path
 
+import numpy as np
 import pytest
 
+RECORDED_NUMPY = "2.4."   # the committed vectors were exported with this NumPy
 ROOT = Path(__file__).resolve().parent.parent
 C_DIR = ROOT / "tests" / "c"
 HEADER = C_DIR / "reference_vectors.h"
@@ -29,6 +31,11 @@ def test_reference_vectors_are_current(tmp_path):
     subprocess.run([sys.executable, str(C_DIR / "export_vectors.py"), "--out", str(out)],
                    check=True, cwd=ROOT, capture_output=True, text=True)
     new, old = out.read_bytes(), HEADER.read_bytes()
+    if new != old and not np.__version__.startswith(RECORDED_NUMPY):
+        # another NumPy rounds some references (the Python IK, g^S) differently in the last bits:
+        # only a change beyond rounding means a stale file
+        assert _max_rel_change(old, new) < 1e-12, "tests/c/reference_vectors.h is stale"
+        return
     if new != old:
         diff = "".join(list(difflib.unified_diff(
             old.decode().splitlines(keepends=True), new.decode().splitlines(keepends=True),

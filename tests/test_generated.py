@@ -18,7 +18,8 @@ STRICT = ["-std=c99", "-Wall", "-Wextra", "-Werror", "-pedantic"]
 def test_manifest_hashes_match_files():
     gen = generated_dir()
     man = json.loads((gen / "manifest.json").read_text())
-    on_disk = sorted(str(f.relative_to(gen)) for f in gen.rglob("*") if f.is_file() and f.name != "manifest.json")
+    on_disk = sorted(str(f.relative_to(gen)) for f in gen.rglob("*")
+                     if f.is_file() and f.name != "manifest.json" and "__pycache__" not in f.parts)
     assert sorted(man["files"]) == on_disk
     for name, digest in man["files"].items():
         assert hashlib.sha256((gen / name).read_bytes()).hexdigest() == digest, name
@@ -49,6 +50,7 @@ def test_derive_is_byte_for_byte_reproducible(tmp_path):
     assert res.returncode == 0, res.stderr
     gen = generated_dir()
     files = sorted(str(f.relative_to(tmp_path)) for f in tmp_path.rglob("*") if f.is_file())
-    assert files == sorted(str(f.relative_to(gen)) for f in gen.rglob("*") if f.is_file())
+    assert files == sorted(str(f.relative_to(gen)) for f in gen.rglob("*")
+                           if f.is_file() and "__pycache__" not in f.parts)
     for name in files:
         assert (tmp_path / name).read_bytes() == (gen / name).read_bytes(), f"{name} differs: run make derive"
