@@ -5,8 +5,19 @@ extension glue (``slopesim/csrc/``).  After ``make derive`` or an edit in ``slop
 rebuild it in an editable checkout with ``make native`` (or ``pip install -e .`` again).
 """
 
+import warnings
+
 from setuptools import Extension, setup
 from setuptools.command.build_ext import build_ext
+
+try:
+    # The editable install of a checkout maps slopesim._generated to generated/ through a meta
+    # path finder, and setuptools then notes that folders named like the package in the working
+    # directory may shadow it: here that folder *is* the package, so the note only adds noise.
+    from setuptools.warnings import InformationOnly
+    warnings.filterwarnings("ignore", message="Editable installation", category=InformationOnly)
+except ImportError:  # pragma: no cover - older setuptools (the build requires >= 77)
+    pass
 
 SOURCES = [
     "slopesim/csrc/native.c",

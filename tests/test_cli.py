@@ -85,3 +85,36 @@ def test_static_and_ctc_commands():
     assert abs(json.loads(res.stdout)["flat_ground"]["tip_err_max_cm"] - 0.5375) < 0.01
     res = run("ctc", "--scenario", "bogus")
     assert res.returncode == 2 and "--scenario: unknown scenario 'bogus'" in res.stderr
+
+
+def test_version():
+    import slopesim
+    res = run("--version")
+    assert res.returncode == 0 and res.stdout.strip() == f"slopesim {slopesim.__version__}"
+    assert slopesim.__version__[0].isdigit()
+
+
+def test_c_sources(tmp_path):
+    from slopesim import c_sources_dir
+    from slopesim.generated import C_HEADERS, C_SOURCES
+    res = run("c-sources")
+    assert res.returncode == 0 and res.stdout.strip() == str(c_sources_dir())
+    res = run("c-sources", "--copy", str(tmp_path / "vendor"))
+    assert res.returncode == 0, res.stderr
+    for name in (*C_SOURCES, *C_HEADERS):
+        assert (tmp_path / "vendor" / name).read_bytes() == (c_sources_dir() / name).read_bytes()
+
+
+@pytest.mark.parametrize("command", [["mc", "--n", "200"], ["ctc", "--scenario", "nominal"]])
+def test_backend_switch_on_the_engines(command):
+    """--backend reference runs the NumPy / SciPy twins; the results agree with the C engines."""
+    out = {b: json.loads(run(*command, "--backend", b).stdout) for b in ("c", "reference")}
+    if command[0] == "mc":
+        assert out["c"]["config"]["backend"] == "c" and out["reference"]["config"]["backend"] == "reference"
+        for k, v in out["c"]["summary"].items():
+            assert v["p95"] == pytest.approx(out["reference"]["summary"][k]["p95"], rel=1e-12, abs=1e-12)
+    else:
+        for k, v in out["c"]["nominal"].items():
+            assert v == pytest.approx(out["reference"]["nominal"][k], rel=1e-9, abs=1e-12), k
+    res = run(*command, "--backend", "casadi")
+    assert res.returncode == 2 and "invalid choice: 'casadi'" in res.stderr
