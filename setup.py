@@ -36,7 +36,7 @@ DEPENDS = [
 
 # The kernels mirror NumPy/SciPy expressions operation by operation: no contraction
 # into FMAs, no fast-math (the C API relies on IEEE NaN semantics).
-UNIX_FLAGS = ["-std=c99", "-O3", "-ffp-contract=off", "-fno-strict-aliasing"]
+UNIX_FLAGS = ["-std=c99", "-O3", "-ffp-contract=off", "-fvisibility=hidden"]
 MSVC_FLAGS = ["/O2", "/fp:precise"]
 
 
