@@ -168,3 +168,17 @@ def test_bad_inputs_exit_nonzero_without_partial_files(tmp_path):
                       (["trigger", "--grid", "1"], "n: grid points per joint must be an integer >= 2")):
         res = run(*args)
         assert res.returncode == 2 and msg in res.stderr and "Traceback" not in res.stderr, (args, res.stderr)
+
+
+def test_missing_matplotlib_fails_before_computing(tmp_path, monkeypatch):
+    import builtins
+    real_import = builtins.__import__
+
+    def no_matplotlib(name, *args, **kwargs):
+        if name == "matplotlib" or name.startswith("matplotlib."):
+            raise ImportError("No module named 'matplotlib'")
+        return real_import(name, *args, **kwargs)
+    monkeypatch.setattr(builtins, "__import__", no_matplotlib)
+    with pytest.raises(RuntimeError, match="needs matplotlib"):
+        reproduce(tmp_path / "out", quick=True, progress=None)
+    assert not (tmp_path / "out").exists()

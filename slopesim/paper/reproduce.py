@@ -361,6 +361,11 @@ def reproduce(out="results", params=None, quick=False, progress=print, paper_val
     """Compute everything, then write tables.json, tables.md, CSVs, figures and provenance.json."""
     prm = load_params(params)  # validated before anything is created
     paper, paper_path = paper_values(paper_values_file)
+    try:   # the figures need it: fail now, not after the computation
+        import matplotlib  # noqa: F401
+    except ImportError:
+        raise RuntimeError("slopesim reproduce needs matplotlib for the figures "
+                           "(a dependency of slopesim: pip install matplotlib)") from None
     outdir = check_writable_dir(out)
     t0 = time.perf_counter()
     tables, curves, prm = compute(prm, quick=quick, progress=progress)
