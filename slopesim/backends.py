@@ -17,6 +17,7 @@ import functools
 import numpy as np
 
 from .generated import generated_dir, load_casadi_file, manifest
+from .params import PARAM_NAMES
 
 __all__ = ["BACKENDS", "CBackend", "ReferenceBackend", "check_backend", "get_backend"]
 
@@ -52,14 +53,31 @@ class _Backend:
             raise KeyError(f"no generated function {fname!r}") from None
 
 
+# The parameter ranges of the C API (slopesim_check_params, generated/slopesim.c): masses and
+# lengths > 0, inertias >= 0, by index of the runtime parameter vector.
+_POSITIVE = [PARAM_NAMES.index(k) for k in ("m1", "m2", "m3", "L1", "L2", "L3")]
+_NONNEGATIVE = [PARAM_NAMES.index(k) for k in ("I1", "I2", "I3")]
+_E_PARAM, _E_RESULT = 3, 4   # enum slopesim_status
+
+
 class ReferenceBackend(_Backend):
-    """Evaluate the shipped CasADi Functions (the reference twin of the C)."""
+    """Evaluate the shipped CasADi Functions (the reference twin of the C).
+
+    It keeps the C API's contract: a parameter vector out of range is
+    ``SLOPESIM_E_PARAM`` and a non-finite result ``SLOPESIM_E_RESULT``, raised
+    as :class:`slopesim.native.SlopesimError` naming the same function.
+    (Non-finite inputs never get here: :class:`~slopesim.ArmModel` rejects them.)
+    """
 
     name = "reference"
 
     def __init__(self):
         super().__init__()
         self._gen = generated_dir()
+        self._p_index = {fname: [n for n, _ in info["inputs"]].index("p")
+                         for fname, info in manifest()["functions"].items()
+                         if "p" in [n for n, _ in info["inputs"]]}
+        self._c_names = {fname: info["c_api"] for fname, info in manifest()["functions"].items()}
 
     @functools.lru_cache(maxsize=None)
     def _function(self, fname):
@@ -70,7 +88,13 @@ class ReferenceBackend(_Backend):
         return self._function(fname).map(n)
 
     def evaluate(self, fname, inputs, n):
+        from .native import SlopesimError
         ins, outs = self.signature(fname)
+        k = self._p_index.get(fname)
+        if k is not None:
+            p = inputs[k]
+            if not ((p[:, _POSITIVE] > 0).all() and (p[:, _NONNEGATIVE] >= 0).all()):
+                raise SlopesimError(self._c_names[fname], _E_PARAM)
         f = self._function(fname) if n == 1 else self._mapped(fname, n)
         args = []
         for x, (r, c) in zip(inputs, ins):
@@ -83,6 +107,8 @@ class ReferenceBackend(_Backend):
         for y, (r, c) in zip(res, outs):
             a = np.asarray(y, dtype=float).reshape(r, n * c)
             out.append(np.ascontiguousarray(a.T.reshape(n, r * c)))
+        if not all(np.isfinite(y).all() for y in out):
+            raise SlopesimError(self._c_names[fname], _E_RESULT)
         return out
 
 
@@ -114,7 +140,7 @@ class CBackend(_Backend):
         res = [np.empty((n, _nnz(s))) for s in outs]
         name = self._c_names[fname]
         status = self._native.batch(name, n, tuple(inputs), strides, tuple(res))
-        self._native.raise_for_status(f"slopesim_{name}_batch", status)
+        self._native.raise_for_status(f"slopesim_{name}", status)
         return res
 
 

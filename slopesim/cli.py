@@ -6,6 +6,8 @@ with angles in radians (keys say so).
 
 import argparse
 import json
+import math
+import re
 import sys
 
 import numpy as np
@@ -25,7 +27,7 @@ def _triple(name):
     return parse
 
 
-def _finite(name):
+def _finite(name, lo=None, hi=None):
     def parse(text):
         try:
             v = float(text)
@@ -33,8 +35,41 @@ def _finite(name):
             raise argparse.ArgumentTypeError(f"{name}: expected a number, got {text!r}")
         if not np.isfinite(v):
             raise argparse.ArgumentTypeError(f"{name}: must be finite, got {text!r}")
+        if lo is not None and not lo <= v <= hi:
+            raise argparse.ArgumentTypeError(f"{name}: must be in [{lo:g}, {hi:g}], got {text!r}")
         return v
     return parse
+
+
+_NEGATIVE_VALUE = re.compile(r"^-(\d|\.\d)")
+
+
+def _join_negative_values(argv, parser):
+    """``--q -20,-70,-12`` -> ``--q=-20,-70,-12``: argparse takes a token starting with '-' that is
+    not a plain negative number for an option, so an option's value that starts with a minus sign
+    (a negative first angle, ``-5e-3``) is attached to its option here."""
+    takes_value = set()
+    for action in parser._actions:
+        if isinstance(action, argparse._SubParsersAction):
+            for sub in action.choices.values():
+                takes_value |= {o for a in sub._actions if a.nargs is None and a.option_strings
+                                and not isinstance(a, (argparse._StoreTrueAction, argparse._HelpAction))
+                                for o in a.option_strings}
+    out, i = [], 0
+    while i < len(argv):
+        tok = argv[i]
+        if tok in takes_value and i + 1 < len(argv) and _NEGATIVE_VALUE.match(argv[i + 1]):
+            out.append(f"{tok}={argv[i + 1]}")
+            i += 2
+            continue
+        out.append(tok)
+        i += 1
+    return out
+
+
+def _print_json(obj):
+    """Strict JSON (no NaN or Infinity, which are not JSON) on stdout."""
+    print(json.dumps(obj, allow_nan=False))
 
 
 def build_parser():
@@ -64,6 +99,8 @@ def build_parser():
     ev.add_argument("--params", metavar="FILE", help="parameter TOML (default: shipped E20 set)")
     backend_option(ev, "evaluator (reference: the shipped CasADi Functions)")
     ev.add_argument("--json", action="store_true", help="print one JSON object instead of text")
+    ev.add_argument("--allow-outside-limits", action="store_true",
+                    help="evaluate joint angles outside the joint limits of the parameters (an error otherwise)")
 
     rp = sub.add_parser("reproduce", help="reproduce the paper's Tables 3-7 and Figures 3-5",
                         description="Compute the paper's Section 3 results on the given parameters and write "
@@ -88,9 +125,11 @@ def build_parser():
 
     st = sub.add_parser("static", help="gravity torque vs pitch at one posture (Table 4, Figure 3)")
     st.add_argument("--q", required=True, type=_triple("--q"), metavar="B,S,T", help="joint angles [deg]")
-    st.add_argument("--pitch", type=_finite("--pitch"), default=15.0, metavar="DEG",
-                    help="largest pitch [deg] (default 15); rows every 5 deg")
+    st.add_argument("--pitch", type=_finite("--pitch", 0.0, 90.0), default=15.0, metavar="DEG",
+                    help="largest pitch [deg], in [0, 90] (default 15); rows every 5 deg")
     st.add_argument("--params", metavar="FILE", help="parameter TOML (default: shipped E20 set)")
+    st.add_argument("--allow-outside-limits", action="store_true",
+                    help="accept joint angles outside the joint limits of the parameters (an error otherwise)")
 
     ct = sub.add_parser("ctc", help="computed-torque tracking scenarios on a 10 deg slope (Table 6)")
     ct.add_argument("--scenario", action="append", metavar="NAME",
@@ -113,10 +152,20 @@ def build_parser():
     return ap
 
 
+def _joint_angles(arm, q_deg, allow_outside):
+    from ._validate import within_joint_limits
+    from .params import LINKS
+    q = np.radians(q_deg)
+    if not allow_outside:
+        within_joint_limits("--q", q, arm.params.limits, LINKS,
+                            hint="angles in degrees; --allow-outside-limits to evaluate it anyway")
+    return q
+
+
 def _eval(args):
     from .model import ArmModel
     arm = ArmModel(args.params, backend=args.backend)
-    q = np.radians(args.q)
+    q = _joint_angles(arm, args.q, args.allow_outside_limits)
     qd = np.asarray(args.qd, dtype=float)
     g_s = arm.gravity_vector(np.radians(args.pitch), np.radians(args.roll), np.radians(args.swing))
     D, h, G = arm.all_terms(q, qd, g_s)
@@ -127,7 +176,7 @@ def _eval(args):
         "tool_point": tip.tolist(), "tool_orientation_rad": float(phi),
     }
     if args.json:
-        print(json.dumps(out))
+        _print_json(out)
         return
     np.set_printoptions(precision=6, suppress=True)
     print(f"parameters : {arm.params.source}   backend: {arm.backend.name}")
@@ -151,7 +200,7 @@ def _mc(args):
     res = monte_carlo(arm, posture(args.posture, found), n=args.n, seed=args.seed, pitch_deg=args.pitch,
                       attitude_sd_deg=args.attitude_sd_deg, backend=args.backend)
     summary = {k: {"p95": v["p95"], "ci95": list(v["ci"]), "max": v["max"]} for k, v in res["summary"].items()}
-    print(json.dumps({"posture": args.posture, "config": res["config"], "summary": summary}))
+    _print_json({"posture": args.posture, "config": res["config"], "summary": summary})
 
 
 def _c_sources(args):
@@ -170,7 +219,8 @@ def _c_sources(args):
 
 
 def main(argv=None):
-    args = build_parser().parse_args(argv)
+    parser = build_parser()
+    args = parser.parse_args(_join_negative_values(sys.argv[1:] if argv is None else list(argv), parser))
     try:
         if args.command == "eval":
             _eval(args)
@@ -179,19 +229,19 @@ def main(argv=None):
             _, md = reproduce(args.out, args.params, quick=args.quick, progress=print,
                               paper_values_file=args.paper_values)
             print(md)
-            print(f"results written to {args.out}/")
+            print(f"results written to {args.out.rstrip('/')}/")
         elif args.command == "mc":
             _mc(args)
         elif args.command == "static":
             from .model import ArmModel
             from .static import gravity_vs_pitch, torque_change
             arm = ArmModel(args.params, backend="c")
-            q = np.radians(args.q)
+            q = _joint_angles(arm, args.q, args.allow_outside_limits)
             pitches = np.arange(0.0, args.pitch + 1e-9, 5.0) if args.pitch > 0 else np.array([0.0])
-            G = gravity_vs_pitch(arm, q, pitches)
-            tc = torque_change(arm, q, float(pitches[-1]))
-            print(json.dumps({"q_deg": args.q, "pitch_deg": pitches.tolist(), "G_Nm": G.tolist(),
-                              "boom_change_pct": float(tc["boom_pct"]), "norm_change_pct": float(tc["norm_pct"])}))
+            G = gravity_vs_pitch(arm, q, pitches, check_limits=False)
+            tc = torque_change(arm, q, float(pitches[-1]), check_limits=False)
+            _print_json({"q_deg": args.q, "pitch_deg": pitches.tolist(), "G_Nm": G.tolist(),
+                              "boom_change_pct": float(tc["boom_pct"]), "norm_change_pct": float(tc["norm_pct"])})
         elif args.command == "ctc":
             from .model import ArmModel
             from .paper.scenarios import SCENARIO_NAMES, run_scenarios, table6_scenarios
@@ -201,14 +251,21 @@ def main(argv=None):
                     raise ValueError(f"--scenario: unknown scenario {n!r} (valid: {', '.join(SCENARIO_NAMES)})")
             arm = ArmModel(args.params, backend="c")
             scen = {k: v for k, v in table6_scenarios(arm.params).items() if k in names}
-            runs = run_scenarios(arm, scenarios=scen, backend=args.backend)
-            print(json.dumps({k: r.metrics for k, r in runs.items()}))
+            runs = {}
+            for k, (name, sc) in enumerate(scen.items()):
+                print(f"ctc: scenario {name} ({k + 1}/{len(scen)})", file=sys.stderr, flush=True)
+                runs.update(run_scenarios(arm, scenarios={name: sc}, backend=args.backend))
+            _print_json({k: r.metrics for k, r in runs.items()})
         elif args.command == "trigger":
             from .model import ArmModel
             from .trigger import trigger_pitch
             arm = ArmModel(args.params, backend="c")
-            print(json.dumps({"grid_points_per_joint": args.grid, "threshold": args.threshold,
-                              "trigger_deg": trigger_pitch(arm, args.threshold, n=args.grid)}))
+            trig = trigger_pitch(arm, args.threshold, n=args.grid)
+            out = {"grid_points_per_joint": args.grid, "threshold": args.threshold, "trigger_deg": trig}
+            never = [k for k, v in trig.items() if v is None]
+            if never:
+                out["not_reached"] = {k: f"rho stays below {args.threshold:g} up to 45 deg pitch" for k in never}
+            _print_json(out)
         elif args.command == "c-sources":
             _c_sources(args)
         elif args.command == "params":
@@ -222,6 +279,10 @@ def main(argv=None):
     except (ValueError, RuntimeError, OSError) as exc:
         print(f"slopesim: error: {exc}", file=sys.stderr)
         return 2
+    except KeyboardInterrupt:
+        where = f"; results in {args.out} unchanged" if getattr(args, "out", None) else ""
+        print(f"slopesim: interrupted{where}", file=sys.stderr)
+        return 130
     return 0
 
 

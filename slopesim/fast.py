@@ -14,9 +14,11 @@ scalar): ~0.2 us per call.
 The single-state methods return **views of buffers owned by the FastArm**,
 overwritten by the next call of the same method (like Pinocchio's ``data.g``):
 copy a result to keep it.  The ``*_batch`` methods return new arrays (or fill
-``out``).  For the same reason one FastArm must not be shared between
-threads: give each thread its own (they are cheap; the compiled code itself
-is reentrant, and batch calls release the GIL).
+``out``).  For the same reason a FastArm belongs to the thread that made
+it: a one-state call from another thread raises ``RuntimeError`` (never a
+silently overwritten result); give each thread its own FastArm (they are
+cheap; the compiled code itself is reentrant, and batch calls, which return
+new arrays, may be made from any thread and release the GIL).
 
 Example
 -------
@@ -38,6 +40,18 @@ __all__ = ["FastArm", "SlopesimError", "STATUS_NAMES", "BRANCHES"]
 
 #: enum slopesim_ik_branch: 'up' (stick angle q2 <= 0, the working posture) or 'down'.
 BRANCHES = {"up": 0, "down": 1}
+
+
+def _float_array(name, x):
+    """A C-contiguous float64 array of ``x``; ValueError naming ``name`` for anything else
+    (a dict, a set, strings), as the one-state calls do."""
+    if isinstance(x, (dict, set, frozenset, str, bytes)):
+        raise ValueError(f"{name}: expected numbers (an array or a sequence), got {type(x).__name__}")
+    try:
+        a = np.asarray(x, dtype=np.float64)
+        return a if a.ndim == 0 else np.ascontiguousarray(a)   # (ascontiguousarray makes 0-d 1-d)
+    except (TypeError, ValueError):
+        raise ValueError(f"{name}: expected numbers (an array or a sequence), got {x!r}") from None
 
 
 def _raise_status(function, status):
@@ -186,7 +200,7 @@ class FastArm:
 
     # ------------------------------------------------------------ batches
     def _rows(self, name, x, n=None):
-        a = np.ascontiguousarray(x, dtype=np.float64)
+        a = _float_array(name, x)
         if a.ndim != 2 or a.shape[1] != 3 or (n is not None and a.shape[0] != n):
             want = f"({n}, 3)" if n is not None else "(N, 3)"
             raise ValueError(f"{name}: expected shape {want}, got {np.shape(x)}")
@@ -194,7 +208,7 @@ class FastArm:
 
     def _per_sample(self, name, x, n):
         """A scalar (stride 0) or one value per sample (stride 1)."""
-        a = np.asarray(x, dtype=np.float64)
+        a = _float_array(name, x)
         if a.ndim == 0:
             return a.reshape(1), 0
         a = np.ascontiguousarray(a)
@@ -203,7 +217,7 @@ class FastArm:
         return a, 1
 
     def _g_s_rows(self, g_s, n):
-        a = np.ascontiguousarray(g_s, dtype=np.float64)
+        a = _float_array("g_s", g_s)
         if a.ndim == 1 and a.shape == (3,):
             return a, 0
         return self._rows("g_s", a, n), 3

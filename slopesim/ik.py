@@ -56,7 +56,8 @@ def inverse_kinematics(x, z, phi, params, branch="up", check_limits=True):
     L1, L2, L3 = params.length
     wx = x - L3 * np.cos(phi) - params.base[0]
     wz = z - L3 * np.sin(phi) - params.base[1]
-    r2 = wx * wx + wz * wz
+    with np.errstate(over="ignore"):   # a far target overflows r2 to inf: unreachable, below
+        r2 = wx * wx + wz * wz
     c2 = (r2 - L1 * L1 - L2 * L2) / (2.0 * L1 * L2)
     bad = np.abs(c2) > 1.0 + _REACH_TOL
     if np.any(bad):

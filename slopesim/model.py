@@ -124,6 +124,9 @@ class ArmModel:
         """tau = D qdd + h + G."""
         qdd_rows, single = as_rows("qdd", qdd, NQ)
         D, h, G = self.all_terms(q, qd, g_s, p)
+        n = 1 if D.ndim == 2 else D.shape[0]
+        if not single and qdd_rows.shape[0] != n and n != 1:
+            raise ValueError(f"batch sizes do not match (qdd: {qdd_rows.shape[0]}, the other inputs: {n})")
         tau = np.einsum("...ij,...j->...i", D, qdd_rows[0] if single else qdd_rows) + h + G
         return tau
 

@@ -8,6 +8,7 @@ valid range.
 """
 
 import math
+import os
 import tomllib
 from dataclasses import dataclass, field, replace
 from importlib import resources
@@ -106,8 +107,43 @@ def _number(value, key):
     return finite_number(key, value)
 
 
+# Bounds far beyond any excavator arm (a gram to 1000 t, a millimetre to 100 m), so that every
+# derived quantity (m g L torques, m L^2 inertias, their sums in D, h and G) stays finite,
+# normal (no underflow) and meaningful.
+MIN_VALUE = {"kg": 1e-3, "m": 1e-3, "kg m^2": 0.0, "m/s^2": 1e-3}
+MAX_VALUE = {"kg": 1e6, "m": 100.0, "kg m^2": 1e9, "m/s^2": 100.0}
+#: A parameter file is a few hundred bytes; anything past this is not one (e.g. /dev/zero).
+MAX_FILE_BYTES = 1 << 20
+
+
 def _positive(value, key, unit):
-    return positive_number(key, _number(value, key), unit)
+    v = positive_number(key, _number(value, key), unit)
+    lo, hi = MIN_VALUE[unit], MAX_VALUE[unit]
+    if not lo <= v <= hi:
+        low = f"[{lo:g}" if lo > 0 else "(0"
+        raise ValueError(f"{key}: must be in {low}, {hi:g}] {unit}, got {v:g}")
+    return v
+
+
+#: Smallest inertia of a link about its own pivot, I + m c^2, as a fraction of m L^2: below it
+#: D(q) is singular to double precision (e.g. a CoM at the pivot with a vanishing inertia).
+MIN_PIVOT_INERTIA_FRACTION = 1e-6
+
+
+def _pivot_inertia(inertia, mass, com, length, link):
+    about_pivot = inertia + mass * com * com
+    floor = MIN_PIVOT_INERTIA_FRACTION * mass * length * length
+    if not about_pivot >= floor:
+        raise ValueError(f"{link}.inertia: the link's inertia about its pivot, inertia + mass com^2 = "
+                         f"{about_pivot:.3g} kg m^2, must be >= {MIN_PIVOT_INERTIA_FRACTION:g} mass length^2 "
+                         f"= {floor:.3g} kg m^2 (else the inertia matrix D(q) is singular)")
+
+
+def _offset(value, key):
+    v = _number(value, key)
+    if abs(v) > MAX_VALUE["m"]:
+        raise ValueError(f"{key}: must be in [-{MAX_VALUE['m']:g}, {MAX_VALUE['m']:g}] m, got {v:g}")
+    return v
 
 
 def _com(value, length, link):
@@ -140,7 +176,7 @@ def params_from_toml(data, source="<dict>"):
                 raise ValueError(f"missing key {section}.{key} in {source}")
 
     g = _positive(data["gravity"]["g"], "gravity.g", "m/s^2")
-    base = (_number(data["base"]["x"], "base.x"), _number(data["base"]["z"], "base.z"))
+    base = (_offset(data["base"]["x"], "base.x"), _offset(data["base"]["z"], "base.z"))
     mass, length, com, inertia, limits = [], [], [], [], []
     for link in LINKS:
         t = data[link]
@@ -151,6 +187,7 @@ def params_from_toml(data, source="<dict>"):
             inertia_k = _positive(t["inertia"], f"{link}.inertia", "kg m^2")
         else:
             inertia_k = m * L * L / 12.0  # slender rod about its CoM (Table 2 gives none)
+        _pivot_inertia(inertia_k, m, c, L, link)
         lim = t["limits_deg"]
         if not isinstance(lim, list) or len(lim) != 2:
             raise ValueError(f"{link}.limits_deg: expected [lower, upper] in degrees, got {lim!r}")
@@ -177,12 +214,13 @@ def _validate_values(prm):
         L = _positive(prm.length[k], f"{link}.length", "m")
         _com(prm.com[k], L, link)
         _positive(prm.inertia[k], f"{link}.inertia", "kg m^2")
+        _pivot_inertia(prm.inertia[k], prm.mass[k], prm.com[k], L, link)
         lo, hi = prm.limits[k]
         if not lo < hi:
             raise ValueError(f"{link}.limits: lower must be < upper, got [{lo:g}, {hi:g}] rad")
     _positive(prm.g, "gravity.g", "m/s^2")
     for v, key in zip(prm.base, ("base.x", "base.z")):
-        _number(v, key)
+        _offset(v, key)
 
 
 def default_params_text():
@@ -207,11 +245,21 @@ def load_params(path=None):
     """
     if path is None:
         return default_params()
+    if not isinstance(path, (str, os.PathLike)):
+        raise ValueError(f"params: expected an ArmParams, a parameter file path or None, "
+                         f"got {type(path).__name__} {path!r}")
     path = Path(path)
     try:
-        text = path.read_text()
+        with open(path, "rb") as fh:
+            raw = fh.read(MAX_FILE_BYTES + 1)
     except OSError as exc:
         raise ValueError(f"parameter file {path}: cannot be read ({exc.strerror or exc})") from None
+    if len(raw) > MAX_FILE_BYTES:
+        raise ValueError(f"parameter file {path}: larger than {MAX_FILE_BYTES} bytes, not a parameter file")
+    try:
+        text = raw.decode("utf-8")
+    except UnicodeDecodeError as exc:
+        raise ValueError(f"parameter file {path}: not UTF-8 text ({exc.reason} at byte {exc.start})") from None
     try:
         data = tomllib.loads(text)
     except tomllib.TOMLDecodeError as exc:

@@ -1,4 +1,10 @@
-"""Writing results: atomic files (temp + rename) with a provenance record."""
+"""Writing results: atomic files (temp + rename), result folders replaced as a unit, provenance.
+
+A result folder (``slopesim reproduce --out DIR``) is written whole into a hidden sibling
+staging folder and then swapped in (:func:`replace_folder`): a reader sees the previous set
+of files or the new one, never a mix, and an interrupted run leaves the previous set whole
+and nothing half-written behind.
+"""
 
 import csv
 import hashlib
@@ -6,6 +12,7 @@ import io
 import json
 import os
 import platform
+import shutil
 import subprocess
 import sys
 import tempfile
@@ -13,7 +20,11 @@ from datetime import datetime, timezone
 from pathlib import Path
 
 __all__ = ["atomic_write_bytes", "atomic_write_text", "atomic_write_json", "atomic_write_csv",
-           "provenance", "check_writable_dir"]
+           "provenance", "check_writable_dir", "check_result_folder", "replace_folder",
+           "RESULT_MARKER"]
+
+#: The file that marks a folder as a slopesim result folder (and may be replaced as a whole).
+RESULT_MARKER = "provenance.json"
 
 
 def atomic_write_bytes(path, data):
@@ -65,8 +76,64 @@ def _jsonable(o):
     raise TypeError(f"not JSON serialisable: {type(o).__name__}")
 
 
+def check_result_folder(path, name="--out"):
+    """Validate a result folder to be (re)placed: its parent writable, itself absent, empty or
+    a previous slopesim result (holding :data:`RESULT_MARKER`).  Creates nothing.
+
+    Returns the absolute path.  Raises ValueError naming ``name`` otherwise: replacing a folder
+    as a unit must never delete files that are not ours.
+    """
+    if path is None or not str(path).strip():
+        raise ValueError(f"{name}: expected a folder path, got {str(path)!r}")
+    path = Path(path).expanduser().resolve()
+    if path.parent == path:
+        raise ValueError(f"{name}: {path} is a file system root, not a result folder")
+    if path.exists():
+        if not path.is_dir():
+            raise ValueError(f"{name}: {path} exists and is not a folder")
+        if any(path.iterdir()) and not (path / RESULT_MARKER).is_file():
+            raise ValueError(f"{name}: {path} is not empty and holds no {RESULT_MARKER} (not a slopesim "
+                             "result folder, so it is not replaced); choose a new or empty folder")
+    parent = path.parent
+    try:
+        parent.mkdir(parents=True, exist_ok=True)
+        fd, tmp = tempfile.mkstemp(dir=parent, prefix=f".{path.name}.probe.")
+        os.close(fd)
+        os.unlink(tmp)
+    except OSError as exc:
+        raise ValueError(f"{name}: cannot write to {parent} ({exc.strerror or exc})") from None
+    return path
+
+
+def replace_folder(path, write):
+    """Write a result folder as a unit: ``write(staging)`` fills a hidden sibling folder, which
+    then replaces ``path`` (the previous folder, if any, is removed only after the swap).
+
+    On any exception, KeyboardInterrupt included, the staging folder is removed and ``path``
+    is left as it was.
+    """
+    path = Path(path)
+    staging = Path(tempfile.mkdtemp(prefix=f".{path.name}.new-", dir=path.parent))
+    try:
+        os.chmod(staging, 0o777 & ~_umask())   # mkdtemp makes 0700; results are ordinary folders
+        write(staging)
+        if path.exists():
+            old = Path(tempfile.mkdtemp(prefix=f".{path.name}.old-", dir=path.parent))
+            os.replace(path, old / path.name)
+            os.replace(staging, path)
+            shutil.rmtree(old, ignore_errors=True)
+        else:
+            os.replace(staging, path)
+    except BaseException:
+        shutil.rmtree(staging, ignore_errors=True)
+        raise
+    return path
+
+
 def check_writable_dir(path, name="--out"):
     """Create ``path`` if needed and check files can be written there (ValueError otherwise)."""
+    if path is None or not str(path).strip():
+        raise ValueError(f"{name}: expected a folder path, got {str(path)!r}")
     path = Path(path)
     try:
         path.mkdir(parents=True, exist_ok=True)

@@ -4,12 +4,27 @@ All functions take an :class:`~slopesim.model.ArmModel` and postures in
 radians; pitches are given in degrees where the paper tabulates degrees (the
 argument names say so).  Nothing here is fitted: every number is evaluated
 from the generated G(q; g^S).
+
+One rule for postures, as everywhere in slopesim's analyses (and the CLI's
+``--allow-outside-limits``): a posture outside the joint limits of
+``arm.params`` is a ValueError naming the joint, unless ``check_limits=False``.
+The model itself (:class:`~slopesim.ArmModel`) evaluates any finite state.
 """
 
 import numpy as np
 
-from ._validate import as_finite_array, as_rows
+from ._validate import as_finite_array, as_rows, within_joint_limits
 from .attitude import rotation_from_pitch_roll
+from .params import LINKS
+
+_HINT = "q is in radians; pass check_limits=False to allow it"
+
+
+def _postures(arm, q, check_limits):
+    rows, single = as_rows("q", q, 3)
+    if check_limits:
+        within_joint_limits("q", rows[0] if single else rows, arm.params.limits, LINKS, hint=_HINT)
+    return rows, single
 
 __all__ = [
     "table3",
@@ -19,7 +34,7 @@ __all__ = [
 ]
 
 
-def table3(arm, q, qd, pitches_deg=(0.0, 5.0, 10.0, 15.0)):
+def table3(arm, q, qd, pitches_deg=(0.0, 5.0, 10.0, 15.0), check_limits=True):
     """Paper Table 3: max |difference| of D, h and G between each pitch and level ground.
 
     Returns
@@ -29,6 +44,7 @@ def table3(arm, q, qd, pitches_deg=(0.0, 5.0, 10.0, 15.0)):
         (max absolute entry difference, kg m^2 / N m / N m).
     """
     pitches = as_finite_array("pitches_deg", pitches_deg)
+    _postures(arm, q, check_limits)
     D0, h0, G0 = arm.all_terms(q, qd, arm.gravity_vector(0.0))
     rows = {}
     for a in np.atleast_1d(pitches):
@@ -39,17 +55,17 @@ def table3(arm, q, qd, pitches_deg=(0.0, 5.0, 10.0, 15.0)):
     return rows
 
 
-def gravity_vs_pitch(arm, q, pitches_deg):
+def gravity_vs_pitch(arm, q, pitches_deg, check_limits=True):
     """G(q; pitch) for each pitch [deg]: array of shape (len(pitches), 3) [N m]."""
     pitches = np.atleast_1d(as_finite_array("pitches_deg", pitches_deg))
-    q, single = as_rows("q", q, 3)
+    q, single = _postures(arm, q, check_limits)
     if not single:
         raise ValueError(f"q: expected one posture, shape (3,), got {q.shape}")
     g_s = arm.gravity_vector(np.radians(pitches))
     return arm.gravity_torque(np.repeat(q, len(pitches), axis=0), g_s)
 
 
-def torque_change(arm, q, pitch_deg):
+def torque_change(arm, q, pitch_deg, check_limits=True):
     """Relative gravity-torque changes between level ground and ``pitch_deg``.
 
     Returns a dict with the metrics used in docs/REPRODUCTION.md:
@@ -57,7 +73,7 @@ def torque_change(arm, q, pitch_deg):
     ``norm_pct`` = ||G(a) - G(0)||_2 / ||G(0)||_2 * 100, and the torques themselves.
     Works on a batch of postures (N, 3) too.
     """
-    q_rows, single = as_rows("q", q, 3)
+    q_rows, single = _postures(arm, q, check_limits)
     G0 = arm.gravity_torque(q_rows, arm.gravity_vector(0.0))
     Ga = arm.gravity_torque(q_rows, arm.gravity_vector(np.radians(float(pitch_deg))))
     out = {
@@ -68,7 +84,7 @@ def torque_change(arm, q, pitch_deg):
     return {k: v[0] for k, v in out.items()} if single else out
 
 
-def identical_command_displacement(arm, q, pitch_deg, pivot="swing_origin"):
+def identical_command_displacement(arm, q, pitch_deg, pivot="swing_origin", check_limits=True):
     """World-frame shift of the tool point when the same joint command is applied on a pitched chassis.
 
     The tool point p^S(q) is fixed in the swing frame; on level ground its world position is
@@ -86,7 +102,10 @@ def identical_command_displacement(arm, q, pitch_deg, pivot="swing_origin"):
     """
     if pivot not in ("swing_origin", "boom_pivot"):
         raise ValueError(f"pivot: expected 'swing_origin' or 'boom_pivot', got {pivot!r}")
-    tip = np.asarray(arm.tool_point(q))
+    q, single = _postures(arm, q, check_limits)
+    if not single:
+        raise ValueError(f"q: expected one posture, shape (3,), got {q.shape}")
+    tip = np.asarray(arm.tool_point(q[0]))
     p = np.array([tip[0], 0.0, tip[1]])
     if pivot == "boom_pivot":
         p -= np.array([arm.params.base[0], 0.0, arm.params.base[1]])

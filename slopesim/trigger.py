@@ -13,13 +13,24 @@ from scipy.optimize import brentq
 
 from .params import LINKS
 
-__all__ = ["posture_grid", "sensitivity_ratio", "trigger_pitch", "trigger_vs_resolution"]
+__all__ = ["MAX_GRID_POINTS", "posture_grid", "sensitivity_ratio", "trigger_pitch", "trigger_vs_resolution"]
+
+
+#: Largest posture grid, points per joint: 161^3 = 4.2e6 postures keep the trigger's work arrays
+#: (five (n^3, 3) float64 arrays) near 0.5 GB; finer grids change the trigger by < 0.01 deg.
+MAX_GRID_POINTS = 161
 
 
 def posture_grid(params, n):
-    """Full-factorial grid of ``n`` points per joint across the joint limits: shape (n^3, 3) [rad]."""
+    """Full-factorial grid of ``n`` points per joint across the joint limits: shape (n^3, 3) [rad].
+
+    ``n`` is an integer in [2, :data:`MAX_GRID_POINTS`] (memory bound).
+    """
     if not isinstance(n, (int, np.integer)) or isinstance(n, bool) or n < 2:
         raise ValueError(f"n: grid points per joint must be an integer >= 2, got {n!r}")
+    if n > MAX_GRID_POINTS:
+        raise ValueError(f"n: grid points per joint must be at most {MAX_GRID_POINTS} "
+                         f"({MAX_GRID_POINTS ** 3:.2g} postures, ~0.5 GB of work arrays), got {n}")
     lim = params.limits_array
     axes = [np.linspace(lo, hi, int(n)) for lo, hi in lim]
     return np.stack(np.meshgrid(*axes, indexing="ij"), axis=-1).reshape(-1, 3)
@@ -58,7 +69,8 @@ def trigger_pitch(arm, threshold=0.10, n=33, max_pitch_deg=45.0, grid=None):
 
     rho_i is scanned on a 0.5 deg grid up to ``max_pitch_deg`` to find the first
     bracketing interval, then refined with Brent's method to 1e-10 deg.
-    A joint whose rho never reaches the threshold gets ``nan``.
+    A joint whose rho stays below the threshold up to ``max_pitch_deg`` gets
+    ``None`` (no trigger in that range).
     """
     if not (np.isfinite(threshold) and threshold > 0):
         raise ValueError(f"threshold: must be a positive number, got {threshold!r}")
@@ -71,7 +83,7 @@ def trigger_pitch(arm, threshold=0.10, n=33, max_pitch_deg=45.0, grid=None):
     for i, link in enumerate(LINKS):
         above = np.flatnonzero(values[:, i] >= threshold)
         if above.size == 0:
-            out[link] = float("nan")
+            out[link] = None
             continue
         k = above[0]
         out[link] = float(brentq(lambda a: rho(a)[i] - threshold, scan[k - 1], scan[k], xtol=1e-10))

@@ -473,14 +473,25 @@ typedef struct {
   int nbuf;
   PyObject *ret[5]; /* returned by gravity_update, gravity_torque, all_terms, forward_dynamics, ik */
   PyObject *on_error;
+  unsigned long owner; /* the thread that made it: the result buffers are per object */
 } Arm;
 
 static double *out(Arm *self, int k) { return (double *)self->buf[k].buf; }
 
-/* Arm objects are made by FastArm; one built without __init__ has no buffers. */
+/* Arm objects are made by FastArm; one built without __init__ has no buffers.  The results
+ * are views of the object's buffers, so a call from another thread than the creator's would
+ * overwrite what that thread is reading: refused, at the cost of one thread-id read. */
 static int ready(Arm *self) {
+  unsigned long me;
   if (self->nbuf != NOUT || !self->on_error) {
     PyErr_SetString(PyExc_RuntimeError, "slopesim._native.Arm is not initialised (use slopesim.FastArm)");
+    return 0;
+  }
+  me = PyThread_get_thread_ident();
+  if (me != self->owner) {
+    PyErr_Format(PyExc_RuntimeError,
+                 "FastArm: created in thread %lu, called from thread %lu; its results are views of "
+                 "per-object buffers, so give each thread its own FastArm", self->owner, me);
     return 0;
   }
   return 1;
@@ -529,6 +540,7 @@ static int vec(PyObject *o, double *x, Py_ssize_t n, const char *name) {
       PyErr_Clear();
     }
   }
+  if (!PySequence_Check(o)) return bad_vector(name, n, o); /* no dicts, sets, iterators */
   {
     PyObject *seq = PySequence_Fast(o, "");
     int st = 0;
@@ -698,6 +710,7 @@ static int arm_init(Arm *self, PyObject *args, PyObject *kwds) {
   }
   Py_INCREF(on_error);
   self->on_error = on_error;
+  self->owner = PyThread_get_thread_ident();
   return 0;
 }
 

@@ -3,10 +3,12 @@
 Everything is computed from the shipped (or given) parameters; the paper's
 printed values (shipped as ``slopesim/paper/paper_values.json``, or the file
 given) are read only to print them next to ours.  All results are computed first and
-then written, each file atomically, so a failed or interrupted run leaves no
-half-written output.
+then written into a staging folder that replaces ``--out`` as a unit
+(:func:`slopesim.results.replace_folder`): an interrupted run leaves the previous
+results whole and nothing half-written.
 """
 
+import fnmatch
 import itertools
 import json
 from importlib import resources
@@ -23,7 +25,7 @@ from ..montecarlo import monte_carlo, p95_convergence
 from ..params import load_params
 from .postures import POSTURE_NAMES, find_postures, posture
 from ..results import (atomic_write_bytes, atomic_write_csv, atomic_write_json, atomic_write_text,
-                      check_writable_dir, provenance)
+                       check_result_folder, provenance, replace_folder)
 from ..static import gravity_vs_pitch, identical_command_displacement, table3, torque_change
 from .scenarios import SCENARIO_NAMES, run_scenarios
 from ..trigger import trigger_vs_resolution
@@ -57,9 +59,22 @@ NOTES = {
         "grid-resolution effect: the crossing tends to 2 asin(0.05) = 5.732 deg as the grid is refined",
     "table4.trigger_10percent_deg.tool":
         "grid-resolution effect: the crossing tends to 2 asin(0.05) = 5.732 deg as the grid is refined",
-    "table5": "sampling noise at N = 1000 with unknowable RNG streams; compare CIs (docs/REPRODUCTION.md)",
+    "table5": "sampling noise at N = 1000 (unknowable RNG streams): the paper's value lies inside our "
+              "bootstrap interval (docs/REPRODUCTION.md)",
+    "table5_mc_10deg_N1000_seed42.midrange.torque_p95_pct":
+        "unexplained: ours converges to 4.005 % [3.98, 4.03] at N = 1e5, outside the paper's own "
+        "interval 4.06-4.44; other prior readings checked give 3.94-5.65 %, none 4.32",
+    "table5_mc_10deg_N1000_seed42.midrange.torque_p95_ci_pct":
+        "unexplained, with the mid-range torque p95 (converged 4.005 %)",
+    "table5_*.torque_max_pct": "unexplained: all three paper maxima (7.0-8.0 %) exceed ours (6.2-6.4 %); "
+                             "suggests wider priors than stated; not tuned",
+    "table5_*.tip_max_cm": "unexplained: all three paper tip maxima exceed ours (by 0.2-0.6 cm); "
+                           "maxima of 1000 samples are noisy, the tip p95s agree",
+    "table5_*_ci_*": "an interval of a different sample (unknowable RNG streams): compare the ranges "
+                     "(docs/REPRODUCTION.md)",
     "table6_ctc_10deg.nominal": "ours is integrator noise; the paper's nominal row is not at noise level",
-    "table6_ctc_10deg": "within 10 % (joint error element-wise over joints and time); docs/REPRODUCTION.md",
+    "table6_ctc_10deg": "unexplained: up to 6.5 % from the paper (joint error element-wise, plant m1, m2, m3 "
+                        "+5 %); the readings that would explain it are ruled out in docs/REPRODUCTION.md",
     "table7_runtime_python_us": "different CPU and Python; only the ratio is comparable",
 }
 
@@ -269,9 +284,10 @@ def _decimals(x):
 
 
 def _note_for(key):
+    """The most specific note: NOTES keys are key prefixes or fnmatch patterns."""
     best = ""
-    for k, v in NOTES.items():
-        if key.startswith(k) and len(k) > len(best):
+    for k in NOTES:
+        if (key.startswith(k) or fnmatch.fnmatchcase(key, k)) and len(k) > len(best):
             best = k
     return NOTES.get(best, "")
 
@@ -366,7 +382,7 @@ def reproduce(out="results", params=None, quick=False, progress=print, paper_val
     except ImportError:
         raise RuntimeError("slopesim reproduce needs matplotlib for the figures "
                            "(a dependency of slopesim: pip install matplotlib)") from None
-    outdir = check_writable_dir(out)
+    outdir = check_result_folder(out)
     t0 = time.perf_counter()
     tables, curves, prm = compute(prm, quick=quick, progress=progress)
     figures = _figures(curves)
@@ -376,21 +392,24 @@ def reproduce(out="results", params=None, quick=False, progress=print, paper_val
     tables_json = {"_provenance": prov, **tables}
     md = side_by_side_markdown(tables, paper, paper_path)
 
-    atomic_write_json(outdir / "tables.json", tables_json)
-    atomic_write_text(outdir / "tables.md", md)
-    atomic_write_json(outdir / "provenance.json", prov)
-    rows = []
-    for name in POSTURE_NAMES:
-        G = curves[f"fig3_{name}"]
-        rows += [(name, float(a), *map(float, g)) for a, g in zip(FIG3_PITCHES_DEG, G)]
-    atomic_write_csv(outdir / "fig3_gravity_vs_pitch.csv", ["posture", "pitch_deg", "G1_Nm", "G2_Nm", "G3_Nm"], rows)
-    atomic_write_csv(outdir / "fig4_mc_tip_error.csv", ["sample", *POSTURE_NAMES],
-                     [(i, *(float(curves["fig4"][n][i]) for n in POSTURE_NAMES)) for i in range(1000)])
-    t, flat = curves["fig5"]["flat_ground"]
-    _, nom = curves["fig5"]["nominal"]
-    atomic_write_csv(outdir / "fig5_ctc_tip_error.csv", ["t_s", "tip_err_flat_ground_m", "tip_err_slope_aware_m"],
-                     [(float(a), float(b), float(c)) for a, b, c in zip(t, flat, nom)])
-    for name, data in figures.items():
-        atomic_write_bytes(outdir / name, data)
-    return tables_json, md
+    def write(d):
+        atomic_write_json(d / "tables.json", tables_json)
+        atomic_write_text(d / "tables.md", md)
+        rows = []
+        for name in POSTURE_NAMES:
+            G = curves[f"fig3_{name}"]
+            rows += [(name, float(a), *map(float, g)) for a, g in zip(FIG3_PITCHES_DEG, G)]
+        atomic_write_csv(d / "fig3_gravity_vs_pitch.csv", ["posture", "pitch_deg", "G1_Nm", "G2_Nm", "G3_Nm"],
+                         rows)
+        atomic_write_csv(d / "fig4_mc_tip_error.csv", ["sample", *POSTURE_NAMES],
+                         [(i, *(float(curves["fig4"][n][i]) for n in POSTURE_NAMES)) for i in range(1000)])
+        t, flat = curves["fig5"]["flat_ground"]
+        _, nom = curves["fig5"]["nominal"]
+        atomic_write_csv(d / "fig5_ctc_tip_error.csv", ["t_s", "tip_err_flat_ground_m", "tip_err_slope_aware_m"],
+                         [(float(a), float(b), float(c)) for a, b, c in zip(t, flat, nom)])
+        for name, data in figures.items():
+            atomic_write_bytes(d / name, data)
+        atomic_write_json(d / "provenance.json", prov)   # the marker of a result folder: last
 
+    replace_folder(outdir, write)
+    return tables_json, md
