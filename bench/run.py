@@ -581,6 +581,10 @@ def main(argv=None):
     except (ValueError, RuntimeError, OSError) as exc:
         print(f"bench: error: {exc}", file=sys.stderr)
         return 2
+    except KeyboardInterrupt:
+        where = f"; {args.json} unchanged" if args.json else ""
+        print(f"bench: interrupted{where}", file=sys.stderr)
+        return 130
     return 0
 
 
