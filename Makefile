@@ -129,11 +129,12 @@ $(EXDIR)/%: examples/c/%.c lib
 
 # ---------------------------------------------------------------- C tests
 # tests/c/: test_api.c unit-tests every public function against reference vectors
-# from the Python/CasADi side (tests/c/export_vectors.py, committed as
-# tests/c/reference_vectors.h; tests/test_c_vectors.py keeps them current) and the
+# from the Python side -- the CasADi Functions (tests/c/reference_vectors.h) and the
+# independent Newton-Euler reference (tests/c/rnea_vectors.h), both written by
+# tests/c/export_vectors.py and kept current by tests/test_c_vectors.py -- and the
 # error contract; fuzz_api.c feeds FUZZ_INPUTS seeded random/extreme inputs to every function and checks
-# the contract on each; float_accuracy.c measures the float library against the
-# double references.  Plain -O2, under ASan+UBSan, and under valgrind memcheck.
+# the contract on each; float_accuracy.c measures the float library against the same
+# code built in double over 2 x 1e5 random states.  Plain -O2, under ASan+UBSan, and valgrind.
 C_TEST_DIR := build/c-test
 C_TEST_INC := -Igenerated -Itests/c
 SAN_FLAGS  := -O1 -g -fno-omit-frame-pointer -fsanitize=address,undefined -fno-sanitize-recover=all

@@ -41,6 +41,19 @@ def _finite(name, lo=None, hi=None):
     return parse
 
 
+def _integer(name, lo, hi=None):
+    def parse(text):
+        try:
+            v = int(text)
+        except ValueError:
+            raise argparse.ArgumentTypeError(f"{name}: expected an integer, got {text!r}")
+        if v < lo or (hi is not None and v > hi):
+            rng = f"in [{lo}, {hi}]" if hi is not None else f">= {lo}"
+            raise argparse.ArgumentTypeError(f"{name}: must be an integer {rng}, got {text!r}")
+        return v
+    return parse
+
+
 _NEGATIVE_VALUE = re.compile(r"^-(\d|\.\d)")
 
 
@@ -115,8 +128,14 @@ def build_parser():
     mc = sub.add_parser("mc", help="Monte Carlo uncertainty at one posture (Table 5 row)",
                         description="Monte Carlo gravity-torque and sensing-point uncertainty (paper Section 2.5).")
     mc.add_argument("--posture", default="midrange", help="midrange, extended or tucked (default midrange)")
-    mc.add_argument("--n", type=int, default=1000, help="samples (default 1000)")
-    mc.add_argument("--seed", type=int, default=42, help="seed (default 42)")
+    mc.add_argument("--n", type=_integer("--n", 1), default=1000,
+                    help="samples (default 1000); above 2e6 they are streamed in chunks (bounded memory)")
+    mc.add_argument("--seed", type=_integer("--seed", 0), default=42, help="seed (default 42)")
+    mc.add_argument("--n-boot", type=_integer("--n-boot", 0), default=2000,
+                    help="bootstrap resamples of the p95 interval (default 2000; 0: no interval)")
+    mc.add_argument("--ci-method", choices=("auto", "bootstrap", "order_statistic"), default="auto",
+                    help="p95 interval: bootstrap up to 1e5 samples, distribution-free order statistic "
+                         "above (auto, default), or either one")
     mc.add_argument("--pitch", type=_finite("--pitch"), default=10.0, metavar="DEG", help="nominal pitch [deg]")
     mc.add_argument("--attitude-sd-deg", type=_finite("--attitude-sd-deg"), default=0.25, metavar="DEG",
                     help="pitch/roll estimation error standard deviation [deg] (default 0.25)")
@@ -138,7 +157,8 @@ def build_parser():
     backend_option(ct, "closed-loop engine (reference: SciPy solve_ivp)")
 
     tr = sub.add_parser("trigger", help="gravity-torque sensitivity trigger (eqs. 7-8)")
-    tr.add_argument("--grid", type=int, default=33, help="grid points per joint (default 33)")
+    tr.add_argument("--grid", type=_integer("--grid", 2, 161), default=33,
+                    help="grid points per joint, in [2, 161] (default 33)")
     tr.add_argument("--threshold", type=_finite("--threshold"), default=0.10, help="rho threshold (default 0.10)")
     tr.add_argument("--params", metavar="FILE", help="parameter TOML (default: shipped E20 set)")
 
@@ -189,6 +209,30 @@ def _eval(args):
     print(f"tool point : x = {tip[0]:.6f} m, z = {tip[1]:.6f} m, orientation {np.degrees(phi):.4f} deg")
 
 
+class _ProgressLine:
+    """progress(done, total, stage) -> one stderr line per second or so, with the ETA."""
+
+    def __init__(self, prefix):
+        import time
+        self.prefix, self.clock, self.t0, self.last = prefix, time.monotonic, time.monotonic(), -1.0
+        self.stages = {}
+
+    def __call__(self, done, total, stage):
+        now = self.clock()
+        if now - self.last < 1.0 and done < total:
+            return
+        self.last = now
+        start = self.stages.setdefault(stage, now)
+        passes = 2 if "/2" in stage else 1
+        k = int(stage.split()[-1].split("/")[0]) if "/" in stage else 1
+        frac = ((k - 1) + done / total) / passes
+        elapsed = now - self.t0
+        eta = elapsed * (1 - frac) / frac if frac > 0 else float("nan")
+        print(f"{self.prefix}: {stage}: {done:,} of {total:,} samples ({100 * frac:.0f} % done, "
+              f"{elapsed:.0f} s, about {eta:.0f} s left)", file=sys.stderr, flush=True)
+        del start
+
+
 def _mc(args):
     from .model import ArmModel
     from .montecarlo import monte_carlo
@@ -198,8 +242,10 @@ def _mc(args):
     arm = ArmModel(args.params, backend="c")
     found = find_postures(arm) if args.posture != "midrange" else None
     res = monte_carlo(arm, posture(args.posture, found), n=args.n, seed=args.seed, pitch_deg=args.pitch,
-                      attitude_sd_deg=args.attitude_sd_deg, backend=args.backend)
-    summary = {k: {"p95": v["p95"], "ci95": list(v["ci"]), "max": v["max"]} for k, v in res["summary"].items()}
+                      attitude_sd_deg=args.attitude_sd_deg, backend=args.backend, n_boot=args.n_boot,
+                      ci_method=args.ci_method, progress=_ProgressLine("mc"))
+    summary = {k: {"p95": v["p95"], "ci95": None if v["ci"] is None else list(v["ci"]), "max": v["max"],
+                   "mean": v["mean"]} for k, v in res["summary"].items()}
     _print_json({"posture": args.posture, "config": res["config"], "summary": summary})
 
 

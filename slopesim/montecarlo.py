@@ -63,12 +63,51 @@ Metrics (per sample)
 Summary statistics
 ------------------
 For each metric: the 95th percentile ``p95`` (``numpy.percentile``'s default
-'linear' method), a bootstrap 95 % percentile interval for ``p95`` and the
-maximum.  The bootstrap (:func:`bootstrap_percentile`) draws ``n_boot``
-(default 2000) resamples of size ``n`` with replacement from its own
-generator ``numpy.random.default_rng([seed, 1])``, so it never disturbs the
-sample streams; the interval is the (2.5, 97.5) percentiles of the ``n_boot``
-resampled ``p95`` values.
+'linear' method: the two order statistics around rank ``0.95 (n - 1)``,
+interpolated), a 95 % interval for it (``ci``), the maximum and the mean.
+The interval (``ci_method``) is either
+
+- ``'bootstrap'`` (:func:`bootstrap_percentile`): ``n_boot`` (default 2000)
+  resamples of size ``n`` with replacement from their own generator
+  ``numpy.random.default_rng([seed, 1])``, so it never disturbs the sample
+  streams; the interval is the (2.5, 97.5) percentiles of the ``n_boot``
+  resampled ``p95`` values; or
+- ``'order_statistic'`` (:func:`order_statistic_interval`): the
+  distribution-free binomial interval ``(x_(l), x_(u))`` of the sorted
+  sample, ranks from quantiles of ``Binomial(n, percentile / 100)``,
+  coverage >= ``ci_level`` for any distribution (rank convention and the
+  argument there).
+
+The default ``'auto'`` is the bootstrap for runs held in memory and the
+order-statistic interval for streamed runs, which cannot resample.
+
+Runs of more than :data:`STREAM_MIN_N` samples (2 million), or with
+``chunk`` given, are streamed: the samples are drawn, evaluated and reduced
+chunk by chunk (:data:`STREAM_CHUNK` samples by default) in two passes over
+the same regenerated samples, and only summaries are kept:
+
+1. per metric the exact maximum, the sum (per-chunk sums added with
+   ``math.fsum``) and a histogram of the top 20 bits of every value's
+   float64 bit pattern -- the metrics are norms, >= 0, so the bit patterns
+   are ordered as the values; a bin spans 1/256 of an octave;
+2. the bins holding the ranks needed (the percentile's two order statistics,
+   the interval's two) follow from the cumulative histogram; the second pass
+   keeps only the values in those bins (their counts are known, so exactly
+   that much is allocated) and ``numpy`` partitioning selects the order
+   statistics exactly.
+
+``p95``, ``ci`` and ``max`` are therefore the same numbers, bit for bit, as
+an in-memory run of the same samples with ``ci_method='order_statistic'``
+(``p95`` and ``max`` also as with the bootstrap), and ``mean`` agrees to
+rounding (~1e-15 relative; the in-memory mean is NumPy's pairwise sum).
+Memory is O(chunk) (~430 bytes per sample of a chunk, 110 MB by default),
+29 MB of histograms, and the values of the selected bins: about
+``1e-3 n`` per metric near the 95th percentile (a few million values, tens
+of MB, for ``n = 10**9``).  A bin with more than 50 million distinct values would
+raise a RuntimeError instead of filling memory (a bin of one repeated value,
+such as a metric that is 0 for every sample, is handled).  The per-sample
+arrays (``metrics``, ``samples``, ``G_true``, ``tip_world_true``) of a
+streamed run are None.
 
 Random streams and reproducibility
 ----------------------------------
@@ -83,7 +122,12 @@ row by row.  Hence:
   larger run with the same seed (nested sample sets, so the ``N`` convergence
   study of :func:`p95_convergence` refines one sample set);
 - the random numbers do not depend on the prior widths (they are scaled
-  afterwards), so zero priors give exactly the nominal arm.
+  afterwards), so zero priors give exactly the nominal arm;
+- a streamed run draws the same streams chunk by chunk (``(chunk, 5)``
+  uniforms, ``(chunk, 3)`` normals, in turn), which concatenate to exactly
+  the one-shot draw of :func:`sample_priors`: its samples, and so its
+  statistics, do not depend on the chunk size.  The prior checks of
+  :func:`sample_priors` apply to every chunk.
 
 The two ``ArmModel`` backends (C and the CasADi reference) agree to rounding,
 not bit-for-bit; use one backend for reproducible numbers (``'c'`` is the fast one).
@@ -96,12 +140,21 @@ kernel ``slopesim_mc_evaluate`` (``slopesim/csrc/mc_kernels.c``,
 ``backend='c'``, the default); it mirrors the NumPy reference path
 (``backend='reference'``: batched calls of ``arm`` and NumPy) operation for
 operation; the two agree to 1e-12 relative (tested), and bit for bit where
-NumPy computes every elementary operation as the C does (tested where so).  ``monte_carlo(arm, q, n=10**6, n_boot=0)`` -- sampling, all
-metrics and their p95 / max / mean -- takes about 0.5 s on the 2-core test
-machine (target <= 1 s).  The bootstrap is not part of that figure: it costs
+NumPy computes every elementary operation as the C does (tested where so).
+``monte_carlo(arm, q, n=10**6, n_boot=0)`` -- sampling, all metrics and
+their p95 / max / mean -- takes about 0.5 s on the 2-core test machine
+(target <= 1 s).  The bootstrap is not part of that figure: it costs
 ``n_boot * n`` bounded random integers plus their order statistics (about
 5 ns per integer, e.g. ~1 s for ``n_boot = 200`` at ``n = 10**6``), so at
 ``n = 10**6`` use ``n_boot = 0`` or a few hundred resamples.
+
+A streamed run samples and evaluates everything twice (one pass for the
+histograms, one for the selection), about 0.8 us per sample in all on the
+test machine (single-threaded): ``n = 2 * 10**7`` took 17 s and
+``n = 10**8`` 84 s, both with 250 MB peak resident memory (100 MB of it
+the interpreter, NumPy and CasADi), so ``n = 10**9`` takes about 15 minutes
+in about 0.3 GB.  ``progress`` reports
+each chunk; a ``KeyboardInterrupt`` stops the run.
 
 Example
 -------
@@ -128,9 +181,14 @@ from .params import LINKS, PARAM_NAMES
 __all__ = [
     "PRIOR_DEFAULTS",
     "METRICS",
+    "STREAM_MIN_N",
+    "BOOTSTRAP_MAX_N",
+    "STREAM_CHUNK",
+    "CI_METHODS",
     "TIP_VARIANTS",
     "sample_priors",
     "bootstrap_percentile",
+    "order_statistic_interval",
     "monte_carlo",
     "p95_convergence",
     "format_summary",
@@ -159,6 +217,20 @@ METRICS = ("torque_pct", "torque_mech_only_pct", "torque_att_only_pct", *TIP_VAR
 _IDX = {name: i for i, name in enumerate(PARAM_NAMES)}
 _BOOT_STREAM = 1                # bootstrap generator: default_rng([seed, 1])
 _BOOT_CHUNK_ELEMENTS = 1 << 22  # resample indices held at once (int32: 16 MB)
+
+#: Largest ``n`` that :func:`monte_carlo` holds in memory; larger runs stream.
+STREAM_MIN_N = 2_000_000
+#: Samples per chunk of a streamed :func:`monte_carlo` run unless ``chunk`` is given.
+STREAM_CHUNK = 1 << 18
+#: Largest ``n`` for which ``ci_method='auto'`` bootstraps (n_boot resamples of n draws each:
+#: ~2e8 random integers at the default 2000, about a second); larger runs use the
+#: distribution-free order-statistic interval, which costs nothing extra.
+BOOTSTRAP_MAX_N = 100_000
+#: The percentile-interval methods of :func:`monte_carlo`.
+CI_METHODS = ("auto", "bootstrap", "order_statistic")
+_KEY_SHIFT = 44                 # histogram key of a value: the top 20 bits of its float64 pattern
+_KEY_BINS = 1 << 19             # keys of the values >= +0.0 (sign bit clear)
+_BIN_VALUES_MAX = 50_000_000    # values of one bin held in pass 2 of a streamed run (400 MB)
 
 
 # ---------------------------------------------------------------------- validation
@@ -260,29 +332,46 @@ def sample_priors(arm, n=1000, seed=42, *, mass_rel=0.05, com_rel=0.05, payload_
     seed = integer_at_least("seed", seed, 0)
     pr = _check_priors(mass_rel, com_rel, payload_mean, payload_sd, attitude_sd_deg,
                        pitch_sd_deg, roll_sd_deg)
+    return _draw_priors(arm, pr, *_prior_streams(seed), n)
 
+
+def _prior_streams(seed):
+    """The two sample generators of ``seed`` (module docstring): mechanical, attitude."""
     mech_ss, att_ss = np.random.SeedSequence(seed).spawn(2)
-    u = np.random.default_rng(mech_ss).uniform(-1.0, 1.0, size=(n, 5))   # m1 m2 c1 c2 c3
-    z = np.random.default_rng(att_ss).standard_normal(size=(n, 3))       # m3 d_alpha d_beta
+    return np.random.default_rng(mech_ss), np.random.default_rng(att_ss)
 
-    p = np.tile(np.asarray(arm.p, dtype=float), (n, 1))
+
+def _draw_priors(arm, pr, mech_rng, att_rng, m, first=None):
+    """The next ``m`` samples of the two streams, as :func:`sample_priors` returns them.
+
+    ``pr`` are checked priors (:func:`_check_priors`).  Successive calls on the same
+    generators continue the streams, so chunks of a streamed run concatenate to the
+    one-shot draw; ``first`` (the index of the chunk's first sample, None for a one-shot
+    draw) only enters the error messages.
+    """
+    u = mech_rng.uniform(-1.0, 1.0, size=(m, 5))   # m1 m2 c1 c2 c3
+    z = att_rng.standard_normal(size=(m, 3))       # m3 d_alpha d_beta
+
+    p = np.tile(np.asarray(arm.p, dtype=float), (m, 1))
     for col, name in enumerate(("m1", "m2")):
         p[:, _IDX[name]] *= 1.0 + pr["mass_rel"] * u[:, col]
     for col, name in enumerate(("c1", "c2", "c3"), start=2):
         p[:, _IDX[name]] *= 1.0 + pr["com_rel"] * u[:, col]
     p[:, _IDX["m3"]] = pr["payload_mean"] + pr["payload_sd"] * z[:, 0]
 
+    where = "" if first is None else f" (samples {first} to {first + m - 1} of a streamed run)"
     bad = p[:, _IDX["m3"]] <= 0.0
     if np.any(bad):
-        raise ValueError(f"payload_mean/payload_sd: {int(bad.sum())} of {n} sampled payload masses "
-                         f"are <= 0 kg (Normal({pr['payload_mean']:g}, {pr['payload_sd']:g}) kg); "
-                         f"use a prior that stays positive, e.g. payload_sd < payload_mean / 6")
+        raise ValueError(f"payload_mean/payload_sd: {int(bad.sum())} of {m} sampled payload masses"
+                         f"{where} are <= 0 kg (Normal({pr['payload_mean']:g}, "
+                         f"{pr['payload_sd']:g}) kg); use a prior that stays positive, "
+                         f"e.g. payload_sd < payload_mean / 6")
     for k, link in enumerate(LINKS):
         c, L = p[:, _IDX[f"c{k + 1}"]], p[:, _IDX[f"L{k + 1}"]]
         if np.any(c > L):
             raise ValueError(f"com_rel: {link} CoM distance sampled beyond the link length "
-                             f"({c.max():g} > {L[0]:g} m); com_rel = {pr['com_rel']:g} is too wide "
-                             f"for this arm")
+                             f"({c.max():g} > {L[0]:g} m){where}; com_rel = {pr['com_rel']:g} is "
+                             f"too wide for this arm")
 
     return {"p": p, "d_pitch": math.radians(pr["pitch_sd_deg"]) * z[:, 1],
             "d_roll": math.radians(pr["roll_sd_deg"]) * z[:, 2]}
@@ -387,6 +476,72 @@ def bootstrap_percentile(x, percentile=95.0, n_boot=2000, seed=42, ci_level=0.95
     return {"estimate": estimate, "ci_low": lo, "ci_high": hi, "boot": boot}
 
 
+def _order_statistic_ranks(n, percentile, ci_level):
+    """1-based ranks (l, u) of the order-statistic interval (:func:`order_statistic_interval`)."""
+    from scipy.stats import binom   # here: importing scipy.stats takes ~0.5 s
+    p, tail = percentile / 100.0, (1.0 - ci_level) / 2.0
+    low = int(binom.ppf(tail, n, p))
+    high = int(binom.ppf(1.0 - tail, n, p)) + 1
+    return min(max(low, 1), n), min(max(high, 1), n)
+
+
+def order_statistic_interval(x, percentile=95.0, ci_level=0.95):
+    """Percentile of ``x`` with the distribution-free (binomial) order-statistic interval.
+
+    Parameters
+    ----------
+    x : array_like, shape (n,) or (n, m)
+        Samples; with two dimensions every column is treated separately.
+    percentile : float
+        The percentile to estimate, in (0, 100); ``p = percentile / 100``.
+    ci_level : float
+        Coverage ``c`` of the interval, in (0, 1).
+
+    Returns
+    -------
+    dict
+        ``estimate`` (``numpy.percentile``'s 'linear' value, as
+        :func:`bootstrap_percentile` returns it), ``ci_low``, ``ci_high``
+        (float, or arrays of shape (m,)) and ``ranks``: the 1-based ranks
+        ``(l, u)`` of the interval ends in the sorted sample.
+
+    Notes
+    -----
+    With ``B ~ Binomial(n, p)`` and ``a = (1 - c) / 2``, the ranks are
+    ``l = F_B^{-1}(a)`` and ``u = F_B^{-1}(1 - a) + 1``, ``F_B^{-1}(q)`` being
+    the smallest ``k`` with ``P(B <= k) >= q`` (``scipy.stats.binom.ppf``),
+    then clipped to ``[1, n]``; the interval is ``(x_(l), x_(u))``, ``x_(1) <=
+    ... <= x_(n)`` the sorted sample (``ci_low = numpy.sort(x)[l - 1]``,
+    ``ci_high = numpy.sort(x)[u - 1]``).  The number of samples at or below
+    the true quantile ``xi_p`` is stochastically at least ``B``, and the
+    number below it at most ``B``, so ``P(x_(l) <= xi_p <= x_(u)) >= P(l <= B <= u - 1) >=
+    1 - a - a = c`` for any distribution of ``x`` (continuous or not): the
+    coverage is at least ``c`` whenever no clipping occurs.  Clipping happens
+    only for small ``n`` (for p = 0.95, c = 0.95: ``u`` for n < 72, where
+    ``x_(n)`` then covers with probability ``1 - p^n`` below ``c``, and
+    ``l`` for n = 1).  Unlike the bootstrap it needs no resampling, only
+    four order statistics, so :func:`monte_carlo` can compute it from a
+    stream of samples.
+    """
+    x = as_finite_array("x", x)
+    if x.ndim not in (1, 2) or x.shape[0] < 1:
+        raise ValueError(f"x: expected shape (n,) or (n, m) with n >= 1, got {x.shape}")
+    percentile = _check_open_unit("percentile", percentile, 100.0)
+    ci_level = _check_open_unit("ci_level", ci_level)
+
+    cols = x.reshape(x.shape[0], -1)
+    n = cols.shape[0]
+    k0, k1, t = _order_positions(n, percentile)
+    low, high = _order_statistic_ranks(n, percentile, ci_level)
+    ranks = [k0, k1, low - 1, high - 1]
+    at = np.partition(cols, sorted(set(ranks)), axis=0)[ranks]
+    estimate = _lerp(at[0], at[1], t)
+    if x.ndim == 1:
+        return {"estimate": float(estimate[0]), "ci_low": float(at[2, 0]),
+                "ci_high": float(at[3, 0]), "ranks": (low, high)}
+    return {"estimate": estimate, "ci_low": at[2], "ci_high": at[3], "ranks": (low, high)}
+
+
 # ---------------------------------------------------------------------- Monte Carlo
 def _world_points(R, tool_xz, origin_xz):
     """R_B^W [x - ox, 0, z - oz] for batched R (m, 3, 3) and points (m, 2)."""
@@ -468,13 +623,177 @@ def _evaluate_c(arm, q, P, pitch, roll, g_all):
 _SIM_E_ZERO_NORM = 17       # slopesim_sim_status (csrc/ctc_sim.h)
 
 
+def _evaluate_samples(arm, q, smp, alpha0, evaluate):
+    """Metrics of the samples ``smp`` (as :func:`sample_priors` returns them) at nominal pitch
+    ``alpha0`` [rad]: row 0 of the attitudes is the model, rows 1..m the samples; returns what
+    ``evaluate`` (:func:`_evaluate_c` or :func:`_evaluate_numpy`) returns."""
+    pitch = np.concatenate([[alpha0], alpha0 + smp["d_pitch"]])
+    roll = np.concatenate([[0.0], smp["d_roll"]])
+    g_all = arm.gravity_vector(pitch, roll)                            # (m+1, 3)
+    return evaluate(arm, q, smp["p"], pitch, roll, g_all)
+
+
+def _in_memory_run(arm, q, n, seed, priors, alpha0, evaluate, *, n_boot, percentile, ci_level,
+                   ci_method, backend):
+    """All ``n`` samples and metrics at once; the statistics of the (n, 7) metric matrix."""
+    t0 = time.perf_counter()
+    smp = sample_priors(arm, n, seed, **priors)
+    t1 = time.perf_counter()
+    X, G_true, G_model, world_true, world_model = _evaluate_samples(arm, q, smp, alpha0, evaluate)
+    t2 = time.perf_counter()
+
+    if n_boot:
+        if ci_method == "bootstrap":
+            iv = bootstrap_percentile(X, percentile, n_boot, seed, ci_level, backend=backend)
+        else:
+            iv = order_statistic_interval(X, percentile, ci_level)
+        est, cis = iv["estimate"], list(zip(iv["ci_low"], iv["ci_high"]))
+    else:
+        # only the two order statistics are needed: a partition gives them exactly
+        k0, k1, t = _order_positions(n, percentile)
+        kth = (k0,) if k1 == k0 else (k0, k1)
+        lo_hi = [np.partition(X[:, j], kth)[[k0, k1]] for j in range(X.shape[1])]
+        est = [_lerp(a, b, t) for a, b in lo_hi]
+        cis = [None] * len(METRICS)
+    t3 = time.perf_counter()
+
+    return {"p95": est, "ci": cis, "max": [X[:, j].max() for j in range(X.shape[1])],
+            "mean": [X[:, j].mean() for j in range(X.shape[1])],
+            "metrics": {m: X[:, j] for j, m in enumerate(METRICS)}, "samples": smp,
+            "G_true": G_true, "G_model": G_model,
+            "tip_world_true": world_true, "tip_world_model": world_model,
+            "timing_s": {"sampling": t1 - t0, "evaluation": t2 - t1, "bootstrap": t3 - t2,
+                         "total": t3 - t0}}
+
+
+class _BinValues:
+    """The values of one metric in one histogram bin, gathered in pass 2 of a streamed run."""
+
+    def __init__(self, metric, key, count):
+        self.metric, self.key, self.count = metric, key, count
+        # beyond the limit only the extremes are kept: enough if the bin holds one repeated value
+        self.values = np.empty(count) if count <= _BIN_VALUES_MAX else None
+        self.filled = 0
+        self.lo, self.hi = math.inf, -math.inf
+
+    def add(self, values):
+        if self.values is not None:
+            self.values[self.filled:self.filled + values.size] = values
+        elif values.size:
+            self.lo, self.hi = min(self.lo, values.min()), max(self.hi, values.max())
+        self.filled += values.size
+
+    def order_statistic(self, k):
+        """The value of 0-based rank ``k`` among the bin's values."""
+        if self.filled != self.count:
+            raise RuntimeError(f"monte_carlo: pass 2 found {self.filled} {self.metric} values in a "
+                               f"histogram bin where pass 1 counted {self.count}: the regenerated "
+                               f"samples differ from the first pass")
+        if self.values is not None:
+            self.values.partition(k)
+            return self.values[k]
+        if self.lo == self.hi:      # one repeated value, e.g. a metric that is 0 for every sample
+            return self.lo
+        edges = np.array([self.key, self.key + 1], dtype=np.int64) << _KEY_SHIFT
+        lo_edge, hi_edge = edges.view(np.float64)
+        raise RuntimeError(f"monte_carlo: {self.count} values of {self.metric} lie in the "
+                           f"histogram bin [{lo_edge:.6g}, {hi_edge:.6g}) that holds a requested "
+                           f"order statistic; selecting it exactly would hold more than "
+                           f"{_BIN_VALUES_MAX} values in memory.  Use a smaller n")
+
+
+def _streamed_run(arm, q, n, seed, priors, alpha0, evaluate, *, n_boot, percentile, ci_level,
+                  chunk, progress):
+    """The statistics of every metric in bounded memory: two passes over regenerated chunks.
+
+    Pass 1: exact maximum, per-chunk sums (their total by ``math.fsum``) and a histogram of
+    the top 20 bits of every value's float64 pattern.  The bins holding the ranks needed
+    (the percentile's two order statistics and the interval's two) follow from the
+    histogram; pass 2 regenerates the same chunks and keeps only the values in those bins,
+    where ``ndarray.partition`` selects the order statistics exactly.
+    """
+    timing = {"sampling": 0.0, "evaluation": 0.0, "bootstrap": 0.0}
+
+    def metric_chunks(stage):
+        """Per chunk: its metrics, one contiguous row per metric (7, m), G_model, world_model."""
+        mech_rng, att_rng = _prior_streams(seed)
+        for first in range(0, n, chunk):
+            m = min(chunk, n - first)
+            t0 = time.perf_counter()
+            smp = _draw_priors(arm, priors, mech_rng, att_rng, m, first)
+            t1 = time.perf_counter()
+            out = _evaluate_samples(arm, q, smp, alpha0, evaluate)
+            cols, G_model, world_model = np.ascontiguousarray(out[0].T), out[2], out[4]
+            del smp, out            # only the metrics stay alive while the chunk is reduced
+            t2 = time.perf_counter()
+            yield cols, G_model, world_model
+            timing["sampling"] += t1 - t0
+            timing["evaluation"] += t2 - t1
+            timing["bootstrap"] += time.perf_counter() - t2
+            if progress is not None:
+                progress(first + m, n, stage)
+
+    k0, k1, t = _order_positions(n, percentile)
+    ranks = [k0, k1]
+    if n_boot:
+        low, high = _order_statistic_ranks(n, percentile, ci_level)
+        ranks += [low - 1, high - 1]
+
+    n_metrics = len(METRICS)
+    hist = np.zeros((n_metrics, _KEY_BINS), dtype=np.int64)
+    maxima = np.full(n_metrics, -np.inf)
+    sums = []
+    for cols, G_model, world_model in metric_chunks("pass 1/2"):
+        np.maximum(maxima, cols.max(axis=1), out=maxima)
+        sums.append(cols.sum(axis=1))               # pairwise summation along each row
+        # The metrics are norms (>= +0.0): their int64 bit patterns are non-negative and
+        # ordered as the values, so the top bits are a monotonic histogram key.
+        keys = cols.view(np.int64) >> _KEY_SHIFT
+        for j, key in enumerate(keys):
+            first_key = int(key.min())
+            counts = np.bincount(key - first_key)
+            hist[j, first_key:first_key + counts.size] += counts
+    means = [math.fsum(s[j] for s in sums) / n for j in range(n_metrics)]
+
+    bins, rank_in_bin = [], []                      # per metric: {key: _BinValues}, per rank
+    for j, name in enumerate(METRICS):
+        cum = np.cumsum(hist[j])
+        keys_at = np.searchsorted(cum, ranks, side="right")      # first bin with cum > rank
+        below = cum[keys_at] - hist[j, keys_at]
+        bins.append({int(b): _BinValues(name, int(b), int(hist[j, b])) for b in keys_at})
+        rank_in_bin.append([(int(b), r - int(c)) for b, r, c in zip(keys_at, ranks, below)])
+    del hist
+
+    for cols, _, _ in metric_chunks("pass 2/2"):
+        keys = cols.view(np.int64) >> _KEY_SHIFT
+        for j, metric_bins in enumerate(bins):
+            for b, values in metric_bins.items():
+                values.add(cols[j][keys[j] == b])
+
+    t0 = time.perf_counter()
+    at = np.array([[bins[j][b].order_statistic(r) for b, r in rank_in_bin[j]]
+                   for j in range(n_metrics)])      # (7, len(ranks))
+    est = _lerp(at[:, 0], at[:, 1], t)
+    cis = list(zip(at[:, 2], at[:, 3])) if n_boot else [None] * n_metrics
+    timing["bootstrap"] += time.perf_counter() - t0
+    timing["total"] = sum(timing.values())
+    return {"p95": est, "ci": cis, "max": maxima, "mean": means,
+            "metrics": None, "samples": None, "G_true": None, "G_model": G_model,
+            "tip_world_true": None, "tip_world_model": world_model, "timing_s": timing}
+
+
 def monte_carlo(arm, q, n=1000, seed=42, pitch_deg=10.0, *, mass_rel=0.05, com_rel=0.05,
                 payload_mean=15.0, payload_sd=0.5, attitude_sd_deg=0.25, pitch_sd_deg=None,
                 roll_sd_deg=None, n_boot=2000, percentile=95.0, ci_level=0.95, check_limits=True,
-                backend="c"):
+                backend="c", ci_method="auto", chunk=None, progress=None):
     """Monte Carlo gravity-torque and sensing-point uncertainty at one posture (Table 5).
 
-    Definitions of "true", "model" and every metric: module docstring.
+    Definitions of "true", "model" and every metric: module docstring.  Up to
+    :data:`STREAM_MIN_N` samples (and without ``chunk``) the run is held in
+    memory; beyond, it streams: the samples are generated, evaluated and
+    reduced chunk by chunk, twice (module docstring, "Summary statistics"),
+    in memory bounded independently of ``n``, and the per-sample arrays are
+    not returned.
 
     Parameters
     ----------
@@ -495,8 +814,10 @@ def monte_carlo(arm, q, n=1000, seed=42, pitch_deg=10.0, *, mass_rel=0.05, com_r
         Per-axis overrides of ``attitude_sd_deg``; see :func:`sample_priors`.
     n_boot : int
         Bootstrap resamples for the percentile interval, >= 0; 0 skips the
-        bootstrap (``ci`` is then ``None``).  The bootstrap costs about
-        ``n_boot * n`` random draws: at ``n = 10**6`` use 0 or a few hundred.
+        interval (``ci`` is then ``None``), whatever ``ci_method``.  With the
+        order-statistic interval any ``n_boot >= 1`` asks for the interval
+        (nothing is resampled).  The bootstrap costs about ``n_boot * n``
+        random draws: at ``n = 10**6`` use 0 or a few hundred.
     percentile, ci_level : float
         The reported percentile (95) and the interval coverage (0.95).
     check_limits : bool
@@ -505,6 +826,29 @@ def monte_carlo(arm, q, n=1000, seed=42, pitch_deg=10.0, *, mass_rel=0.05, com_r
         How the per-sample metrics are evaluated: ``'c'`` (default), one pass
         of the compiled kernel ``slopesim/csrc/mc_kernels.c``;
         ``'reference'``, batched model calls through ``arm`` and NumPy.
+    ci_method : {'auto', 'bootstrap', 'order_statistic'}
+        The percentile interval: ``'bootstrap'`` (:func:`bootstrap_percentile`,
+        needs every sample in memory), ``'order_statistic'`` (the
+        distribution-free binomial interval of
+        :func:`order_statistic_interval`: coverage >= ``ci_level``), or
+        ``'auto'`` (default): bootstrap up to :data:`BOOTSTRAP_MAX_N` samples,
+        order statistic above (and always when streaming).  ``'bootstrap'``
+        with a streamed run is an error.
+    chunk : int, optional
+        Stream with chunks of this many samples (>= 1), whatever ``n``.  By
+        default runs with ``n > STREAM_MIN_N`` stream with chunks of
+        :data:`STREAM_CHUNK` samples.  The results do not depend on it: the
+        chunks are consecutive pieces of the same random streams, and the
+        percentile, interval and maximum are exact order statistics (``mean``
+        agrees to rounding, ~1e-15 relative).
+    progress : callable, optional
+        Streamed runs only: called as ``progress(done, total, stage)`` after
+        every chunk of each pass, ``stage`` being ``'pass 1/2'`` or
+        ``'pass 2/2'``, ``done`` the samples of that pass finished so far and
+        ``total = n`` (``done`` restarts for pass 2 and reaches ``n`` in each
+        pass).  Never called on the in-memory path.  An exception it raises
+        (``KeyboardInterrupt`` to stop a run) propagates; nothing is left
+        behind.
 
     Returns
     -------
@@ -516,15 +860,26 @@ def monte_carlo(arm, q, n=1000, seed=42, pitch_deg=10.0, *, mass_rel=0.05, com_r
         ``G_true`` (n, 3), ``G_model`` (3,) [N m];
         ``tip_world_true`` (n, 3), ``tip_world_model`` (3,) [m] (about the
         swing-frame origin);
-        ``config``: the arguments and conventions used;
+        ``config``: the arguments and conventions used, with ``ci_method``
+        as resolved (``'bootstrap'`` or ``'order_statistic'``), ``streamed``
+        (bool) and ``chunk`` (samples per chunk, None in memory);
         ``timing_s``: wall time of the sampling, evaluation and statistics
-        (``bootstrap``: the p95/interval step, also when ``n_boot = 0``).
+        (``bootstrap``: the p95/interval step, also when ``n_boot = 0`` or
+        the interval is the order-statistic one; streamed: summed over both
+        passes, the histogram and selection counting as ``bootstrap``).
+        In a streamed run ``metrics``, ``samples``, ``G_true`` and
+        ``tip_world_true`` are None (they would take O(n) memory).
 
     Raises
     ------
     ValueError
-        Bad argument (named in the message, with its valid range), or a
-        sample with ``||G_true|| = 0`` (relative torque error undefined).
+        Bad argument (named in the message, with its valid range), a sample
+        with ``||G_true|| = 0`` (relative torque error undefined), or
+        ``ci_method='bootstrap'`` with a streamed run.
+    RuntimeError
+        Streamed run only, practically never: more than 50 million distinct
+        values of one metric in the histogram bin of a requested order
+        statistic (a bin spans 1/256 of an octave of values).
     """
     _check_arm(arm)
     q = _check_q(arm, q, check_limits)
@@ -537,50 +892,58 @@ def monte_carlo(arm, q, n=1000, seed=42, pitch_deg=10.0, *, mass_rel=0.05, com_r
     percentile = _check_open_unit("percentile", percentile, 100.0)
     ci_level = _check_open_unit("ci_level", ci_level)
     backend = check_backend(backend)
+    if ci_method not in CI_METHODS:
+        raise ValueError(f"ci_method: expected one of {', '.join(map(repr, CI_METHODS))}, "
+                         f"got {ci_method!r}")
+    if chunk is not None:
+        chunk = integer_at_least("chunk", chunk, 1)
+    if progress is not None and not callable(progress):
+        raise ValueError(f"progress: expected a callable progress(done, total, stage) or None, "
+                         f"got {type(progress).__name__}")
 
-    t0 = time.perf_counter()
-    smp = sample_priors(arm, n, seed, **priors)
-    t1 = time.perf_counter()
+    streamed = chunk is not None or n > STREAM_MIN_N
+    if streamed:
+        if ci_method == "bootstrap":
+            why = (f"chunk = {chunk} is given" if chunk is not None
+                   else f"n = {n} > STREAM_MIN_N = {STREAM_MIN_N}")
+            raise ValueError(f"ci_method: 'bootstrap' needs all n samples in memory (every "
+                             f"resample draws n of them), but this run streams its samples "
+                             f"({why}); use ci_method='order_statistic' (what 'auto' chooses) "
+                             f"or n_boot=0")
+        ci_method = "order_statistic"
+        chunk = STREAM_CHUNK if chunk is None else chunk
+    elif ci_method == "auto":
+        ci_method = "bootstrap" if n <= BOOTSTRAP_MAX_N else "order_statistic"
 
     alpha0 = math.radians(pitch_deg)
-    # Row 0 is the model; rows 1..n the true samples.
-    pitch = np.concatenate([[alpha0], alpha0 + smp["d_pitch"]])
-    roll = np.concatenate([[0.0], smp["d_roll"]])
-    g_all = arm.gravity_vector(pitch, roll)                            # (n+1, 3)
     evaluate = _evaluate_c if backend == "c" else _evaluate_numpy
-    X, G_true, G_model, world_true, world_model = evaluate(arm, q, smp["p"], pitch, roll, g_all)
-    metrics = {m: X[:, j] for j, m in enumerate(METRICS)}
-    t2 = time.perf_counter()
-
-    k0, k1, t = _order_positions(n, percentile)
-    if n_boot:
-        bs = bootstrap_percentile(X, percentile, n_boot, seed, ci_level, backend=backend)
-        est, cis = bs["estimate"], list(zip(bs["ci_low"], bs["ci_high"]))
+    stats = dict(n_boot=n_boot, percentile=percentile, ci_level=ci_level)
+    if streamed:
+        run = _streamed_run(arm, q, n, seed, priors, alpha0, evaluate, **stats, chunk=chunk,
+                            progress=progress)
     else:
-        # only the two order statistics are needed: a partition gives them exactly
-        kth = (k0,) if k1 == k0 else (k0, k1)
-        lo_hi = [np.partition(X[:, j], kth)[[k0, k1]] for j in range(X.shape[1])]
-        est = [_lerp(a, b, t) for a, b in lo_hi]
-        cis = [None] * len(METRICS)
-    t3 = time.perf_counter()
+        run = _in_memory_run(arm, q, n, seed, priors, alpha0, evaluate, **stats,
+                             ci_method=ci_method, backend=backend)
 
     summary = {}
     for j, m in enumerate(METRICS):
-        summary[m] = {"p95": float(est[j]),
-                      "ci": None if cis[j] is None else (float(cis[j][0]), float(cis[j][1])),
-                      "max": float(X[:, j].max()), "mean": float(X[:, j].mean())}
+        ci = run["ci"][j]
+        summary[m] = {"p95": float(run["p95"][j]),
+                      "ci": None if ci is None else (float(ci[0]), float(ci[1])),
+                      "max": float(run["max"][j]), "mean": float(run["mean"][j])}
 
+    interval = ({"bootstrap_rng": f"numpy.random.default_rng([{seed}, {_BOOT_STREAM}])"}
+                if ci_method == "bootstrap" else {})
     config = {"q_rad": q.tolist(), "q_deg": np.degrees(q).tolist(), "n": n, "seed": seed,
               "pitch_deg": pitch_deg, **priors, "n_boot": n_boot, "percentile": percentile,
-              "ci_level": ci_level, "bootstrap_rng": f"numpy.random.default_rng([{seed}, {_BOOT_STREAM}])",
+              "ci_level": ci_level, "ci_method": ci_method, **interval,
               "inertia": "nominal (G and the tool point do not depend on I_k)",
-              "arm_backend": arm.backend.name, "backend": backend, "params_source": arm.params.source}
-    return {"metrics": metrics, "summary": summary, "samples": smp,
-            "G_true": G_true, "G_model": G_model,
-            "tip_world_true": world_true, "tip_world_model": world_model,
-            "config": config,
-            "timing_s": {"sampling": t1 - t0, "evaluation": t2 - t1, "bootstrap": t3 - t2,
-                         "total": t3 - t0}}
+              "arm_backend": arm.backend.name, "backend": backend, "params_source": arm.params.source,
+              "streamed": streamed, "chunk": chunk}
+    return {"metrics": run["metrics"], "summary": summary, "samples": run["samples"],
+            "G_true": run["G_true"], "G_model": run["G_model"],
+            "tip_world_true": run["tip_world_true"], "tip_world_model": run["tip_world_model"],
+            "config": config, "timing_s": run["timing_s"]}
 
 
 def p95_convergence(arm, q, ns=(1000, 10000, 100000), seed=42, *, n_boot=2000, **kwargs):
@@ -588,6 +951,9 @@ def p95_convergence(arm, q, ns=(1000, 10000, 100000), seed=42, *, n_boot=2000, *
 
     The sample sets are nested (the first ``N`` samples of a larger run are
     the run of size ``N``), so the table shows one sample set being refined.
+    Sizes above :data:`STREAM_MIN_N` are streamed (with the order-statistic
+    interval under the default ``ci_method='auto'``), so large sizes run in
+    bounded memory.
 
     Parameters
     ----------
@@ -626,9 +992,14 @@ def p95_convergence(arm, q, ns=(1000, 10000, 100000), seed=42, *, n_boot=2000, *
 def format_summary(result):
     """Plain-text table of a :func:`monte_carlo` result's summary."""
     cfg = result["config"]
+    if cfg["ci_method"] == "bootstrap":
+        interval = f"{cfg['n_boot']} bootstrap resamples"
+    elif cfg["n_boot"]:
+        interval = f"order-statistic {100 * cfg['ci_level']:g} % interval"
+    else:
+        interval = "no interval"
     lines = [f"Monte Carlo at q = ({', '.join(f'{v:g}' for v in cfg['q_deg'])}) deg, "
-             f"pitch {cfg['pitch_deg']:g} deg, N = {cfg['n']}, seed {cfg['seed']}, "
-             f"{cfg['n_boot']} bootstrap resamples",
+             f"pitch {cfg['pitch_deg']:g} deg, N = {cfg['n']}, seed {cfg['seed']}, {interval}",
              f"{'metric':<22} {'p95':>8} {'p95 CI':>19} {'max':>8} {'mean':>8}"]
     for m, s in result["summary"].items():
         ci = "" if s["ci"] is None else f"[{s['ci'][0]:.3f}, {s['ci'][1]:.3f}]"

@@ -36,14 +36,23 @@ def test_c_equals_casadi(fname, rng):
         assert rel_err(a, b) < TOL
 
 
-def test_single_state_equals_row_of_batch(arm, rng):
+# all_terms of one state against the independent Newton-Euler reference (tests/reference.py):
+# measured max 2.5e-15 (D), 9.3e-15 (h), 1.4e-15 (G) relative over 1000 random cases
+TOL_RNEA = 1e-13
+
+
+def test_single_state_equals_row_of_batch(arm, rng, ref):
     q, qd, _, p, g_s = random_cases(rng, 5)
     D, h, G = arm.all_terms(q, qd, g_s, p=p)
     for k in range(5):
         Dk, hk, Gk = arm.all_terms(q[k], qd[k], g_s[k], p=p[k])
         assert Dk.shape == (3, 3) and hk.shape == (3,) and Gk.shape == (3,)
         np.testing.assert_array_equal(Dk, D[k])
+        np.testing.assert_array_equal(hk, h[k])
         np.testing.assert_array_equal(Gk, G[k])
+        assert rel_err(Dk, ref.inertia_matrix(q[k], p[k])) < TOL_RNEA
+        assert rel_err(hk, ref.coriolis_vector(q[k], qd[k], p[k])) < TOL_RNEA
+        assert rel_err(Gk, ref.gravity_torque(q[k], p[k], g_s[k])) < TOL_RNEA
 
 
 def test_shared_vector_broadcasts_over_batch(arm, rng):

@@ -1,8 +1,10 @@
 """The C unit tests' reference vectors are current, and the C unit tests pass.
 
-tests/c/reference_vectors.h is committed (so `make c-test` needs no Python);
-it must be byte-identical to what tests/c/export_vectors.py writes from the
-current generated/ code.  If gcc (or cc) is present, tests/c/test_api.c is
+tests/c/reference_vectors.h (the project's CasADi/Python side) and
+tests/c/rnea_vectors.h (the independent Newton-Euler reference, tests/reference.py)
+are committed (so `make c-test` needs no Python); each must be byte-identical to
+what tests/c/export_vectors.py writes from the current generated/ code and
+tests/reference.py.  If gcc (or cc) is present, tests/c/test_api.c is
 also compiled (the strict flags of `make c-test`, no sanitizers) and run, so
 the pytest suite covers the C API too.  The full C suite (sanitizers, fuzz,
 float accuracy, valgrind) is `make c-test`.
@@ -22,25 +24,36 @@ import pytest
 RECORDED_NUMPY = "2.4."   # the committed vectors were exported with this NumPy
 ROOT = Path(__file__).resolve().parent.parent
 C_DIR = ROOT / "tests" / "c"
-HEADER = C_DIR / "reference_vectors.h"
+HEADERS = ("reference_vectors.h", "rnea_vectors.h")   # written by export_vectors.py --out, --out-rnea
 CSTRICT = ["-std=c99", "-Wall", "-Wextra", "-Werror", "-pedantic"]
 
 
-def test_reference_vectors_are_current(tmp_path):
-    out = tmp_path / "reference_vectors.h"
-    subprocess.run([sys.executable, str(C_DIR / "export_vectors.py"), "--out", str(out)],
-                   check=True, cwd=ROOT, capture_output=True, text=True)
-    new, old = out.read_bytes(), HEADER.read_bytes()
+def _export(outdir, env=None):
+    """Run export_vectors.py into outdir; {header name: bytes}."""
+    out, out_rnea = (outdir / name for name in HEADERS)
+    subprocess.run([sys.executable, str(C_DIR / "export_vectors.py"), "--out", str(out), "--out-rnea", str(out_rnea)],
+                   check=True, cwd=ROOT, capture_output=True, text=True, env=env)
+    return {name: (outdir / name).read_bytes() for name in HEADERS}
+
+
+@pytest.fixture(scope="module")
+def exported(tmp_path_factory):
+    return _export(tmp_path_factory.mktemp("vectors"), env={**os.environ, "PYTHONHASHSEED": "0"})
+
+
+@pytest.mark.parametrize("name", HEADERS)
+def test_reference_vectors_are_current(exported, name):
+    new, old = exported[name], (C_DIR / name).read_bytes()
     if new != old and not np.__version__.startswith(RECORDED_NUMPY):
-        # another NumPy rounds some references (the Python IK, g^S) differently in the last bits:
-        # only a change beyond rounding means a stale file
-        assert _max_rel_change(old, new) < 1e-12, "tests/c/reference_vectors.h is stale"
+        # another NumPy rounds some references (the Python IK, g^S, the Newton-Euler recursion)
+        # differently in the last bits: only a change beyond rounding means a stale file
+        assert _max_rel_change(old, new) < 1e-12, f"tests/c/{name} is stale"
         return
     if new != old:
         diff = "".join(list(difflib.unified_diff(
             old.decode().splitlines(keepends=True), new.decode().splitlines(keepends=True),
-            "tests/c/reference_vectors.h (committed)", "export_vectors.py (now)", n=1))[:40])
-        pytest.fail("tests/c/reference_vectors.h is stale: run "
+            f"tests/c/{name} (committed)", "export_vectors.py (now)", n=1))[:40])
+        pytest.fail(f"tests/c/{name} is stale: run "
                     "`.venv/bin/python tests/c/export_vectors.py` and commit it "
                     f"(largest relative change of a number: {_max_rel_change(old, new):.3g}; "
                     "~1e-16 would mean a different libm, not a stale file)\n" + diff)
@@ -54,15 +67,11 @@ def _max_rel_change(old, new):
     return max((abs(float(x) - float(y)) / max(abs(float(y)), 1e-300) for x, y in zip(a, b)), default=0.0)
 
 
-def test_reference_vectors_are_deterministic(tmp_path):
-    outs = []
-    for k in range(2):
-        out = tmp_path / f"v{k}.h"
-        subprocess.run([sys.executable, str(C_DIR / "export_vectors.py"), "--out", str(out)],
-                       check=True, cwd=ROOT, capture_output=True,
-                       env={**os.environ, "PYTHONHASHSEED": str(k)})
-        outs.append(out.read_bytes())
-    assert outs[0] == outs[1]
+def test_reference_vectors_are_deterministic(tmp_path, exported):
+    # a second run with another hash seed writes the same bytes
+    (tmp_path / "v").mkdir()
+    again = _export(tmp_path / "v", env={**os.environ, "PYTHONHASHSEED": "1"})
+    assert again == exported
 
 
 def _compiler():

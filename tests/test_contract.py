@@ -28,7 +28,7 @@ def run(*args, **kw):
 
 def assert_clean_error(res, *fragments):
     assert res.returncode == 2, (res.returncode, res.stdout[-500:], res.stderr[-500:])
-    assert "Traceback" not in res.stderr and res.stderr.startswith("slopesim"), res.stderr
+    assert "Traceback" not in res.stderr and res.stderr.splitlines()[-1].startswith("slopesim"), res.stderr
     for f in fragments:
         assert f in res.stderr, (f, res.stderr)
 
@@ -110,7 +110,10 @@ def test_python_analyses_check_joint_limits_too():
 
 def test_trigger_grid_is_bounded():
     t0 = time.perf_counter()
-    assert_clean_error(run("trigger", "--grid", "2000"), "at most 161", "got 2000")
+    assert_clean_error(run("trigger", "--grid", "2000"), "--grid: must be an integer in [2, 161], got '2000'")
+    from slopesim import trigger
+    with pytest.raises(ValueError, match=r"n: grid points per joint must be at most 161 .* got 2000"):
+        trigger.trigger_pitch(ArmModel(), n=2000)      # the Python API refuses before allocating
     assert time.perf_counter() - t0 < 30
 
 

@@ -21,6 +21,9 @@ def test_passive_swing_conserves_energy(arm_c, pitch_deg, roll_deg):
     q, qd = sol.y[:3].T, sol.y[3:].T
     E = arm.kinetic_energy(q, qd) + arm.potential_energy(q, g_s)
     drift = np.max(np.abs(E - E[0])) / abs(E[0])
-    assert drift < 1e-7
+    # measured 7.5e-12 (level) and 4.3e-12 (10 deg pitch, 4 deg roll) with DOP853 at rtol = atol =
+    # 1e-12 (SciPy 1.17, x86-64): the bound leaves ~13x for another SciPy or libm.  For scale: h
+    # off by 1e-8 relative drifts by 2.4e-8 on the tilted case (the former bound 1e-7 let it pass)
+    assert drift < 1e-10
     # the arm really moved (a falling chain, not a resting one)
     assert np.ptp(q[:, 0]) > 0.5 and np.max(arm.kinetic_energy(q, qd)) > 100.0

@@ -36,11 +36,38 @@ def test_generated_c_compiles_strictly(tmp_path, extra):
         assert res.stderr == ""
 
 
-def test_generated_code_has_no_mutable_static_state():
-    src = "\n".join((generated_dir() / f).read_text() for f in ("slopesim_arm.c", "slopesim.c"))
-    for line in src.splitlines():
-        if line.startswith("static ") and "(" not in line:
-            assert line.startswith("static const"), line
+# nm symbol types of writable storage: initialised data (D, d), BSS (B, b), common (C), small
+# initialised / uninitialised data (G, g, S, s).  Read-only data (R, r) and code (T, t) are fine.
+WRITABLE_NM_TYPES = frozenset("DdBbCGgSs")
+
+
+def writable_symbols(src, workdir, extra=()):
+    """Compile src strictly and return the (type, name) of every writable data/BSS symbol nm lists.
+
+    -fno-pic: under the default -fPIE a const table of pointers goes to .data.rel.ro, which nm
+    reports as 'd' although the program cannot write it; without PIC it is plain .rodata ('r'),
+    so every symbol of a writable type is really mutable state.
+    """
+    obj = Path(workdir) / (Path(src).stem + ".o")
+    res = subprocess.run(["gcc", *STRICT, "-fno-pic", *extra, "-c", str(src), "-o", str(obj)],
+                         capture_output=True, text=True)
+    assert res.returncode == 0 and res.stderr == "", res.stderr
+    if obj.read_bytes()[:4] != b"\x7fELF":
+        pytest.skip("nm symbol types are checked on ELF objects only")
+    out = subprocess.run(["nm", str(obj)], capture_output=True, text=True, check=True).stdout
+    syms = [line.split()[-2:] for line in out.splitlines() if len(line.split()) >= 2]
+    return [(t, name) for t, name in syms if t in WRITABLE_NM_TYPES]
+
+
+@pytest.mark.skipif(shutil.which("gcc") is None, reason="gcc not installed")
+@pytest.mark.skipif(shutil.which("nm") is None, reason="nm not installed")
+@pytest.mark.skipif(not sys.platform.startswith("linux"), reason="nm symbol types checked on ELF (Linux) only")
+@pytest.mark.parametrize("extra", [["-O2"], ["-O0"], ["-O2", "-Dcasadi_real=float", "-DSLOPESIM_REAL=float"]])
+@pytest.mark.parametrize("src", ["slopesim_arm.c", "slopesim.c"])
+def test_generated_code_has_no_mutable_static_state(tmp_path, src, extra):
+    """The compiled objects define no writable data or BSS (a `static double buf[3];` used anywhere
+    in the file, at file or function scope, shows up as 'b'; -O0 too, in case -O2 drops it)."""
+    assert writable_symbols(generated_dir() / src, tmp_path, extra) == []
 
 
 def test_derive_is_byte_for_byte_reproducible(tmp_path):

@@ -3,7 +3,6 @@
 import itertools
 
 import numpy as np
-import pytest
 
 from conftest import random_cases, rel_err
 from slopesim import rotation_from_pitch_roll
@@ -62,16 +61,45 @@ def test_gravity_linear_in_g_and_blind_to_lateral_component(arm, rng):
     assert np.array_equal(arm.gravity_torque(q, g_lat, p=p), arm.gravity_torque(q, g1, p=p))
 
 
-@pytest.mark.parametrize("pitch_deg, roll_deg", [(0, 0), (5, 0), (10, 3), (-15, 8), (25, -20)])
-def test_lemma1_inertia_and_coriolis_independent_of_attitude(arm, rng, pitch_deg, roll_deg):
-    q, qd, _, _, _ = random_cases(rng, 100)
-    level = arm.gravity_vector()
-    tilted = arm.gravity_vector(np.radians(pitch_deg), np.radians(roll_deg))
-    D0, h0, G0 = arm.all_terms(q, qd, level)
-    D1, h1, G1 = arm.all_terms(q, qd, tilted)
-    assert np.array_equal(D0, D1) and np.array_equal(h0, h1)  # exactly, not approximately
-    if pitch_deg or roll_deg:
-        assert np.max(np.abs(G1 - G0)) > 1.0  # only gravity moves
+def gravity_swing(pitch, roll, swing, g):
+    """g^S = R_z(swing)^T R_x(roll)^T R_y(-pitch)^T (0, 0, -g), written out from docs/MODEL.md
+    (independent of slopesim.attitude); arrays broadcast."""
+    ca, sa, cr, sr = np.cos(pitch), np.sin(pitch), np.cos(roll), np.sin(roll)
+    cs, ss = np.cos(swing), np.sin(swing)
+    bx, by, bz = -g * sa, -g * ca * sr, -g * ca * cr        # R_B^W^T g^W, in the body frame
+    return np.stack([cs * bx + ss * by, -ss * bx + cs * by, bz], axis=-1)
+
+
+# Lemma 1 as a property that can fail: D and h take no attitude input, so instead the FULL inverse
+# dynamics tau = D qdd + h + G is held to (a) changing with the attitude only through G and (b) the
+# independent Newton-Euler torque (tests/reference.py) under each attitude's own gravity vector.
+# Measured over 4000 random states, parameters and attitudes (both backends), relative to the
+# largest |tau| of each sample: (b) 2.3e-14, (a) 2.9e-16.
+TOL_TAU_RNEA = 1e-12
+TOL_TAU_DIFF = 1e-14
+
+
+def test_lemma1_attitude_enters_inverse_dynamics_only_through_gravity(arm, ref, rng):
+    n = 400
+    q, qd, qdd, p, _ = random_cases(rng, n)
+    g = arm.params.g
+    # attitude A: pitch and roll in +-35 deg, any swing; B: level ground for the first quarter,
+    # another random attitude for the rest
+    att_a = [rng.uniform(-0.6, 0.6, n), rng.uniform(-0.6, 0.6, n), rng.uniform(-np.pi, np.pi, n)]
+    att_b = [rng.uniform(-0.6, 0.6, n), rng.uniform(-0.6, 0.6, n), rng.uniform(-np.pi, np.pi, n)]
+    for x in att_b:
+        x[: n // 4] = 0.0
+    tau, G = [], []
+    for pitch, roll, swing in (att_a, att_b):
+        g_s = arm.gravity_vector(pitch, roll, swing)
+        t = arm.inverse_dynamics(q, qd, qdd, g_s, p=p)
+        assert rel_err(t, ref.rnea(q, qd, qdd, p, gravity_swing(pitch, roll, swing, g))) < TOL_TAU_RNEA
+        tau.append(t)
+        G.append(arm.gravity_torque(q, g_s, p=p))
+    scale = np.maximum(np.abs(tau[0]).max(axis=1), np.abs(tau[1]).max(axis=1))[:, None]
+    assert np.max(np.abs((tau[0] - tau[1]) - (G[0] - G[1])) / scale) < TOL_TAU_DIFF
+    # the attitude change is not a no-op: gravity, and so tau, really moves
+    assert np.median(np.max(np.abs(G[0] - G[1]), axis=1)) > 10.0
 
 
 def test_lemma1_identity_attitude_is_level_ground(arm, rng):

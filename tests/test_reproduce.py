@@ -165,7 +165,7 @@ def test_bad_inputs_exit_nonzero_without_partial_files(tmp_path):
     for args, msg in ((["mc", "--posture", "folded"], "--posture: unknown posture 'folded'"),
                       (["mc", "--n", "0"], "n: must be an integer >= 1"),
                       (["mc", "--attitude-sd-deg", "-0.1"], "attitude_sd_deg: must be >= 0"),
-                      (["trigger", "--grid", "1"], "n: grid points per joint must be an integer >= 2")):
+                      (["trigger", "--grid", "1"], "--grid: must be an integer in [2, 161], got '1'")):
         res = run(*args)
         assert res.returncode == 2 and msg in res.stderr and "Traceback" not in res.stderr, (args, res.stderr)
 

@@ -1,44 +1,53 @@
-/* float_accuracy.c -- accuracy of the single-precision library against the double reference.
+/* float_accuracy.c -- accuracy of the single-precision library against double precision.
  *
  *   make lib PRECISION=float
  *   cc -std=c99 -DSLOPESIM_REAL=float -Dcasadi_real=float -Ibuild/lib-float -Itests/c \
  *      tests/c/float_accuracy.c build/lib-float/libslopesim.a -lm -o float_accuracy
+ *   ./float_accuracy [n]       (n states per sweep; default SWEEP_N = 100000, what `make c-test` runs)
  *
- * Approach: this program is compiled with slopesim_real = float and linked
- * against the float library (build/lib-float, `make lib PRECISION=float`); the
- * double references are the CasADi/Python vectors of reference_vectors.h (plain
- * double arrays), so no double build of the library is linked in and no symbol
- * is renamed.  Every public function is called on every reference case with
- * its inputs rounded to float.
+ * This program is compiled with slopesim_real = float and linked against the float library
+ * (build/lib-float).  Every public function is measured (the IK on both branches):
  *
- * Error measure, per output array and case, norm-wise (scaled by the output's
- * largest reference magnitude, so that an entry that is zero in exact
- * arithmetic does not give an infinite relative error):
- *     err = max_i |float_i - double_i| / max_i |double_i|
- * It includes the rounding of the inputs to float, which is the error a float
- * user sees.  Reported separately:
- *   "limits": cases 0 .. REF_N_LIMITS-1 (E20 and random parameters, q within
- *             the joint limits, |qd| <= 2 rad/s): the bound below applies;
- *   "wide":   q in [-pi, pi] and two cases with |q| ~ 50-100 rad, whose float
- *             representation alone is off by up to 4e-6 rad: printed, and
- *             held to the looser WIDE_BOUND.
- * Bounds, set from the measured maxima (gcc 12, x86-64, this reference set)
- * with a margin of about 4x:
- *   BOUND      = 1e-5 for the "limits" cases of every function (measured
- *                max 2.2e-6: h and C, 2.0e-6: V, 8e-7: T, 5e-7: qdd,
- *                <= 3.5e-7 for the rest);
- *   WIDE_BOUND = 1e-4 for the wide cases (measured max 8.5e-6, qdd at
- *                |q| ~ 100 rad);
- *   the IK near the stretched/folded singularity is ill-conditioned
- *   (dq ~ dx / |sin q2|: case 10 has q2 = 5e-4 rad and a float error of
- *   3e-4 that no implementation could avoid), so its error is held to BOUND
- *   after multiplying by |sin q2| of the reference (printed: raw and scaled).
- * forward_dynamics amplifies the float rounding by the condition number of D;
- * its measured error here is small, but embedded users with very light tool
- * links should expect more.
+ *  1. Two SWEEPS of SWEEP_N random states within the joint limits each, drawn here with a seeded
+ *     splitmix64 generator (deterministic, the same stream on every platform): "E20" with the E20
+ *     parameters, "random p" with random valid parameters (masses and lengths 0.5x-2x E20, CoM
+ *     anywhere on the link, inertia 0-2x the slender-rod value, zero inertias for one state in
+ *     64, boom pivot in [-1, 1]^2 m).  Per state: q uniform within the joint limits (Table 2),
+ *     qd in [-2, 2] rad/s, tau in [-3000, 3000] N m, pitch and roll in [-35, 35] deg, swing in
+ *     [-pi, pi], g in [9.7, 9.9] m/s^2, a random rotation R_B^W (uniform unit quaternion); g^S
+ *     from the double gravity_swing_from_pitch_roll, the IK targets from the double tool
+ *     kinematics.  The double reference is the SAME generated C built in double precision:
+ *     double_api.h compiles generated/slopesim_arm.c and generated/slopesim.c a second time
+ *     inside this translation unit with every public name renamed (dbl_slopesim_*), so no second
+ *     library and no change to the build command is needed.
+ *  2. The 40 VECTOR cases of reference_vectors.h, against their CasADi/Python references (plain
+ *     double arrays, independent of the double build): the 32 within the limits ("limits") are
+ *     held to the random-p bounds, the 8 "wide" ones (q anywhere in [-pi, pi], two at
+ *     |q| ~ 50-100 rad, whose float representation alone is off by up to 4e-6 rad) to their own.
+ *
+ * Error measure, per output array and state, norm-wise, scaled by the output's largest double
+ * magnitude (an entry that is zero in exact arithmetic then gives no infinite relative error):
+ *     err = max_i |float_i - double_i| / max_i |double_i|.
+ * Two scalars cross zero while their terms do not, and are scaled by their terms instead:
+ * phi_tool = q1 + q2 + q3 by |q1| + |q2| + |q3|, V = -sum_k m_k g_s.p_ck by sum_k m_k |g_s| |p_ck|.
+ * The float call gets the inputs rounded to float and the double call the unrounded ones, so err
+ * includes the rounding of the inputs: the error a float user sees.  The IK near the stretched/
+ * folded posture is ill-conditioned (dq ~ dx / |sin q2|: a float error of 3e-4 at q2 = 5e-4 rad
+ * that no implementation could avoid), so its error is judged after multiplying by |sin q2| of
+ * the double result (raw printed too); and there the float IK may find the target, rounded to
+ * float, just out of reach (E_UNREACHABLE: the reach test's tolerance is 1e-12 in either
+ * precision), which is accepted and counted for 1 - |cos q2| <= 1e-5 only.
+ *
+ * Bounds (table `bounds`): per output and column, about 2.5x (2.5-3x) the maximum measured with
+ * gcc 12 on x86-64 at -O2 (all still hold with -O3 -march=native -ffp-contract=fast).
+ * forward_dynamics amplifies the float rounding by the condition number of D: with a zero-inertia
+ * link whose CoM is near its joint D is nearly singular, which is where the random-p maximum of
+ * qdd (1.2e-3) comes from; embedded users with very light tool links should expect that much.
  */
 #include <math.h>
+#include <stddef.h>
 #include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
 
 #include "slopesim.h"
@@ -48,15 +57,77 @@
 
 typedef char float_accuracy_needs_float[(sizeof(slopesim_real) == sizeof(float)) ? 1 : -1];
 
-#define BOUND 1e-5
-#define WIDE_BOUND 1e-4
+#define SWEEP_N 100000L
+#define SWEEP_SEED 20260711u
+#define PI 3.14159265358979323846
 
+/* The double build of the same sources (defined at the end of this file, after double_api.h). */
+static int dbl_call(const api_fn *f, const double *const *in, double *const *out, int aux);
+static int dbl_real_size(void);
 
-static double rel_err(const slopesim_real *got, const double *ref, int n) {
-  double scale = 0, e = 0;
+/* ------------------------------------------------------------------ bounds */
+/* Per output: e20 holds the E20 sweep, rand the random-parameter sweep and the 32 "limits" vector
+ * cases, wide the 8 wide vector cases.  Each is about 2-3x the maximum measured (gcc 12, x86-64,
+ * -O2; the figures are printed by the program and listed in docs/EMBEDDING.md). */
+static const struct { const char *fn, *out; double e20, rand, wide; } bounds[] = {
+  /* function                        output      e20      rand     wide        measured: e20 / rand / wide */
+  {"gravity_torque",                 "G",        2e-5,    4e-5,    3.2e-6},  /* 7.2e-6 / 1.4e-5 / 1.3e-6 */
+  {"inertia_matrix",                 "D",        5e-7,    8e-7,    6e-7},    /* 1.9e-7 / 3.1e-7 / 2.3e-7 */
+  {"coriolis_vector",                "h",        3e-5,    1.4e-4,  1.4e-5},  /* 1.0e-5 / 5.3e-5 / 5.6e-6 */
+  {"coriolis_matrix",                "C",        2.2e-5,  1.3e-4,  1.1e-5},  /* 8.5e-6 / 5.1e-5 / 4.4e-6 */
+  {"all_terms",                      "D",        5e-7,    8e-7,    6e-7},    /* 1.9e-7 / 3.0e-7 / 2.3e-7 */
+  {"all_terms",                      "h",        3e-5,    1.4e-4,  1.4e-5},  /* 1.0e-5 / 5.3e-5 / 5.6e-6 */
+  {"all_terms",                      "G",        2e-5,    4e-5,    3.2e-6},  /* 7.2e-6 / 1.4e-5 / 1.3e-6 */
+  {"forward_dynamics",               "qdd",      1e-5,    3.1e-3,  2.2e-5},  /* 3.7e-6 / 1.2e-3 / 8.5e-6 */
+  {"com_kinematics",                 "p_c",      5e-7,    1.1e-6,  8e-6},    /* 1.9e-7 / 4.3e-7 / 2.8e-6 */
+  {"com_kinematics",                 "J_c1",     4e-7,    4e-7,    7e-6},    /* 1.6e-7 / 1.5e-7 / 2.5e-6 */
+  {"com_kinematics",                 "J_c2",     4e-7,    6e-7,    7e-6},    /* 1.6e-7 / 2.2e-7 / 2.5e-6 */
+  {"com_kinematics",                 "J_c3",     6e-7,    6e-7,    8e-6},    /* 2.3e-7 / 2.3e-7 / 3.1e-6 */
+  {"tool_kinematics",                "x_tool",   9e-7,    1e-5,    3.1e-6},  /* 3.5e-7 / 3.7e-6 / 1.2e-6 */
+  {"tool_kinematics",                "J_tool",   8e-7,    9e-7,    8e-6},    /* 3.0e-7 / 3.3e-7 / 3.2e-6 */
+  {"tool_kinematics",                "phi_tool", 3.2e-7,  3.3e-7,  1.4e-7},  /* 1.3e-7 / 1.3e-7 / 5.3e-8 */
+  {"kinetic_energy",                 "T",        3e-6,    1.1e-5,  1.2e-6},  /* 1.1e-6 / 4.1e-6 / 4.8e-7 */
+  {"potential_energy",               "V",        6e-7,    1.2e-6,  7e-6},    /* 2.3e-7 / 4.6e-7 / 2.4e-6 */
+  {"gravity_swing_from_rotation",    "g_s",      7e-7,    8e-7,    3.3e-7},  /* 2.6e-7 / 3.0e-7 / 1.3e-7 */
+  {"gravity_swing_from_pitch_roll",  "g_s",      6e-7,    7e-7,    4e-7},    /* 2.3e-7 / 2.5e-7 / 1.4e-7 */
+  {"gravity_update",                 "G",        1.6e-5,  4e-5,    3.2e-6},  /* 6.4e-6 / 1.4e-5 / 1.3e-6 */
+  {"gravity_update",                 "g_s",      6e-7,    7e-7,    4e-7},    /* 2.3e-7 / 2.5e-7 / 1.4e-7 */
+  {"inverse_kinematics (up)",        "q",        4e-5,    3.1e-5,  1.1e-5},  /* 1.5e-5 / 1.2e-5 / 4.2e-6, x |sin q2| */
+  {"inverse_kinematics (down)",      "q",        7e-5,    2e-5,    5e-6},    /* 2.6e-5 / 6.7e-6 / 1.9e-6, x |sin q2| */
+};
+#define N_BOUNDS ((int)(sizeof bounds / sizeof bounds[0]))
+
+static const char *fn_label(const api_fn *f, int aux) {
+  if (f->kind != API_IK) return f->name;
+  return aux == SLOPESIM_BRANCH_UP ? "inverse_kinematics (up)" : "inverse_kinematics (down)";
+}
+
+static int bound_index(const char *label, const char *out) {
+  int b;
+  for (b = 0; b < N_BOUNDS; ++b)
+    if (!strcmp(bounds[b].fn, label) && !strcmp(bounds[b].out, out)) return b;
+  printf("FAIL: no accuracy bound for %s.%s (add it to the table)\n", label, out);
+  exit(1);
+}
+
+/* ------------------------------------------------------------------ helpers */
+static const api_fn *fn_by_name(const char *name) {
+  int f_i;
+  for (f_i = 0; f_i < API_N_FN; ++f_i)
+    if (!strcmp(api_table[f_i].name, name)) return &api_table[f_i];
+  printf("FAIL: no function %s\n", name);
+  exit(1);
+}
+
+/* max_i |got_i - ref_i| / scale; scale <= 0: the largest |ref_i| (1 if all are zero) */
+static double rel_err(const slopesim_real *got, const double *ref, int n, double scale) {
+  double e = 0;
   int i;
-  for (i = 0; i < n; ++i)
-    if (fabs(ref[i]) > scale) scale = fabs(ref[i]);
+  if (scale <= 0) {
+    scale = 0;
+    for (i = 0; i < n; ++i)
+      if (fabs(ref[i]) > scale) scale = fabs(ref[i]);
+  }
   if (scale == 0) scale = 1;
   for (i = 0; i < n; ++i) {
     double d = fabs((double)got[i] - ref[i]);
@@ -66,70 +137,294 @@ static double rel_err(const slopesim_real *got, const double *ref, int n) {
   return e != e ? INFINITY : e;
 }
 
-int main(void) {
-  int f_i, j, k, aux, failed = 0;
-  printf("float_accuracy: single-precision library (slopesim_real_size() = %d) vs double references\n",
-         slopesim_real_size());
-  if (slopesim_real_size() != 4) {
-    printf("FAIL: the library is not the float build\n");
+/* The scale of an output whose largest entry can vanish while its terms do not (a scalar that
+ * crosses zero): phi_tool = q1 + q2 + q3 against |q1| + |q2| + |q3|, and V = -sum_k m_k g_s.p_ck
+ * against sum_k m_k |g_s| |p_ck| (p_c from the double build).  0: the output's largest entry. */
+static double natural_scale(const api_fn *f, int j, const double *const *in) {
+  if (!strcmp(f->name, "tool_kinematics") && !strcmp(f->out_name[j], "phi_tool"))
+    return fabs(in[0][0]) + fabs(in[0][1]) + fabs(in[0][2]);
+  if (!strcmp(f->name, "potential_energy")) {
+    const api_fn *com = fn_by_name("com_kinematics");
+    const double *cin[2];
+    double pc[9], J[3][9], *cout[4], gn = sqrt(in[2][0] * in[2][0] + in[2][1] * in[2][1] + in[2][2] * in[2][2]);
+    double sc = 0;
+    int k;
+    cin[0] = in[0], cin[1] = in[1];
+    cout[0] = pc, cout[1] = J[0], cout[2] = J[1], cout[3] = J[2];
+    if (dbl_call(com, cin, cout, 0) != SLOPESIM_OK) return 0;
+    for (k = 0; k < 3; ++k)
+      sc += in[1][SLOPESIM_P_M1 + k] * gn * sqrt(pc[3 * k] * pc[3 * k] + pc[3 * k + 1] * pc[3 * k + 1] +
+                                                   pc[3 * k + 2] * pc[3 * k + 2]);
+    return sc;
+  }
+  return 0;
+}
+
+/* splitmix64: a tiny, well-mixed, fully specified generator (same stream on every platform) */
+static unsigned long long splitmix64(unsigned long long *s) {
+  unsigned long long z = (*s += 0x9E3779B97F4A7C15ull);
+  z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
+  z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
+  return z ^ (z >> 31);
+}
+
+static double uniform(unsigned long long *s, double lo, double hi) {
+  return lo + (hi - lo) * ((double)(splitmix64(s) >> 11) * (1.0 / 9007199254740992.0));
+}
+
+/* One state: every input any function takes, by name (as in reference_lookup.h), in double. */
+typedef struct {
+  double q[3], qd[3], tau[3], p[SLOPESIM_NP], g_s[3], pitch, roll, swing, g, R_bw[9], x_tool[2], phi_tool;
+} state;
+
+static const double *state_input(const state *st, const char *name) {
+  static const struct { const char *name; size_t off; } t[] = {
+    {"q", offsetof(state, q)}, {"qd", offsetof(state, qd)}, {"tau", offsetof(state, tau)},
+    {"p", offsetof(state, p)}, {"g_s", offsetof(state, g_s)}, {"pitch", offsetof(state, pitch)},
+    {"roll", offsetof(state, roll)}, {"swing", offsetof(state, swing)}, {"g", offsetof(state, g)},
+    {"R_bw", offsetof(state, R_bw)}, {"x_tool", offsetof(state, x_tool)}, {"phi_tool", offsetof(state, phi_tool)},
+  };
+  size_t i;
+  for (i = 0; i < sizeof t / sizeof t[0]; ++i)
+    if (!strcmp(t[i].name, name)) return (const double *)((const char *)st + t[i].off);
+  printf("FAIL: no sweep input %s\n", name);
+  exit(1);
+}
+
+/* A random state within the joint limits (see the header comment); e20: the E20 parameters,
+ * else random valid ones. */
+static int draw_state(unsigned long long *s, long k, int e20_only, state *st) {
+  static const double lim_deg[3][2] = {{-20.0, 60.0}, {-100.0, 50.0}, {-120.0, 60.0}};
+  const double *e20 = ref_in_p;  /* case 0 of reference_vectors.h: the E20 parameter vector */
+  double qw[4], n2, w, x, y, z, R[9];
+  const double *in[API_MAX_IN];
+  double *out[API_MAX_OUT];
+  double J[6];
+  int i;
+  for (i = 0; i < 3; ++i) {
+    st->q[i] = uniform(s, lim_deg[i][0], lim_deg[i][1]) * (PI / 180.0);
+    st->qd[i] = uniform(s, -2.0, 2.0);
+    st->tau[i] = uniform(s, -3000.0, 3000.0);
+  }
+  memcpy(st->p, e20, sizeof st->p);
+  if (!e20_only) {
+    for (i = 0; i < 3; ++i) {
+      double m = e20[SLOPESIM_P_M1 + i] * uniform(s, 0.5, 2.0), L = e20[SLOPESIM_P_L1 + i] * uniform(s, 0.5, 2.0);
+      st->p[SLOPESIM_P_M1 + i] = m;
+      st->p[SLOPESIM_P_L1 + i] = L;
+      st->p[SLOPESIM_P_C1 + i] = L * uniform(s, 0.0, 1.0);
+      st->p[SLOPESIM_P_I1 + i] = k % 64 == 1 ? 0.0 : m * L * L / 12.0 * uniform(s, 0.0, 2.0);
+    }
+    st->p[SLOPESIM_P_BX] = uniform(s, -1.0, 1.0);
+    st->p[SLOPESIM_P_BZ] = uniform(s, -1.0, 1.0);
+  }
+  st->pitch = uniform(s, -35.0, 35.0) * (PI / 180.0);
+  st->roll = uniform(s, -35.0, 35.0) * (PI / 180.0);
+  st->swing = uniform(s, -PI, PI);
+  st->g = uniform(s, 9.7, 9.9);
+  do {  /* a uniformly random unit quaternion (w, x, y, z) by rejection, then R_B^W column-major */
+    for (i = 0; i < 4; ++i) qw[i] = uniform(s, -1.0, 1.0);
+    n2 = qw[0] * qw[0] + qw[1] * qw[1] + qw[2] * qw[2] + qw[3] * qw[3];
+  } while (n2 > 1.0 || n2 < 1e-2);
+  n2 = sqrt(n2);
+  w = qw[0] / n2, x = qw[1] / n2, y = qw[2] / n2, z = qw[3] / n2;
+  R[0] = 1 - 2 * (y * y + z * z); R[3] = 2 * (x * y - w * z);     R[6] = 2 * (x * z + w * y);
+  R[1] = 2 * (x * y + w * z);     R[4] = 1 - 2 * (x * x + z * z); R[7] = 2 * (y * z - w * x);
+  R[2] = 2 * (x * z - w * y);     R[5] = 2 * (y * z + w * x);     R[8] = 1 - 2 * (x * x + y * y);
+  memcpy(st->R_bw, R, sizeof R);
+  /* g^S and the IK targets from the double build */
+  in[0] = &st->pitch, in[1] = &st->roll, in[2] = &st->swing, in[3] = &st->g;
+  out[0] = st->g_s;
+  if (dbl_call(fn_by_name("gravity_swing_from_pitch_roll"), in, out, 0) != SLOPESIM_OK) return 0;
+  in[0] = st->q, in[1] = st->p;
+  out[0] = st->x_tool, out[1] = J, out[2] = &st->phi_tool;
+  return dbl_call(fn_by_name("tool_kinematics"), in, out, 0) == SLOPESIM_OK;
+}
+
+/* ------------------------------------------------------------------ measurement */
+typedef struct {
+  double worst, worst_scaled;  /* raw and (IK) times |sin q2|; equal for the other functions */
+  long at;                     /* sample / case of worst_scaled */
+} stat;
+
+static void record(stat *s, double err, double scaled, long k) {
+  if (err > s->worst) s->worst = err;
+  if (scaled > s->worst_scaled) {
+    s->worst_scaled = scaled;
+    s->at = k;
+  }
+}
+
+/* float IK calls that found the target (rounded to float) just out of reach */
+static long ik_unreachable;
+static double ik_unreachable_max_q2;
+
+/* The float IK's reach test has the fixed tolerance |cos q2| <= 1 + 1e-12 of the double code, so
+ * near the stretched (q2 = 0) or folded posture a target rounded to float can land just outside
+ * the annulus: E_UNREACHABLE is accepted there, 1 - |cos q2| <= 1e-5 (|q2| < 4.5e-3 rad). */
+#define IK_NEAR_SINGULAR(q2) (1.0 - fabs(cos(q2)) <= 1e-5)
+
+/* Call f in float (inputs rounded) and in double on one state and record every output's error;
+ * dbl_in: the double inputs.  Returns 0 on a failing status. */
+static int measure(const api_fn *f, int aux, const double *const *dbl_in, stat *stats, long k) {
+  slopesim_real in_buf[API_MAX_IN][API_MAX_WIDTH], out_buf[API_MAX_OUT][9];
+  double dout_buf[API_MAX_OUT][9];
+  const slopesim_real *in[API_MAX_IN];
+  slopesim_real *out[API_MAX_OUT];
+  double *dout[API_MAX_OUT];
+  int i, e, j, st, dst;
+  for (i = 0; i < f->n_in; ++i) {
+    for (e = 0; e < f->in_width[i]; ++e) in_buf[i][e] = (slopesim_real)dbl_in[i][e];
+    in[i] = in_buf[i];
+  }
+  for (j = 0; j < f->n_out; ++j) out[j] = out_buf[j], dout[j] = dout_buf[j];
+  st = f->call(in, out, aux);
+  dst = dbl_call(f, dbl_in, dout, aux);
+  if (f->kind == API_IK && st == SLOPESIM_E_UNREACHABLE && dst == SLOPESIM_OK && IK_NEAR_SINGULAR(dout[0][1])) {
+    double q2 = fmin(fabs(dout[0][1]), PI - fabs(dout[0][1]));
+    ++ik_unreachable;
+    if (q2 > ik_unreachable_max_q2) ik_unreachable_max_q2 = q2;
     return 1;
   }
-  printf("  %-30s %-9s %12s %12s %10s\n", "function", "output", "max (limits)", "max (wide)", "bound");
-  for (f_i = 0; f_i < API_N_FN; ++f_i) {
-    const api_fn *f = &api_table[f_i];
-    for (aux = 0; aux < (f->kind == API_IK ? 2 : 1); ++aux) {
-      double worst[API_MAX_OUT][2], worst_scaled[2] = {0, 0};
-      int worst_case[API_MAX_OUT][2];
-      memset(worst, 0, sizeof worst);
-      memset(worst_case, 0, sizeof worst_case);
-      for (k = 0; k < REF_N; ++k) {
+  if (st != SLOPESIM_OK || dst != SLOPESIM_OK) {
+    printf("FAIL %s sample %ld: status %d (float), %d (double)\n", fn_label(f, aux), k, st, dst);
+    return 0;
+  }
+  for (j = 0; j < f->n_out; ++j) {
+    double err = rel_err(out[j], dout[j], f->out_width[j], natural_scale(f, j, dbl_in));
+    record(&stats[j], err, f->kind == API_IK ? err * fabs(sin(dout[j][1])) : err, k);
+  }
+  return 1;
+}
+
+/* 1. a sweep of n random states; e20_only: the E20 parameters, else random ones */
+static int sweep(long n, unsigned long long seed, int e20_only, stat res[API_N_FN][2][API_MAX_OUT]) {
+  long k;
+  int f_i, aux, ok = 1;
+  for (k = 0; k < n; ++k) {
+    state st;
+    if (!draw_state(&seed, k, e20_only, &st)) {
+      printf("FAIL: sweep sample %ld: the double build failed on its own inputs\n", k);
+      return 0;
+    }
+    for (f_i = 0; f_i < API_N_FN; ++f_i) {
+      const api_fn *f = &api_table[f_i];
+      const double *in[API_MAX_IN];
+      int i;
+      for (i = 0; i < f->n_in; ++i) in[i] = state_input(&st, f->in_name[i]);
+      for (aux = 0; aux < (f->kind == API_IK ? 2 : 1); ++aux) ok &= measure(f, aux, in, res[f_i][aux], k);
+    }
+  }
+  return ok;
+}
+
+/* 2. the reference cases of reference_vectors.h, against their CasADi/Python references */
+static int vectors(stat lim[API_N_FN][2][API_MAX_OUT], stat wide[API_N_FN][2][API_MAX_OUT]) {
+  int f_i, j, aux, k, ok = 1;
+  for (k = 0; k < REF_N; ++k) {
+    for (f_i = 0; f_i < API_N_FN; ++f_i) {
+      const api_fn *f = &api_table[f_i];
+      for (aux = 0; aux < (f->kind == API_IK ? 2 : 1); ++aux) {
         slopesim_real in_buf[API_MAX_IN][API_MAX_WIDTH], out_buf[API_MAX_OUT][9];
         const slopesim_real *in[API_MAX_IN];
+        const double *din[API_MAX_IN];
         slopesim_real *out[API_MAX_OUT];
-        int i, e, st, wide = k >= REF_N_LIMITS;
+        stat *s = k < REF_N_LIMITS ? lim[f_i][aux] : wide[f_i][aux];
+        int i, e, st;
         for (i = 0; i < f->n_in; ++i) {
-          const double *r = ref_input(f->in_name[i]) + (long)k * f->in_width[i];
-          for (e = 0; e < f->in_width[i]; ++e) in_buf[i][e] = (slopesim_real)r[e];
+          din[i] = ref_input(f->in_name[i]) + (long)k * f->in_width[i];
+          for (e = 0; e < f->in_width[i]; ++e) in_buf[i][e] = (slopesim_real)din[i][e];
           in[i] = in_buf[i];
         }
         for (j = 0; j < f->n_out; ++j) out[j] = out_buf[j];
         st = f->call(in, out, aux);
         if (st != SLOPESIM_OK) {
-          printf("FAIL %s case %d: status %d (%s)\n", f->name, k, st, slopesim_status_string(st));
-          failed = 1;
+          printf("FAIL %s case %d: status %d (%s)\n", fn_label(f, aux), k, st, slopesim_status_string(st));
+          ok = 0;
           continue;
         }
         for (j = 0; j < f->n_out; ++j) {
-          double err = rel_err(out[j], ref_output(f, j, aux) + (long)k * f->out_width[j], f->out_width[j]);
-          if (err > worst[j][wide]) {
-            worst[j][wide] = err;
-            worst_case[j][wide] = k;
-          }
-          if (f->kind == API_IK) {  /* conditioning-scaled: times |sin q2| of the reference */
-            double scaled = err * fabs(sin(ref_output(f, j, aux)[3 * k + 1]));
-            if (scaled > worst_scaled[wide]) worst_scaled[wide] = scaled;
-          }
+          const double *r = ref_output(f, j, aux) + (long)k * f->out_width[j];
+          double err = rel_err(out[j], r, f->out_width[j], natural_scale(f, j, din));
+          record(&s[j], err, f->kind == API_IK ? err * fabs(sin(r[1])) : err, k);
         }
       }
+    }
+  }
+  return ok;
+}
+
+int main(int argc, char **argv) {
+  static stat sw_e20[API_N_FN][2][API_MAX_OUT], sw_rand[API_N_FN][2][API_MAX_OUT];
+  static stat lim[API_N_FN][2][API_MAX_OUT], wide[API_N_FN][2][API_MAX_OUT];
+  long n = argc > 1 ? atol(argv[1]) : SWEEP_N;
+  int f_i, j, aux, failed = 0;
+  printf("float_accuracy: single-precision library (slopesim_real_size() = %d) vs the double build (%d)\n",
+         slopesim_real_size(), dbl_real_size());
+  if (slopesim_real_size() != 4 || dbl_real_size() != 8) {
+    printf("FAIL: the libraries are not the float and the double build\n");
+    return 1;
+  }
+  if (n < 1) n = SWEEP_N;
+  failed |= !sweep(n, SWEEP_SEED, 1, sw_e20);
+  failed |= !sweep(n, SWEEP_SEED + 1, 0, sw_rand);
+  failed |= !vectors(lim, wide);
+  printf("  max norm-wise relative error of the float build (phi_tool against |q1| + |q2| + |q3|,\n"
+         "  V against sum m_k |g_s| |p_ck|; IK times |sin q2|):\n"
+         "    E20, random p: %ld random states within the joint limits each, vs the double build\n"
+         "    limits, wide:  the %d + %d cases of reference_vectors.h, vs their CasADi/Python references\n",
+         n, REF_N_LIMITS, REF_N - REF_N_LIMITS);
+  printf("  %-29s %-8s %9s %8s %9s %9s %8s %9s %8s\n", "function", "output", "E20", "bound", "random p", "limits",
+         "bound", "wide", "bound");
+  for (f_i = 0; f_i < API_N_FN; ++f_i) {
+    const api_fn *f = &api_table[f_i];
+    for (aux = 0; aux < (f->kind == API_IK ? 2 : 1); ++aux) {
       for (j = 0; j < f->n_out; ++j) {
-        int bad;
-        const char *label = f->kind == API_IK ? (aux ? "inverse_kinematics (down)" : "inverse_kinematics (up)")
-                                              : f->name;
-        if (f->kind == API_IK) {
-          bad = worst_scaled[0] > BOUND || worst_scaled[1] > WIDE_BOUND;
-          printf("  %-30s %-9s %12.3g %12.3g %10s  (times |sin q2|: %.3g, %.3g) %s (cases %d, %d)\n", label,
-                 f->out_name[j], worst[j][0], worst[j][1], "scaled", worst_scaled[0], worst_scaled[1],
-                 bad ? "FAIL" : "ok", worst_case[j][0], worst_case[j][1]);
-        } else {
-          bad = worst[j][0] > BOUND || worst[j][1] > WIDE_BOUND;
-          printf("  %-30s %-9s %12.3g %12.3g %10.0e  %s (cases %d, %d)\n", label, f->out_name[j], worst[j][0],
-                 worst[j][1], BOUND, bad ? "FAIL" : "ok", worst_case[j][0], worst_case[j][1]);
-        }
+        const stat *se = &sw_e20[f_i][aux][j], *sr = &sw_rand[f_i][aux][j];
+        const stat *li = &lim[f_i][aux][j], *wi = &wide[f_i][aux][j];
+        int b = bound_index(fn_label(f, aux), f->out_name[j]);
+        int bad = se->worst_scaled > bounds[b].e20 || sr->worst_scaled > bounds[b].rand ||
+                  li->worst_scaled > bounds[b].rand || wi->worst_scaled > bounds[b].wide;
+        printf("  %-29s %-8s %9.3g %8.2g %9.3g %9.3g %8.2g %9.3g %8.2g  %s", fn_label(f, aux), f->out_name[j],
+               se->worst_scaled, bounds[b].e20, sr->worst_scaled, li->worst_scaled, bounds[b].rand, wi->worst_scaled,
+               bounds[b].wide, bad ? "FAIL" : "ok");
+        if (bad) printf(" (worst: samples %ld, %ld; cases %ld, %ld)", se->at, sr->at, li->at, wi->at);
+        if (f->kind == API_IK) printf("  [raw %.3g, %.3g, %.3g, %.3g]", se->worst, sr->worst, li->worst, wi->worst);
+        printf("\n");
         failed |= bad;
       }
     }
   }
-  printf("float_accuracy: %s (bounds: %g, wide cases %g; norm-wise relative; IK scaled by |sin q2|)\n",
-         failed ? "FAILED" : "ok", BOUND, WIDE_BOUND);
+  printf("  float IK: %ld of %ld calls near the stretched/folded posture (max |q2| or |pi - q2| %.2g rad)\n"
+         "  found the target rounded to float just out of reach (E_UNREACHABLE; accepted there)\n",
+         ik_unreachable, 4 * n, ik_unreachable_max_q2);
+  printf("float_accuracy: %s (2 x %ld + %d states; per-output bounds)\n", failed ? "FAILED" : "ok", n, REF_N);
   return failed;
+}
+
+/* ================================================================ the double build
+ * Everything below sees the renames of double_api.h: slopesim_* is the double build. */
+#include "double_api.h"
+
+static int dbl_real_size(void) { return slopesim_real_size(); }
+
+static int dbl_call(const api_fn *f, const double *const *i, double *const *o, int aux) {
+  const char *n = f->name;
+  if (!strcmp(n, "gravity_torque")) return slopesim_gravity_torque(i[0], i[1], i[2], o[0]);
+  if (!strcmp(n, "inertia_matrix")) return slopesim_inertia_matrix(i[0], i[1], o[0]);
+  if (!strcmp(n, "coriolis_vector")) return slopesim_coriolis_vector(i[0], i[1], i[2], o[0]);
+  if (!strcmp(n, "coriolis_matrix")) return slopesim_coriolis_matrix(i[0], i[1], i[2], o[0]);
+  if (!strcmp(n, "all_terms")) return slopesim_all_terms(i[0], i[1], i[2], i[3], o[0], o[1], o[2]);
+  if (!strcmp(n, "forward_dynamics")) return slopesim_forward_dynamics(i[0], i[1], i[2], i[3], i[4], o[0]);
+  if (!strcmp(n, "com_kinematics")) return slopesim_com_kinematics(i[0], i[1], o[0], o[1], o[2], o[3]);
+  if (!strcmp(n, "tool_kinematics")) return slopesim_tool_kinematics(i[0], i[1], o[0], o[1], o[2]);
+  if (!strcmp(n, "kinetic_energy")) return slopesim_kinetic_energy(i[0], i[1], i[2], o[0]);
+  if (!strcmp(n, "potential_energy")) return slopesim_potential_energy(i[0], i[1], i[2], o[0]);
+  if (!strcmp(n, "gravity_swing_from_rotation")) return slopesim_gravity_swing_from_rotation(i[0], *i[1], *i[2], o[0]);
+  if (!strcmp(n, "gravity_swing_from_pitch_roll"))
+    return slopesim_gravity_swing_from_pitch_roll(*i[0], *i[1], *i[2], *i[3], o[0]);
+  if (!strcmp(n, "gravity_update")) return slopesim_gravity_update(i[0], i[1], *i[2], *i[3], *i[4], *i[5], o[0], o[1]);
+  if (!strcmp(n, "inverse_kinematics")) return slopesim_inverse_kinematics(i[0], *i[1], i[2], aux, o[0]);
+  printf("FAIL: no double dispatch for %s (add it to dbl_call)\n", n);
+  exit(1);
 }

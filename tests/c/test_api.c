@@ -8,6 +8,10 @@
  *  - every function (one-state and *_batch, gravity_update, inverse_kinematics)
  *    against reference vectors exported from the Python/CasADi side
  *    (reference_vectors.h, written by export_vectors.py);
+ *  - D, h, G (inertia_matrix, coriolis_vector, gravity_torque, all_terms and
+ *    the batch forms) and qdd (forward_dynamics, one-state and batch) against
+ *    the INDEPENDENT Newton-Euler references of rnea_vectors.h (tests/reference.py,
+ *    also written by export_vectors.py), per-output tolerances at test_newton_euler;
  *  - the error contract: NULL -> E_NULL, NaN/inf in any input element ->
  *    E_NONFINITE, bad parameters -> E_PARAM, IK out of reach -> E_UNREACHABLE,
  *    bad branch / negative n or stride -> E_ARG, overflow and a singular D ->
@@ -49,6 +53,7 @@
 #include "api_table.h"
 #include "reference_vectors.h"
 #include "reference_lookup.h"
+#include "rnea_vectors.h"
 
 typedef char test_api_needs_double[(sizeof(slopesim_real) == sizeof(double)) ? 1 : -1];
 
@@ -922,6 +927,58 @@ static void test_batch_multiple_blocks(void) {
   }
 }
 
+/* D, h, G and qdd against the INDEPENDENT Newton-Euler references of rnea_vectors.h
+ * (tests/reference.py: no code shared with the derivation behind reference_vectors.h), for every
+ * case: the separate functions, all_terms, forward_dynamics and their batch forms. */
+static const char *const rnea_names[4] = {"D", "h", "G", "qdd"};
+/* Tolerances relative to the largest entry of the reference, per output (norm-wise, as RTOL).
+ * Measured (gcc 12 x86-64, -O2 and -O3 -march=native -ffp-contract=fast alike): D 3.2e-16,
+ * h 2.0e-14 (case 10: q2 = 5e-4 rad, where the centrifugal terms nearly cancel), G 6.5e-16,
+ * qdd 1.2e-15 -- the rounding of the two formulations, not a modelling difference. */
+static const double rnea_rtol[4] = {1e-14, 1e-12, 1e-14, 1e-13};
+static double worst_rnea[4];
+
+static void check_rnea(int which, const slopesim_real *got, int k, const char *what) {
+  static const int width[4] = {9, 3, 3, 3};
+  static const double *const ref[4] = {rnea_D, rnea_h, rnea_G, rnea_qdd};
+  double e = rel_err(got, ref[which] + (long)k * width[which], width[which]);
+  if (e > worst_rnea[which]) worst_rnea[which] = e;
+  CHECK(e <= rnea_rtol[which], "%s case %d: %s differs from the Newton-Euler reference by %.3g (relative) > %g",
+        what, k, rnea_names[which], e, rnea_rtol[which]);
+}
+
+static void test_newton_euler(void) {
+  static slopesim_real D[REF_N * 9], h[REF_N * 3], G[REF_N * 3], qdd[REF_N * 3];
+  int k;
+  for (k = 0; k < REF_N; ++k) {
+    const slopesim_real *q = ref_in_q + 3 * k, *qd = ref_in_qd + 3 * k, *tau = ref_in_tau + 3 * k;
+    const slopesim_real *p = ref_in_p + SLOPESIM_NP * k, *gs = ref_in_g_s + 3 * k;
+    slopesim_real D1[9], h1[3], G1[3], qdd1[3];
+    CHECK_STATUS(slopesim_inertia_matrix(q, p, D1), SLOPESIM_OK, "D case %d", k);
+    CHECK_STATUS(slopesim_coriolis_vector(q, qd, p, h1), SLOPESIM_OK, "h case %d", k);
+    CHECK_STATUS(slopesim_gravity_torque(q, p, gs, G1), SLOPESIM_OK, "G case %d", k);
+    CHECK_STATUS(slopesim_forward_dynamics(q, qd, tau, p, gs, qdd1), SLOPESIM_OK, "qdd case %d", k);
+    check_rnea(0, D1, k, "inertia_matrix");
+    check_rnea(1, h1, k, "coriolis_vector");
+    check_rnea(2, G1, k, "gravity_torque");
+    check_rnea(3, qdd1, k, "forward_dynamics");
+    CHECK_STATUS(slopesim_all_terms(q, qd, p, gs, D1, h1, G1), SLOPESIM_OK, "all_terms case %d", k);
+    check_rnea(0, D1, k, "all_terms");
+    check_rnea(1, h1, k, "all_terms");
+    check_rnea(2, G1, k, "all_terms");
+  }
+  CHECK_STATUS(slopesim_all_terms_batch(REF_N, ref_in_q, 3, ref_in_qd, 3, ref_in_p, SLOPESIM_NP, ref_in_g_s, 3, D, h, G),
+               SLOPESIM_OK, "all_terms_batch");
+  CHECK_STATUS(slopesim_forward_dynamics_batch(REF_N, ref_in_q, 3, ref_in_qd, 3, ref_in_tau, 3, ref_in_p, SLOPESIM_NP,
+                                               ref_in_g_s, 3, qdd), SLOPESIM_OK, "forward_dynamics_batch");
+  for (k = 0; k < REF_N; ++k) {
+    check_rnea(0, D + 9 * k, k, "all_terms_batch");
+    check_rnea(1, h + 3 * k, k, "all_terms_batch");
+    check_rnea(2, G + 3 * k, k, "all_terms_batch");
+    check_rnea(3, qdd + 3 * k, k, "forward_dynamics_batch");
+  }
+}
+
 /* No hidden state: interleaved calls give bitwise the same results. */
 static void test_stateless(void) {
   slopesim_real a1[3], a2[3], b[3];
@@ -945,6 +1002,7 @@ static const struct { const char *name; void (*fn)(void); } tests[] = {
   {"identities", test_identities},
   {"gravity", test_gravity},
   {"inverse_kinematics", test_inverse_kinematics},
+  {"newton_euler", test_newton_euler},
   {"batch_multiple_blocks", test_batch_multiple_blocks},
   {"stateless", test_stateless},
 };
@@ -971,6 +1029,9 @@ int main(int argc, char **argv) {
     int f_i;
     printf("largest relative error against the references (tolerance %g):\n", RTOL);
     for (f_i = 0; f_i < API_N_FN; ++f_i) printf("  %-30s %.3g\n", api_table[f_i].name, worst_err[f_i]);
+    printf("largest relative error against the Newton-Euler references:\n");
+    for (f_i = 0; f_i < 4; ++f_i)
+      printf("  %-30s %.3g (tolerance %g)\n", rnea_names[f_i], worst_rnea[f_i], rnea_rtol[f_i]);
   }
   printf("test_api: %d tests, %d checks, %d failed (%d tests), %d xfail (known deviations%s), %d xpass\n", n_run,
          n_checks, n_failed, n_tests_failed, n_xfail, verbose ? "" : "; -v lists them", n_xpass);
