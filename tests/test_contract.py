@@ -182,16 +182,19 @@ def test_fastarm_refuses_use_from_another_thread():
     np.testing.assert_array_equal(fa.gravity_update(Q, 0.1, 0.0), G)    # the owner's view is intact
 
 
-@pytest.mark.parametrize("bad", [{0: 0.1, 1: 0.2, 2: 0.3}, {0.1, 0.2, 0.3}, "abc", iter([0.1, 0.2, 0.3])])
+@pytest.mark.parametrize("bad", [{0: 0.1, 1: 0.2, 2: 0.3}, {0.1, 0.2, 0.3}, "abc", iter([0.1, 0.2, 0.3]),
+                                 np.zeros((3, 1)), [[0.1], 0.2, 0.3], (np.array([0.1]), 0.2, 0.3)])
 def test_fastarm_rejects_non_sequences(bad):
     fa = FastArm()
     with pytest.raises(ValueError, match="q: expected"):
         fa.gravity_update(bad, 0.1, 0.0)
     with pytest.raises(ValueError, match="q: expected"):
         fa.gravity_torque(bad, [0.0, 0.0, -9.81])
-    if not isinstance(bad, type(iter([]))):
+    if isinstance(bad, (dict, set, str)):
         with pytest.raises(ValueError, match="q: expected numbers"):
             fa.gravity_torque_batch(bad, [0.0, 0.0, -9.81])
+    with pytest.raises(ValueError, match="q: expected"):      # and ArmModel says the same
+        ArmModel().gravity_torque(bad, [0.0, 0.0, -9.81])
 
 
 # ---------------------------------------------------------------- results as a unit, interrupts

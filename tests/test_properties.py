@@ -27,7 +27,10 @@ from slopesim import ArmModel, FastArm, SlopesimError, default_params, default_p
 from slopesim.cli import main  # noqa: E402
 from slopesim.params import params_from_toml  # noqa: E402
 
-SETTINGS = settings(max_examples=300, deadline=None, suppress_health_check=[HealthCheck.too_slow])
+# derandomize: CI runs the same examples every time (a failure is reproducible, never flaky);
+# explore with e.g. `pytest tests/test_properties.py --hypothesis-seed=$RANDOM` and more examples.
+SETTINGS = settings(max_examples=300, deadline=None, derandomize=True,
+                    suppress_health_check=[HealthCheck.too_slow])
 ARMS = {"c": ArmModel(backend="c"), "reference": ArmModel(backend="reference")}
 CLEAR = (ValueError, TypeError, SlopesimError)
 
@@ -160,7 +163,7 @@ def test_cli_eval_prints_strict_json_or_one_error_line(q, qd, pitch, backend, al
         assert err.splitlines()[-1].startswith(("slopesim: error:", "slopesim eval: error:")), err
 
 
-@settings(max_examples=100, deadline=None)
+@settings(max_examples=100, deadline=None, derandomize=True)
 @given(mass_rel=st.floats(-0.5, 1.5), com_rel=st.floats(-0.5, 1.5), payload_sd=st.floats(-1.0, 20.0),
        attitude_sd=st.floats(-1.0, 30.0), n=st.integers(-2, 300), pitch=st.floats(-120.0, 120.0))
 def test_monte_carlo_gives_finite_statistics_or_a_clear_error(mass_rel, com_rel, payload_sd, attitude_sd, n, pitch):

@@ -516,6 +516,19 @@ static int bad_vector(const char *name, Py_ssize_t n, PyObject *o) {
   return -1;
 }
 
+/* An element that is itself a sequence with a length (a 1-element array or list): not a number,
+ * even if float() would take it.  0-d arrays (len() raises) and numbers pass. */
+static int is_nested(PyObject *item) {
+  Py_ssize_t len;
+  if (PyFloat_Check(item) || PyLong_Check(item) || !PySequence_Check(item)) return 0;
+  len = PySequence_Size(item);
+  if (len < 0) {
+    PyErr_Clear();
+    return 0;
+  }
+  return 1;
+}
+
 /* Copy n doubles from a tuple, list, float64 buffer or any sequence of numbers. */
 static int vec(PyObject *o, double *x, Py_ssize_t n, const char *name) {
   Py_ssize_t i;
@@ -523,6 +536,7 @@ static int vec(PyObject *o, double *x, Py_ssize_t n, const char *name) {
     PyObject **items = PySequence_Fast_ITEMS(o);
     if (PySequence_Fast_GET_SIZE(o) != n) return bad_vector(name, n, o);
     for (i = 0; i < n; ++i) {
+      if (!PyFloat_CheckExact(items[i]) && is_nested(items[i])) return bad_vector(name, n, o);
       x[i] = PyFloat_AsDouble(items[i]);
       if (x[i] == -1.0 && PyErr_Occurred()) return bad_vector(name, n, o);
     }
@@ -531,11 +545,13 @@ static int vec(PyObject *o, double *x, Py_ssize_t n, const char *name) {
   if (PyObject_CheckBuffer(o)) {
     Py_buffer b;
     if (PyObject_GetBuffer(o, &b, PyBUF_ND | PyBUF_FORMAT) == 0) {
-      int ok = b.ndim == 1 && b.shape[0] == n && b.itemsize == 8 && b.format &&
+      int shape_ok = b.ndim == 1 && b.shape[0] == n; /* e.g. (3, 1) is not a vector of 3 */
+      int ok = shape_ok && b.itemsize == 8 && b.format &&
                (!strcmp(b.format, "d") || !strcmp(b.format, "<d") || !strcmp(b.format, "=d"));
       if (ok) memcpy(x, b.buf, (size_t)n * sizeof(double));
       PyBuffer_Release(&b);
       if (ok) return 0;
+      if (!shape_ok) return bad_vector(name, n, o);
     } else {
       PyErr_Clear();
     }
@@ -547,7 +563,12 @@ static int vec(PyObject *o, double *x, Py_ssize_t n, const char *name) {
     if (!seq) return bad_vector(name, n, o);
     if (PySequence_Fast_GET_SIZE(seq) != n) st = -1;
     for (i = 0; !st && i < n; ++i) {
-      x[i] = PyFloat_AsDouble(PySequence_Fast_GET_ITEM(seq, i));
+      PyObject *item = PySequence_Fast_GET_ITEM(seq, i);
+      if (is_nested(item)) {
+        st = -1;
+        break;
+      }
+      x[i] = PyFloat_AsDouble(item);
       if (x[i] == -1.0 && PyErr_Occurred()) st = -1;
     }
     Py_DECREF(seq);
