@@ -62,10 +62,10 @@ NOTES = {
     "table5": "sampling noise at N = 1000 (unknowable RNG streams): the paper's value lies inside our "
               "bootstrap interval (docs/REPRODUCTION.md)",
     "table5_mc_10deg_N1000_seed42.midrange.torque_p95_pct":
-        "unexplained: ours converges to 4.005 % [3.98, 4.03] at N = 1e5, outside the paper's own "
+        "unexplained: ours converges to 4.017 % [4.0166, 4.0171] at N = 1e9, outside the paper's own "
         "interval 4.06-4.44; other prior readings checked give 3.94-5.65 %, none 4.32",
     "table5_mc_10deg_N1000_seed42.midrange.torque_p95_ci_pct":
-        "unexplained, with the mid-range torque p95 (converged 4.005 %)",
+        "unexplained, with the mid-range torque p95 (converged 4.017 %)",
     "table5_*.torque_max_pct": "unexplained: all three paper maxima (7.0-8.0 %) exceed ours (6.2-6.4 %); "
                              "suggests wider priors than stated; not tuned",
     "table5_*.tip_max_cm": "unexplained: all three paper tip maxima exceed ours (by 0.2-0.6 cm); "
