@@ -11,6 +11,7 @@ import numpy as np
 
 __all__ = [
     "as_finite_array",
+    "as_real_array",
     "as_rows",
     "finite_number",
     "positive_number",
@@ -21,17 +22,40 @@ __all__ = [
 ]
 
 
-def as_finite_array(name, value):
-    """``value`` as a float ndarray; ValueError naming ``name`` if non-numeric, NaN or inf."""
+def as_real_array(name, value):
+    """``value`` as a float ndarray of real numbers (NaN and inf allowed); ValueError naming ``name``.
+
+    Integers and floats only: bools, complex numbers, strings (even "0.1") and other objects are
+    rejected, not converted (a complex would lose its imaginary part: a wrong number).
+    """
     try:
-        arr = np.asarray(value, dtype=float)
+        raw = value if isinstance(value, np.ndarray) else np.asarray(value)
     except (TypeError, ValueError):
-        raise ValueError(f"{name}: expected numbers, got {value!r}") from None
+        raise ValueError(f"{name}: expected numbers (int or float), got {_short(value)}") from None
+    if raw.dtype.kind not in "iuf":
+        if raw.dtype.kind != "O" or not all(isinstance(v, numbers.Real) and not isinstance(v, (bool, np.bool_))
+                                            for v in raw.ravel()):
+            raise ValueError(f"{name}: expected numbers (int or float), got {_short(value)} (dtype {raw.dtype})")
+    try:
+        return np.asarray(raw, dtype=float)
+    except (TypeError, ValueError):
+        raise ValueError(f"{name}: expected numbers (int or float), got {_short(value)}") from None
+
+
+def as_finite_array(name, value):
+    """``value`` as a float ndarray; ValueError naming ``name`` if not real numbers, NaN or inf
+    (see :func:`as_real_array`)."""
+    arr = as_real_array(name, value)
     if not np.all(np.isfinite(arr)):
         bad = np.argwhere(~np.isfinite(np.atleast_1d(arr)))[0]
         raise ValueError(f"{name}: must be finite (no NaN or inf); bad entry at index "
                          f"{tuple(int(i) for i in bad)}")
     return arr
+
+
+def _short(value, limit=80):
+    text = repr(value)
+    return text if len(text) <= limit else text[:limit] + "..."
 
 
 def as_rows(name, value, width):

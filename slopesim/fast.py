@@ -34,6 +34,7 @@ import numpy as np
 
 from . import native
 from .native import STATUS_NAMES, SlopesimError
+from ._validate import as_real_array
 from .params import ArmParams, load_params
 
 __all__ = ["FastArm", "SlopesimError", "STATUS_NAMES", "BRANCHES"]
@@ -45,13 +46,10 @@ BRANCHES = {"up": 0, "down": 1}
 def _float_array(name, x):
     """A C-contiguous float64 array of ``x``; ValueError naming ``name`` for anything else
     (a dict, a set, strings), as the one-state calls do."""
-    if isinstance(x, (dict, set, frozenset, str, bytes)):
+    if isinstance(x, (dict, set, frozenset, str, bytes, bytearray)):
         raise ValueError(f"{name}: expected numbers (an array or a sequence), got {type(x).__name__}")
-    try:
-        a = np.asarray(x, dtype=np.float64)
-        return a if a.ndim == 0 else np.ascontiguousarray(a)   # (ascontiguousarray makes 0-d 1-d)
-    except (TypeError, ValueError):
-        raise ValueError(f"{name}: expected numbers (an array or a sequence), got {x!r}") from None
+    a = as_real_array(name, x) if not (isinstance(x, np.ndarray) and x.dtype == np.float64) else x
+    return a if a.ndim == 0 else np.ascontiguousarray(a)   # (ascontiguousarray makes 0-d 1-d)
 
 
 def _raise_status(function, status):

@@ -516,10 +516,14 @@ static int bad_vector(const char *name, Py_ssize_t n, PyObject *o) {
   return -1;
 }
 
-/* An element that is itself a sequence with a length (a 1-element array or list): not a number,
- * even if float() would take it.  0-d arrays (len() raises) and numbers pass. */
-static int is_nested(PyObject *item) {
+/* Not a real number, even if float() would take it: a bool, a complex, a string or bytes, a sequence with
+ * a length (a 1-element array or list).  0-d arrays (len() raises) and numbers pass. */
+static int not_a_number(PyObject *item) {
   Py_ssize_t len;
+  if (PyFloat_CheckExact(item) || (PyLong_CheckExact(item))) return 0;
+  if (PyBool_Check(item) || PyComplex_Check(item) || PyUnicode_Check(item) || PyBytes_Check(item) ||
+      PyByteArray_Check(item))
+    return 1;
   if (PyFloat_Check(item) || PyLong_Check(item) || !PySequence_Check(item)) return 0;
   len = PySequence_Size(item);
   if (len < 0) {
@@ -529,20 +533,26 @@ static int is_nested(PyObject *item) {
   return 1;
 }
 
+/* n doubles from the items of a tuple.  The tuple is immutable and the caller holds it, so the
+ * items stay alive even if an item's __float__ runs code (which could empty a list: lists are
+ * copied into a tuple first). */
+static int from_tuple(PyObject *t, double *x, Py_ssize_t n, const char *name, PyObject *o) {
+  Py_ssize_t i;
+  if (PyTuple_GET_SIZE(t) != n) return bad_vector(name, n, o);
+  for (i = 0; i < n; ++i) {
+    PyObject *item = PyTuple_GET_ITEM(t, i);
+    if (not_a_number(item)) return bad_vector(name, n, o);
+    x[i] = PyFloat_AsDouble(item);
+    if (x[i] == -1.0 && PyErr_Occurred()) return bad_vector(name, n, o);
+  }
+  return 0;
+}
+
 /* Copy n doubles from a tuple, list, float64 buffer or any sequence of numbers. */
 static int vec(PyObject *o, double *x, Py_ssize_t n, const char *name) {
-  Py_ssize_t i;
-  if (PyTuple_CheckExact(o) || PyList_CheckExact(o)) {
-    PyObject **items = PySequence_Fast_ITEMS(o);
-    if (PySequence_Fast_GET_SIZE(o) != n) return bad_vector(name, n, o);
-    for (i = 0; i < n; ++i) {
-      if (!PyFloat_CheckExact(items[i]) && is_nested(items[i])) return bad_vector(name, n, o);
-      x[i] = PyFloat_AsDouble(items[i]);
-      if (x[i] == -1.0 && PyErr_Occurred()) return bad_vector(name, n, o);
-    }
-    return 0;
-  }
-  if (PyObject_CheckBuffer(o)) {
+  if (PyTuple_CheckExact(o)) return from_tuple(o, x, n, name, o);
+  if (PyUnicode_Check(o) || PyBytes_Check(o) || PyByteArray_Check(o)) return bad_vector(name, n, o);
+  if (!PyList_CheckExact(o) && PyObject_CheckBuffer(o)) {
     Py_buffer b;
     if (PyObject_GetBuffer(o, &b, PyBUF_ND | PyBUF_FORMAT) == 0) {
       int shape_ok = b.ndim == 1 && b.shape[0] == n; /* e.g. (3, 1) is not a vector of 3 */
@@ -558,21 +568,12 @@ static int vec(PyObject *o, double *x, Py_ssize_t n, const char *name) {
   }
   if (!PySequence_Check(o)) return bad_vector(name, n, o); /* no dicts, sets, iterators */
   {
-    PyObject *seq = PySequence_Fast(o, "");
-    int st = 0;
-    if (!seq) return bad_vector(name, n, o);
-    if (PySequence_Fast_GET_SIZE(seq) != n) st = -1;
-    for (i = 0; !st && i < n; ++i) {
-      PyObject *item = PySequence_Fast_GET_ITEM(seq, i);
-      if (is_nested(item)) {
-        st = -1;
-        break;
-      }
-      x[i] = PyFloat_AsDouble(item);
-      if (x[i] == -1.0 && PyErr_Occurred()) st = -1;
-    }
-    Py_DECREF(seq);
-    return st ? bad_vector(name, n, o) : 0;
+    PyObject *t = PySequence_Tuple(o); /* a snapshot: lists, arrays of other dtypes, sequences */
+    int st;
+    if (!t) return bad_vector(name, n, o);
+    st = from_tuple(t, x, n, name, o);
+    Py_DECREF(t);
+    return st;
   }
 }
 
