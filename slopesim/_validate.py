@@ -28,6 +28,8 @@ def as_real_array(name, value):
     Integers and floats only: bools, complex numbers, strings (even "0.1") and other objects are
     rejected, not converted (a complex would lose its imaginary part: a wrong number).
     """
+    if isinstance(value, (list, tuple)) and _holds_bool(value):   # NumPy would make them 0.0 / 1.0
+        raise ValueError(f"{name}: expected numbers (int or float), got {_short(value)} (a bool in it)")
     try:
         raw = value if isinstance(value, np.ndarray) else np.asarray(value)
     except (TypeError, ValueError):
@@ -40,6 +42,10 @@ def as_real_array(name, value):
         return np.asarray(raw, dtype=float)
     except (TypeError, ValueError):
         raise ValueError(f"{name}: expected numbers (int or float), got {_short(value)}") from None
+
+
+def _holds_bool(seq):
+    return any(isinstance(v, (bool, np.bool_)) or (isinstance(v, (list, tuple)) and _holds_bool(v)) for v in seq)
 
 
 def as_finite_array(name, value):

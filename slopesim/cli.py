@@ -128,10 +128,10 @@ def build_parser():
     mc = sub.add_parser("mc", help="Monte Carlo uncertainty at one posture (Table 5 row)",
                         description="Monte Carlo gravity-torque and sensing-point uncertainty (paper Section 2.5).")
     mc.add_argument("--posture", default="midrange", help="midrange, extended or tucked (default midrange)")
-    mc.add_argument("--n", type=_integer("--n", 1), default=1000,
+    mc.add_argument("--n", type=_integer("--n", 1, 10**10), default=1000,
                     help="samples (default 1000); above 2e6 they are streamed in chunks (bounded memory)")
     mc.add_argument("--seed", type=_integer("--seed", 0), default=42, help="seed (default 42)")
-    mc.add_argument("--n-boot", type=_integer("--n-boot", 0), default=2000,
+    mc.add_argument("--n-boot", type=_integer("--n-boot", 0, 1_000_000), default=2000,
                     help="bootstrap resamples of the p95 interval (default 2000; 0: no interval)")
     mc.add_argument("--ci-method", choices=("auto", "bootstrap", "order_statistic"), default="auto",
                     help="p95 interval: bootstrap up to 1e5 samples, distribution-free order statistic "
@@ -264,7 +264,19 @@ def _c_sources(args):
     print(f"copied {', '.join((*C_SOURCES, *C_HEADERS))} to {dest}/")
 
 
+def _terminated(signum, frame):
+    raise _Terminated
+
+
+class _Terminated(KeyboardInterrupt):
+    """SIGTERM, handled as Ctrl-C is: results left whole, one line, exit 143."""
+
+
 def main(argv=None):
+    import signal
+    import threading
+    if threading.current_thread() is threading.main_thread():
+        signal.signal(signal.SIGTERM, _terminated)
     parser = build_parser()
     args = parser.parse_args(_join_negative_values(sys.argv[1:] if argv is None else list(argv), parser))
     try:
@@ -316,19 +328,20 @@ def main(argv=None):
             _c_sources(args)
         elif args.command == "params":
             from .params import default_params_text, load_params
-            if args.params:
-                load_params(args.params)
-                with open(args.params) as fh:
+            if args.params is not None:
+                load_params(args.params)   # bounded read, UTF-8, every key checked
+                with open(args.params, encoding="utf-8") as fh:
                     sys.stdout.write(fh.read())
             else:
                 sys.stdout.write(default_params_text())
     except (ValueError, RuntimeError, OSError) as exc:
         print(f"slopesim: error: {exc}", file=sys.stderr)
         return 2
-    except KeyboardInterrupt:
+    except KeyboardInterrupt as exc:
         where = f"; results in {args.out} unchanged" if getattr(args, "out", None) else ""
-        print(f"slopesim: interrupted{where}", file=sys.stderr)
-        return 130
+        what = "terminated" if isinstance(exc, _Terminated) else "interrupted"
+        print(f"slopesim: {what}{where}", file=sys.stderr)
+        return 143 if isinstance(exc, _Terminated) else 130
     return 0
 
 

@@ -73,10 +73,11 @@ class FastArm:
 
     Notes
     -----
-    Single-state inputs are 3-sequences of floats (tuple, list or a (3,)
-    array) and Python numbers (a wrong length raises ``ValueError``, a
-    non-number ``TypeError``).  Everything else, including NaN/inf inputs, is
-    checked by the C library.
+    Single-state inputs are 3-sequences of real numbers (tuple, list or a (3,)
+    array) and Python numbers: a vector of the wrong length or with a
+    non-number (a string, a bool, a complex, a nested sequence) raises
+    ``ValueError``, a scalar that is not a number ``TypeError``.  Everything
+    else, including NaN/inf inputs, is checked by the C library.
     """
 
     def __init__(self, params=None, swing=0.0):
@@ -234,12 +235,17 @@ class FastArm:
         self._call_batch("gravity_swing_from_pitch_roll", n, (pa, ra, sw, g), (ps, rs, 0, 0), (g_s,))
         return g_s
 
-    def _out(self, name, out, shape):
+    def _out(self, name, out, shape, inputs=()):
+        """A new output array, or ``out`` checked: float64, C-contiguous, writeable, of ``shape``,
+        and sharing no memory with ``inputs`` (the C would overwrite an input it still reads)."""
         if out is None:
             return np.empty(shape)
         if not (isinstance(out, np.ndarray) and out.dtype == np.float64 and out.shape == shape
                 and out.flags.c_contiguous and out.flags.writeable):
             raise ValueError(f"{name}: expected a writeable C-contiguous float64 array of shape {shape}")
+        for x_name, x in inputs:
+            if np.shares_memory(out, x):
+                raise ValueError(f"{name}: must not share memory with the input {x_name}")
         return out
 
     def gravity_update_batch(self, q, pitch, roll, out=None, g_s=None):
@@ -265,8 +271,8 @@ class FastArm:
         n = q.shape[0]
         pa, ps = self._per_sample("pitch", pitch, n)
         ra, rs = self._per_sample("roll", roll, n)
-        G = self._out("out", out, (n, 3))
-        gs = self._out("g_s", g_s, (n, 3))
+        G = self._out("out", out, (n, 3), (("q", q), ("pitch", pa), ("roll", ra)))
+        gs = self._out("g_s", g_s, (n, 3), (("q", q), ("pitch", pa), ("roll", ra), ("out", G)))
         sw, g = np.array([self.swing]), np.array([self.params.g])
         self._call_batch("gravity_swing_from_pitch_roll", n, (pa, ra, sw, g), (ps, rs, 0, 0), (gs,))
         self._call_batch("gravity_torque", n, (q, self.p, gs), (3, 0, 3), (G,))
@@ -277,7 +283,7 @@ class FastArm:
         q = self._rows("q", q)
         n = q.shape[0]
         ga, gst = self._g_s_rows(g_s, n)
-        G = self._out("out", out, (n, 3))
+        G = self._out("out", out, (n, 3), (("q", q), ("g_s", ga)))
         self._call_batch("gravity_torque", n, (q, self.p, ga), (3, 0, gst), (G,))
         return G
 
@@ -291,9 +297,12 @@ class FastArm:
         qd = self._rows("qd", qd, n)
         ga, gst = self._g_s_rows(g_s, n)
         outs = (None, None, None) if out is None else tuple(out)
-        D = self._out("out[0]", outs[0], (n, 3, 3))
-        h = self._out("out[1]", outs[1], (n, 3))
-        G = self._out("out[2]", outs[2], (n, 3))
+        if len(outs) != 3:
+            raise ValueError(f"out: expected a tuple of three arrays (D, h, G), got {len(outs)}")
+        ins = (("q", q), ("qd", qd), ("g_s", ga))
+        D = self._out("out[0]", outs[0], (n, 3, 3), ins)
+        h = self._out("out[1]", outs[1], (n, 3), ins + (("out[0]", D),))
+        G = self._out("out[2]", outs[2], (n, 3), ins + (("out[0]", D), ("out[1]", h)))
         self._call_batch("all_terms", n, (q, qd, self.p, ga), (3, 3, 0, gst), (D, h, G))
         return D, h, G  # D symmetric: column-major per sample reads the same row-major
 
@@ -304,6 +313,6 @@ class FastArm:
         qd = self._rows("qd", qd, n)
         tau = self._rows("tau", tau, n)
         ga, gst = self._g_s_rows(g_s, n)
-        qdd = self._out("out", out, (n, 3))
+        qdd = self._out("out", out, (n, 3), (("q", q), ("qd", qd), ("tau", tau), ("g_s", ga)))
         self._call_batch("forward_dynamics", n, (q, qd, tau, self.p, ga), (3, 3, 3, 0, gst), (qdd,))
         return qdd

@@ -127,7 +127,11 @@ class ArmModel:
         n = 1 if D.ndim == 2 else D.shape[0]
         if not single and qdd_rows.shape[0] != n and n != 1:
             raise ValueError(f"batch sizes do not match (qdd: {qdd_rows.shape[0]}, the other inputs: {n})")
-        tau = np.einsum("...ij,...j->...i", D, qdd_rows[0] if single else qdd_rows) + h + G
+        with np.errstate(over="ignore", invalid="ignore"):
+            tau = np.einsum("...ij,...j->...i", D, qdd_rows[0] if single else qdd_rows) + h + G
+        if not np.isfinite(tau).all():   # as the generated functions: never pass inf on
+            from .native import SlopesimError
+            raise SlopesimError("ArmModel.inverse_dynamics", 4)
         return tau
 
     def kinetic_energy(self, q, qd, p=None):

@@ -183,6 +183,8 @@ __all__ = [
     "METRICS",
     "STREAM_MIN_N",
     "BOOTSTRAP_MAX_N",
+    "MAX_N",
+    "MAX_N_BOOT",
     "STREAM_CHUNK",
     "CI_METHODS",
     "TIP_VARIANTS",
@@ -222,6 +224,18 @@ _BOOT_CHUNK_ELEMENTS = 1 << 22  # resample indices held at once (int32: 16 MB)
 STREAM_MIN_N = 2_000_000
 #: Samples per chunk of a streamed :func:`monte_carlo` run unless ``chunk`` is given.
 STREAM_CHUNK = 1 << 18
+#: Largest ``n`` of :func:`monte_carlo` (memory: see the error it raises beyond).
+MAX_N = 10**10
+#: Largest number of bootstrap resamples (their percentiles are held: n_boot x 7 floats).
+MAX_N_BOOT = 1_000_000
+
+
+def _check_n_boot(n_boot):
+    if n_boot > MAX_N_BOOT:
+        raise ValueError(f"n_boot: at most {MAX_N_BOOT} bootstrap resamples, got {n_boot}")
+    return n_boot
+
+
 #: Largest ``n`` for which ``ci_method='auto'`` bootstraps (n_boot resamples of n draws each:
 #: ~2e8 random integers at the default 2000, about a second); larger runs use the
 #: distribution-free order-statistic interval, which costs nothing extra.
@@ -437,7 +451,7 @@ def bootstrap_percentile(x, percentile=95.0, n_boot=2000, seed=42, ci_level=0.95
     if x.ndim not in (1, 2) or x.shape[0] < 1:
         raise ValueError(f"x: expected shape (n,) or (n, m) with n >= 1, got {x.shape}")
     percentile = _check_open_unit("percentile", percentile, 100.0)
-    n_boot = integer_at_least("n_boot", n_boot, 1)
+    n_boot = _check_n_boot(integer_at_least("n_boot", n_boot, 1))
     seed = integer_at_least("seed", seed, 0)
     ci_level = _check_open_unit("ci_level", ci_level)
 
@@ -483,6 +497,22 @@ def _order_statistic_ranks(n, percentile, ci_level):
     low = int(binom.ppf(tail, n, p))
     high = int(binom.ppf(1.0 - tail, n, p)) + 1
     return min(max(low, 1), n), min(max(high, 1), n)
+
+
+def _interval_unsupported(n, percentile, ci_level, ci_method):
+    """Why no ``ci_level`` interval is reported for n samples (None if one is).
+
+    The order-statistic interval has its coverage only if neither rank is clipped to the
+    sample (for the p95 at 95 %: n >= 72); a bootstrap of a single sample is a point.
+    """
+    if ci_method == "bootstrap":
+        return None if n > 1 else "no interval from a single sample (a bootstrap of one value is a point)"
+    from scipy.stats import binom   # here: importing scipy.stats takes ~0.5 s
+    p, tail = percentile / 100.0, (1.0 - ci_level) / 2.0
+    if binom.ppf(tail, n, p) >= 1 and binom.ppf(1.0 - tail, n, p) + 1 <= n:
+        return None
+    return (f"no {100 * ci_level:g} % order-statistic interval of the p{percentile:g} from {n} samples "
+            "(its ranks would fall outside the sample, so its coverage would be below the level)")
 
 
 def order_statistic_interval(x, percentile=95.0, ci_level=0.95):
@@ -884,11 +914,14 @@ def monte_carlo(arm, q, n=1000, seed=42, pitch_deg=10.0, *, mass_rel=0.05, com_r
     _check_arm(arm)
     q = _check_q(arm, q, check_limits)
     n = integer_at_least("n", n, 1)
+    if n > MAX_N:
+        raise ValueError(f"n: at most {MAX_N:.0e} samples (a streamed run keeps ~1 % of the samples of "
+                         f"the bins around the percentile: ~1 GB at {MAX_N:.0e}), got {n}")
     seed = integer_at_least("seed", seed, 0)
     pitch_deg = _check_pitch(pitch_deg)
     priors = _check_priors(mass_rel, com_rel, payload_mean, payload_sd, attitude_sd_deg,
                            pitch_sd_deg, roll_sd_deg)
-    n_boot = integer_at_least("n_boot", n_boot, 0)
+    n_boot = _check_n_boot(integer_at_least("n_boot", n_boot, 0))
     percentile = _check_open_unit("percentile", percentile, 100.0)
     ci_level = _check_open_unit("ci_level", ci_level)
     backend = check_backend(backend)
@@ -925,9 +958,10 @@ def monte_carlo(arm, q, n=1000, seed=42, pitch_deg=10.0, *, mass_rel=0.05, com_r
         run = _in_memory_run(arm, q, n, seed, priors, alpha0, evaluate, **stats,
                              ci_method=ci_method, backend=backend)
 
+    ci_note = _interval_unsupported(n, percentile, ci_level, ci_method) if n_boot else None
     summary = {}
     for j, m in enumerate(METRICS):
-        ci = run["ci"][j]
+        ci = None if ci_note else run["ci"][j]
         summary[m] = {"p95": float(run["p95"][j]),
                       "ci": None if ci is None else (float(ci[0]), float(ci[1])),
                       "max": float(run["max"][j]), "mean": float(run["mean"][j])}
@@ -939,7 +973,7 @@ def monte_carlo(arm, q, n=1000, seed=42, pitch_deg=10.0, *, mass_rel=0.05, com_r
               "ci_level": ci_level, "ci_method": ci_method, **interval,
               "inertia": "nominal (G and the tool point do not depend on I_k)",
               "arm_backend": arm.backend.name, "backend": backend, "params_source": arm.params.source,
-              "streamed": streamed, "chunk": chunk}
+              "streamed": streamed, "chunk": chunk, **({"ci_note": ci_note} if ci_note else {})}
     return {"metrics": run["metrics"], "summary": summary, "samples": run["samples"],
             "G_true": run["G_true"], "G_model": run["G_model"],
             "tip_world_true": run["tip_world_true"], "tip_world_model": run["tip_world_model"],

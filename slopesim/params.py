@@ -264,4 +264,10 @@ def load_params(path=None):
         data = tomllib.loads(text)
     except tomllib.TOMLDecodeError as exc:
         raise ValueError(f"parameter file {path}: not valid TOML ({exc})") from None
-    return params_from_toml(data, source=str(path))
+    except RecursionError:
+        raise ValueError(f"parameter file {path}: not valid TOML (nested too deeply)") from None
+    try:
+        return params_from_toml(data, source=str(path))
+    except ValueError as exc:
+        msg = str(exc)
+        raise ValueError(msg if str(path) in msg else f"parameter file {path}: {msg}") from None

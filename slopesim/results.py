@@ -113,21 +113,53 @@ def replace_folder(path, write):
     is left as it was.
     """
     path = Path(path)
+    _recover(path)
     staging = Path(tempfile.mkdtemp(prefix=f".{path.name}.new-", dir=path.parent))
     try:
         os.chmod(staging, 0o777 & ~_umask())   # mkdtemp makes 0700; results are ordinary folders
         write(staging)
-        if path.exists():
-            old = Path(tempfile.mkdtemp(prefix=f".{path.name}.old-", dir=path.parent))
-            os.replace(path, old / path.name)
-            os.replace(staging, path)
-            shutil.rmtree(old, ignore_errors=True)
-        else:
-            os.replace(staging, path)
+        with _signals_held():   # the two renames run to the end: never a folder missing
+            if path.exists():
+                old = Path(tempfile.mkdtemp(prefix=f".{path.name}.old-", dir=path.parent))
+                os.replace(path, old / path.name)
+                os.replace(staging, path)
+                shutil.rmtree(old, ignore_errors=True)
+            else:
+                os.replace(staging, path)
     except BaseException:
         shutil.rmtree(staging, ignore_errors=True)
         raise
     return path
+
+
+def _recover(path):
+    """Undo what a killed run (SIGKILL, power loss) of :func:`replace_folder` left: staging
+    folders are removed; a previous set moved aside but not replaced is moved back."""
+    for left in path.parent.glob(f".{path.name}.new-*"):
+        shutil.rmtree(left, ignore_errors=True)
+    for left in sorted(path.parent.glob(f".{path.name}.old-*")):
+        inner = left / path.name
+        if not path.exists() and inner.is_dir():
+            os.replace(inner, path)
+        shutil.rmtree(left, ignore_errors=True)
+
+
+class _signals_held:
+    """Hold SIGINT and SIGTERM (POSIX, main thread) for a few renames; delivered right after."""
+
+    def __enter__(self):
+        import signal
+        import threading
+        self._held = (hasattr(signal, "pthread_sigmask") and threading.current_thread() is threading.main_thread())
+        if self._held:
+            self._old = signal.pthread_sigmask(signal.SIG_BLOCK, {signal.SIGINT, signal.SIGTERM})
+        return self
+
+    def __exit__(self, *exc):
+        if self._held:
+            import signal
+            signal.pthread_sigmask(signal.SIG_SETMASK, self._old)
+        return False
 
 
 def check_writable_dir(path, name="--out"):

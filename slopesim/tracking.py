@@ -75,6 +75,12 @@ __all__ = [
     "TrackingResult",
 ]
 
+#: Longest simulation [s]: the native integration is one call that Ctrl-C cannot stop midway
+#: (3600 s at the default 0.01 s max step is a few seconds of computing).
+MAX_T_FINAL = 3600.0
+#: Most points of the evaluation grid t_final / dt (six states each are kept: ~100 MB).
+MAX_EVAL_POINTS = 2_000_000
+
 PAPER_Q_START_DEG = (20.0, -80.0, 60.0)
 """Start posture of the paper's sweep [deg] (q1 + q2 + q3 = 0)."""
 PAPER_Q_END_DEG = (45.0, -35.0, -10.0)
@@ -505,6 +511,11 @@ def simulate_tracking(arm, *, p_plant=None, g_plant=None, p_model=None, g_model=
     q0 = q_start.copy() if q0 is None else _vector("q0", q0, NQ)
     qd0 = np.zeros(NQ) if qd0 is None else _vector("qd0", qd0, NQ)
 
+    if t_final > MAX_T_FINAL:
+        raise ValueError(f"t_final: must be <= {MAX_T_FINAL:g} s (one uninterruptible native call), got {t_final:g}")
+    if t_final / dt > MAX_EVAL_POINTS:
+        raise ValueError(f"dt: t_final / dt must be <= {MAX_EVAL_POINTS:.0e} evaluation points "
+                         f"(the state is kept at each), got {t_final:g} / {dt:g} = {t_final / dt:.3g}")
     n = int(round(t_final / dt))
     t_eval = np.linspace(0.0, t_final, n + 1) if abs(n * dt - t_final) <= 1e-9 * t_final \
         else np.append(np.arange(0.0, t_final, dt), t_final)

@@ -265,3 +265,121 @@ def test_sigint_during_mc_is_one_line(tmp_path):
     code, err = _interrupt(["mc", "--n", "30000000"], "mc:", tmp_path)
     assert code == 130 and err.strip().splitlines()[-1] == "slopesim: interrupted", err
     assert "Traceback" not in err
+
+
+# ---------------------------------------------------------------- found by review
+def test_fastarm_survives_a_float_that_mutates_its_list():
+    """An element whose __float__ empties the list being read (was a segmentation fault)."""
+    fa = FastArm()
+
+    class Evil:
+        def __float__(self):
+            items.clear()
+            return 0.1
+    for _ in range(100):
+        items = [Evil(), 0.2, 0.3]
+        G = fa.gravity_torque(items, [0.0, 0.0, -9.81])
+        np.testing.assert_allclose(G, ArmModel().gravity_torque([0.1, 0.2, 0.3], [0.0, 0.0, -9.81]))
+
+
+@pytest.mark.parametrize("bad", [b"abc", ["0.1", "0.2", "0.3"], (True, 0.2, 0.3), np.array([1 + 1j, 0, 0]),
+                                 np.array([True, False, True])])
+def test_not_real_numbers_are_rejected_on_every_path(bad):
+    g = [0.0, 0.0, -9.81]
+    for call in (lambda: FastArm().gravity_torque(bad, g), lambda: FastArm().gravity_torque_batch(bad, g),
+                 lambda: ArmModel().gravity_torque(bad, g), lambda: ArmModel(backend="reference").gravity_torque(bad, g)):
+        with pytest.raises(ValueError, match="q: expected"):
+            call()
+
+
+def test_inverse_dynamics_never_returns_inf():
+    for backend in ("c", "reference"):
+        with pytest.raises(SlopesimError, match="SLOPESIM_E_RESULT"):
+            ArmModel(backend=backend).inverse_dynamics([0.1, 0.2, 0.3], [0, 0, 0], [1e308] * 3, [0.0, 0.0, -9.81])
+
+
+def test_monte_carlo_sizes_are_bounded():
+    from slopesim.montecarlo import monte_carlo
+    with pytest.raises(ValueError, match="n_boot: at most 1000000"):
+        monte_carlo(ArmModel(), Q, n=10, n_boot=10**8)
+    with pytest.raises(ValueError, match="n: at most 1e"):
+        monte_carlo(ArmModel(), Q, n=10**11)
+    assert_clean_error(run("mc", "--n", "10", "--n-boot", "99999999999"), "--n-boot: must be an integer in [0, 1000000]")
+
+
+def test_no_interval_where_none_is_honest():
+    res = json.loads(run("mc", "--n", "2", "--ci-method", "order_statistic").stdout)
+    assert res["summary"]["tip_cm"]["ci95"] is None and "order-statistic" in res["config"]["ci_note"]
+    res = json.loads(run("mc", "--n", "1", "--n-boot", "5").stdout)
+    assert res["summary"]["tip_cm"]["ci95"] is None and "single sample" in res["config"]["ci_note"]
+
+
+def test_tracking_horizon_is_bounded():
+    from slopesim.tracking import simulate_tracking
+    with pytest.raises(ValueError, match=r"t_final: must be <= 3600 s"):
+        simulate_tracking(ArmModel(), t_final=1e9, dt=1e3)
+    with pytest.raises(ValueError, match=r"dt: t_final / dt must be <= 2e\+06"):
+        simulate_tracking(ArmModel(), dt=1e-12)
+
+
+def test_invalid_paper_values_files_are_errors(tmp_path):
+    from slopesim.paper.reproduce import paper_values
+    for name, obj, message in (("a", {"table_zzz": 1}, "expected a JSON object with the keys"),
+                               ("b", {"table3_gravity_torque_diff_Nm": "abc"}, "expected a finite number"),
+                               ("c", {"table3_gravity_torque_diff_Nm": {"15": float("nan")}}, "15: expected a finite"),
+                               ("d", {"table4": {"midrange_boom_gravity_torque_0deg_Nm": 1.0}, "zz": 1}, "unknown key 'zz'")):
+        f = tmp_path / f"{name}.json"
+        f.write_text(json.dumps(obj))
+        with pytest.raises(ValueError, match=f"--paper-values: {f}: .*{message}"):
+            paper_values(f)
+
+
+def test_parameter_value_errors_name_the_file(tmp_path):
+    f = params_file(tmp_path, "mass = 15.0", "mass = 1e308")
+    assert_clean_error(run("params", "--params", str(f)), f"parameter file {f}: tool.mass")
+    deep = tmp_path / "deep.toml"
+    deep.write_text("a = " + "[" * 5000 + "]" * 5000)
+    assert_clean_error(run("params", "--params", str(deep)), f"parameter file {deep}: not valid TOML")
+    assert_clean_error(run("params", "--params", ""), "parameter file")
+
+
+def test_fastarm_out_arrays_are_checked():
+    fa = FastArm()
+    q = np.tile(Q, (4, 1))
+    with pytest.raises(ValueError, match="out: expected a tuple of three arrays"):
+        fa.all_terms_batch(q, q, [0.0, 0.0, -9.81], out=(np.empty((4, 3, 3)), np.empty((4, 3))))
+    with pytest.raises(ValueError, match="g_s: must not share memory with the input q"):
+        fa.gravity_update_batch(q, 0.1, 0.0, g_s=q)
+    with pytest.raises(ValueError, match="out: must not share memory with the input q"):
+        fa.gravity_torque_batch(q, [0.0, 0.0, -9.81], out=q)
+
+
+def test_sigterm_during_reproduce_keeps_results_and_cleans_up(tmp_path):
+    out = tmp_path / "results"
+    assert run("reproduce", "--quick", "--out", str(out)).returncode == 0
+    before = {f.name: f.read_bytes() for f in out.iterdir()}
+    log = tmp_path / "log.txt"
+    with open(log, "w") as fh:
+        proc = subprocess.Popen([sys.executable, "-u", "-m", "slopesim", "reproduce", "--quick", "--out", str(out)],
+                                stdout=fh, stderr=subprocess.PIPE, text=True)
+        t0 = time.monotonic()
+        while "Monte Carlo" not in log.read_text() and time.monotonic() - t0 < 120 and proc.poll() is None:
+            time.sleep(0.05)
+        proc.send_signal(signal.SIGTERM)
+        _, err = proc.communicate(timeout=60)
+    assert proc.returncode == 143 and err.strip().splitlines()[-1] == f"slopesim: terminated; results in {out} unchanged"
+    assert {f.name: f.read_bytes() for f in out.iterdir()} == before
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["log.txt", "results"]
+
+
+def test_a_killed_swap_is_recovered(tmp_path):
+    """What SIGKILL can leave (a staging folder; the old set moved aside) is undone by the next run."""
+    from slopesim.results import replace_folder
+    out = tmp_path / "results"
+    (tmp_path / ".results.new-abc").mkdir()
+    (tmp_path / ".results.new-abc" / "half.tmp").write_text("x")
+    (tmp_path / ".results.old-def" / "results").mkdir(parents=True)
+    (tmp_path / ".results.old-def" / "results" / "provenance.json").write_text("{}")
+    replace_folder(out, lambda d: (d / "provenance.json").write_text('{"new": 1}'))
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["results"]
+    assert (out / "provenance.json").read_text() == '{"new": 1}'

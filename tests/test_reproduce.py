@@ -163,7 +163,7 @@ def test_bad_inputs_exit_nonzero_without_partial_files(tmp_path):
     res = run("reproduce", "--out", str(afile / "sub"), "--quick")
     assert res.returncode == 2 and "--out: cannot write to" in res.stderr
     for args, msg in ((["mc", "--posture", "folded"], "--posture: unknown posture 'folded'"),
-                      (["mc", "--n", "0"], "n: must be an integer >= 1"),
+                      (["mc", "--n", "0"], "--n: must be an integer in [1, 10000000000], got '0'"),
                       (["mc", "--attitude-sd-deg", "-0.1"], "attitude_sd_deg: must be >= 0"),
                       (["trigger", "--grid", "1"], "--grid: must be an integer in [2, 161], got '1'")):
         res = run(*args)

@@ -522,7 +522,7 @@ static int not_a_number(PyObject *item) {
   Py_ssize_t len;
   if (PyFloat_CheckExact(item) || (PyLong_CheckExact(item))) return 0;
   if (PyBool_Check(item) || PyComplex_Check(item) || PyUnicode_Check(item) || PyBytes_Check(item) ||
-      PyByteArray_Check(item))
+      PyByteArray_Check(item) || strstr(Py_TYPE(item)->tp_name, "bool")) /* numpy.bool(_) too */
     return 1;
   if (PyFloat_Check(item) || PyLong_Check(item) || !PySequence_Check(item)) return 0;
   len = PySequence_Size(item);

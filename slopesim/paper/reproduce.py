@@ -11,6 +11,7 @@ results whole and nothing half-written.
 import fnmatch
 import itertools
 import json
+import math
 from importlib import resources
 import time
 import timeit
@@ -106,10 +107,32 @@ def paper_values(path=None):
         raise ValueError(f"--paper-values: {p}: cannot read it ({e})") from None
     except json.JSONDecodeError as e:
         raise ValueError(f"--paper-values: {p}: not valid JSON ({e})") from None
-    if not isinstance(data, dict) or not any(k.startswith("table") for k in data):
-        raise ValueError(f"--paper-values: {p}: expected a JSON object with 'table...' keys "
-                         "like slopesim/paper/paper_values.json")
+    shipped, _ = paper_values()
+    if not isinstance(data, dict) or not any(k in shipped for k in data):
+        raise ValueError(f"--paper-values: {p}: expected a JSON object with the keys of "
+                         f"slopesim/paper/paper_values.json ({', '.join(k for k in shipped if not k.startswith('_'))})")
+    for key, value in _leaves(data):
+        top = key.split(".")[0]
+        if top not in shipped:
+            raise ValueError(f"--paper-values: {p}: unknown key {key!r}")
+        ok = (isinstance(value, (int, float)) and not isinstance(value, bool) and math.isfinite(value)) or (
+            isinstance(value, list) and value and all(isinstance(v, (int, float)) and not isinstance(v, bool)
+                                                      and math.isfinite(v) for v in value))
+        if not ok:
+            raise ValueError(f"--paper-values: {p}: {key}: expected a finite number or a list of them, "
+                             f"got {value!r}")
     return data, str(p)
+
+
+def _leaves(d, prefix=""):
+    """(dotted key, value) of every leaf, skipping '_' keys (comments)."""
+    for k, v in d.items():
+        if k.startswith("_"):
+            continue
+        if isinstance(v, dict):
+            yield from _leaves(v, prefix + k + ".")
+        else:
+            yield prefix + k, v
 
 
 class _Progress:
