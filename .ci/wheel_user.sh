@@ -22,23 +22,15 @@ slopesim c-sources --copy csrc > /dev/null && [ -s csrc/slopesim.h ] && say "slo
 slopesim reproduce --quick --out results > reproduce.log
 python - <<'PY'
 # tables.md has the paper column filled for every key of the shipped paper values
-from slopesim.paper.reproduce import paper_values
+from slopesim.paper.reproduce import flat_values, paper_values
 paper, source = paper_values()
 rows = {}
 for line in open("results/tables.md"):
     if line.startswith("| table"):
         cells = [c.strip() for c in line.split("|")]
         rows[cells[1]] = cells[3]
-def flat(d, prefix=""):
-    for k, v in d.items():
-        if k.startswith("_"):
-            continue
-        if isinstance(v, dict):
-            yield from flat(v, prefix + k + ".")
-        else:
-            yield prefix + k, v
 n = 0
-for key, v in flat(paper):
+for key, v in flat_values(paper):
     for label in ([f"{key}[{j}]" for j in range(len(v))] if isinstance(v, list) else [key]):
         assert rows.get(label) not in (None, "", "–"), f"tables.md: no paper value for {label}"
         n += 1

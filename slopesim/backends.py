@@ -41,9 +41,12 @@ class _Backend:
 
     def __init__(self):
         # read once: evaluate() sits on hot paths (ODE right-hand sides)
+        functions = manifest()["functions"]
         self._signatures = {
             fname: ([tuple(s) for _, s in info["inputs"]], [tuple(s) for _, s in info["outputs"]])
-            for fname, info in manifest()["functions"].items()}
+            for fname, info in functions.items()}
+        # the public C API name of each generated function, e.g. 'slopesim_gravity_torque'
+        self._c_api = {fname: info["c_api"] for fname, info in functions.items()}
 
     def signature(self, fname):
         """(input shapes, output shapes) of a generated function, from the manifest."""
@@ -77,7 +80,6 @@ class ReferenceBackend(_Backend):
         self._p_index = {fname: [n for n, _ in info["inputs"]].index("p")
                          for fname, info in manifest()["functions"].items()
                          if "p" in [n for n, _ in info["inputs"]]}
-        self._c_names = {fname: info["c_api"] for fname, info in manifest()["functions"].items()}
 
     @functools.lru_cache(maxsize=None)
     def _function(self, fname):
@@ -94,7 +96,7 @@ class ReferenceBackend(_Backend):
         if k is not None:
             p = inputs[k]
             if not ((p[:, _POSITIVE] > 0).all() and (p[:, _NONNEGATIVE] >= 0).all()):
-                raise SlopesimError(self._c_names[fname], _E_PARAM)
+                raise SlopesimError(self._c_api[fname], _E_PARAM)
         f = self._function(fname) if n == 1 else self._mapped(fname, n)
         args = []
         for x, (r, c) in zip(inputs, ins):
@@ -108,7 +110,7 @@ class ReferenceBackend(_Backend):
             a = np.asarray(y, dtype=float).reshape(r, n * c)
             out.append(np.ascontiguousarray(a.T.reshape(n, r * c)))
         if not all(np.isfinite(y).all() for y in out):
-            raise SlopesimError(self._c_names[fname], _E_RESULT)
+            raise SlopesimError(self._c_api[fname], _E_RESULT)
         return out
 
 
@@ -127,8 +129,6 @@ class CBackend(_Backend):
         super().__init__()
         from . import native
         self._native = native
-        self._c_names = {fname: info["c_api"].removeprefix("slopesim_")
-                         for fname, info in manifest()["functions"].items()}
 
     def status_string(self, status):
         """The C library's description of a status code."""
@@ -138,9 +138,9 @@ class CBackend(_Backend):
         ins, outs = self.signature(fname)
         strides = tuple(x.shape[1] if x.shape[0] == n else 0 for x in inputs)
         res = [np.empty((n, _nnz(s))) for s in outs]
-        name = self._c_names[fname]
-        status = self._native.batch(name, n, tuple(inputs), strides, tuple(res))
-        self._native.raise_for_status(f"slopesim_{name}", status)
+        c_api = self._c_api[fname]
+        status = self._native.batch(c_api.removeprefix("slopesim_"), n, tuple(inputs), strides, tuple(res))
+        self._native.raise_for_status(c_api, status)
         return res
 
 

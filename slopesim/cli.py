@@ -210,27 +210,26 @@ def _eval(args):
 
 
 class _ProgressLine:
-    """progress(done, total, stage) -> one stderr line per second or so, with the ETA."""
+    """progress(done, total, stage) -> one stderr line per second or so, with the ETA.
+
+    ``stage`` is ``'pass k/m'`` (streamed Monte Carlo: m passes over the samples)."""
 
     def __init__(self, prefix):
         import time
-        self.prefix, self.clock, self.t0, self.last = prefix, time.monotonic, time.monotonic(), -1.0
-        self.stages = {}
+        self.prefix, self.clock = prefix, time.monotonic
+        self.t0, self.last = self.clock(), -1.0
 
     def __call__(self, done, total, stage):
         now = self.clock()
         if now - self.last < 1.0 and done < total:
             return
         self.last = now
-        start = self.stages.setdefault(stage, now)
-        passes = 2 if "/2" in stage else 1
-        k = int(stage.split()[-1].split("/")[0]) if "/" in stage else 1
-        frac = ((k - 1) + done / total) / passes
+        k, m = (int(v) for v in stage.split()[-1].split("/"))
+        frac = ((k - 1) + done / total) / m
         elapsed = now - self.t0
         eta = elapsed * (1 - frac) / frac if frac > 0 else float("nan")
         print(f"{self.prefix}: {stage}: {done:,} of {total:,} samples ({100 * frac:.0f} % done, "
               f"{elapsed:.0f} s, about {eta:.0f} s left)", file=sys.stderr, flush=True)
-        del start
 
 
 def _mc(args):

@@ -210,7 +210,6 @@ class FastArm:
         a = _float_array(name, x)
         if a.ndim == 0:
             return a.reshape(1), 0
-        a = np.ascontiguousarray(a)
         if a.shape != (n,):
             raise ValueError(f"{name}: expected a number or shape ({n},), got {np.shape(x)}")
         return a, 1

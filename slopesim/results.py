@@ -20,7 +20,7 @@ from datetime import datetime, timezone
 from pathlib import Path
 
 __all__ = ["atomic_write_bytes", "atomic_write_text", "atomic_write_json", "atomic_write_csv",
-           "provenance", "check_writable_dir", "check_result_folder", "replace_folder",
+           "provenance", "check_result_folder", "replace_folder",
            "RESULT_MARKER"]
 
 #: The file that marks a folder as a slopesim result folder (and may be replaced as a whole).
@@ -160,21 +160,6 @@ class _signals_held:
             import signal
             signal.pthread_sigmask(signal.SIG_SETMASK, self._old)
         return False
-
-
-def check_writable_dir(path, name="--out"):
-    """Create ``path`` if needed and check files can be written there (ValueError otherwise)."""
-    if path is None or not str(path).strip():
-        raise ValueError(f"{name}: expected a folder path, got {str(path)!r}")
-    path = Path(path)
-    try:
-        path.mkdir(parents=True, exist_ok=True)
-        fd, tmp = tempfile.mkstemp(dir=path, prefix=".probe.")
-        os.close(fd)
-        os.unlink(tmp)
-    except OSError as exc:
-        raise ValueError(f"{name}: cannot write to {path} ({exc.strerror or exc})") from None
-    return path
 
 
 def _git_commit():

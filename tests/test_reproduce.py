@@ -8,7 +8,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from slopesim.paper.reproduce import paper_values, reproduce
+from slopesim.paper.reproduce import flat_values, paper_values, reproduce
 
 PAPER, PAPER_SOURCE = paper_values()     # the copy shipped in the package
 SPEC = Path(__file__).resolve().parent.parent.parent / "shared" / "spec" / "paper_values.json"
@@ -53,22 +53,12 @@ def test_has_every_paper_key(quick_run):
     assert f"Paper values: `{PAPER_SOURCE}`" in md and "not in the paper" not in md.split("extra")[0]
 
 
-def _flat(d, prefix=""):
-    for k, v in d.items():
-        if k.startswith("_"):
-            continue
-        if isinstance(v, dict):
-            yield from _flat(v, prefix + k + ".")
-        else:
-            yield prefix + k, v
-
-
 def test_every_paper_value_has_a_filled_paper_column(quick_run):
     """Each printed figure of the shipped paper_values.json appears in tables.md beside ours."""
     _, _, md = quick_run
     rows = {line.split("|")[1].strip(): line.split("|")[3].strip() for line in md.splitlines()
             if line.startswith("| table")}
-    for key, v in _flat(PAPER):
+    for key, v in flat_values(PAPER):
         labels = [f"{key}[{j}]" for j in range(len(v))] if isinstance(v, list) else [key]
         for label in labels:
             assert label in rows and rows[label] not in ("", "–"), label

@@ -31,7 +31,7 @@ from ..static import gravity_vs_pitch, identical_command_displacement, table3, t
 from .scenarios import SCENARIO_NAMES, run_scenarios
 from ..trigger import trigger_vs_resolution
 
-__all__ = ["reproduce", "compute", "side_by_side_markdown", "paper_values", "NOTES",
+__all__ = ["reproduce", "compute", "side_by_side_markdown", "paper_values", "flat_values", "NOTES",
            "PAPER_VALUES_FILE"]
 
 #: The paper's printed figures of Tables 3-7, shipped as package data (slopesim/paper/).
@@ -111,7 +111,7 @@ def paper_values(path=None):
     if not isinstance(data, dict) or not any(k in shipped for k in data):
         raise ValueError(f"--paper-values: {p}: expected a JSON object with the keys of "
                          f"slopesim/paper/paper_values.json ({', '.join(k for k in shipped if not k.startswith('_'))})")
-    for key, value in _leaves(data):
+    for key, value in flat_values(data):
         top = key.split(".")[0]
         if top not in shipped:
             raise ValueError(f"--paper-values: {p}: unknown key {key!r}")
@@ -122,17 +122,6 @@ def paper_values(path=None):
             raise ValueError(f"--paper-values: {p}: {key}: expected a finite number or a list of them, "
                              f"got {value!r}")
     return data, str(p)
-
-
-def _leaves(d, prefix=""):
-    """(dotted key, value) of every leaf, skipping '_' keys (comments)."""
-    for k, v in d.items():
-        if k.startswith("_"):
-            continue
-        if isinstance(v, dict):
-            yield from _leaves(v, prefix + k + ".")
-        else:
-            yield prefix + k, v
 
 
 class _Progress:
@@ -290,13 +279,15 @@ def compute(params=None, quick=False, progress=print, backend="c"):
 
 
 # ------------------------------------------------------------------------------ output
-def _flatten(d, prefix=""):
+def flat_values(d, prefix=""):
+    """(dotted key, value) of every leaf of nested tables, skipping '_' keys (comments): the
+    row keys of tables.md, e.g. ``table4.trigger_10percent_deg.boom``."""
     for k, v in d.items():
         if k.startswith("_"):
             continue
         key = f"{prefix}.{k}" if prefix else k
         if isinstance(v, dict):
-            yield from _flatten(v, key)
+            yield from flat_values(v, key)
         else:
             yield key, v
 
@@ -319,8 +310,8 @@ def side_by_side_markdown(tables, paper, paper_path):
     lines = ["# slopesim reproduction: ours | paper | difference", "",
              f"Paper values: `{paper_path}`. Causes of every difference: docs/REPRODUCTION.md.", "",
              "| quantity | ours | paper | ours - paper | note |", "|---|---|---|---|---|"]
-    ours = dict(_flatten({k: v for k, v in tables.items() if k != "extra"}))
-    theirs = dict(_flatten(paper)) if paper else {}
+    ours = dict(flat_values({k: v for k, v in tables.items() if k != "extra"}))
+    theirs = dict(flat_values(paper)) if paper else {}
     for key, val in ours.items():
         pv = theirs.get(key)
         vals = val if isinstance(val, list) else [val]
