@@ -4,9 +4,20 @@ VENV   ?= .venv
 PY     := $(VENV)/bin/python
 STAMP  := $(VENV)/.installed-stamp
 CC     ?= cc
-CSTRICT := -std=c99 -Wall -Wextra -Werror -pedantic
+# Every shipped C file compiles cleanly with these, under gcc and clang (make c-check);
+# the float build adds CSTRICT_FLOAT.
+CSTRICT := -std=c99 -Wall -Wextra -Wpedantic -Wmissing-prototypes -Wredundant-decls -Wshadow \
+           -Wstrict-prototypes -Werror
+CSTRICT_FLOAT := -Wdouble-promotion -Wfloat-conversion
+CLANG  ?= $(shell command -v clang 2> /dev/null)
+# The C library: the hand-written API core and the generated kernels and tables.
+LIB_SRC  := $(addprefix slopesim/csrc/api/,slopesim_api.c ss_simd_sse2.c ss_simd_avx2.c ss_simd_avx512.c) \
+            generated/slopesim_arm.c generated/slopesim_functions.c
+LIB_HDR  := $(addprefix slopesim/csrc/api/,slopesim.h ss_core.h ss_simd.h ss_vmath.h) \
+            $(addprefix generated/,slopesim_arm.h slopesim_functions.h slopesim_layout.h slopesim_vkernels.h)
+LIB_INC  := -Islopesim/csrc/api -Igenerated
 
-.PHONY: all test reproduce derive native check-generated c-check lib examples c-test bench wheel clean help FORCE
+.PHONY: all test reproduce derive native check-generated c-check lib examples c-test simd-test bench wheel clean help FORCE
 
 help:
 	@echo "make reproduce        main job: reproduce the paper's Tables 3-7 and Figures 3-5 into results/"
@@ -19,7 +30,7 @@ help:
 	@echo "make lib              static + shared C library into $(LIBDIR)/ (C compiler and make only;"
 	@echo "                      CC=..., CFLAGS=..., PRECISION=float)"
 	@echo "make examples         build the C examples (examples/c/) into build/examples/"
-	@echo "make c-test           C unit tests, ASan+UBSan, fuzz, float accuracy, valgrind"
+	@echo "make c-test           C unit tests, ASan+UBSan, fuzz, SIMD accuracy, float accuracy, valgrind, clang"
 	@echo "make bench            side-by-side speed benchmark (docs/PERFORMANCE.md)"
 
 $(STAMP): pyproject.toml setup.py
@@ -30,7 +41,8 @@ $(STAMP): pyproject.toml setup.py
 
 # The editable install builds slopesim/_native*.so in place; rebuild it whenever what it is
 # compiled from changes (make derive, an edit in slopesim/csrc/).
-NATIVE_DEPS  := $(wildcard generated/*.c generated/*.h slopesim/csrc/*.c slopesim/csrc/*.h) setup.py
+NATIVE_DEPS  := $(wildcard generated/*.c generated/*.h slopesim/csrc/*.c slopesim/csrc/*.h \
+                  slopesim/csrc/api/*.c slopesim/csrc/api/*.h) setup.py
 NATIVE_STAMP := build/native.stamp
 $(NATIVE_STAMP): $(STAMP) $(NATIVE_DEPS)
 	@mkdir -p build
@@ -65,23 +77,31 @@ check-generated: $(STAMP)
 	  head -40 build/check-generated.diff; exit 1; \
 	fi
 
+# Each compiler: the library in double and in float, the extension's own C.
+C_CHECK_COMPILERS := $(CC) $(CLANG)
 c-check: $(STAMP)
 	@mkdir -p build/c-check
-	$(CC) $(CSTRICT) -O2 -c generated/slopesim_arm.c -o build/c-check/slopesim_arm.o
-	$(CC) $(CSTRICT) -O2 -c generated/slopesim.c -o build/c-check/slopesim.o
-	$(CC) $(CSTRICT) -O2 -Igenerated -c slopesim/csrc/ctc_sim.c -o build/c-check/ctc_sim.o
-	$(CC) $(CSTRICT) -O2 -Igenerated -c slopesim/csrc/mc_kernels.c -o build/c-check/mc_kernels.o
+	@set -e; for cc in $(C_CHECK_COMPILERS); do \
+	  for src in $(LIB_SRC) slopesim/csrc/ctc_sim.c slopesim/csrc/mc_kernels.c; do \
+	    $$cc $(CSTRICT) -O2 $(LIB_INC) -c $$src -o build/c-check/$$(basename $$src .c).o; \
+	  done; \
+	  for src in $(LIB_SRC); do \
+	    $$cc $(CSTRICT) $(CSTRICT_FLOAT) -O2 -DSLOPESIM_REAL=float -Dcasadi_real=float $(LIB_INC) \
+	      -c $$src -o build/c-check/$$(basename $$src .c)-float.o; \
+	  done; \
+	  echo "c-check: the C library (double and float) and slopesim/csrc compile cleanly with $$cc"; \
+	done
 	@# the extension glue: PyType_Slot stores function pointers as void * (not ISO C), so no -pedantic
-	$(CC) -std=c99 -Wall -Wextra -Werror -O2 -Igenerated -I"$$($(PY) -c 'import sysconfig; print(sysconfig.get_paths()["include"])')" \
+	$(CC) -std=c99 -Wall -Wextra -Werror -O2 $(LIB_INC) -I"$$($(PY) -c 'import sysconfig; print(sysconfig.get_paths()["include"])')" \
 	  -c slopesim/csrc/native.c -o build/c-check/native.o
-	@echo "c-check: generated C and slopesim/csrc compile cleanly with $(CSTRICT)"
+	@echo "c-check: strict flags: $(CSTRICT) (float: + $(CSTRICT_FLOAT))"
 
 # ---------------------------------------------------------------- C library
 # Only a C compiler and make: no Python.  CC/CFLAGS override for cross builds;
 # PRECISION=float builds casadi_real = slopesim_real = float.
 PRECISION ?= double
 ifeq ($(PRECISION),float)
-  REALDEF := -DSLOPESIM_REAL=float -Dcasadi_real=float
+  REALDEF := -DSLOPESIM_REAL=float -Dcasadi_real=float $(CSTRICT_FLOAT)
   LIBDIR  := build/lib-float
   EXDIR   := build/examples-float
 else ifeq ($(PRECISION),double)
@@ -93,10 +113,9 @@ else
 endif
 CFLAGS   ?= -O2
 AR       ?= ar
-LIB_SRC  := generated/slopesim_arm.c generated/slopesim.c
-LIB_HDR  := generated/slopesim.h generated/slopesim_arm.h generated/slopesim_layout.h
-LIB_OBJ  := $(patsubst generated/%.c,$(LIBDIR)/obj/%.o,$(LIB_SRC))
-LIB_CFLAGS := $(CSTRICT) $(CFLAGS) $(REALDEF) -fPIC -Igenerated
+LIB_OBJ  := $(patsubst %.c,$(LIBDIR)/obj/%.o,$(notdir $(LIB_SRC)))
+LIB_CFLAGS := $(CSTRICT) $(CFLAGS) $(REALDEF) -fPIC $(LIB_INC)
+vpath %.c slopesim/csrc/api generated
 
 lib: $(LIBDIR)/libslopesim.a $(LIBDIR)/libslopesim.so
 	@cp $(LIB_HDR) $(LIBDIR)/
@@ -108,7 +127,7 @@ $(LIB_FLAGS_STAMP): FORCE
 	@mkdir -p $(dir $@)
 	@echo '$(CC) $(LIB_CFLAGS)' | cmp -s - $@ || echo '$(CC) $(LIB_CFLAGS)' > $@
 
-$(LIBDIR)/obj/%.o: generated/%.c $(LIB_HDR) $(LIB_FLAGS_STAMP)
+$(LIBDIR)/obj/%.o: %.c $(LIB_HDR) $(LIB_FLAGS_STAMP)
 	@mkdir -p $(dir $@)
 	$(CC) $(LIB_CFLAGS) -c $< -o $@
 
@@ -136,7 +155,7 @@ $(EXDIR)/%: examples/c/%.c lib
 # the contract on each; float_accuracy.c measures the float library against the same
 # code built in double over 2 x 1e5 random states.  Plain -O2, under ASan+UBSan, and valgrind.
 C_TEST_DIR := build/c-test
-C_TEST_INC := -Igenerated -Itests/c
+C_TEST_INC := $(LIB_INC) -Itests/c
 SAN_FLAGS  := -O1 -g -fno-omit-frame-pointer -fsanitize=address,undefined -fno-sanitize-recover=all
 FUZZ_INPUTS ?= 1000000
 VALGRIND   := valgrind --error-exitcode=1 --leak-check=full --errors-for-leak-kinds=all -q
@@ -149,6 +168,9 @@ c-test: examples
 	$(C_TEST_DIR)/test_api_san
 	$(CC) $(CSTRICT) $(SAN_FLAGS) $(C_TEST_INC) tests/c/fuzz_api.c $(LIB_SRC) -lm -o $(C_TEST_DIR)/fuzz_api_san
 	$(C_TEST_DIR)/fuzz_api_san $(FUZZ_INPUTS)
+	@# the SIMD kernels: each instruction set (SLOPESIM_SIMD_MAX 1..3, as far as this CPU
+	@# goes) against the one-state functions, and the same result bits from every one
+	@$(MAKE) --no-print-directory simd-test
 	@$(MAKE) --no-print-directory lib PRECISION=float
 	$(CC) $(CSTRICT) -O2 -DSLOPESIM_REAL=float -Dcasadi_real=float -Ibuild/lib-float -Itests/c \
 	  tests/c/float_accuracy.c build/lib-float/libslopesim.a -lm -o $(C_TEST_DIR)/float_accuracy
@@ -157,13 +179,46 @@ c-test: examples
 	  echo "c-test: FAILED: valgrind not found (install it, e.g. apt-get install valgrind)"; exit 1; }
 	$(VALGRIND) $(C_TEST_DIR)/test_api > /dev/null
 	$(VALGRIND) $(EXDIR)/ctc_controller --quick > /dev/null
-	@echo "c-test: all C tests passed (unit, ASan+UBSan, fuzz, float accuracy, valgrind)"
+	@if [ -n "$(CLANG)" ]; then \
+	  $(CLANG) $(CSTRICT) -O2 $(C_TEST_INC) tests/c/test_api.c $(LIB_SRC) -lm -o $(C_TEST_DIR)/test_api_clang && \
+	  $(C_TEST_DIR)/test_api_clang | tail -1 && \
+	  $(CLANG) $(CSTRICT) -O2 -DSLOPESIM_SIMD_MAX=2 $(C_TEST_INC) tests/c/simd_accuracy.c $(LIB_SRC) -lm \
+	    -o $(C_TEST_DIR)/simd_accuracy_clang && $(C_TEST_DIR)/simd_accuracy_clang $(SIMD_STATES) | tail -1; \
+	else echo "c-test: clang not installed: the clang build is skipped"; fi
+	@echo "c-test: all C tests passed (unit, ASan+UBSan, fuzz, SIMD accuracy, float accuracy, valgrind, clang)"
+
+# tests/c/simd_accuracy.c per instruction set (the digests must agree) and the vector
+# sin/cos of ss_vmath.h (tests/c/vmath_accuracy.c) at 2, 4 and 8 lanes.
+SIMD_STATES ?= 1000000
+VMATH_ARGS  ?= 2000000
+simd-test:
+	@mkdir -p $(C_TEST_DIR)
+	@set -e; rm -f $(C_TEST_DIR)/simd_digests; for lvl in 1 2 3; do \
+	  $(CC) $(CSTRICT) -O2 -DSLOPESIM_SIMD_MAX=$$lvl $(C_TEST_INC) tests/c/simd_accuracy.c $(LIB_SRC) -lm \
+	    -o $(C_TEST_DIR)/simd_accuracy_$$lvl; \
+	  $(C_TEST_DIR)/simd_accuracy_$$lvl $(SIMD_STATES) | tee $(C_TEST_DIR)/simd_accuracy_$$lvl.txt; \
+	  tail -1 $(C_TEST_DIR)/simd_accuracy_$$lvl.txt | awk '{print $$3}' >> $(C_TEST_DIR)/simd_digests; \
+	done; \
+	if [ $$(sort -u $(C_TEST_DIR)/simd_digests | wc -l) -ne 1 ]; then \
+	  echo "simd-test: FAILED: the instruction sets give different result bits"; exit 1; fi; \
+	echo "simd-test: the same result bits from every instruction set this CPU runs"
+	$(CC) $(CSTRICT) -ffp-contract=off -O2 -DSS_VW=2 -Islopesim/csrc/api tests/c/vmath_accuracy.c -lm -o $(C_TEST_DIR)/vmath_2
+	$(C_TEST_DIR)/vmath_2 $(VMATH_ARGS)
+	@if grep -q avx2 /proc/cpuinfo 2> /dev/null; then \
+	  $(CC) $(CSTRICT) -ffp-contract=off -O2 -DSS_VW=4 -mavx2 -DSS_TEST_NO_FMA -Islopesim/csrc/api tests/c/vmath_accuracy.c -lm -o $(C_TEST_DIR)/vmath_4 && \
+	  $(C_TEST_DIR)/vmath_4 $(VMATH_ARGS); fi
+	@if grep -q avx512f /proc/cpuinfo 2> /dev/null; then \
+	  $(CC) $(CSTRICT) -ffp-contract=off -O2 -DSS_VW=8 -mavx512f -DSS_TEST_NO_FMA -Islopesim/csrc/api tests/c/vmath_accuracy.c -lm -o $(C_TEST_DIR)/vmath_8 && \
+	  $(C_TEST_DIR)/vmath_8 $(VMATH_ARGS); fi
 
 # ---------------------------------------------------------------- benchmark
 bench: BENCH_CFLAGS := -std=c99 -O3 -Wall -Wextra -Werror -pedantic
+# glibc's vector sin/cos for the hand-written SIMD yardstick (x86-64 Linux)
+BENCH_LIBMVEC := $(if $(and $(filter x86_64,$(shell uname -m)),$(filter Linux,$(shell uname -s))),-lmvec)
 bench: $(NATIVE_STAMP)
 	@mkdir -p build/bench
-	$(CC) $(BENCH_CFLAGS) -DBENCH_CFLAGS='"$(BENCH_CFLAGS)"' -Igenerated bench/c_loop.c bench/handwritten.c $(LIB_SRC) -lm -o build/bench/c_loop
+	$(CC) $(BENCH_CFLAGS) -DBENCH_CFLAGS='"$(BENCH_CFLAGS)"' $(LIB_INC) bench/c_loop.c bench/handwritten.c \
+	  bench/handwritten_simd.c $(LIB_SRC) $(BENCH_LIBMVEC) -lm -o build/bench/c_loop
 	$(PY) bench/run.py --c-loop build/bench/c_loop --json build/bench/bench.json
 
 clean:

@@ -6,6 +6,7 @@ rebuild it in an editable checkout with ``make native`` (or ``pip install -e .``
 """
 
 import warnings
+from pathlib import Path
 
 from setuptools import Extension, setup
 from setuptools.command.build_ext import build_ext
@@ -19,20 +20,24 @@ try:
 except ImportError:  # pragma: no cover - older setuptools (the build requires >= 77)
     pass
 
+# The C library (its hand-written API core in slopesim/csrc/api, its derived kernels and
+# tables in generated/; slopesim.generated lists the same files) and the extension's own C.
+LIBRARY_SOURCES = [
+    "slopesim/csrc/api/slopesim_api.c",
+    "slopesim/csrc/api/ss_simd_sse2.c",
+    "slopesim/csrc/api/ss_simd_avx2.c",
+    "slopesim/csrc/api/ss_simd_avx512.c",
+    "generated/slopesim_arm.c",
+    "generated/slopesim_functions.c",
+]
 SOURCES = [
     "slopesim/csrc/native.c",
     "slopesim/csrc/ctc_sim.c",
     "slopesim/csrc/mc_kernels.c",
-    "generated/slopesim.c",
-    "generated/slopesim_arm.c",
+    *LIBRARY_SOURCES,
 ]
-DEPENDS = [
-    "slopesim/csrc/ctc_sim.h",
-    "slopesim/csrc/mc_kernels.h",
-    "generated/slopesim.h",
-    "generated/slopesim_arm.h",
-    "generated/slopesim_layout.h",
-]
+DEPENDS = sorted(str(p) for d in ("generated", "slopesim/csrc", "slopesim/csrc/api")
+                 for p in Path(d).glob("*.h"))
 
 # The kernels mirror NumPy/SciPy expressions operation by operation: no contraction
 # into FMAs, no fast-math (the C API relies on IEEE NaN semantics).
@@ -52,6 +57,6 @@ class BuildExt(build_ext):
 
 setup(
     ext_modules=[Extension("slopesim._native", sources=SOURCES, depends=DEPENDS,
-                           include_dirs=["generated", "slopesim/csrc"])],
+                           include_dirs=["slopesim/csrc/api", "generated", "slopesim/csrc"])],
     cmdclass={"build_ext": BuildExt},
 )

@@ -18,7 +18,13 @@ assert abs(G[0] - 1807.9358) < 1e-3, G
 print('check-wheel (user): FastArm.gravity_update:', G.round(3), 'from', slopesim.__file__)"
 slopesim mc --n 1000 > mc.json
 grep -q '"tip_cm"' mc.json && say "slopesim mc --n 1000: ok"
-slopesim c-sources --copy csrc > /dev/null && [ -s csrc/slopesim.h ] && say "slopesim c-sources: ok"
+slopesim c-sources --copy csrc > /dev/null
+python -c "
+import pathlib, slopesim
+files = slopesim.c_library_files()
+got = sorted(p.name for p in pathlib.Path('csrc').iterdir())
+assert got == sorted(f.name for f in files) and all(f.stat().st_size for f in files), got
+print('check-wheel (user): slopesim c-sources --copy: the', len(files), 'files of the C library')"
 slopesim reproduce --quick --out results > reproduce.log
 python - <<'PY'
 # tables.md has the paper column filled for every key of the shipped paper values

@@ -8,9 +8,12 @@
  *
  * Paths: "c_loop" (public API, slopesim_*), "c_loop_raw" (the CasADi-convention
  * functions slopesim_cg_* it wraps, without the API's input/result checks),
- * "c_handwritten" (bench/handwritten.c) and "c_profile" (building blocks: an
- * empty loop, three sin/cos pairs, the parameter check, g^S alone, and
- * slopesim_gravity_torque_batch over the cache-resident states, per sample).
+ * "c_handwritten" (bench/handwritten.c), "c_batch" (the public *_batch functions
+ * over the NSTATE cache-resident states, ns per sample: the SIMD kernels of
+ * slopesim_simd_path()), "c_simd_handwritten" (G batched by hand with AVX2 and
+ * glibc's vector sin/cos, bench/handwritten_simd.c: the limit of a batch; only
+ * where the CPU has AVX2) and "c_profile" (building blocks: an empty loop, three
+ * sin/cos pairs, the parameter check, g^S alone).
  *
  * Every call takes the next of NSTATE pre-generated random states (cycling), so
  * nothing can be hoisted or cached across calls, and every result is folded
@@ -100,8 +103,10 @@ static double rel(const double *a, const double *b, int n) {
   return scale > 0 ? err / scale : err;
 }
 
-static double max_err[4];
-static const char *check_names[4] = {"gravity_torque", "gravity_update", "full_terms", "forward_dynamics"};
+static double BG[NSTATE][3], BGS[NSTATE][3], BD[NSTATE][9], BH[NSTATE][3], BQDD[NSTATE][3];
+static double max_err[6];
+static const char *check_names[6] = {"gravity_torque", "gravity_update", "full_terms", "forward_dynamics",
+                                     "gravity_torque_batch", "gravity_torque_simd_handwritten"};
 
 static void check_handwritten(void) {
   double p[SLOPESIM_NP], D[9], h[3], G[3], Dr[9], hr[3], Gr[3], a[3], b[3];
@@ -135,7 +140,15 @@ static void check_handwritten(void) {
     hw_forward_dynamics(Q[k], QD[k], TAU[k], p, GS[k], a);
     if ((max_err[3] = fmax(max_err[3], rel(a, b, 3))) > TOL) break;
   }
-  for (j = 0; j < 4; ++j) {
+  /* the batches against the one-state calls, and the hand-written SIMD G */
+  if (slopesim_gravity_torque_batch(NSTATE, Q[0], 3, P, 0, GS[0], 3, BG[0])) fail("gravity_torque_batch failed");
+  if (hw_simd_available()) hw_gravity_torque_batch_avx2(NSTATE, Q[0], P, GS[0], BD[0]);
+  for (k = 0; k < NSTATE; ++k) {
+    if (slopesim_gravity_torque(Q[k], P, GS[k], Gr)) fail("slopesim_gravity_torque failed");
+    max_err[4] = fmax(max_err[4], rel(BG[k], Gr, 3));
+    if (hw_simd_available()) max_err[5] = fmax(max_err[5], rel(BD[0] + 3 * k, Gr, 3));
+  }
+  for (j = 0; j < 6; ++j) {
     if (!(max_err[j] <= TOL)) {
       sprintf(msg, "hand-written %s differs from the generated C: relative error %.3g > %.0e",
               check_names[j], max_err[j], TOL);
@@ -240,12 +253,52 @@ static void t_gt_api(long m) {
 
 /* slopesim_gravity_torque_batch over the NSTATE states (cache-resident): ns per sample */
 static void t_gt_batch(long m) {
-  static double G[NSTATE][3];
   double acc = 0;
   long i;
   for (i = 0; i < m; i += NSTATE) {
-    acc += slopesim_gravity_torque_batch(NSTATE, Q[0], 3, P, 0, GS[0], 3, G[0]);
-    acc += G[i & MASK][0];
+    acc += slopesim_gravity_torque_batch(NSTATE, Q[0], 3, P, 0, GS[0], 3, BG[0]);
+    acc += BG[i & MASK][0];
+  }
+  sink = acc;
+}
+
+static void t_gt_hwsimd(long m) {
+  double acc = 0;
+  long i;
+  for (i = 0; i < m; i += NSTATE) {
+    hw_gravity_torque_batch_avx2(NSTATE, Q[0], P, GS[0], BG[0]);
+    acc += BG[i & MASK][0];
+  }
+  sink = acc;
+}
+
+static void t_gu_batch(long m) { /* the gravity-only update: g^S from the attitudes, then G */
+  double acc = 0;
+  long i;
+  for (i = 0; i < m; i += NSTATE) {
+    acc += slopesim_gravity_swing_from_pitch_roll_batch(NSTATE, PITCH, 1, ROLL, 1, &SWING, 0, &GRAV, 0, BGS[0]);
+    acc += slopesim_gravity_torque_batch(NSTATE, Q[0], 3, P, 0, BGS[0], 3, BG[0]);
+    acc += BG[i & MASK][0];
+  }
+  sink = acc;
+}
+
+static void t_at_batch(long m) {
+  double acc = 0;
+  long i;
+  for (i = 0; i < m; i += NSTATE) {
+    acc += slopesim_all_terms_batch(NSTATE, Q[0], 3, QD[0], 3, P, 0, GS[0], 3, BD[0], BH[0], BG[0]);
+    acc += BD[i & MASK][0] + BH[i & MASK][0] + BG[i & MASK][0];
+  }
+  sink = acc;
+}
+
+static void t_fd_batch(long m) {
+  double acc = 0;
+  long i;
+  for (i = 0; i < m; i += NSTATE) {
+    acc += slopesim_forward_dynamics_batch(NSTATE, Q[0], 3, QD[0], 3, TAU[0], 3, P, 0, GS[0], 3, BQDD[0]);
+    acc += BQDD[i & MASK][0];
   }
   sink = acc;
 }
@@ -391,9 +444,14 @@ static struct row rows[] = {
     {"sincos_x3", "c_profile", t_sincos3, NULL},
     {"check_params", "c_profile", t_check_params, NULL},
     {"gravity_swing_from_pitch_roll", "c_profile", t_gs_api, NULL},
-    {"gravity_torque_batch_per_sample", "c_profile", t_gt_batch, NULL},
+    {"gravity_update", "c_batch", t_gu_batch, NULL},
+    {"gravity_torque", "c_batch", t_gt_batch, NULL},
+    {"full_terms", "c_batch", t_at_batch, NULL},
+    {"forward_dynamics", "c_batch", t_fd_batch, NULL},
+    {"gravity_torque", "c_simd_handwritten", t_gt_hwsimd, NULL}, /* last: dropped without AVX2 */
 };
-#define NROWS ((int)(sizeof rows / sizeof rows[0]))
+#define NROWS_ALL ((int)(sizeof rows / sizeof rows[0]))
+static int NROWS = NROWS_ALL;
 
 static double now_ns(void) {
   struct timespec ts;
@@ -432,6 +490,7 @@ int main(int argc, char **argv) {
   calls = (calls + MASK) / NSTATE * NSTATE; /* whole cycles over the states (the batch row needs it) */
   if (slopesim_real_size() != (int)sizeof(double)) fail("the library is not built with double precision");
   make_inputs();
+  if (!hw_simd_available()) NROWS = NROWS_ALL - 1; /* no AVX2: no hand-written SIMD row */
   check_handwritten();
   printf("{\"meta\": {\"compiler\": \"%s\", \"cflags\": \"%s\", \"states\": %d, \"rounds\": %ld, "
          "\"calls\": %ld, \"handwritten_max_rel_err\": {",
@@ -441,8 +500,9 @@ int main(int argc, char **argv) {
          "unknown",
 #endif
          BENCH_CFLAGS, NSTATE, rounds, calls);
-  for (j = 0; j < 4; ++j) printf("%s\"%s\": %.3g", j ? ", " : "", check_names[j], max_err[j]);
-  printf("}}}\n");
+  for (j = 0; j < 6; ++j) printf("%s\"%s\": %.3g", j ? ", " : "", check_names[j], max_err[j]);
+  printf("}, \"simd_path\": \"%s\", \"simd_handwritten\": %s}}\n", slopesim_simd_path(),
+         hw_simd_available() ? "true" : "false");
   fflush(stdout);
   if (check_only) return 0;
 

@@ -26,6 +26,8 @@ import sys
 import tempfile
 from pathlib import Path
 
+from slopesim.generated import c_include_dirs, c_library_sources
+
 ROOT = Path(__file__).resolve().parent.parent
 GENERATED_FUNCS = ("slopesim_cg_gravity_torque", "slopesim_cg_gravity_swing_from_pitch_roll",
                    "slopesim_cg_all_terms", "slopesim_cg_forward_dynamics")
@@ -89,9 +91,10 @@ def time_variants(tmp, cc, stripped_src):
     out = {}
     for label, arm_c in (("original", gen / "slopesim_arm.c"), ("NULL tests stripped", stripped_src)):
         exe = tmp / f"c_loop_{len(out)}"
-        subprocess.run([*shlex.split(cc), "-std=c99", "-O3", f"-I{gen}", str(bench / "c_loop.c"),
-                        str(bench / "handwritten.c"), str(arm_c), str(gen / "slopesim.c"), "-lm", "-o",
-                        str(exe)], check=True)
+        others = [str(f) for f in c_library_sources() if f.name != "slopesim_arm.c"]
+        subprocess.run([*shlex.split(cc), "-std=c99", "-O3", *(f"-I{d}" for d in c_include_dirs()),
+                        str(bench / "c_loop.c"), str(bench / "handwritten.c"), str(arm_c), *others,
+                        "-lm", "-o", str(exe)], check=True)
         lines = subprocess.run([str(exe), "--rounds", "11", "--calls", "100000"], capture_output=True,
                                text=True, check=True).stdout.splitlines()
         out[label] = {(r["operation"], r["path"]): r["median_ns"]

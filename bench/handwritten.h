@@ -27,4 +27,10 @@ void hw_all_terms(const double q[3], const double qd[3], const double p[14], con
 void hw_forward_dynamics(const double q[3], const double qd[3], const double tau[3],
                          const double p[14], const double g_s[3], double qdd[3]);
 
+/* G over n samples (q, g_s, G contiguous rows of 3; one p), by hand with AVX2 and glibc's
+ * vector sin/cos (bench/handwritten_simd.c): the limit of a batch.  hw_simd_available() tells
+ * whether this CPU and build run it (else it is the scalar loop). */
+int hw_simd_available(void);
+void hw_gravity_torque_batch_avx2(long n, const double *q, const double p[14], const double *g_s, double *G);
+
 #endif

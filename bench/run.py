@@ -31,7 +31,10 @@ Paths
 ``batched`` one ``*_batch`` C call over ``batch_n`` states (ns per sample);
 ``c_loop`` / ``c_loop_raw`` / ``c_handwritten`` the C harness ``bench/c_loop.c``:
 the public API, the CasADi-convention functions it wraps, and the hand-written
-``bench/handwritten.c``;
+``bench/handwritten.c``; ``c_batch`` the public ``*_batch`` functions in the same harness
+over 1024 cache-resident states (ns per sample: the SIMD kernels where the CPU has them);
+``c_simd_handwritten`` G batched by hand with AVX2 and glibc's vector sin/cos
+(``bench/handwritten_simd.c``), the limit a batch is measured against;
 ``pinocchio`` the same arm in Pinocchio's Python bindings, if installed.
 
 Single-call rows are ns per call including the Python loop that issues the
@@ -58,8 +61,8 @@ __all__ = ["OPERATIONS", "PATHS", "EXPECTED", "run_bench", "format_table", "buil
 OPERATIONS = ("gravity_update", "full_terms", "ik", "forward_dynamics", "gravity_torque",
               "monte_carlo", "ctc_simulation")
 PATHS = ("python_baseline", "casadi", "armmodel_c", "c_from_python",
-         "batched", "c_loop", "c_loop_raw", "c_handwritten", "pinocchio",
-         "c_engine", "python_reference")
+         "batched", "c_loop", "c_loop_raw", "c_handwritten", "c_batch", "c_simd_handwritten",
+         "pinocchio", "c_engine", "python_reference")
 
 _CORE = ("gravity_update", "full_terms", "forward_dynamics")
 #: The (operation, path) rows of a run with every tool present.
@@ -72,6 +75,9 @@ EXPECTED = {
     "c_loop": ("gravity_update", "gravity_torque", "full_terms", "forward_dynamics", "ik"),
     "c_loop_raw": ("gravity_update", "gravity_torque", "full_terms", "forward_dynamics"),
     "c_handwritten": ("gravity_update", "gravity_torque", "full_terms", "forward_dynamics"),
+    "c_batch": ("gravity_update", "gravity_torque", "full_terms", "forward_dynamics"),
+    # only where the CPU has AVX2 (x86-64): test_bench skips it elsewhere
+    "c_simd_handwritten": ("gravity_torque",),
     "pinocchio": _CORE,
     # whole analyses, per run: Monte Carlo at the mid-range posture (N samples, no bootstrap) and
     # one 5 s computed-torque simulation at the paper's RK45 settings
@@ -368,15 +374,16 @@ def build_c_loop(out_dir=None):
     beside this script).  Raises RuntimeError if there is no C compiler or the
     build fails.
     """
-    from slopesim import c_sources_dir
-    gen = c_sources_dir()
+    from slopesim.generated import c_include_dirs, c_library_sources
     out_dir = Path(out_dir) if out_dir else _BENCH_DIR.parent / "build" / "bench"
     out_dir.mkdir(parents=True, exist_ok=True)
     exe = out_dir / "c_loop"
     cc = os.environ.get("CC", "cc")
-    cmd = [*shlex.split(cc), *C_LOOP_CFLAGS, f"-DBENCH_CFLAGS=\"{' '.join(C_LOOP_CFLAGS)}\"", f"-I{gen}",
-           str(_BENCH_DIR / "c_loop.c"), str(_BENCH_DIR / "handwritten.c"),
-           str(gen / "slopesim_arm.c"), str(gen / "slopesim.c"), "-lm", "-o", str(exe)]
+    libmvec = ["-lmvec"] if sys.platform.startswith("linux") and platform.machine() == "x86_64" else []
+    cmd = [*shlex.split(cc), *C_LOOP_CFLAGS, f"-DBENCH_CFLAGS=\"{' '.join(C_LOOP_CFLAGS)}\"",
+           *(f"-I{d}" for d in c_include_dirs()), str(_BENCH_DIR / "c_loop.c"),
+           str(_BENCH_DIR / "handwritten.c"), str(_BENCH_DIR / "handwritten_simd.c"),
+           *map(str, c_library_sources()), *libmvec, "-lm", "-o", str(exe)]
     try:
         proc = subprocess.run(cmd, capture_output=True, text=True)
     except FileNotFoundError:
@@ -484,9 +491,37 @@ def _median(records, op, path):
     return None
 
 
+#: The ratios docs/PERFORMANCE.md reports, each measured within one run:
+#: (name, numerator (operation, path), denominator (operation, path)).
+RATIOS = (
+    ("batched G per sample / scalar hand-written G", ("gravity_torque", "batched"),
+     ("gravity_torque", "c_handwritten")),
+    ("C batch G per sample / scalar hand-written G", ("gravity_torque", "c_batch"),
+     ("gravity_torque", "c_handwritten")),
+    ("hand-written SIMD G per sample / scalar hand-written G", ("gravity_torque", "c_simd_handwritten"),
+     ("gravity_torque", "c_handwritten")),
+    ("batched D+h+G per sample / scalar hand-written D+h+G", ("full_terms", "batched"),
+     ("full_terms", "c_handwritten")),
+    ("C batch D+h+G per sample / scalar hand-written D+h+G", ("full_terms", "c_batch"),
+     ("full_terms", "c_handwritten")),
+    ("Monte Carlo, C engine / NumPy reference", ("monte_carlo", "c_engine"),
+     ("monte_carlo", "python_reference")),
+    ("one-state public API / raw kernel: G", ("gravity_torque", "c_loop"), ("gravity_torque", "c_loop_raw")),
+    ("one-state public API / raw kernel: D+h+G", ("full_terms", "c_loop"), ("full_terms", "c_loop_raw")),
+    ("one-state public API / raw kernel: forward dynamics", ("forward_dynamics", "c_loop"),
+     ("forward_dynamics", "c_loop_raw")),
+    ("scalar kernel / hand-written: G", ("gravity_torque", "c_loop_raw"), ("gravity_torque", "c_handwritten")),
+    ("scalar kernel / hand-written: D+h+G", ("full_terms", "c_loop_raw"), ("full_terms", "c_handwritten")),
+)
+
+
 def _comparisons(records):
-    """Generated vs hand-written, API checks, gravity/full per path."""
-    out = {"generated_over_handwritten": {}, "api_checks_ns": {}, "gravity_over_full": {}}
+    """Generated vs hand-written, API checks, gravity/full per path, the RATIOS."""
+    out = {"generated_over_handwritten": {}, "api_checks_ns": {}, "gravity_over_full": {}, "ratios": {}}
+    for name, num, den in RATIOS:
+        a, b = _median(records, *num), _median(records, *den)
+        if a and b:
+            out["ratios"][name] = a / b
     for op in ("gravity_update", "gravity_torque", "full_terms", "forward_dynamics"):
         hw = _median(records, op, "c_handwritten")
         api, raw = _median(records, op, "c_loop"), _median(records, op, "c_loop_raw")
@@ -537,6 +572,10 @@ def format_table(result):
         for op, v in cmp_["generated_over_handwritten"].items():
             lines.append(f"| {op} | {v['c_loop']:.2f} | {v['c_loop_raw']:.2f} | "
                          f"{cmp_['api_checks_ns'][op]:.1f} |")
+    if cmp_.get("ratios"):
+        lines += ["", "| ratio (medians of this run) | value |", "|---|---:|"]
+        for name, v in cmp_["ratios"].items():
+            lines.append(f"| {name} | {v:.2f} |")
     if result["profile"]:
         lines += ["", "| building block | path | median | min | max |", "|---|---|---:|---:|---:|"]
         for r in result["profile"]:

@@ -1,28 +1,25 @@
-"""Emit the public C API (``slopesim.h`` / ``slopesim.c``) over the CasADi-convention code.
+"""Emit the generated part of the public C API: prototypes, their documentation and tables.
 
 The CodeGenerator output (``slopesim_arm.c``) uses CasADi's calling convention
 (``f(arg, res, iw, w, mem)``).  A controller wants fixed-size arrays, a status
 code and nothing to allocate, so every generated function ``slopesim_cg_<name>``
-gets two wrappers here:
+gets two public entry points:
 
 - ``slopesim_<name>(...)``: one state, fixed-size array arguments, scalar
   inputs by value;
-- ``slopesim_<name>_batch(n, x, x_stride, ..., out...)``: a loop over ``n``
-  samples, each input with its own stride (0 broadcasts one value to all).
+- ``slopesim_<name>_batch(n, x, x_stride, ..., out...)``: ``n`` samples, each
+  input with its own stride (0 broadcasts one value to all).
 
-Both check their inputs (non-finite values, physically invalid parameters)
-and their results, and write NaN into the outputs whenever they return an
-error, so an ignored status code cannot pass a plausible wrong number on.
-Work arrays live on the caller's stack: the code is reentrant and thread-safe.
-
-Two hand-written pieces join them: the gravity-only update from the chassis
-attitude (``slopesim_gravity_update``) and the closed-form inverse kinematics
-(``slopesim_inverse_kinematics``, the same algorithm as ``slopesim/ik.py``).
+Their behaviour -- checks, NaN on error, batch blocking, the SIMD kernels --
+is hand-written C (``slopesim/csrc/api/ss_core.h``); what is emitted here is
+only what follows from the function specs: ``slopesim_functions.h`` (the
+prototypes with their documentation) and ``slopesim_functions.c`` (one shape
+table per function and the entry points as one-line calls over it).
 """
 
 from . import geometry as geo
 
-__all__ = ["api_sources", "API_PREFIX", "CG_PREFIX"]
+__all__ = ["functions_sources", "api_name", "API_PREFIX", "CG_PREFIX"]
 
 CG_PREFIX = "slopesim_cg_"
 API_PREFIX = "slopesim_"
@@ -32,15 +29,8 @@ _SIZE_NAME = {("q", 3): "SLOPESIM_NQ", ("qd", 3): "SLOPESIM_NQ", ("tau", 3): "SL
               ("G", 3): "SLOPESIM_NQ", ("h", 3): "SLOPESIM_NQ", ("qdd", 3): "SLOPESIM_NQ",
               ("p", geo.NP): "SLOPESIM_NP"}
 
-_STATUS = [
-    ("SLOPESIM_OK", 0, "success"),
-    ("SLOPESIM_E_NULL", 1, "a pointer argument is NULL"),
-    ("SLOPESIM_E_NONFINITE", 2, "an input is NaN or infinite"),
-    ("SLOPESIM_E_PARAM", 3, "a parameter is out of range (mass and length must be > 0, inertia >= 0)"),
-    ("SLOPESIM_E_RESULT", 4, "the result is not finite (overflow, or a singular inertia matrix)"),
-    ("SLOPESIM_E_UNREACHABLE", 5, "inverse kinematics: the target is out of reach"),
-    ("SLOPESIM_E_ARG", 6, "an invalid argument (IK branch, negative batch size or stride)"),
-]
+# ss_core.h sizes its argument arrays for these.
+MAX_IN, MAX_OUT = 5, 4
 
 
 def api_name(cg_name):
@@ -48,6 +38,10 @@ def api_name(cg_name):
     if not cg_name.startswith(CG_PREFIX):
         raise ValueError(f"{cg_name}: expected the prefix {CG_PREFIX!r}")
     return API_PREFIX + cg_name[len(CG_PREFIX):]
+
+
+def _short(f):
+    return f.name()[len(CG_PREFIX):]
 
 
 def _size(name, nnz):
@@ -60,13 +54,20 @@ def _io(f):
     return ins, outs
 
 
+def _check_shapes(f):
+    """What ss_core.h assumes of a kernel: sizes it has room for (no work arrays: _table)."""
+    if f.n_in() > MAX_IN or f.n_out() > MAX_OUT:
+        raise ValueError(f"{f.name()}: {f.n_in()} inputs / {f.n_out()} outputs; ss_core.h "
+                         f"has room for {MAX_IN} / {MAX_OUT}")
+    ins, _ = _io(f)
+    if [k for n, k in ins if n == "p"] not in ([], [geo.NP]):
+        raise ValueError(f"{f.name()}: an input named p that is not the parameter vector")
+
+
 def _one_signature(f):
     ins, outs = _io(f)
-    args = []
-    for n, k in ins:
-        args.append(f"slopesim_real {n}" if k == 1 else f"const slopesim_real {n}[{_size(n, k)}]")
-    for n, k in outs:
-        args.append(f"slopesim_real *{n}" if k == 1 else f"slopesim_real {n}[{_size(n, k)}]")
+    args = [f"slopesim_real {n}" if k == 1 else f"const slopesim_real {n}[{_size(n, k)}]" for n, k in ins]
+    args += [f"slopesim_real *{n}" if k == 1 else f"slopesim_real {n}[{_size(n, k)}]" for n, k in outs]
     return f"int {api_name(f.name())}({', '.join(args)})"
 
 
@@ -79,448 +80,82 @@ def _batch_signature(f):
     return f"int {api_name(f.name())}_batch({', '.join(args)})"
 
 
-def _doc_block(spec, batch=False):
+def _doc_block(spec):
     f = spec.function
     ins, outs = _io(f)
     lines = [f"/* {spec.doc}"]
-    for n, k in ins:
-        lines.append(f" *   in  {n}[{k}]: {spec.in_doc[n]}")
-    for n, k in outs:
-        lines.append(f" *   out {n}[{k}]: {spec.out_doc[n]}")
+    lines += [f" *   in  {n}[{k}]: {spec.in_doc[n]}" for n, k in ins]
+    lines += [f" *   out {n}[{k}]: {spec.out_doc[n]}" for n, k in outs]
     lines.append(" * Returns SLOPESIM_OK, or an error code with every output set to NaN. */")
     return lines
 
 
 def _header(specs, derive_hash):
-    h = [
-        "/* slopesim.h -- public C API of the slopesim arm model.",
-        " * Generated by `make derive`; do not edit.  Reference: docs/EMBEDDING.md.",
-        " *",
-        " * Conventions: SI units, angles in radians, matrices column-major (D is",
-        " * symmetric, so its order does not matter).  q = (boom, stick, tool) relative",
-        " * joint angles; each turns +x toward +z about the swing-frame y axis.  g_s is",
-        " * gravity expressed in the swing frame (x forward, y left, z up); on level",
-        " * ground g_s = (0, 0, -g).  The parameter vector p[SLOPESIM_NP] is laid out",
-        " * as enum slopesim_param_index (slopesim_layout.h).",
-        " *",
-        " * Every function:",
-        " *   - returns a status (enum slopesim_status); on any error every output is",
-        " *     set to NaN, so an unchecked status cannot pass a wrong number on;",
-        " *   - checks its inputs: non-finite values -> SLOPESIM_E_NONFINITE, masses or",
-        " *     lengths <= 0 or inertias < 0 -> SLOPESIM_E_PARAM; and its results:",
-        " *     non-finite -> SLOPESIM_E_RESULT;",
-        " *   - allocates nothing and keeps no state (work arrays are on the stack):",
-        " *     reentrant and thread-safe, no init/checkout/release.",
-        " * *_batch(n, x, x_stride, ..., out...) loops over n samples; input x of",
-        " * sample k is x + k * x_stride (stride 0 broadcasts one value); outputs are",
-        " * contiguous, sample after sample.  Every sample is computed; failing samples",
-        " * get NaN outputs and the first error code is returned.  A batch rejected as",
-        " * a whole returns SLOPESIM_E_ARG (negative stride, or a size or stride whose",
-        " * offsets would overflow a long) or SLOPESIM_E_NULL, with every output NaN;",
-        " * for n < 0 (or n beyond LONG_MAX / width) nothing is written.",
-        " *",
-        " * Precision: slopesim_real is double unless the library and every file",
-        " * including this header are built with -DSLOPESIM_REAL=float",
-        " * -Dcasadi_real=float (`make lib PRECISION=float`); slopesim_real_size()",
-        " * tells which one a library was built with.  Needs IEEE NaN semantics: do",
-        " * not build with -ffast-math or -ffinite-math-only.",
-        " */",
-        "#ifndef SLOPESIM_H",
-        "#define SLOPESIM_H",
-        "",
-        '#include "slopesim_layout.h"',
-        "",
-        "#ifdef __cplusplus",
-        'extern "C" {',
-        "#endif",
-        "",
-        "#ifndef SLOPESIM_REAL",
-        "#  ifdef casadi_real",
-        "#    define SLOPESIM_REAL casadi_real",
-        "#  else",
-        "#    define SLOPESIM_REAL double",
-        "#  endif",
-        "#endif",
-        "typedef SLOPESIM_REAL slopesim_real;",
-        "",
-        "/* sha256 of the derive/ sources this code was generated from. */",
-        f'#define SLOPESIM_DERIVE_SHA256 "{derive_hash}"',
-        "",
-        "/* Return codes of every slopesim_* function. */",
-        "enum slopesim_status {",
-    ]
-    for name, val, doc in _STATUS:
-        h.append(f"  {name} = {val},  /* {doc} */")
-    h += [
-        "};",
-        "",
-        "/* Branches of the closed-form inverse kinematics. */",
-        "enum slopesim_ik_branch {",
-        "  SLOPESIM_BRANCH_UP = 0,   /* stick angle q2 <= 0: the working posture */",
-        "  SLOPESIM_BRANCH_DOWN = 1  /* q2 >= 0 */",
-        "};",
-        "",
-        "/* A static, human-readable description of a status code. */",
-        "const char *slopesim_status_string(int status);",
-        "",
-        "/* sizeof(slopesim_real) the library was built with: 8 (double) or 4 (float);",
-        " * 0 if its two files were built with different precisions (a broken build).",
-        " * Check it against sizeof(slopesim_real) at start-up. */",
-        "int slopesim_real_size(void);",
-        "",
-        "/* SLOPESIM_OK if p is a valid parameter vector, else SLOPESIM_E_NULL,",
-        " * SLOPESIM_E_NONFINITE or SLOPESIM_E_PARAM. */",
-        "int slopesim_check_params(const slopesim_real p[SLOPESIM_NP]);",
-        "",
-    ]
+    h = ["/* slopesim_functions.h -- the generated functions of the public C API (included by",
+         " * slopesim.h, which documents the conventions).  Generated by `make derive`; do not edit. */",
+         "#ifndef SLOPESIM_FUNCTIONS_H",
+         "#define SLOPESIM_FUNCTIONS_H",
+         "",
+         "/* sha256 of the derive/ sources this code was generated from. */",
+         f'#define SLOPESIM_DERIVE_SHA256 "{derive_hash}"',
+         ""]
     for s in specs:
         h += _doc_block(s)
-        h.append(_one_signature(s.function) + ";")
-        h.append(_batch_signature(s.function) + ";")
-        h.append("")
-    h += [
-        "/* The gravity-only update (paper, Sec. 3): g_s from the chassis attitude,",
-        " * then G(q; g_s).  Equivalent to slopesim_gravity_swing_from_pitch_roll",
-        " * followed by slopesim_gravity_torque; D and h do not depend on attitude.",
-        " *   in  pitch, roll: chassis attitude, R_B^W = R_y(-pitch) R_x(roll) [rad]",
-        " *   in  swing: swing angle [rad];  g: gravity magnitude [m/s^2]",
-        " *   out G[3]: generalised gravity torque [N m]",
-        " *   out g_s[3]: the swing-frame gravity used (may be NULL) */",
-        "int slopesim_gravity_update(const slopesim_real q[SLOPESIM_NQ], const slopesim_real p[SLOPESIM_NP],",
-        "                            slopesim_real pitch, slopesim_real roll, slopesim_real swing,",
-        "                            slopesim_real g, slopesim_real G[SLOPESIM_NQ], slopesim_real g_s[3]);",
-        "",
-        "/* Closed-form inverse kinematics: joint angles q reaching the tool point",
-        " * x_tool = (x, z) [m] in the swing frame with absolute tool angle",
-        " * phi_tool = q1 + q2 + q3 [rad].  q1 and q3 are wrapped into (-pi, pi].",
-        " * Joint limits are not checked (they are not part of p).",
-        " * Returns SLOPESIM_E_UNREACHABLE if the tool pivot is farther than L1 + L2",
-        " * or nearer than |L1 - L2| from the boom pivot, SLOPESIM_E_ARG for an",
-        " * unknown branch; q is NaN on any error. */",
-        "int slopesim_inverse_kinematics(const slopesim_real x_tool[2], slopesim_real phi_tool,",
-        "                                const slopesim_real p[SLOPESIM_NP], int branch,",
-        "                                slopesim_real q[SLOPESIM_NQ]);",
-        "",
-        "#ifdef __cplusplus",
-        "}",
-        "#endif",
-        "#endif /* SLOPESIM_H */",
-        "",
-    ]
+        h += [_one_signature(s.function) + ";", _batch_signature(s.function) + ";", ""]
+    h += ["#endif /* SLOPESIM_FUNCTIONS_H */", ""]
     return "\n".join(h)
 
 
-_C_PRELUDE = r"""/* slopesim.c -- public C API of the slopesim arm model (see slopesim.h).
- * Generated by `make derive`; do not edit. */
-#include <limits.h>
-#include <math.h>
-#include <stddef.h>
-#include <stdint.h>
-#include <string.h>
-
-#include "slopesim.h"
-#ifndef casadi_real
-#define casadi_real SLOPESIM_REAL
-#endif
-#include "slopesim_arm.h"
-
-#if defined(__FINITE_MATH_ONLY__) && __FINITE_MATH_ONLY__
-#error "slopesim: the NaN/inf checks need IEEE semantics; do not build with -ffast-math or -ffinite-math-only"
-#endif
-
-typedef char slopesim_real_matches_casadi_real[(sizeof(slopesim_real) == sizeof(casadi_real)) ? 1 : -1];
-
-/* 1 if all n values are finite.  On the bit patterns: an all-ones exponent
- * (NaN, inf) plus one exponent step carries into the sign bit.  Integer ORs
- * have no rounding and are associative, so this is cheap (no floating-point
- * dependency chain) and the compiler vectorises it over long arrays. */
-static inline int ss_finite(const slopesim_real *x, long n) {
-  long i;
-  if (sizeof(slopesim_real) == sizeof(uint64_t)) {
-    uint64_t acc = 0, b;
-    for (i = 0; i < n; ++i) {
-      memcpy(&b, x + i, sizeof b);
-      acc |= (b & UINT64_C(0x7ff0000000000000)) + UINT64_C(0x0010000000000000);
-    }
-    return !(acc >> 63);
-  } else {
-    uint32_t acc = 0, b;
-    for (i = 0; i < n; ++i) {
-      memcpy(&b, x + i, sizeof b);
-      acc |= (b & UINT32_C(0x7f800000)) + UINT32_C(0x00800000);
-    }
-    return !(acc >> 31);
-  }
-}
-
-#define SS_BLOCK 64 /* samples per block of a batch call: its inputs stay in cache */
-
-static void ss_nan(slopesim_real *x, long n) {
-  long i;
-  if (!x) return;
-  for (i = 0; i < n; ++i) x[i] = (slopesim_real)NAN;
-}
-
-/* Physical ranges of a finite parameter vector; & instead of && avoids branches. */
-static inline int ss_ranges_ok(const slopesim_real *p) {
-  return (p[SLOPESIM_P_M1] > 0) & (p[SLOPESIM_P_M2] > 0) & (p[SLOPESIM_P_M3] > 0) &
-         (p[SLOPESIM_P_L1] > 0) & (p[SLOPESIM_P_L2] > 0) & (p[SLOPESIM_P_L3] > 0) &
-         (p[SLOPESIM_P_I1] >= 0) & (p[SLOPESIM_P_I2] >= 0) & (p[SLOPESIM_P_I3] >= 0);
-}
-
-static int ss_params(const slopesim_real *p) {
-  if (!ss_finite(p, SLOPESIM_NP)) return SLOPESIM_E_NONFINITE;
-  return ss_ranges_ok(p) ? SLOPESIM_OK : SLOPESIM_E_PARAM;
-}
-
-const char *slopesim_status_string(int status) {
-  switch (status) {
-"""
-
-
-def _status_switch():
-    lines = [f'    case {name}: return "{doc}";' for name, _, doc in _STATUS]
-    lines += ['    default: return "unknown slopesim status";', "  }", "}", ""]
-    return "\n".join(lines)
-
-
-_C_COMMON = r"""int slopesim_real_size(void) {
-  /* 0 if slopesim_arm.c was compiled with another casadi_real: a broken build */
-  return slopesim_arm__casadi_real_size() == (int)sizeof(slopesim_real) ? (int)sizeof(slopesim_real) : 0;
-}
-
-int slopesim_check_params(const slopesim_real p[SLOPESIM_NP]) {
-  if (!p) return SLOPESIM_E_NULL;
-  return ss_params(p);
-}
-"""
-
-
-def _one_body(f):
+def _table(f, simd_id):
     ins, outs = _io(f)
-    cg = f.name()
-    b = [_one_signature(f) + " {"]
-    b.append(f"  const casadi_real *arg[{max(f.sz_arg(), 1)}];")
-    b.append(f"  casadi_real *res[{max(f.sz_res(), 1)}];")
-    b.append(f"  casadi_int iw[{max(f.sz_iw(), 1)}];")
-    b.append(f"  casadi_real w[{max(f.sz_w(), 1)}];")
-    b.append("  int st = SLOPESIM_OK;")
-    ptrs = [n for n, _ in outs] + [n for n, k in ins if k > 1]
-    b.append(f"  if ({' || '.join('!' + n for n in ptrs)}) {{")
-    for n, k in outs:
-        b.append(f"    ss_nan({n}, {k});")
-    b.append("    return SLOPESIM_E_NULL;")
-    b.append("  }")
-    # one test over every input; then the parameter ranges
-    finite = [f"ss_finite({n}, {k})" if k > 1 else f"ss_finite(&{n}, 1)" for n, k in ins]
-    b.append(f"  if (!({' & '.join(finite)})) st = SLOPESIM_E_NONFINITE;")
-    if any(n == "p" for n, _ in ins):
-        b.append("  else if (!ss_ranges_ok(p)) st = SLOPESIM_E_PARAM;")
-    b.append("  if (!st) {")
-    for i, (n, k) in enumerate(ins):
-        b.append(f"    arg[{i}] = {'&' if k == 1 else ''}{n};")
-    for i, (n, k) in enumerate(outs):
-        b.append(f"    res[{i}] = {n};")
-    b.append(f"    if ({cg}(arg, res, iw, w, 0)) st = SLOPESIM_E_RESULT;")
-    check = " & ".join(f"ss_finite({n}, {k})" for n, k in outs)
-    b.append(f"    else if (!({check})) st = SLOPESIM_E_RESULT;")
-    b.append("  }")
-    b.append("  if (st) {")
-    for n, k in outs:
-        b.append(f"    ss_nan({n}, {k});")
-    b.append("  }")
-    b.append("  return st;")
-    b.append("}")
-    b.append("")
-    return b
+    p_index = next((i for i, (n, _) in enumerate(ins) if n == "p"), -1)
+    width = max(k for _, k in ins + outs)
+    # ss_core.h calls the kernels without work arrays: the generated code must need none
+    n = f.name()
+    return (f"typedef char ss_{_short(f)}_needs_no_work[({n}_SZ_IW == 0 && {n}_SZ_W == 0 && "
+            f"{n}_SZ_ARG == {len(ins)} && {n}_SZ_RES == {len(outs)}) ? 1 : -1];\n"
+            f"static const struct ss_fn ss_{_short(f)} = {{{f.name()}, {simd_id}, {len(ins)}, {len(outs)}, "
+            f"{{{', '.join(str(k) for _, k in ins)}}}, {{{', '.join(str(k) for _, k in outs)}}}, "
+            f"{p_index}, {width}}};")
 
 
-def _batch_body(f):
+def _entry_points(f):
     ins, outs = _io(f)
-    b = [_batch_signature(f) + " {"]
-    b.append("  long k;")
-    b.append("  int st, first = SLOPESIM_OK;")
-    ptrs = [n for n, _ in ins] + [n for n, _ in outs]
-    maxw = max(kk for _, kk in ins + outs)
-    b.append(f"  /* n < 0, or so large that n * {maxw} overflows a long: nothing can be written */")
-    b.append(f"  if (n < 0 || n > LONG_MAX / {maxw}) return SLOPESIM_E_ARG;")
-    bad_stride = " || ".join(f"{n}_stride < 0 || ({n}_stride > 0 && n - 1 > LONG_MAX / {n}_stride)"
-                             for n, _ in ins)
-    b.append(f"  if ({bad_stride}) st = SLOPESIM_E_ARG;")
-    b.append("  else if (n == 0) return SLOPESIM_OK;")
-    b.append(f"  else if ({' || '.join('!' + n for n in ptrs)}) st = SLOPESIM_E_NULL;")
-    b.append("  else st = SLOPESIM_OK;")
-    b.append("  if (st) {  /* rejected as a whole: every output NaN */")
-    for n, kk in outs:
-        b.append(f"    ss_nan({n}, n * {kk});")
-    b.append("    return st;")
-    b.append("  }")
-    # Same checks as the one-state function, but inputs broadcast to every sample
-    # (stride 0) are checked once, and the kernel is called directly.
-    has_p = any(n == "p" for n, _ in ins)
-    b.insert(1, f"  const casadi_real *arg[{max(f.sz_arg(), 1)}];")
-    b.insert(2, f"  casadi_real *res[{max(f.sz_res(), 1)}];")
-    b.insert(3, f"  casadi_int iw[{max(f.sz_iw(), 1)}];")
-    b.insert(4, f"  casadi_real w[{max(f.sz_w(), 1)}];")
-    if has_p:
-        b.insert(6, "  int p_ranges_ok = 1;")
-    # Blocks of SS_BLOCK samples.  A block of contiguous or broadcast inputs is
-    # checked by vectorisable passes while it is in cache, then only the kernel
-    # runs per sample; any finding (rare) sends the block through the
-    # per-sample path, which recomputes and reports exactly as the one-state
-    # function.  Inputs broadcast to every sample (stride 0) are checked once.
-    b.insert(7 if has_p else 6, "  int plain, shared_ok = 1, fast;")
-    b.insert(8 if has_p else 7, "  long k0, m;")
-    b.append("  plain = " + " && ".join(f"({n}_stride == 0 || {n}_stride == {kk})" for n, kk in ins) + ";")
-    for n, kk in ins:
-        b.append(f"  if ({n}_stride == 0) {{")
-        b.append(f"    shared_ok &= ss_finite({n}, {kk});")
-        b.append("  }")
-    if has_p:
-        b.append("  if (p_stride == 0 && shared_ok) p_ranges_ok = ss_ranges_ok(p);")
-    b.append("  for (k0 = 0; k0 < n; k0 += SS_BLOCK) {")
-    b.append("    m = n - k0 < SS_BLOCK ? n - k0 : SS_BLOCK;")
-    b.append("    fast = plain && shared_ok" + (" && p_ranges_ok;" if has_p else ";"))
-    for n, kk in ins:
-        b.append(f"    if (fast && {n}_stride) fast = ss_finite({n} + k0 * {kk}, m * {kk});")
-    if has_p:
-        b.append("    for (k = k0; fast && p_stride && k < k0 + m; ++k) fast = ss_ranges_ok(p + k * p_stride);")
-    b.append("    if (fast) {")
-    b.append("      for (k = k0; k < k0 + m; ++k) {")
-    for i, (n, kk) in enumerate(ins):
-        b.append(f"        arg[{i}] = {n} + k * {n}_stride;")
-    for i, (n, kk) in enumerate(outs):
-        b.append(f"        res[{i}] = {n} + k * {kk};")
-    b.append(f"        if ({f.name()}(arg, res, iw, w, 0)) fast = 0;")
-    b.append("      }")
-    outs_ok = " && ".join(f"ss_finite({n} + k0 * {kk}, m * {kk})" for n, kk in outs)
-    b.append(f"      if (fast && {outs_ok}) continue;")
-    b.append("    }")
-    # A block with a finding goes through the one-state function itself, sample
-    # by sample: same checks, same status, NaN outputs for the failing ones.
-    call = [f"{'*' if kk == 1 else ''}({n} + k * {n}_stride)" for n, kk in ins]
-    call += [f"{n} + k * {kk}" for n, kk in outs]
-    b.append("    for (k = k0; k < k0 + m; ++k) {")
-    b.append(f"      st = {api_name(f.name())}({', '.join(call)});")
-    b.append("      if (st && !first) first = st;")
-    b.append("    }")
-    b.append("  }")
-    b.append("  return first;")
-    b.append("}")
-    b.append("")
-    return b
+    pointers = ", ".join(f"&{n}" if k == 1 else n for n, k in ins)
+    in_ptrs = ", ".join(n for n, _ in ins)
+    strides = ", ".join(f"{n}_stride" for n, _ in ins)
+    out_ptrs = ", ".join(n for n, _ in outs)
+    t = f"ss_{_short(f)}"
+    return [
+        f"{_one_signature(f)} {{",
+        f"  const slopesim_real *in[{len(ins)}] = {{{pointers}}};",
+        f"  slopesim_real *out[{len(outs)}] = {{{out_ptrs}}};",
+        f"  return ss_eval(&{t}, in, out);",
+        "}",
+        f"{_batch_signature(f)} {{",
+        f"  const slopesim_real *in[{len(ins)}] = {{{in_ptrs}}};",
+        f"  const long stride[{len(ins)}] = {{{strides}}};",
+        f"  slopesim_real *out[{len(outs)}] = {{{out_ptrs}}};",
+        f"  return ss_batch(&{t}, n, in, stride, out);",
+        "}",
+        "",
+    ]
 
 
-_C_HANDWRITTEN = r"""/* Wrap an angle into (-pi, pi], as slopesim/ik.py does (atan2 of its sin and cos). */
-static slopesim_real ss_wrap(slopesim_real a) {
-  return (slopesim_real)atan2(sin(a), cos(a));
-}
+def functions_sources(specs, derive_hash, simd_ids):
+    """(slopesim_functions.h, slopesim_functions.c) for the function specs.
 
-int slopesim_inverse_kinematics(const slopesim_real x_tool[2], slopesim_real phi_tool,
-                                const slopesim_real p[SLOPESIM_NP], int branch,
-                                slopesim_real q[SLOPESIM_NQ]) {
-  double L1, L2, L3, wx, wz, r2, c2, s2, q1, q2, q3;
-  int st;
-  if (!q) return SLOPESIM_E_NULL;
-  if (!x_tool || !p) {
-    ss_nan(q, SLOPESIM_NQ);
-    return SLOPESIM_E_NULL;
-  }
-  st = (branch == SLOPESIM_BRANCH_UP || branch == SLOPESIM_BRANCH_DOWN) ? SLOPESIM_OK : SLOPESIM_E_ARG;
-  if (!st && (!ss_finite(x_tool, 2) || !ss_finite(&phi_tool, 1))) st = SLOPESIM_E_NONFINITE;
-  if (!st) st = ss_params(p);
-  if (st) {
-    ss_nan(q, SLOPESIM_NQ);
-    return st;
-  }
-  L1 = p[SLOPESIM_P_L1];
-  L2 = p[SLOPESIM_P_L2];
-  L3 = p[SLOPESIM_P_L3];
-  /* tool pivot (wrist) relative to the boom pivot */
-  wx = x_tool[0] - L3 * cos(phi_tool) - p[SLOPESIM_P_BX];
-  wz = x_tool[1] - L3 * sin(phi_tool) - p[SLOPESIM_P_BZ];
-  r2 = wx * wx + wz * wz;
-  c2 = (r2 - L1 * L1 - L2 * L2) / (2.0 * L1 * L2);
-  if (!(fabs(c2) <= 1.0 + 1e-12)) {  /* also catches NaN from overflow */
-    ss_nan(q, SLOPESIM_NQ);
-    return SLOPESIM_E_UNREACHABLE;
-  }
-  if (c2 > 1.0) c2 = 1.0;
-  if (c2 < -1.0) c2 = -1.0;
-  s2 = sqrt(1.0 - c2 * c2);
-  if (branch == SLOPESIM_BRANCH_UP) s2 = -s2;
-  q2 = atan2(s2, c2);
-  q1 = ss_wrap((slopesim_real)(atan2(wz, wx) - atan2(L2 * s2, L1 + L2 * c2)));
-  q3 = ss_wrap((slopesim_real)(phi_tool - q1 - q2));
-  q[0] = (slopesim_real)q1;
-  q[1] = (slopesim_real)q2;
-  q[2] = (slopesim_real)q3;
-  if (!ss_finite(q, SLOPESIM_NQ)) {
-    ss_nan(q, SLOPESIM_NQ);
-    return SLOPESIM_E_RESULT;
-  }
-  return SLOPESIM_OK;
-}
-"""
-
-
-def _gravity_update_body(f_gs, f_g):
-    """g^S from pitch/roll, then G: both kernels called directly, every input checked once."""
-    sz = lambda attr: max(getattr(f_gs, attr)(), getattr(f_g, attr)(), 1)  # noqa: E731
-    return f"""int slopesim_gravity_update(const slopesim_real q[SLOPESIM_NQ], const slopesim_real p[SLOPESIM_NP],
-                            slopesim_real pitch, slopesim_real roll, slopesim_real swing,
-                            slopesim_real g, slopesim_real G[SLOPESIM_NQ], slopesim_real g_s[3]) {{
-  const casadi_real *arg[{sz("sz_arg")}];
-  casadi_real *res[{sz("sz_res")}];
-  casadi_int iw[{sz("sz_iw")}];
-  casadi_real w[{sz("sz_w")}];
-  slopesim_real gs_local[3];
-  slopesim_real *gs = g_s ? g_s : gs_local;
-  int st = SLOPESIM_OK;
-  if (!q || !p || !G) {{
-    ss_nan(G, SLOPESIM_NQ);
-    ss_nan(g_s, 3);
-    return SLOPESIM_E_NULL;
-  }}
-  if (!(ss_finite(q, 3) & ss_finite(p, 14) & ss_finite(&pitch, 1) & ss_finite(&roll, 1) &
-        ss_finite(&swing, 1) & ss_finite(&g, 1)))
-    st = SLOPESIM_E_NONFINITE;
-  else if (!ss_ranges_ok(p)) st = SLOPESIM_E_PARAM;
-  else {{
-    arg[0] = &pitch;
-    arg[1] = &roll;
-    arg[2] = &swing;
-    arg[3] = &g;
-    res[0] = gs;
-    if ({f_gs.name()}(arg, res, iw, w, 0)) st = SLOPESIM_E_RESULT;
-    else {{
-      arg[0] = q;
-      arg[1] = p;
-      arg[2] = gs;
-      res[0] = G;
-      if ({f_g.name()}(arg, res, iw, w, 0)) st = SLOPESIM_E_RESULT;
-      else if (!(ss_finite(gs, 3) & ss_finite(G, 3))) st = SLOPESIM_E_RESULT;
-    }}
-  }}
-  if (st) {{
-    ss_nan(G, SLOPESIM_NQ);
-    ss_nan(g_s, 3);
-  }}
-  return st;
-}}
-
-"""
-
-
-def api_sources(specs, derive_hash):
-    """(slopesim.h, slopesim.c) text for the generated function specs."""
-    c = [_C_PRELUDE + _status_switch() + _C_COMMON]
-    by_name = {}
+    ``simd_ids`` maps a CasADi function name to the index of its SIMD kernel
+    (:mod:`derive.vkernels`); functions without one are absent.
+    """
+    c = ["/* slopesim_functions.c -- the public entry points of the generated functions: one",
+         " * shape table each, over the contract of ss_core.h.  Generated by `make derive`; do not edit. */",
+         '#include "ss_core.h"',
+         ""]
     for s in specs:
-        by_name[s.function.name()] = s.function
-        c.extend(_one_body(s.function))
-        c.extend(_batch_body(s.function))
-    c.append(_gravity_update_body(by_name[CG_PREFIX + "gravity_swing_from_pitch_roll"],
-                                  by_name[CG_PREFIX + "gravity_torque"]))
-    c.append(_C_HANDWRITTEN)
+        _check_shapes(s.function)
+        c.append(_table(s.function, simd_ids.get(s.function.name(), -1)))
+    c.append("")
+    for s in specs:
+        c += _entry_points(s.function)
     return _header(specs, derive_hash), "\n".join(c)

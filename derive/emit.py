@@ -2,7 +2,9 @@
 
 Pipeline: SymPy expressions -> common-subexpression elimination (SymPy
 ``cse``) -> CasADi SX graph -> one ``CodeGenerator`` for all functions, plus a
-public C API (:mod:`derive.capi`), a layout header and a manifest.  Every function takes the
+generated part of the public C API (:mod:`derive.capi`: prototypes and shape tables
+over the hand-written core in ``slopesim/csrc/api/``), the SIMD twins of the kernels
+(:mod:`derive.vkernels`), a layout header and a manifest.  Every function takes the
 parameter vector ``p`` as a runtime input; gravity enters only as the
 swing-frame vector ``g_s``.
 
@@ -25,8 +27,9 @@ import sympy as sp
 
 from . import attitude, geometry as geo
 from .kinematics import com_jacobians, com_positions, tool_jacobian, tool_point, w as w_sym
-from .capi import CG_PREFIX, api_name, api_sources
+from .capi import CG_PREFIX, api_name, functions_sources
 from .terms import derive_terms
+from .vkernels import vkernels_source
 
 __all__ = ["FunctionSpec", "build_functions", "derive_sources_hash", "emit", "PREFIX", "CG_NAME"]
 
@@ -419,6 +422,55 @@ def _strip_null_tests(c_src):
     return out
 
 
+_MATH_INCLUDE = "#include <math.h>\n"
+_TYPE_GENERIC_MATH = """/* sin/cos of the build's precision: sinf/cosf in a float build (C99 <tgmath.h>) */
+#if defined(_MSC_VER)
+#include <math.h>
+#else
+#include <tgmath.h>
+#endif
+"""
+_SQ_DEF = "casadi_real casadi_sq(casadi_real x) { return x*x;}"
+_LITERAL = re.compile(r"(?<![\w.])(\d+\.\d*(?:e[+-]?\d+)?)(?![\w.])")
+_KERNEL_LINE = re.compile(r"^  a\d+=.*;$", re.M)
+
+
+def _strict_c(c_src, header_name):
+    """The CasADi output made clean under -Wmissing-prototypes and a float build's warnings.
+
+    It includes its own header (every exported function then has a prototype), its
+    helper ``casadi_sq`` becomes static, the math calls take the build's precision
+    (``<tgmath.h>``) and the kernels' literals are cast to ``casadi_real``, so a float
+    build computes in float without a silent promotion to double.
+    """
+    if c_src.count(_MATH_INCLUDE) != 1 or c_src.count(_SQ_DEF) != 1:
+        raise RuntimeError("CasADi output changed: expected one '#include <math.h>' and one casadi_sq")
+    out = c_src.replace(_MATH_INCLUDE, _TYPE_GENERIC_MATH, 1)
+    out = out.replace(_SQ_DEF, "static " + _SQ_DEF)
+    marker = "/* Symbol visibility in DLLs */"
+    if out.count(marker) != 1:
+        raise RuntimeError("CasADi output changed: expected one symbol-visibility block")
+    out = out.replace(marker, "/* its own prototypes (-Wmissing-prototypes); tests/c/double_api.h compiles a\n"
+                              " * static copy of this file and skips them */\n"
+                              "#ifndef SLOPESIM_ARM_STATIC_COPY\n"
+                              f'#include "{header_name}"\n#endif\n\n' + marker)
+    return _KERNEL_LINE.sub(lambda m: _LITERAL.sub(r"((casadi_real)\1)", m[0]), out)
+
+
+def _dedupe_declarations(h_src):
+    """CasADi's header declares the configuration functions twice and has no include guard
+    (-Wredundant-decls, in the file itself and wherever it is included twice)."""
+    seen, out = set(), []
+    for line in h_src.split("\n"):
+        if line.endswith(");") and not line.startswith(" ") and "(" in line:
+            if line in seen:
+                continue
+            seen.add(line)
+        out.append(line)
+    body = "\n".join(out).rstrip("\n")
+    return f"#ifndef SLOPESIM_ARM_H\n#define SLOPESIM_ARM_H\n{body}\n#endif /* SLOPESIM_ARM_H */\n"
+
+
 def _write_atomic(path, text):
     path = Path(path)
     tmp = path.with_name(path.name + ".tmp")
@@ -437,7 +489,8 @@ def _layout_header(specs):
         " * built for float), matrices column-major. Units: SI, angles in radians.",
         " * Conventions: docs/MODEL.md and docs/EMBEDDING.md.",
         " * Unlike CasADi's convention, the slopesim_cg_* kernels need every arg[i]",
-        " * and res[i] pointer non-NULL (the per-element NULL tests are stripped).",
+        " * and res[i] pointer non-NULL (the per-element NULL tests are stripped);",
+        " * they need no work arrays (iw and w may be NULL).",
         " */",
         "#ifndef SLOPESIM_LAYOUT_H",
         "#define SLOPESIM_LAYOUT_H",
@@ -489,21 +542,25 @@ def emit(outdir):
     for s in specs:
         cg.add(s.function)
         s.function.save(str(outdir / "casadi" / f"{s.function.name()}.casadi"))
-    c_code = _precision_knob(_strip_null_tests(_silence_unused(cg.dump())))
+    cg_code = _precision_knob(_strip_null_tests(_silence_unused(cg.dump())))
+    c_code = _strict_c(cg_code, f"{CG_NAME}.h")
     _write_atomic(outdir / f"{CG_NAME}.c", c_code)
     # The header of the same generator: regenerate to a scratch dir, copy in.
     tmpdir = outdir / ".cg_tmp"
     tmpdir.mkdir(exist_ok=True)
     cg.generate(str(tmpdir) + "/")
-    _write_atomic(outdir / f"{CG_NAME}.h", _precision_knob((tmpdir / f"{CG_NAME}.h").read_text()))
+    _write_atomic(outdir / f"{CG_NAME}.h",
+                  _dedupe_declarations(_precision_knob((tmpdir / f"{CG_NAME}.h").read_text())))
     for f in tmpdir.iterdir():
         f.unlink()
     tmpdir.rmdir()
 
     _write_atomic(outdir / "slopesim_layout.h", _layout_header(specs))
-    api_h, api_c = api_sources(specs, derive_sources_hash())
-    _write_atomic(outdir / "slopesim.h", api_h)
-    _write_atomic(outdir / "slopesim.c", api_c)
+    vk_h, simd_ids = vkernels_source(cg_code, specs)
+    _write_atomic(outdir / "slopesim_vkernels.h", vk_h)
+    fn_h, fn_c = functions_sources(specs, derive_sources_hash(), simd_ids)
+    _write_atomic(outdir / "slopesim_functions.h", fn_h)
+    _write_atomic(outdir / "slopesim_functions.c", fn_c)
 
     # generated/ ships as the package data of slopesim._generated (pyproject.toml)
     _write_atomic(outdir / "__init__.py", '"""Generated by `make derive`; do not edit. '

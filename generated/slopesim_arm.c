@@ -7,7 +7,12 @@
   #define CASADI_PREFIX(ID) slopesim_arm__ ## ID
 #endif
 
+/* sin/cos of the build's precision: sinf/cosf in a float build (C99 <tgmath.h>) */
+#if defined(_MSC_VER)
 #include <math.h>
+#else
+#include <tgmath.h>
+#endif
 
 /* One precision knob for the whole library: SLOPESIM_REAL (slopesim.h) sets
  * casadi_real here too, so the two files cannot disagree. */
@@ -43,6 +48,12 @@
 #define casadi_s5 CASADI_PREFIX(s5)
 #define casadi_sq CASADI_PREFIX(sq)
 
+/* its own prototypes (-Wmissing-prototypes); tests/c/double_api.h compiles a
+ * static copy of this file and skips them */
+#ifndef SLOPESIM_ARM_STATIC_COPY
+#include "slopesim_arm.h"
+#endif
+
 /* Symbol visibility in DLLs */
 #ifndef CASADI_SYMBOL_EXPORT
   #if defined(_WIN32) || defined(__WIN32__) || defined(__CYGWIN__)
@@ -58,7 +69,7 @@
   #endif
 #endif
 
-casadi_real casadi_sq(casadi_real x) { return x*x;}
+static casadi_real casadi_sq(casadi_real x) { return x*x;}
 
 /* Configuration this file was compiled with */
 CASADI_SYMBOL_EXPORT void slopesim_arm__casadi_version(int* major, int* minor, int* patch) { (void)major; (void)minor; (void)patch;
@@ -582,7 +593,7 @@ static int casadi_f3(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   res[0][6]=a09;
   a11=(-a11);
   res[0][7]=a11;
-  a11=0.;
+  a11=((casadi_real)0.);
   res[0][8]=a11;
   return 0;
 }
@@ -1127,7 +1138,7 @@ static int casadi_f6(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a04=arg[1][12];
   a05=(a03+a04);
   res[0][0]=a05;
-  a05=0.;
+  a05=((casadi_real)0.);
   res[0][1]=a05;
   a06=sin(a00);
   a02=(a06*a02);
@@ -1413,7 +1424,7 @@ static int casadi_f8(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
   casadi_real a12, a13, a14, a15, a16, a17, a18, a19, a20, a21, a22, a23;
   casadi_real a24, a25;
-  a00=5.0000000000000000e-01;
+  a00=((casadi_real)5.0000000000000000e-01);
   a01=arg[2][5];
   a02=casadi_sq(a01);
   a03=arg[2][2];
@@ -1519,7 +1530,7 @@ static int casadi_f8(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a20=(a20+a18);
   a15=(a12*a15);
   a20=(a20+a15);
-  a01=(2.*a01);
+  a01=(((casadi_real)2.)*a01);
   a12=(a12*a17);
   a01=(a01+a12);
   a01=(a05*a01);

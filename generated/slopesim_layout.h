@@ -7,7 +7,8 @@
  * built for float), matrices column-major. Units: SI, angles in radians.
  * Conventions: docs/MODEL.md and docs/EMBEDDING.md.
  * Unlike CasADi's convention, the slopesim_cg_* kernels need every arg[i]
- * and res[i] pointer non-NULL (the per-element NULL tests are stripped).
+ * and res[i] pointer non-NULL (the per-element NULL tests are stripped);
+ * they need no work arrays (iw and w may be NULL).
  */
 #ifndef SLOPESIM_LAYOUT_H
 #define SLOPESIM_LAYOUT_H

@@ -16,7 +16,7 @@ from .attitude import (check_rotation, gravity_swing_frame, gravity_swing_from_p
                        rotation_from_pitch_roll, rotation_from_quaternion)
 from .backends import BACKENDS
 from .fast import FastArm
-from .generated import c_sources_dir, casadi_function, casadi_function_names
+from .generated import c_library_files, casadi_function, casadi_function_names
 from .ik import forward_kinematics, inverse_kinematics
 from .model import ArmModel
 from .native import SlopesimError, build_info as native_build_info
@@ -34,7 +34,7 @@ __all__ = [
     "FastArm",
     "PARAM_NAMES",
     "SlopesimError",
-    "c_sources_dir",
+    "c_library_files",
     "casadi_function",
     "casadi_function_names",
     "check_rotation",

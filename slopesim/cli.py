@@ -162,9 +162,10 @@ def build_parser():
     tr.add_argument("--threshold", type=_finite("--threshold"), default=0.10, help="rho threshold (default 0.10)")
     tr.add_argument("--params", metavar="FILE", help="parameter TOML (default: shipped E20 set)")
 
-    cs = sub.add_parser("c-sources", help="where the public C sources and headers are (to vendor them)",
-                        description="Print the folder that holds slopesim.h, slopesim.c, slopesim_arm.{c,h} "
-                                    "and slopesim_layout.h (docs/EMBEDDING.md), or copy them into DIR.")
+    cs = sub.add_parser("c-sources", help="the C library's sources and headers (to vendor them)",
+                        description="Print the path of every C source and header of the library, one per "
+                                    "line (compile every .c, include slopesim.h; docs/EMBEDDING.md), or "
+                                    "copy them all into DIR.")
     cs.add_argument("--copy", metavar="DIR", help="copy the C sources and headers into DIR (created if needed)")
 
     pr = sub.add_parser("params", help="print the default parameter file (TOML)")
@@ -251,16 +252,17 @@ def _mc(args):
 def _c_sources(args):
     import shutil
     from pathlib import Path
-    from .generated import C_HEADERS, C_SOURCES, c_sources_dir
-    src = c_sources_dir()
+    from .generated import c_library_files
+    files = c_library_files()
     if not args.copy:
-        print(src)
+        print("\n".join(str(f) for f in files))
         return
     dest = Path(args.copy)
     dest.mkdir(parents=True, exist_ok=True)
-    for name in (*C_SOURCES, *C_HEADERS):
-        shutil.copyfile(src / name, dest / name)
-    print(f"copied {', '.join((*C_SOURCES, *C_HEADERS))} to {dest}/")
+    for f in files:
+        shutil.copyfile(f, dest / f.name)
+    print(f"copied {len(files)} files ({', '.join(f.name for f in files)}) to {dest}/; "
+          f"compile every .c file, include slopesim.h")
 
 
 def _terminated(signum, frame):

@@ -2,9 +2,11 @@
 
 ``make derive`` writes them to ``generated/`` in the source tree; the wheel
 carries that folder as the package data of ``slopesim._generated``: the
-``.casadi`` Functions, the public C sources and headers, and the manifest.
-:func:`c_sources_dir` is where a C user finds the files to vendor
-(``slopesim c-sources`` prints it).
+``.casadi`` Functions, the generated C sources and headers, and the manifest.
+The C library a controller embeds is those generated files plus the
+hand-written API core shipped beside them (``slopesim/csrc/api``):
+:func:`c_library_files` lists them all (``slopesim c-sources`` prints them,
+``--copy DIR`` vendors them into one folder).
 """
 
 import functools
@@ -14,12 +16,18 @@ from pathlib import Path
 
 from .params import PARAM_NAMES
 
-__all__ = ["generated_dir", "c_sources_dir", "C_SOURCES", "C_HEADERS", "manifest", "manifest_hash",
-           "casadi_function", "casadi_function_names", "load_casadi_file", "CASADI_MIN_VERSION"]
+__all__ = ["generated_dir", "c_api_dir", "c_library_files", "c_library_sources", "c_include_dirs",
+           "C_GENERATED_SOURCES", "C_GENERATED_HEADERS", "C_API_SOURCES", "C_API_HEADERS", "manifest",
+           "manifest_hash", "casadi_function", "casadi_function_names", "load_casadi_file",
+           "CASADI_MIN_VERSION"]
 
-#: The public C unit (compile both sources; include slopesim.h).
-C_SOURCES = ("slopesim.c", "slopesim_arm.c")
-C_HEADERS = ("slopesim.h", "slopesim_arm.h", "slopesim_layout.h")
+#: The C library: generated kernels, tables and prototypes (generated/) ...
+C_GENERATED_SOURCES = ("slopesim_arm.c", "slopesim_functions.c")
+C_GENERATED_HEADERS = ("slopesim_arm.h", "slopesim_functions.h", "slopesim_layout.h", "slopesim_vkernels.h")
+#: ... and the hand-written API core (slopesim/csrc/api/).  Compile every source;
+#: include slopesim.h.
+C_API_SOURCES = ("slopesim_api.c", "ss_simd_sse2.c", "ss_simd_avx2.c", "ss_simd_avx512.c")
+C_API_HEADERS = ("slopesim.h", "ss_core.h", "ss_simd.h", "ss_vmath.h")
 
 
 @functools.lru_cache(maxsize=None)
@@ -39,9 +47,29 @@ def generated_dir():
     return path
 
 
-def c_sources_dir():
-    """The folder holding the public C sources and headers (:data:`C_SOURCES`, :data:`C_HEADERS`)."""
-    return generated_dir()
+def c_api_dir():
+    """The folder of the hand-written C API core (:data:`C_API_SOURCES`, :data:`C_API_HEADERS`)."""
+    path = Path(__file__).resolve().parent / "csrc" / "api"
+    if not (path / "slopesim.h").is_file():
+        raise FileNotFoundError(f"slopesim is incomplete: no slopesim.h in {path} (reinstall it)")
+    return path
+
+
+def c_include_dirs():
+    """The two folders to put on the include path when compiling the C library in place."""
+    return [c_api_dir(), generated_dir()]
+
+
+def c_library_sources():
+    """Paths of every C source of the library (compile them all, e.g. ``cc -c``)."""
+    return ([c_api_dir() / n for n in C_API_SOURCES] +
+            [generated_dir() / n for n in C_GENERATED_SOURCES])
+
+
+def c_library_files():
+    """Paths of every C source and header of the library: what a C user vendors."""
+    return (c_library_sources() + [c_api_dir() / n for n in C_API_HEADERS] +
+            [generated_dir() / n for n in C_GENERATED_HEADERS])
 
 
 @functools.lru_cache(maxsize=None)

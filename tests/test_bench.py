@@ -33,7 +33,9 @@ def test_every_operation_and_path_is_recorded(quick_run):
     for path, ops in EXPECTED.items():
         if path == "pinocchio" and not HAVE_PINOCCHIO:
             continue
-        if path in ("c_loop", "c_loop_raw", "c_handwritten") and c_skipped:
+        if path in ("c_loop", "c_loop_raw", "c_handwritten", "c_batch", "c_simd_handwritten") and c_skipped:
+            continue
+        if path == "c_simd_handwritten" and not quick_run["provenance"]["c_loop"].get("simd_handwritten"):
             continue
         for op in ops:
             assert (op, path) in got, f"missing record ({op}, {path})"

@@ -21,11 +21,14 @@ from pathlib import Path
 import numpy as np
 import pytest
 
+from slopesim.generated import c_include_dirs, c_library_sources
+
 RECORDED_NUMPY = "2.4."   # the committed vectors were exported with this NumPy
 ROOT = Path(__file__).resolve().parent.parent
 C_DIR = ROOT / "tests" / "c"
 HEADERS = ("reference_vectors.h", "rnea_vectors.h")   # written by export_vectors.py --out, --out-rnea
-CSTRICT = ["-std=c99", "-Wall", "-Wextra", "-Werror", "-pedantic"]
+CSTRICT = ("-std=c99", "-Wall", "-Wextra", "-Wpedantic", "-Wmissing-prototypes", "-Wredundant-decls",
+           "-Wshadow", "-Wstrict-prototypes", "-Werror")
 
 
 def _export(outdir, env=None):
@@ -82,9 +85,8 @@ def _compiler():
 @pytest.mark.skipif(_compiler() is None, reason="no C compiler (gcc or cc)")
 def test_c_api_unit_tests(tmp_path):
     exe = tmp_path / "test_api"
-    cmd = [_compiler(), *CSTRICT, "-O1", "-I", str(ROOT / "generated"), "-I", str(C_DIR),
-           str(C_DIR / "test_api.c"), str(ROOT / "generated" / "slopesim_arm.c"),
-           str(ROOT / "generated" / "slopesim.c"), "-lm", "-o", str(exe)]
+    cmd = [_compiler(), *CSTRICT, "-O1", *(f"-I{d}" for d in c_include_dirs()), "-I", str(C_DIR),
+           str(C_DIR / "test_api.c"), *map(str, c_library_sources()), "-lm", "-o", str(exe)]
     build = subprocess.run(cmd, capture_output=True, text=True)
     assert build.returncode == 0, f"compiling tests/c/test_api.c failed:\n{build.stderr}"
     run = subprocess.run([str(exe)], capture_output=True, text=True, timeout=120)

@@ -95,14 +95,42 @@ def test_version():
 
 
 def test_c_sources(tmp_path):
-    from slopesim import c_sources_dir
-    from slopesim.generated import C_HEADERS, C_SOURCES
+    """c-sources lists every file of the C library; --copy vendors them into one folder that
+    compiles on its own (every .c, include slopesim.h)."""
+    import shutil
+    from slopesim import c_library_files
+    files = c_library_files()
     res = run("c-sources")
-    assert res.returncode == 0 and res.stdout.strip() == str(c_sources_dir())
-    res = run("c-sources", "--copy", str(tmp_path / "vendor"))
+    assert res.returncode == 0 and res.stdout.split("\n")[:-1] == [str(f) for f in files]
+    assert {f.suffix for f in files} == {".c", ".h"} and all(f.is_file() for f in files)
+    vendor = tmp_path / "vendor"
+    res = run("c-sources", "--copy", str(vendor))
     assert res.returncode == 0, res.stderr
-    for name in (*C_SOURCES, *C_HEADERS):
-        assert (tmp_path / "vendor" / name).read_bytes() == (c_sources_dir() / name).read_bytes()
+    assert sorted(p.name for p in vendor.iterdir()) == sorted(f.name for f in files)
+    for f in files:
+        assert (vendor / f.name).read_bytes() == f.read_bytes()
+    cc = shutil.which("gcc") or shutil.which("cc")
+    if cc is None:
+        return
+    (tmp_path / "main.c").write_text(
+        '#include <stdio.h>\n#include "slopesim.h"\n'
+        "int main(void) {\n"
+        "  double p[SLOPESIM_NP] = {250, 120, 15, .9, .7, .2, 1.8, 1.1, .35, 30, 10, .5, .3, .9};\n"
+        "  double q[3] = {.6, -1, .3}, g_s[3] = {0, 0, -9.81}, G[3];\n"
+        "  int st = slopesim_gravity_torque(q, p, g_s, G);\n"
+        '  printf("%d %.17g\\n", st, G[0]);\n'
+        "  return st;\n}\n")
+    exe = tmp_path / "user"
+    build = subprocess.run([cc, "-std=c99", "-O2", f"-I{vendor}", str(tmp_path / "main.c"),
+                            *map(str, sorted(vendor.glob("*.c"))), "-lm", "-o", str(exe)],
+                           capture_output=True, text=True)
+    assert build.returncode == 0, build.stderr
+    out = subprocess.run([str(exe)], capture_output=True, text=True)
+    assert out.returncode == 0 and out.stdout.split()[0] == "0"
+    from slopesim import casadi_function
+    p = [250, 120, 15, .9, .7, .2, 1.8, 1.1, .35, 30, 10, .5, .3, .9]
+    G = float(casadi_function("slopesim_cg_gravity_torque")([.6, -1, .3], p, [0, 0, -9.81])[0])
+    assert abs(float(out.stdout.split()[1]) - G) <= 1e-12 * abs(G)
 
 
 @pytest.mark.parametrize("command", [["mc", "--n", "200"], ["ctc", "--scenario", "nominal"]])

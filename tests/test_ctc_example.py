@@ -16,6 +16,8 @@ from pathlib import Path
 import numpy as np
 import pytest
 
+from slopesim.generated import c_include_dirs, c_library_sources
+
 from slopesim.fixed_step import (DT, IMU_ALPHA, IMU_DECIMATION, IMU_LSB_DEG, MODELS,
                                  PITCH_EST0_DEG, PITCH_TRUE_DEG, QUICK_DURATION, ROLL_EST0_DEG,
                                  ROLL_TRUE_DEG, attitude_estimate_stream, cycles_for, rk4_step,
@@ -25,7 +27,8 @@ from slopesim.tracking import PAPER_KD, PAPER_KP, PAPER_Q_END_DEG, PAPER_Q_START
 ROOT = Path(__file__).resolve().parents[1]
 SOURCE = ROOT / "examples" / "c" / "ctc_controller.c"
 GENERATED = ROOT / "generated"
-CSTRICT = ("-std=c99", "-Wall", "-Wextra", "-Werror", "-pedantic")
+CSTRICT = ("-std=c99", "-Wall", "-Wextra", "-Wpedantic", "-Wmissing-prototypes", "-Wredundant-decls",
+           "-Wshadow", "-Wstrict-prototypes", "-Werror")
 
 # The numbers the example reports per model, with the keys of tracking_metrics.
 METRIC_KEYS = ("joint_err_elementwise_max_deg", "joint_err_elementwise_rms_deg",
@@ -55,8 +58,8 @@ def build(tmp_path_factory):
     if cc is None:
         pytest.skip("no C compiler (gcc/cc) to build examples/c/ctc_controller.c")
     exe = tmp_path_factory.mktemp("ctc_example") / "ctc_controller"
-    cmd = [*cc, *CSTRICT, "-O2", "-I", str(GENERATED), str(SOURCE),
-           str(GENERATED / "slopesim_arm.c"), str(GENERATED / "slopesim.c"), "-lm", "-o", str(exe)]
+    cmd = [*cc, *CSTRICT, "-O2", *(f"-I{d}" for d in c_include_dirs()), str(SOURCE),
+           *map(str, c_library_sources()), "-lm", "-o", str(exe)]
     proc = subprocess.run(cmd, capture_output=True, text=True)
     assert proc.returncode == 0, f"$ {' '.join(cmd)}\n{proc.stderr}"
     return exe, proc.stderr

@@ -243,5 +243,6 @@ def test_c_loop_harness_self_check(tmp_path):
     import json
     meta = json.loads(proc.stdout.splitlines()[0])["meta"]
     assert set(meta["handwritten_max_rel_err"]) == {"gravity_torque", "gravity_update", "full_terms",
-                                                    "forward_dynamics"}
+                                                    "forward_dynamics", "gravity_torque_batch",
+                                                    "gravity_torque_simd_handwritten"}
     assert all(v <= TOL for v in meta["handwritten_max_rel_err"].values())

@@ -9,10 +9,16 @@ from pathlib import Path
 
 import pytest
 
-from slopesim.generated import generated_dir
+from slopesim.generated import c_include_dirs, c_library_sources, generated_dir
 
 ROOT = Path(__file__).resolve().parent.parent
-STRICT = ["-std=c99", "-Wall", "-Wextra", "-Werror", "-pedantic"]
+# what issue 10 promises of every shipped C file, under gcc and clang (Makefile CSTRICT)
+STRICT = ["-std=c99", "-Wall", "-Wextra", "-Wpedantic", "-Wmissing-prototypes", "-Wredundant-decls",
+          "-Wshadow", "-Wstrict-prototypes", "-Werror"]
+FLOAT = ["-Dcasadi_real=float", "-DSLOPESIM_REAL=float", "-Wdouble-promotion", "-Wfloat-conversion"]
+INCLUDES = [f"-I{d}" for d in c_include_dirs()]
+LIBRARY = {f.name: f for f in c_library_sources()}
+COMPILERS = [c for c in ("gcc", "clang") if shutil.which(c)]
 
 
 def test_manifest_hashes_match_files():
@@ -25,15 +31,15 @@ def test_manifest_hashes_match_files():
         assert hashlib.sha256((gen / name).read_bytes()).hexdigest() == digest, name
 
 
-@pytest.mark.skipif(shutil.which("gcc") is None, reason="gcc not installed")
-@pytest.mark.parametrize("extra", [["-O0"], ["-O2"], ["-O2", "-Dcasadi_real=float", "-DSLOPESIM_REAL=float"]])
-def test_generated_c_compiles_strictly(tmp_path, extra):
-    gen = generated_dir()
-    for src in ("slopesim_arm.c", "slopesim.c"):
-        res = subprocess.run(["gcc", *STRICT, *extra, "-c", str(gen / src), "-o", str(tmp_path / "x.o")],
+@pytest.mark.skipif(not COMPILERS, reason="neither gcc nor clang installed")
+@pytest.mark.parametrize("cc", COMPILERS or ["gcc"])
+@pytest.mark.parametrize("extra", [["-O0"], ["-O2"], ["-O2", *FLOAT]])
+def test_library_c_compiles_strictly(tmp_path, cc, extra):
+    for name, src in LIBRARY.items():
+        res = subprocess.run([cc, *STRICT, *extra, *INCLUDES, "-c", str(src), "-o", str(tmp_path / "x.o")],
                              capture_output=True, text=True)
-        assert res.returncode == 0, res.stderr
-        assert res.stderr == ""
+        assert res.returncode == 0, f"{name}: {res.stderr}"
+        assert res.stderr == "", name
 
 
 # nm symbol types of writable storage: initialised data (D, d), BSS (B, b), common (C), small
@@ -49,7 +55,7 @@ def writable_symbols(src, workdir, extra=()):
     so every symbol of a writable type is really mutable state.
     """
     obj = Path(workdir) / (Path(src).stem + ".o")
-    res = subprocess.run(["gcc", *STRICT, "-fno-pic", *extra, "-c", str(src), "-o", str(obj)],
+    res = subprocess.run(["gcc", *STRICT, *INCLUDES, "-fno-pic", *extra, "-c", str(src), "-o", str(obj)],
                          capture_output=True, text=True)
     assert res.returncode == 0 and res.stderr == "", res.stderr
     if obj.read_bytes()[:4] != b"\x7fELF":
@@ -63,11 +69,11 @@ def writable_symbols(src, workdir, extra=()):
 @pytest.mark.skipif(shutil.which("nm") is None, reason="nm not installed")
 @pytest.mark.skipif(not sys.platform.startswith("linux"), reason="nm symbol types checked on ELF (Linux) only")
 @pytest.mark.parametrize("extra", [["-O2"], ["-O0"], ["-O2", "-Dcasadi_real=float", "-DSLOPESIM_REAL=float"]])
-@pytest.mark.parametrize("src", ["slopesim_arm.c", "slopesim.c"])
-def test_generated_code_has_no_mutable_static_state(tmp_path, src, extra):
+@pytest.mark.parametrize("src", sorted(LIBRARY))
+def test_library_has_no_mutable_static_state(tmp_path, src, extra):
     """The compiled objects define no writable data or BSS (a `static double buf[3];` used anywhere
     in the file, at file or function scope, shows up as 'b'; -O0 too, in case -O2 drops it)."""
-    assert writable_symbols(generated_dir() / src, tmp_path, extra) == []
+    assert writable_symbols(LIBRARY[src], tmp_path, extra) == []
 
 
 def test_derive_is_byte_for_byte_reproducible(tmp_path):

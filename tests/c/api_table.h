@@ -29,6 +29,7 @@
 #include <limits.h>
 #include <math.h>
 #include <stddef.h>
+#include <string.h>
 
 #include "slopesim.h"
 
@@ -287,5 +288,26 @@ API_MAYBE_UNUSED static int api_batch_precheck(const api_fn *f, long n, const sl
 }
 
 API_MAYBE_UNUSED static int api_valid_status(int st) { return st >= SLOPESIM_OK && st <= SLOPESIM_E_ARG; }
+
+/* A batch sample b against the one-state call s of the same inputs: bitwise (or both NaN)
+ * where the batch runs the scalar kernels; on a SIMD path (slopesim_simd_path(), double
+ * builds on x86-64), whose sin/cos differ from libm's by up to 1 ulp, the same NaN pattern
+ * and |b - s| <= rel_tol * max |s| over the output.  tests/c/simd_accuracy.c measures the
+ * SIMD error over 1e6 states per function; the callers use loose tolerances that catch a
+ * wrong lane, sample or output, not a rounding difference. */
+API_MAYBE_UNUSED static int api_batch_agrees(const slopesim_real *b, const slopesim_real *s, int n, double rel_tol) {
+  double scale = 0, d = 0;
+  int i, simd = strcmp(slopesim_simd_path(), "scalar") != 0;
+  for (i = 0; i < n; ++i) {
+    if (isnan(b[i]) || isnan(s[i])) {
+      if (!(isnan(b[i]) && isnan(s[i]))) return 0;
+      continue;
+    }
+    if (!simd && b[i] != s[i]) return 0;
+    if (fabs((double)s[i]) > scale) scale = fabs((double)s[i]);
+    if (fabs((double)b[i] - (double)s[i]) > d) d = fabs((double)b[i] - (double)s[i]);
+  }
+  return d == 0 || d <= rel_tol * scale;
+}
 
 #endif /* SLOPESIM_TEST_API_TABLE_H */

@@ -4,7 +4,7 @@
  * sources side by side, with no second library and no change to the build command.
  *
  * Include it at the END of the translation unit, after everything that uses the float API: from
- * here on every public name of generated/slopesim.h is renamed by a macro (slopesim_X ->
+ * here on every public name of slopesim.h is renamed by a macro (slopesim_X ->
  * dbl_slopesim_X, SLOPESIM_OK -> DBL_SLOPESIM_OK, ...), so the code that follows it (the double
  * dispatch of float_accuracy.c) is written with the ordinary names and calls the double build.
  *
@@ -12,8 +12,9 @@
  *    CasADi kernels (slopesim_cg_*) and their metadata have internal linkage here (the later
  *    plain declarations in slopesim_arm.h keep that linkage, C99 6.2.2p4-5), and with a codegen
  *    prefix for its few non-exported helpers (casadi_sq);
- *  - generated/slopesim.c and slopesim.h (re-read: its include guard is dropped) see the renames
- *    below; slopesim_layout.h (precision-independent) is shared with the float part.
+ *  - slopesim/csrc/api/slopesim_api.c, generated/slopesim_functions.c and slopesim.h (re-read:
+ *    its include guards are dropped) see the renames below, with the SIMD kernels left out;
+ *    slopesim_layout.h (precision-independent) is shared with the float part.
  *
  * If the public API gains a function, the double copy defines it under its real name and the link
  * with the float archive fails with "multiple definition of slopesim_<new>": add it below.
@@ -22,8 +23,11 @@
 #define SLOPESIM_TEST_DOUBLE_API_H
 
 #if defined(__GNUC__)
-/* most of the kernels' CasADi metadata (n_in, sparsity, ...) is static and unused here */
+/* most of the kernels' CasADi metadata (n_in, sparsity, ...) is static and unused here, and
+ * slopesim_arm.h, read after the static definitions, declares them again (which keeps their
+ * internal linkage, C99 6.2.2p4) */
 #pragma GCC diagnostic ignored "-Wunused-function"
+#pragma GCC diagnostic ignored "-Wredundant-decls"
 #endif
 
 #undef SLOPESIM_REAL
@@ -76,10 +80,18 @@
 #define slopesim_gravity_swing_from_pitch_roll_batch dbl_slopesim_gravity_swing_from_pitch_roll_batch
 #define slopesim_gravity_update dbl_slopesim_gravity_update
 #define slopesim_inverse_kinematics dbl_slopesim_inverse_kinematics
+#define slopesim_simd_path dbl_slopesim_simd_path
+#define slopesim__simd_kernels dbl_slopesim__simd_kernels
 
 #undef SLOPESIM_H
+#undef SLOPESIM_FUNCTIONS_H
+/* the scalar kernels only: the SIMD ones are separate translation units (and the float
+ * library, which this is compared with, has none) */
+#define SLOPESIM_NO_SIMD
+#define SLOPESIM_ARM_STATIC_COPY
 #include "../../generated/slopesim_arm.c"
-#include "../../generated/slopesim.c"
+#include "../../slopesim/csrc/api/slopesim_api.c"
+#include "../../generated/slopesim_functions.c"
 
 typedef char double_api_is_double[(sizeof(slopesim_real) == sizeof(double)) ? 1 : -1];
 

@@ -887,8 +887,9 @@ static void test_inverse_kinematics(void) {
 }
 
 /* A batch longer than the library's 64-sample blocks, with per-sample parameters and failing
- * samples in later blocks: every sample equals its one-state call, bitwise; the failing ones
- * are NaN with the others untouched, and the first error (in sample order) is returned. */
+ * samples in later blocks: every sample equals its one-state call (bitwise on the scalar path,
+ * to 64 eps of its largest entry on a SIMD one: api_batch_agrees); the failing ones are NaN
+ * with the others untouched, and the first error (in sample order) is returned. */
 #define MB_N 150
 static void test_batch_multiple_blocks(void) {
   static slopesim_real q[MB_N * 3], qd[MB_N * 3], tau[MB_N * 3], p[MB_N * 14], gs[MB_N * 3];
@@ -916,13 +917,13 @@ static void test_batch_multiple_blocks(void) {
       int fail = k == 70 || k == 130;
       st1 = slopesim_gravity_torque(q + 3 * k, p + 14 * k, gs + 3 * k, G1);
       CHECK((st1 != SLOPESIM_OK) == fail, "sample %ld: one-state status %d", k, st1);
-      for (j = 0; j < 3; ++j)
-        CHECK(fail ? (isnan(G[3 * k + j]) && isnan(G1[j])) : G[3 * k + j] == G1[j],
-              "gravity_torque_batch sample %ld [%d] differs from the one-state call", k, j);
+      CHECK(fail ? (isnan(G[3 * k]) && isnan(G1[0])) : api_batch_agrees(G + 3 * k, G1, 3, 64 * DBL_EPSILON),
+            "gravity_torque_batch sample %ld differs from the one-state call", k);
       slopesim_forward_dynamics(q + 3 * k, qd + 3 * k, tau + 3 * k, p + 14 * k, gs + 3 * k, qdd1);
+      CHECK(fail ? (isnan(qdd[3 * k]) && isnan(qdd1[0])) : api_batch_agrees(qdd + 3 * k, qdd1, 3, 64 * DBL_EPSILON),
+            "forward_dynamics_batch sample %ld differs from the one-state call", k);
       for (j = 0; j < 3; ++j)
-        CHECK(fail ? (isnan(qdd[3 * k + j]) && isnan(qdd1[j])) : qdd[3 * k + j] == qdd1[j],
-              "forward_dynamics_batch sample %ld [%d] differs from the one-state call", k, j);
+        CHECK(!fail || (isnan(G[3 * k + j]) && isnan(qdd[3 * k + j])), "failing sample %ld not NaN", k);
     }
   }
 }
