@@ -165,6 +165,7 @@ Example
 >>> res["summary"]["torque_pct"]["p95"]            # doctest: +SKIP
 """
 
+import collections
 import math
 import time
 
@@ -589,8 +590,8 @@ def _evaluate_numpy(arm, q, P, pitch, roll, g_all):
     """Per-sample metrics with batched model calls and NumPy (any backend): the reference.
 
     Row 0 of ``pitch``, ``roll``, ``g_all`` is the model, rows 1..n the samples of ``P``.
-    Returns X (n, len(METRICS)), G_true (n, 3), G_model (3,), world_true (n, 3),
-    world_model (3,).
+    Returns X (len(METRICS), n): one contiguous row per metric, G_true (n, 3), G_model (3,),
+    world_true (n, 3), world_model (3,).
     """
     n = P.shape[0]
     p0 = np.asarray(arm.p, dtype=float)
@@ -623,73 +624,104 @@ def _evaluate_numpy(arm, q, P, pitch, roll, g_all):
         if in_plane:
             d = d[:, [0, 2]]
         metrics[name] = 100.0 * np.linalg.norm(d, axis=1)
-    X = np.column_stack([metrics[m] for m in METRICS])
+    X = np.stack([metrics[m] for m in METRICS])
     return X, G_true, G_model, world["swing_origin"][1:], world["swing_origin"][0]
 
 
-def _evaluate_c(arm, q, P, pitch, roll, g_all):
-    """The same as :func:`_evaluate_numpy` in one pass of C (``slopesim/csrc/mc_kernels.c``).
-
-    The C mirrors every NumPy operation of the reference (same order, no FMA) and takes the
-    trigonometric values from NumPy, so the results are bit-identical to it.
-    """
-    n = P.shape[0]
-    P = np.ascontiguousarray(P, dtype=float)
-    p0 = np.ascontiguousarray(arm.p, dtype=float)
-    a = -pitch                                     # R_B^W = R_y(-pitch) R_x(roll), as attitude._rot
-    G_model, world_model = np.empty(3), np.empty(3)
-    G_true, world_true = np.empty((n, 3)), np.empty((n, 3))
-    X = np.empty((n, len(METRICS)))
-    status = native.mc_evaluate(
-        n, np.ascontiguousarray(q, dtype=float), p0, P, P.shape[1],
-        np.ascontiguousarray(g_all, dtype=float), np.cos(a), np.sin(a), np.cos(roll), np.sin(roll),
-        G_model, world_model, G_true, world_true, X)
+def _raise_for_evaluation(function, status):
     if status == _SIM_E_ZERO_NORM:
         raise _zero_norm_error()
-    native.raise_for_status("slopesim_mc_evaluate", status)
-    return X, G_true, G_model, world_true, world_model
+    native.raise_for_status(function, status)
 
 
 _SIM_E_ZERO_NORM = 17       # slopesim_sim_status (csrc/ctc_sim.h)
 
 
-def _evaluate_samples(arm, q, smp, alpha0, evaluate):
+def _evaluate_samples(arm, q, smp, alpha0, evaluate=_evaluate_numpy):
     """Metrics of the samples ``smp`` (as :func:`sample_priors` returns them) at nominal pitch
     ``alpha0`` [rad]: row 0 of the attitudes is the model, rows 1..m the samples; returns what
-    ``evaluate`` (:func:`_evaluate_c` or :func:`_evaluate_numpy`) returns."""
+    ``evaluate`` (:func:`_evaluate_numpy`, the reference, or :func:`_evaluate_c`) returns."""
     pitch = np.concatenate([[alpha0], alpha0 + smp["d_pitch"]])
     roll = np.concatenate([[0.0], smp["d_roll"]])
     g_all = arm.gravity_vector(pitch, roll)                            # (m+1, 3)
     return evaluate(arm, q, smp["p"], pitch, roll, g_all)
 
 
-def _in_memory_run(arm, q, n, seed, priors, alpha0, evaluate, *, n_boot, percentile, ci_level,
+def _evaluate_c(arm, q, smp, alpha0, g=None):
+    """:func:`_evaluate_samples` in one pass of C (``slopesim_mc_evaluate``, ``csrc/mc_kernels.c``).
+
+    The kernel forms each row's pitch, roll, g^S and rotation from ``alpha0`` and the attitude
+    errors itself and mirrors every NumPy operation of the reference (same order, no FMA),
+    with the C library's sin and cos: bit-identical to :func:`_evaluate_samples` wherever
+    NumPy's float64 sin/cos are the C library's, equal to rounding elsewhere.  ``g``: the
+    gravity magnitude, ``arm.params.g`` unless given.
+    """
+    P = smp["p"]
+    n = P.shape[0]
+    G_model, world_model = np.empty(3), np.empty(3)
+    G_true, world_true = np.empty((n, 3)), np.empty((n, 3))
+    X = np.empty((len(METRICS), n))
+    status = native.mc_evaluate(
+        n, np.ascontiguousarray(q, dtype=float), np.ascontiguousarray(arm.p, dtype=float), P,
+        P.shape[1], alpha0, smp["d_pitch"], smp["d_roll"], arm.params.g if g is None else g,
+        G_model, world_model, G_true, world_true, X)
+    _raise_for_evaluation("slopesim_mc_evaluate", status)
+    return X, G_true, G_model, world_true, world_model
+
+
+def _order_stats_numpy(X, k0, k1):
+    """The k0-th and k1-th smallest value of each row of X (m, n), by ``numpy.partition``."""
+    kth = (k0,) if k1 == k0 else (k0, k1)
+    return np.stack([np.partition(row, kth)[[k0, k1]] for row in X])
+
+
+def _order_stats_c(X, k0, k1):
+    """:func:`_order_stats_numpy` by counting in C (``slopesim_order_stats_f64``): the same values."""
+    n = X.shape[1]
+    if n >= 2 ** 31:
+        return _order_stats_numpy(X, k0, k1)
+    work, hist, out = np.empty(n), np.empty(native.F64_BINS, dtype=np.int32), np.empty((len(X), 2))
+    for row, o in zip(X, out):
+        native.raise_for_status("slopesim_order_stats_f64",
+                                native.order_stats_f64(n, np.ascontiguousarray(row), k0, k1, work,
+                                                       hist, o))
+    return out
+
+
+#: What differs between ``backend='reference'`` and ``'c'``: drawing the samples, evaluating
+#: them (returns of :func:`_evaluate_numpy`), the order statistics of the metric rows.
+_Engine = collections.namedtuple("_Engine", "draw evaluate order_stats")
+_ENGINES = {
+    "reference": _Engine(_draw_priors, _evaluate_samples, _order_stats_numpy),
+    "c": _Engine(_draw_priors, _evaluate_c, _order_stats_c),
+}
+
+
+def _in_memory_run(arm, q, n, seed, priors, alpha0, engine, *, n_boot, percentile, ci_level,
                    ci_method, backend):
-    """All ``n`` samples and metrics at once; the statistics of the (n, 7) metric matrix."""
+    """All ``n`` samples and metrics at once; the statistics of the (7, n) metric rows."""
     t0 = time.perf_counter()
-    smp = sample_priors(arm, n, seed, **priors)
+    smp = engine.draw(arm, priors, *_prior_streams(seed), n)
     t1 = time.perf_counter()
-    X, G_true, G_model, world_true, world_model = _evaluate_samples(arm, q, smp, alpha0, evaluate)
+    X, G_true, G_model, world_true, world_model = engine.evaluate(arm, q, smp, alpha0)
     t2 = time.perf_counter()
 
     if n_boot:
         if ci_method == "bootstrap":
-            iv = bootstrap_percentile(X, percentile, n_boot, seed, ci_level, backend=backend)
+            iv = bootstrap_percentile(X.T, percentile, n_boot, seed, ci_level, backend=backend)
         else:
-            iv = order_statistic_interval(X, percentile, ci_level)
+            iv = order_statistic_interval(X.T, percentile, ci_level)
         est, cis = iv["estimate"], list(zip(iv["ci_low"], iv["ci_high"]))
     else:
-        # only the two order statistics are needed: a partition gives them exactly
+        # only the two order statistics are needed: a selection gives them exactly
         k0, k1, t = _order_positions(n, percentile)
-        kth = (k0,) if k1 == k0 else (k0, k1)
-        lo_hi = [np.partition(X[:, j], kth)[[k0, k1]] for j in range(X.shape[1])]
+        lo_hi = engine.order_stats(X, k0, k1)
         est = [_lerp(a, b, t) for a, b in lo_hi]
         cis = [None] * len(METRICS)
     t3 = time.perf_counter()
 
-    return {"p95": est, "ci": cis, "max": [X[:, j].max() for j in range(X.shape[1])],
-            "mean": [X[:, j].mean() for j in range(X.shape[1])],
-            "metrics": {m: X[:, j] for j, m in enumerate(METRICS)}, "samples": smp,
+    return {"p95": est, "ci": cis, "max": [row.max() for row in X], "mean": [row.mean() for row in X],
+            "metrics": dict(zip(METRICS, X)), "samples": smp,
             "G_true": G_true, "G_model": G_model,
             "tip_world_true": world_true, "tip_world_model": world_model,
             "timing_s": {"sampling": t1 - t0, "evaluation": t2 - t1, "bootstrap": t3 - t2,
@@ -732,7 +764,7 @@ class _BinValues:
                            f"{_BIN_VALUES_MAX} values in memory.  Use a smaller n")
 
 
-def _streamed_run(arm, q, n, seed, priors, alpha0, evaluate, *, n_boot, percentile, ci_level,
+def _streamed_run(arm, q, n, seed, priors, alpha0, engine, *, n_boot, percentile, ci_level,
                   chunk, progress):
     """The statistics of every metric in bounded memory: two passes over regenerated chunks.
 
@@ -750,10 +782,10 @@ def _streamed_run(arm, q, n, seed, priors, alpha0, evaluate, *, n_boot, percenti
         for first in range(0, n, chunk):
             m = min(chunk, n - first)
             t0 = time.perf_counter()
-            smp = _draw_priors(arm, priors, mech_rng, att_rng, m, first)
+            smp = engine.draw(arm, priors, mech_rng, att_rng, m, first)
             t1 = time.perf_counter()
-            out = _evaluate_samples(arm, q, smp, alpha0, evaluate)
-            cols, G_model, world_model = np.ascontiguousarray(out[0].T), out[2], out[4]
+            out = engine.evaluate(arm, q, smp, alpha0)
+            cols, G_model, world_model = out[0], out[2], out[4]
             del smp, out            # only the metrics stay alive while the chunk is reduced
             t2 = time.perf_counter()
             yield cols, G_model, world_model
@@ -949,13 +981,13 @@ def monte_carlo(arm, q, n=1000, seed=42, pitch_deg=10.0, *, mass_rel=0.05, com_r
         ci_method = "bootstrap" if n <= BOOTSTRAP_MAX_N else "order_statistic"
 
     alpha0 = math.radians(pitch_deg)
-    evaluate = _evaluate_c if backend == "c" else _evaluate_numpy
+    engine = _ENGINES[backend]
     stats = dict(n_boot=n_boot, percentile=percentile, ci_level=ci_level)
     if streamed:
-        run = _streamed_run(arm, q, n, seed, priors, alpha0, evaluate, **stats, chunk=chunk,
+        run = _streamed_run(arm, q, n, seed, priors, alpha0, engine, **stats, chunk=chunk,
                             progress=progress)
     else:
-        run = _in_memory_run(arm, q, n, seed, priors, alpha0, evaluate, **stats,
+        run = _in_memory_run(arm, q, n, seed, priors, alpha0, engine, **stats,
                              ci_method=ci_method, backend=backend)
 
     ci_note = _interval_unsupported(n, percentile, ci_level, ci_method) if n_boot else None

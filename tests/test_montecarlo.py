@@ -162,6 +162,36 @@ def test_inertia_cannot_affect_gravity_or_tip(arm_c):
     assert np.array_equal(arm_c.tool_point(Q_MID, s["p"]), arm_c.tool_point(Q_MID, P2))
 
 
+def test_tool_point_reads_only_the_geometry(arm_c):
+    """The premise of the C kernel computing the tool point once for every sample with the
+    model's geometry: it does not read masses, CoM distances or inertias (bit for bit)."""
+    P = np.tile(arm_c.p, (500, 1))
+    rng = np.random.default_rng(3)
+    for name in ("m1", "m2", "m3", "c1", "c2", "c3", "I1", "I2", "I3"):
+        P[:, IDX[name]] *= rng.uniform(0.5, 1.5, 500)
+    for q in (Q_MID, np.radians([-20.0, -70.0, -12.0]), np.radians([57.33, -65.0, 54.0])):
+        assert np.array_equal(arm_c.tool_point(q, P), np.tile(arm_c.tool_point(q), (500, 1)))
+
+
+@pytest.mark.parametrize("name", ["L1", "L2", "L3", "bx", "bz"])
+def test_c_kernel_rows_with_their_own_geometry(arm_c, name):
+    """Rows whose lengths or boom-pivot offset differ from the model's get their own tool point."""
+    nominal = sample_priors(arm_c, 600, seed=8, attitude_sd_deg=0.5)
+    P = nominal["p"].copy()
+    P[::3, IDX[name]] *= 1.0 + 0.01 * (1 + np.arange(200)) / 200
+    smp = {**nominal, "p": P}
+    alpha0 = math.radians(10.0)
+    a = mc._evaluate_samples(arm_c, Q_MID, smp, alpha0)      # the NumPy reference
+    b = mc._evaluate_c(arm_c, Q_MID, smp, alpha0)
+    moved = a[3][::3] != mc._evaluate_samples(arm_c, Q_MID, nominal, alpha0)[3][::3]
+    assert np.all(np.any(moved, axis=1))                     # every changed row's point moved
+    for x, y in zip(a, b):
+        np.testing.assert_allclose(y, x, rtol=0, atol=ENGINE_RTOL * np.max(np.abs(x)))
+    if np.__version__.startswith(RECORDED_NUMPY) and numpy_trig_is_the_c_librarys():
+        for x, y in zip(a, b):
+            assert x.tobytes() == y.tobytes()
+
+
 def test_backends_agree(arm_c, arm_ref):
     a = monte_carlo(arm_c, Q_MID, n=200, n_boot=0)
     b = monte_carlo(arm_ref, Q_MID, n=200, n_boot=0)
@@ -204,14 +234,27 @@ def assert_engines_agree(a, b):
         np.testing.assert_allclose(b[key], ref, rtol=0, atol=ENGINE_RTOL * np.max(np.abs(ref)), err_msg=key)
 
 
+def numpy_trig_is_the_c_librarys():
+    """The C kernel takes sin and cos from the C library (cos(-x) as cos(x), sin(-x) as -sin(x));
+    the NumPy reference calls numpy.sin/cos.  True where those are the C library's functions on
+    pitch- and roll-like values (math.sin/cos are the C library's)."""
+    x = np.random.default_rng(0).normal(0.1, 0.3, 2000)
+    c_cos, c_sin = np.array([math.cos(v) for v in x]), np.array([math.sin(v) for v in x])
+    return (np.array_equal(np.cos(x), c_cos) and np.array_equal(np.sin(x), c_sin)
+            and np.array_equal(np.cos(-x), c_cos) and np.array_equal(np.sin(-x), -c_sin))
+
+
 # The C kernel mirrors every NumPy operation of the reference (mc_kernels.h); with the NumPy it
-# was written against, the two agree bit for bit.  Other NumPy versions may round a vectorised
-# sin/cos, sqrt or reduction differently: there the tolerance check above is the contract.
+# was written against, and where NumPy's float64 sin/cos are the C library's, the two agree bit
+# for bit.  Other NumPy versions may round a vectorised sin/cos, sqrt or reduction differently:
+# there the tolerance check above is the contract.
 RECORDED_NUMPY = "2.4."
 bit_exact_numpy = pytest.mark.skipif(
-    not np.__version__.startswith(RECORDED_NUMPY),
-    reason=f"bit-exact C/NumPy agreement is recorded for NumPy {RECORDED_NUMPY}x, "
-           f"this is {np.__version__} (the 1e-12 tolerance tests still run)")
+    not np.__version__.startswith(RECORDED_NUMPY) or not numpy_trig_is_the_c_librarys(),
+    reason=f"bit-exact C/NumPy agreement is recorded for NumPy {RECORDED_NUMPY}x with the C "
+           f"library's sin/cos; this is {np.__version__} "
+           f"({'' if numpy_trig_is_the_c_librarys() else 'not '}the C library's sin/cos; "
+           f"the 1e-12 tolerance tests still run)")
 
 
 @pytest.mark.parametrize("posture", list(POSTURES))
@@ -258,17 +301,18 @@ def test_table5_midrange_values_pinned(arm_c):
 def test_evaluation_errors_same_in_both_paths(arm_c):
     n = 4
     P = np.tile(arm_c.p, (n, 1))
+    smp = {"p": P, "d_pitch": np.zeros(n), "d_roll": np.zeros(n)}
     pitch, roll = np.full(n + 1, 0.1), np.zeros(n + 1)
-    zero_g = np.zeros((n + 1, 3))             # G_true = 0: the relative error is undefined
-    for evaluate in (mc._evaluate_numpy, mc._evaluate_c):
-        with pytest.raises(ValueError, match=r"\|\|G_true\|\| = 0"):
-            evaluate(arm_c, Q_MID, P, pitch, roll, zero_g)
-    g = arm_c.gravity_vector(pitch, roll)
+    with pytest.raises(ValueError, match=r"\|\|G_true\|\| = 0"):   # the relative error is undefined
+        mc._evaluate_numpy(arm_c, Q_MID, P, pitch, roll, np.zeros((n + 1, 3)))
+    with pytest.raises(ValueError, match=r"\|\|G_true\|\| = 0"):
+        mc._evaluate_c(arm_c, Q_MID, smp, 0.1, g=0.0)
     P_bad = P.copy()
     P_bad[2, IDX["m2"]] = -1.0                # a model call fails: RuntimeError with the C status
-    for evaluate in (mc._evaluate_numpy, mc._evaluate_c):
-        with pytest.raises(RuntimeError, match=r"SLOPESIM_E_PARAM \(3\)"):
-            evaluate(arm_c, Q_MID, P_bad, pitch, roll, g)
+    with pytest.raises(RuntimeError, match=r"SLOPESIM_E_PARAM \(3\)"):
+        mc._evaluate_numpy(arm_c, Q_MID, P_bad, pitch, roll, arm_c.gravity_vector(pitch, roll))
+    with pytest.raises(RuntimeError, match=r"slopesim_mc_evaluate: SLOPESIM_E_PARAM \(3\)"):
+        mc._evaluate_c(arm_c, Q_MID, {**smp, "p": P_bad}, 0.1)
 
 
 def test_bootstrap_kernel_equals_partition(rng):
@@ -309,6 +353,62 @@ def test_order_stats_kernel_bad_input():
     assert _order_stats(np.zeros((1, 3)), 0, 3)[0] == 6     # rank outside [0, n)
     with pytest.raises(ValueError, match="work has 1 values, needs at least"):
         _order_stats(np.zeros((1, 3)), 0, 1, work_len=1)
+
+
+def _order_stats_f64(x, k0, k1):
+    from slopesim import native
+    x = np.ascontiguousarray(x, dtype=float)
+    out = np.full(2, -1.0)
+    st = native.order_stats_f64(x.size, x, k0, k1, np.empty(x.size),
+                                np.empty(native.F64_BINS, dtype=np.int32), out)
+    return st, out
+
+
+F64_SAMPLES = {
+    "normal": lambda rng, n: rng.standard_normal(n),
+    "metric-like": lambda rng, n: 4.0 * np.abs(rng.standard_normal(n)),
+    "ties": lambda rng, n: rng.integers(-3, 4, n).astype(float),
+    "one value": lambda rng, n: np.full(n, 2.5),
+    "zeros of both signs": lambda rng, n: np.where(rng.random(n) < 0.5, -0.0, 0.0) + (rng.random(n) < 0.1),
+    "infinities": lambda rng, n: np.where(rng.random(n) < 0.3, np.inf * np.sign(rng.random(n) - 0.5),
+                                          rng.standard_normal(n)),
+    "sorted": lambda rng, n: np.arange(n, dtype=float),
+    "reversed": lambda rng, n: np.arange(n, 0, -1, dtype=float),
+    "organ pipe": lambda rng, n: -np.abs(np.arange(n) - n / 2.0),
+    "tiny and huge": lambda rng, n: rng.standard_normal(n) * 10.0 ** rng.integers(-300, 300, n),
+}
+
+
+@pytest.mark.parametrize("n", [1, 2, 3, 50, 1000, 100_003])
+@pytest.mark.parametrize("kind", list(F64_SAMPLES))
+def test_order_stats_f64_kernel_equals_partition(rng, kind, n):
+    x = F64_SAMPLES[kind](rng, n)
+    k95 = int(0.95 * (n - 1))
+    ks = {(0, 0), (0, n - 1), (n - 1, n - 1), (k95, min(k95 + 1, n - 1)), (n // 2, n // 3),
+          (min(n - 1, 7), 0)}
+    for k0, k1 in ks:
+        st, out = _order_stats_f64(x, k0, k1)
+        assert st == 0
+        expected = np.partition(x, (min(k0, k1), max(k0, k1)))[[k0, k1]]
+        assert np.array_equal(out, expected), (k0, k1)      # equal as numbers (-0.0 == +0.0)
+        assert np.array_equal(out, np.sort(x)[[k0, k1]])
+
+
+def test_order_stats_f64_kernel_bad_input():
+    assert _order_stats_f64([1.0, np.nan, 2.0], 0, 1)[0] == 2     # SLOPESIM_E_NONFINITE
+    assert _order_stats_f64([1.0, 2.0], 0, 2)[0] == 6             # SLOPESIM_E_ARG: rank >= n
+    from slopesim import native
+    with pytest.raises(ValueError, match=r"x must be a float64 array"):
+        native.order_stats_f64(2, np.zeros(2, np.int32), 0, 1, np.empty(2),
+                               np.empty(native.F64_BINS, np.int32), np.empty(2))
+
+
+def test_in_memory_order_statistics_c_equal_numpy(arm_c):
+    """The p95 of a run without interval: C selection and numpy.partition give the same values."""
+    X = monte_carlo(arm_c, Q_MID, n=20_001, n_boot=0)["metrics"]
+    X = np.stack([X[m] for m in METRICS])
+    for k0, k1 in [(19_000, 19_001), (0, 1), (20_000, 20_000)]:
+        assert np.array_equal(mc._order_stats_c(X, k0, k1), mc._order_stats_numpy(X, k0, k1))
 
 
 # ---------------------------------------------------------------- priors

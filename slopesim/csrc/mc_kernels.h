@@ -1,21 +1,30 @@
 /* mc_kernels.h -- Monte Carlo kernels behind slopesim.montecarlo (paper Sec. 2.5, Table 5).
  *
- * slopesim_mc_evaluate fuses the per-sample work of monte_carlo(): three
- * gravity torques and one tool point per sample through the public API
- * (slopesim_gravity_torque, slopesim_tool_kinematics), the world-frame
- * sensing points and the seven metrics, in one pass without temporaries.
- * Each arithmetic expression mirrors the NumPy code of the reference path
- * (slopesim/montecarlo.py, _evaluate_numpy) operation for operation, so the
- * results are bit-identical to it.  The trigonometric values come from the
- * caller (NumPy's sin/cos), for the same reason.
+ * slopesim_mc_evaluate fuses the per-sample work of monte_carlo(): each
+ * sample's attitude (pitch, roll, g^S and the rotation's sin/cos), three
+ * gravity torques through the public batch API (one
+ * slopesim_gravity_torque_batch call each per block of samples), the tool
+ * point (slopesim_tool_kinematics; a sample with the model's geometry --
+ * lengths and boom-pivot offset, which with q are all the tool point reads --
+ * has the model's, computed once), the world-frame sensing points and the
+ * seven metrics, in one pass without temporaries beyond a block's.  It takes
+ * the samples as slopesim_mc_draw (mc_sampling.h) draws them.  Each
+ * arithmetic expression mirrors the NumPy code of the reference path
+ * (slopesim/montecarlo.py, _evaluate_samples and _evaluate_numpy, and
+ * slopesim.attitude) operation for operation, so the results are
+ * bit-identical to it wherever NumPy's float64 sin/cos are the C library's
+ * (which the kernel calls).
  *
  * slopesim_order_stats_i32 returns two order statistics of each row of an
  * integer matrix by counting (two passes over the row, a coarse and a fine
  * histogram) instead of a selection algorithm: the bootstrap of
  * bootstrap_percentile().  The k-th smallest integer is unique, so the
- * result equals numpy.partition's exactly.
+ * result equals numpy.partition's exactly.  slopesim_order_stats_f64 does
+ * the same for one float64 array (the p95 of monte_carlo() without an
+ * interval): a histogram of the values' top bits, then a selection among
+ * the values of the bin holding the rank.
  *
- * Both allocate nothing: outputs and work arrays are the caller's.
+ * None allocates: outputs and work arrays are the caller's.
  */
 #ifndef SLOPESIM_MC_KERNELS_H
 #define SLOPESIM_MC_KERNELS_H
@@ -38,20 +47,21 @@ extern "C" {
  *   in  n >= 1, q[3]:          samples, commanded posture [rad]
  *   in  p_model[14]:           nominal parameters
  *   in  p, p_stride:           sample i's parameters at p + i * p_stride (i = 0..n-1)
- *   in  g_s[3 * (n + 1)]:      gravity in the swing frame, row 0 the model's
- *   in  cos_a, sin_a[n + 1]:   cos(-pitch), sin(-pitch) per row
- *   in  cos_b, sin_b[n + 1]:   cos(roll), sin(roll) per row
+ *   in  alpha0:                nominal pitch [rad]: the model's attitude is (alpha0, 0)
+ *   in  d_pitch[n], d_roll[n]: attitude errors [rad]: sample i's attitude is
+ *                              (alpha0 + d_pitch[i], d_roll[i])
+ *   in  g:                     gravity magnitude [m/s^2] (swing 0)
  *   out G_model[3], world_model[3]:    model gravity torque [N m], sensing point in W [m]
  *   out G_true[3 n], world_true[3 n]:  the same per sample
- *   out X[7 n]:                the metrics, sample after sample
- * Returns SLOPESIM_OK, the first failing status of a model call, SLOPESIM_E_NULL /
- * SLOPESIM_E_ARG for bad arguments, or SLOPESIM_SIM_E_ZERO_NORM if ||G_true|| = 0
- * for some sample (all samples are still computed). */
+ *   out X[7 n]:                the metrics, one row of n per metric: X[j n + i] is metric j
+ *                              of sample i
+ * Returns SLOPESIM_OK, the first failing status of a model call (in call order: per block
+ * of samples the three torque batches, then the tool points), SLOPESIM_E_NULL /
+ * SLOPESIM_E_ARG for bad arguments, or SLOPESIM_SIM_E_ZERO_NORM if ||G_true|| = 0 for
+ * some sample (all samples are still computed). */
 int slopesim_mc_evaluate(long n, const double q[SLOPESIM_NQ], const double p_model[SLOPESIM_NP],
-                         const double *p, long p_stride, const double *g_s,
-                         const double *cos_a, const double *sin_a,
-                         const double *cos_b, const double *sin_b,
-                         double G_model[3], double world_model[3],
+                         const double *p, long p_stride, double alpha0, const double *d_pitch,
+                         const double *d_roll, double g, double G_model[3], double world_model[3],
                          double *G_true, double *world_true, double *X);
 
 /* For each of the b rows of pos (row r at pos + r * n, values in [0, n)):
@@ -63,6 +73,17 @@ int slopesim_mc_evaluate(long n, const double q[SLOPESIM_NQ], const double p_mod
 long slopesim_order_stats_work(long n);
 int slopesim_order_stats_i32(long b, long n, const int32_t *pos, long k0, long k1,
                              int32_t *out0, int32_t *out1, int32_t *work, long work_len);
+
+/* out[0] = the k0-th and out[1] = the k1-th smallest value of x[0..n) (0-based ranks,
+ * 0 <= k0, k1 < n), as numpy.partition(x, (k0, k1))[[k0, k1]].  n <= 2^31 - 1.
+ * work: caller's float64 array of n entries (the values of the histogram bins holding the
+ * ranks are gathered there; a few thousand for samples of a continuous distribution);
+ * hist: caller's int32 array of SLOPESIM_F64_BINS entries.  x is not modified.
+ * Returns SLOPESIM_OK, SLOPESIM_E_NULL, SLOPESIM_E_ARG (bad sizes or ranks) or
+ * SLOPESIM_E_NONFINITE (a NaN in x: it has no rank). */
+#define SLOPESIM_F64_BINS (1L << 16)
+int slopesim_order_stats_f64(long n, const double *x, long k0, long k1, double *work,
+                             int32_t *hist, double out[2]);
 
 #ifdef __cplusplus
 }

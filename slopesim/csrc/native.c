@@ -9,10 +9,11 @@
  *   batch(name, n, ...)   the strided *_batch functions of the public C API (ArmModel "c")
  *   mc_evaluate(...)      the Monte Carlo per-sample kernel (slopesim.montecarlo)
  *   order_stats_i32(...)  bootstrap order statistics (slopesim.montecarlo)
+ *   order_stats_f64(...)  two order statistics of a float64 array (slopesim.montecarlo)
  *   ctc_simulate(...)     closed-loop computed-torque simulation with RK45 (slopesim.tracking)
  *
  * Every array argument is any C-contiguous buffer of the right item type
- * (float64, or int32 for order_stats_i32) and is checked for length here, so a
+ * (float64, or int32 where named) and is checked for length here, so a
  * wrong size is a ValueError, never an out-of-bounds access.  Long-running
  * calls release the GIL. */
 #define PY_SSIZE_T_CLEAN
@@ -323,21 +324,21 @@ static PyObject *real_size(PyObject *self, PyObject *unused) {
 
 /* ------------------------------------------------------------------ Monte Carlo */
 
-/* mc_evaluate(n, q, p_model, p, p_stride, g_s, cos_a, sin_a, cos_b, sin_b,
+/* mc_evaluate(n, q, p_model, p, p_stride, alpha0, d_pitch, d_roll, g,
  *             G_model, world_model, G_true, world_true, X) -> status */
 static PyObject *mc_evaluate(PyObject *self, PyObject *args) {
   static const char fn[] = "slopesim_mc_evaluate";
-  static const char *const names[13] = {"q", "p_model", "p", "g_s", "cos_a", "sin_a", "cos_b",
-                                        "sin_b", "G_model", "world_model", "G_true",
-                                        "world_true", "X"};
-  PyObject *n_obj, *stride_obj, *o[13];
-  Py_buffer b[13];
-  Py_ssize_t need[13];
+  static const char *const names[10] = {"q", "p_model", "p", "d_pitch", "d_roll", "G_model",
+                                        "world_model", "G_true", "world_true", "X"};
+  PyObject *n_obj, *stride_obj, *o[10];
+  Py_buffer b[10];
+  Py_ssize_t need[10];
+  double alpha0, g;
   long n, p_stride;
   int k, held = 0, st;
   (void)self;
-  if (!PyArg_ParseTuple(args, "OOOOOOOOOOOOOOO", &n_obj, &o[0], &o[1], &o[2], &stride_obj, &o[3],
-                        &o[4], &o[5], &o[6], &o[7], &o[8], &o[9], &o[10], &o[11], &o[12]))
+  if (!PyArg_ParseTuple(args, "OOOOOdOOdOOOOO", &n_obj, &o[0], &o[1], &o[2], &stride_obj,
+                        &alpha0, &o[3], &o[4], &g, &o[5], &o[6], &o[7], &o[8], &o[9]))
     return NULL;
   if (as_long(n_obj, 1, &n, fn, "n") || as_long(stride_obj, 0, &p_stride, fn, "p_stride"))
     return NULL;
@@ -348,23 +349,21 @@ static PyObject *mc_evaluate(PyObject *self, PyObject *args) {
   need[0] = SLOPESIM_NQ;
   need[1] = SLOPESIM_NP;
   need[2] = span(n, p_stride, SLOPESIM_NP);
-  need[3] = 3 * (Py_ssize_t)(n + 1);
-  for (k = 4; k < 8; ++k) need[k] = n + 1;
-  need[8] = need[9] = 3;
-  need[10] = need[11] = 3 * (Py_ssize_t)n;
-  need[12] = SLOPESIM_MC_NMETRICS * (Py_ssize_t)n;
+  need[3] = need[4] = n;
+  need[5] = need[6] = 3;
+  need[7] = need[8] = 3 * (Py_ssize_t)n;
+  need[9] = SLOPESIM_MC_NMETRICS * (Py_ssize_t)n;
   if (need[2] < 0) {
     PyErr_Format(PyExc_ValueError, "%s: p: n * p_stride overflows", fn);
     return NULL;
   }
-  for (k = 0; k < 13; ++k) {
-    if (get_buf(o[k], &b[k], k >= 8, 'd', need[k], fn, names[k])) goto fail;
+  for (k = 0; k < 10; ++k) {
+    if (get_buf(o[k], &b[k], k >= 5, 'd', need[k], fn, names[k])) goto fail;
     held = k + 1;
   }
   Py_BEGIN_ALLOW_THREADS
-  st = slopesim_mc_evaluate(n, b[0].buf, b[1].buf, b[2].buf, p_stride, b[3].buf, b[4].buf,
-                            b[5].buf, b[6].buf, b[7].buf, b[8].buf, b[9].buf, b[10].buf,
-                            b[11].buf, b[12].buf);
+  st = slopesim_mc_evaluate(n, b[0].buf, b[1].buf, b[2].buf, p_stride, alpha0, b[3].buf,
+                            b[4].buf, g, b[5].buf, b[6].buf, b[7].buf, b[8].buf, b[9].buf);
   Py_END_ALLOW_THREADS
   release_all(b, held);
   return PyLong_FromLong(st);
@@ -408,6 +407,35 @@ static PyObject *order_stats_i32(PyObject *self, PyObject *args) {
   Py_BEGIN_ALLOW_THREADS
   st = slopesim_order_stats_i32(nb, n, b[0].buf, k0, k1, b[1].buf, b[2].buf, b[3].buf,
                                 (long)(b[3].len / 4));
+  Py_END_ALLOW_THREADS
+  release_all(b, held);
+  return PyLong_FromLong(st);
+fail:
+  release_all(b, held);
+  return NULL;
+}
+
+/* order_stats_f64(n, x, k0, k1, work, hist, out) -> status */
+static PyObject *order_stats_f64(PyObject *self, PyObject *args) {
+  static const char fn[] = "slopesim_order_stats_f64";
+  PyObject *on, *ok0, *ok1, *o[4];
+  Py_buffer b[4];
+  long n, k0, k1;
+  int held = 0, st;
+  (void)self;
+  if (!PyArg_ParseTuple(args, "OOOOOOO", &on, &o[0], &ok0, &ok1, &o[1], &o[2], &o[3])) return NULL;
+  if (as_long(on, 1, &n, fn, "n") || as_long(ok0, 0, &k0, fn, "k0") || as_long(ok1, 0, &k1, fn, "k1"))
+    return NULL;
+  if (get_buf(o[0], &b[0], 0, 'd', n, fn, "x")) return NULL;
+  held = 1;
+  if (get_buf(o[1], &b[1], 1, 'd', n, fn, "work")) goto fail;
+  held = 2;
+  if (get_buf(o[2], &b[2], 1, 'i', SLOPESIM_F64_BINS, fn, "hist")) goto fail;
+  held = 3;
+  if (get_buf(o[3], &b[3], 1, 'd', 2, fn, "out")) goto fail;
+  held = 4;
+  Py_BEGIN_ALLOW_THREADS
+  st = slopesim_order_stats_f64(n, b[0].buf, k0, k1, b[1].buf, b[2].buf, b[3].buf);
   Py_END_ALLOW_THREADS
   release_all(b, held);
   return PyLong_FromLong(st);
@@ -772,6 +800,7 @@ static PyMethodDef module_methods[] = {
     {"mc_evaluate", mc_evaluate, METH_VARARGS, "Monte Carlo per-sample kernel -> status"},
     {"order_stats_work", order_stats_work, METH_O, "work size of order_stats_i32"},
     {"order_stats_i32", order_stats_i32, METH_VARARGS, "bootstrap order statistics -> status"},
+    {"order_stats_f64", order_stats_f64, METH_VARARGS, "two order statistics of float64 -> status"},
     {"ctc_simulate", ctc_simulate, METH_VARARGS, "computed-torque simulation -> (status, accepted, rejected, nfev)"},
     {NULL, NULL, 0, NULL}};
 
@@ -791,7 +820,8 @@ PyMODINIT_FUNC PyInit__native(void) {
   if (PyModule_AddStringConstant(m, "DERIVE_SHA256", SLOPESIM_DERIVE_SHA256) ||
       PyModule_AddStringConstant(m, "COMPILER", COMPILER) ||
       PyModule_AddIntConstant(m, "NP", SLOPESIM_NP) || PyModule_AddIntConstant(m, "NQ", SLOPESIM_NQ) ||
-      PyModule_AddIntConstant(m, "MC_NMETRICS", SLOPESIM_MC_NMETRICS)) {
+      PyModule_AddIntConstant(m, "MC_NMETRICS", SLOPESIM_MC_NMETRICS) ||
+      PyModule_AddIntConstant(m, "F64_BINS", SLOPESIM_F64_BINS)) {
     Py_DECREF(m);
     return NULL;
   }
