@@ -65,14 +65,19 @@ check-generated: $(STAMP)
 	  head -40 build/check-generated.diff; exit 1; \
 	fi
 
+# Python's and NumPy's headers (the extension glue and the sampling need them)
+c-check: PY_INCLUDES = -I"$$($(PY) -c 'import sysconfig; print(sysconfig.get_paths()["include"])')" \
+  -I"$$($(PY) -c 'import numpy; print(numpy.get_include())')"
 c-check: $(STAMP)
 	@mkdir -p build/c-check
 	$(CC) $(CSTRICT) -O2 -c generated/slopesim_arm.c -o build/c-check/slopesim_arm.o
 	$(CC) $(CSTRICT) -O2 -c generated/slopesim.c -o build/c-check/slopesim.o
 	$(CC) $(CSTRICT) -O2 -Igenerated -c slopesim/csrc/ctc_sim.c -o build/c-check/ctc_sim.o
 	$(CC) $(CSTRICT) -O2 -Igenerated -c slopesim/csrc/mc_kernels.c -o build/c-check/mc_kernels.o
+	@# the sampling includes NumPy's numpy/random/distributions.h (and so Python.h)
+	$(CC) $(CSTRICT) -O2 -Igenerated $(PY_INCLUDES) -c slopesim/csrc/mc_sampling.c -o build/c-check/mc_sampling.o
 	@# the extension glue: PyType_Slot stores function pointers as void * (not ISO C), so no -pedantic
-	$(CC) -std=c99 -Wall -Wextra -Werror -O2 -Igenerated -I"$$($(PY) -c 'import sysconfig; print(sysconfig.get_paths()["include"])')" \
+	$(CC) -std=c99 -Wall -Wextra -Werror -O2 -Igenerated $(PY_INCLUDES) \
 	  -c slopesim/csrc/native.c -o build/c-check/native.o
 	@echo "c-check: generated C and slopesim/csrc compile cleanly with $(CSTRICT)"
 

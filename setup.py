@@ -5,8 +5,11 @@ extension glue (``slopesim/csrc/``).  After ``make derive`` or an edit in ``slop
 rebuild it in an editable checkout with ``make native`` (or ``pip install -e .`` again).
 """
 
+import os
+import sys
 import warnings
 
+import numpy
 from setuptools import Extension, setup
 from setuptools.command.build_ext import build_ext
 
@@ -23,16 +26,28 @@ SOURCES = [
     "slopesim/csrc/native.c",
     "slopesim/csrc/ctc_sim.c",
     "slopesim/csrc/mc_kernels.c",
+    "slopesim/csrc/mc_sampling.c",
     "generated/slopesim.c",
     "generated/slopesim_arm.c",
 ]
 DEPENDS = [
     "slopesim/csrc/ctc_sim.h",
     "slopesim/csrc/mc_kernels.h",
+    "slopesim/csrc/mc_sampling.h",
     "generated/slopesim.h",
     "generated/slopesim_arm.h",
     "generated/slopesim_layout.h",
 ]
+
+# The Monte Carlo samples are drawn in C with NumPy's own distribution functions (its static
+# library npyrandom, shipped in numpy/random/lib with its headers under numpy.get_include()),
+# over the bit generators of numpy.random.Generator objects: the same streams as
+# Generator.uniform / standard_normal.  Only the bitgen_t struct is shared at run time, so the
+# module built with a newer NumPy runs with any numpy >= 1.26.
+NUMPY_INCLUDE = numpy.get_include()
+NPYRANDOM_LIB = os.path.join(os.path.dirname(numpy.__file__), "random", "lib")
+# its functions stay local to the module (direct calls, nothing exported but PyInit__native)
+NPYRANDOM_LINK_ARGS = ["-Wl,--exclude-libs,libnpyrandom.a"] if sys.platform.startswith("linux") else []
 
 # The kernels mirror NumPy/SciPy expressions operation by operation: no contraction
 # into FMAs, no fast-math (the C API relies on IEEE NaN semantics).
@@ -52,6 +67,9 @@ class BuildExt(build_ext):
 
 setup(
     ext_modules=[Extension("slopesim._native", sources=SOURCES, depends=DEPENDS,
-                           include_dirs=["generated", "slopesim/csrc"])],
+                           include_dirs=["generated", "slopesim/csrc", NUMPY_INCLUDE],
+                           library_dirs=[NPYRANDOM_LIB],
+                           libraries=["npyrandom"],
+                           extra_link_args=NPYRANDOM_LINK_ARGS)],
     cmdclass={"build_ext": BuildExt},
 )

@@ -374,22 +374,60 @@ def _draw_priors(arm, pr, mech_rng, att_rng, m, first=None):
         p[:, _IDX[name]] *= 1.0 + pr["com_rel"] * u[:, col]
     p[:, _IDX["m3"]] = pr["payload_mean"] + pr["payload_sd"] * z[:, 0]
 
-    where = "" if first is None else f" (samples {first} to {first + m - 1} of a streamed run)"
     bad = p[:, _IDX["m3"]] <= 0.0
     if np.any(bad):
-        raise ValueError(f"payload_mean/payload_sd: {int(bad.sum())} of {m} sampled payload masses"
-                         f"{where} are <= 0 kg (Normal({pr['payload_mean']:g}, "
-                         f"{pr['payload_sd']:g}) kg); use a prior that stays positive, "
-                         f"e.g. payload_sd < payload_mean / 6")
+        raise _payload_error(pr, m, first, int(bad.sum()))
     for k, link in enumerate(LINKS):
         c, L = p[:, _IDX[f"c{k + 1}"]], p[:, _IDX[f"L{k + 1}"]]
         if np.any(c > L):
-            raise ValueError(f"com_rel: {link} CoM distance sampled beyond the link length "
-                             f"({c.max():g} > {L[0]:g} m){where}; com_rel = {pr['com_rel']:g} is "
-                             f"too wide for this arm")
+            raise _com_error(pr, m, first, link, c.max(), L[0])
 
     return {"p": p, "d_pitch": math.radians(pr["pitch_sd_deg"]) * z[:, 1],
             "d_roll": math.radians(pr["roll_sd_deg"]) * z[:, 2]}
+
+
+def _draw_priors_c(arm, pr, mech_rng, att_rng, m, first=None):
+    """:func:`_draw_priors` in C (``slopesim_mc_draw``, ``csrc/mc_sampling.c``): the same arrays
+    bit for bit, the same prior checks and errors.
+
+    The C draws with NumPy's own ``random_uniform`` and ``random_standard_normal`` over the
+    generators' bit generators (any ``numpy.random.BitGenerator``: their ``capsule``), holding
+    each generator's ``lock`` as ``Generator`` does, and continues the streams as
+    ``Generator.uniform`` / ``standard_normal`` would.
+    """
+    p0 = np.ascontiguousarray(arm.p, dtype=float)
+    p, d_pitch, d_roll = np.empty((m, p0.size)), np.empty(m), np.empty(m)
+    mech, att = mech_rng.bit_generator, att_rng.bit_generator
+    with mech.lock, att.lock:
+        status, n_bad, *com_max = native.mc_draw(
+            mech.capsule, att.capsule, m, p0, pr["mass_rel"], pr["com_rel"], pr["payload_mean"],
+            pr["payload_sd"], math.radians(pr["pitch_sd_deg"]), math.radians(pr["roll_sd_deg"]),
+            p, d_pitch, d_roll)
+    native.raise_for_status("slopesim_mc_draw", status)
+    if n_bad:
+        raise _payload_error(pr, m, first, n_bad)
+    for k, link in enumerate(LINKS):
+        L = p0[_IDX[f"L{k + 1}"]]
+        if com_max[k] > L:
+            raise _com_error(pr, m, first, link, com_max[k], L)
+    return {"p": p, "d_pitch": d_pitch, "d_roll": d_roll}
+
+
+def _where(m, first):
+    return "" if first is None else f" (samples {first} to {first + m - 1} of a streamed run)"
+
+
+def _payload_error(pr, m, first, n_bad):
+    return ValueError(f"payload_mean/payload_sd: {n_bad} of {m} sampled payload masses"
+                      f"{_where(m, first)} are <= 0 kg (Normal({pr['payload_mean']:g}, "
+                      f"{pr['payload_sd']:g}) kg); use a prior that stays positive, "
+                      f"e.g. payload_sd < payload_mean / 6")
+
+
+def _com_error(pr, m, first, link, c_max, length):
+    return ValueError(f"com_rel: {link} CoM distance sampled beyond the link length "
+                      f"({c_max:g} > {length:g} m){_where(m, first)}; com_rel = {pr['com_rel']:g} "
+                      f"is too wide for this arm")
 
 
 # ---------------------------------------------------------------------- statistics
@@ -693,7 +731,7 @@ def _order_stats_c(X, k0, k1):
 _Engine = collections.namedtuple("_Engine", "draw evaluate order_stats")
 _ENGINES = {
     "reference": _Engine(_draw_priors, _evaluate_samples, _order_stats_numpy),
-    "c": _Engine(_draw_priors, _evaluate_c, _order_stats_c),
+    "c": _Engine(_draw_priors_c, _evaluate_c, _order_stats_c),
 }
 
 

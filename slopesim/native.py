@@ -8,7 +8,7 @@ package calls the functions here:
 - :func:`batch`: the strided ``slopesim_<name>_batch`` functions of the public
   C API (``generated/slopesim.h``), behind ``ArmModel(backend="c")``;
 - :class:`Arm` (one state per call, behind :class:`slopesim.FastArm`);
-- :func:`mc_evaluate`, :func:`order_stats_i32`, :func:`order_stats_work`,
+- :func:`mc_draw`, :func:`mc_evaluate`, :func:`order_stats_i32`, :func:`order_stats_work`,
   :func:`order_stats_f64`: the Monte Carlo engine (:mod:`slopesim.montecarlo`);
 - :func:`ctc_simulate`: the computed-torque engine (:mod:`slopesim.tracking`).
 
@@ -20,7 +20,7 @@ turns a non-zero one into :class:`SlopesimError`.
 from . import _native
 
 __all__ = ["Arm", "SlopesimError", "STATUS_NAMES", "batch", "batch_functions", "check_params",
-           "ctc_simulate", "mc_evaluate", "order_stats_f64", "order_stats_i32",
+           "ctc_simulate", "mc_draw", "mc_evaluate", "order_stats_f64", "order_stats_i32",
            "order_stats_work", "raise_for_status", "status_string", "build_info", "DERIVE_SHA256",
            "F64_BINS"]
 
@@ -42,6 +42,7 @@ batch = _native.batch
 batch_functions = _native.batch_functions
 check_params = _native.check_params
 ctc_simulate = _native.ctc_simulate
+mc_draw = _native.mc_draw
 mc_evaluate = _native.mc_evaluate
 order_stats_f64 = _native.order_stats_f64
 order_stats_i32 = _native.order_stats_i32

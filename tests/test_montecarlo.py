@@ -412,6 +412,126 @@ def test_in_memory_order_statistics_c_equal_numpy(arm_c):
 
 
 # ---------------------------------------------------------------- priors
+PRIOR_CASES = [
+    {},                                                                  # paper Section 2.5
+    dict(mass_rel=0.2, com_rel=0.1, payload_mean=40.0, payload_sd=3.0, attitude_sd_deg=1.5),
+    dict(mass_rel=0.0, com_rel=0.0, payload_sd=0.0, attitude_sd_deg=0.0),  # zero widths
+    dict(pitch_sd_deg=0.0, roll_sd_deg=0.7, com_rel=0.0),
+]
+
+
+def checked_priors(**priors):
+    return mc._check_priors(**{**mc.PRIOR_DEFAULTS, "pitch_sd_deg": None, "roll_sd_deg": None,
+                               **priors})
+
+
+def assert_same_draw(a, b):
+    for key in ("p", "d_pitch", "d_roll"):
+        assert a[key].shape == b[key].shape and a[key].dtype == b[key].dtype, key
+        assert a[key].tobytes() == b[key].tobytes(), key
+
+
+@pytest.mark.parametrize("seed", [0, 7, 42, 2**40 + 3])
+@pytest.mark.parametrize("priors", PRIOR_CASES)
+def test_c_draw_equals_numpy_draw(arm_c, seed, priors):
+    """slopesim_mc_draw (NumPy's distributions over the generators' bit generators) gives the
+    NumPy draw's arrays bit for bit and leaves the generators where Generator.uniform /
+    standard_normal leave them."""
+    pr = checked_priors(**priors)
+    numpy_rngs, c_rngs = mc._prior_streams(seed), mc._prior_streams(seed)
+    assert_same_draw(mc._draw_priors(arm_c, pr, *numpy_rngs, 3000),
+                     mc._draw_priors_c(arm_c, pr, *c_rngs, 3000))
+    for a, b in zip(numpy_rngs, c_rngs):
+        assert a.bit_generator.state == b.bit_generator.state
+    # and the streams continue alike: the next draw (and a plain NumPy call after it) agree
+    assert_same_draw(mc._draw_priors(arm_c, pr, *numpy_rngs, 1),
+                     mc._draw_priors_c(arm_c, pr, *c_rngs, 1))
+    assert numpy_rngs[1].standard_normal() == c_rngs[1].standard_normal()
+    if not priors:                                  # the public draw is the NumPy one
+        assert_same_draw(sample_priors(arm_c, 3000, seed), mc._draw_priors_c(
+            arm_c, pr, *mc._prior_streams(seed), 3000))
+
+
+@pytest.mark.parametrize("bit_generator", [np.random.PCG64DXSM, np.random.MT19937,
+                                           np.random.Philox, np.random.SFC64])
+def test_c_draw_over_other_bit_generators(arm_c, bit_generator):
+    """Any numpy BitGenerator works (the draw only calls its next_double / next_uint64)."""
+    pr = checked_priors(attitude_sd_deg=0.4)
+    a = [np.random.Generator(bit_generator(s)) for s in np.random.SeedSequence(9).spawn(2)]
+    b = [np.random.Generator(bit_generator(s)) for s in np.random.SeedSequence(9).spawn(2)]
+    for m in (1, 999, 2000):
+        assert_same_draw(mc._draw_priors(arm_c, pr, *a, m), mc._draw_priors_c(arm_c, pr, *b, m))
+
+
+def test_c_draw_holds_the_bit_generator_locks(arm_c, monkeypatch):
+    """The bit generators are drawn from with their locks held, as Generator methods do."""
+    import threading
+    from slopesim import native
+    rngs = mc._prior_streams(1)
+    seen = []
+
+    def held_elsewhere(lock):   # whether another thread could not take the lock now
+        free = []
+
+        def probe():
+            free.append(lock.acquire(blocking=False))
+            if free[0]:
+                lock.release()
+
+        t = threading.Thread(target=probe)
+        t.start()
+        t.join()
+        return not free[0]
+
+    def spy(*args):
+        seen.append([held_elsewhere(r.bit_generator.lock) for r in rngs])
+        return mc_draw(*args)
+
+    mc_draw = native.mc_draw
+    monkeypatch.setattr(native, "mc_draw", spy)
+    mc._draw_priors_c(arm_c, checked_priors(), *rngs, 10)
+    assert seen == [[True, True]]
+    assert [held_elsewhere(r.bit_generator.lock) for r in rngs] == [False, False]
+
+
+def test_c_draw_bad_generators(arm_c):
+    from slopesim import native
+    rng = np.random.default_rng(0)
+    args = (5, np.asarray(arm_c.p), 0.05, 0.05, 15.0, 0.5, 0.01, 0.01, np.empty((5, 14)),
+            np.empty(5), np.empty(5))
+    cap = rng.bit_generator.capsule
+    with pytest.raises(ValueError, match=r"slopesim_mc_draw: mech must be the capsule of a "
+                                         r"numpy.random BitGenerator"):
+        native.mc_draw(rng, cap, *args)
+    with pytest.raises(ValueError, match=r"slopesim_mc_draw: att must be the capsule"):
+        native.mc_draw(cap, rng.bit_generator.ctypes, *args)
+    with pytest.raises(ValueError, match="mech and att must be two different bit generators"):
+        native.mc_draw(cap, cap, *args)
+    with pytest.raises(AttributeError):             # a legacy RandomState has no .bit_generator
+        mc._draw_priors_c(arm_c, checked_priors(), np.random.RandomState(0), rng, 5)
+
+
+@pytest.mark.parametrize("priors, arm_com", [
+    (dict(payload_mean=1.0, payload_sd=1.0), None),
+    (dict(payload_mean=1.0, payload_sd=0.3), None),
+    (dict(com_rel=0.5), (0.729, 0.476, 0.5)),       # the tool CoM beyond the tool length
+    (dict(com_rel=0.9), (1.5, 0.476, 0.2)),         # the boom's
+])
+@pytest.mark.parametrize("first", [None, 2000])
+def test_c_draw_same_prior_errors(arm_c, priors, arm_com, first):
+    """Both draws reject the same samples with the same message (counts and maxima included)."""
+    arm = arm_c if arm_com is None else ArmModel(arm_c.params.replace(com=arm_com), backend="c")
+    pr = checked_priors(**priors)
+    errors = []
+    for draw in (mc._draw_priors, mc._draw_priors_c):
+        with pytest.raises(ValueError) as e:
+            draw(arm, pr, *mc._prior_streams(42), 5000, first)
+        errors.append(str(e.value))
+    assert errors[0] == errors[1]
+    assert errors[0].startswith(("payload_mean/payload_sd: ", "com_rel: "))
+    assert ("of a streamed run" in errors[0]) == (first is not None)
+
+
 def test_sampled_priors_have_requested_statistics(arm_c):
     n = 200_000
     s = sample_priors(arm_c, n, seed=42)

@@ -20,12 +20,13 @@ Q_MID = np.radians([35.0, -50.0, 10.0])
 ATTITUDE_ZERO = dict(pitch_sd_deg=0.0, roll_sd_deg=0.0)   # tip and attitude-only metrics all 0
 
 
-def streamed_priors(arm, n, seed, chunk, **priors):
-    """The samples of a streamed run, chunk by chunk as monte_carlo draws them."""
+def streamed_priors(arm, n, seed, chunk, draw=mc._draw_priors, **priors):
+    """The samples of a streamed run, chunk by chunk as monte_carlo draws them (``draw``: the
+    NumPy reference draw or the C one, ``mc._draw_priors_c``)."""
     pr = mc._check_priors(**{**mc.PRIOR_DEFAULTS, "pitch_sd_deg": None, "roll_sd_deg": None,
                              **priors})
     mech_rng, att_rng = mc._prior_streams(seed)
-    return [mc._draw_priors(arm, pr, mech_rng, att_rng, min(chunk, n - first), first)
+    return [draw(arm, pr, mech_rng, att_rng, min(chunk, n - first), first)
             for first in range(0, n, chunk)]
 
 
@@ -36,19 +37,25 @@ def binomial_ranks(n, p, c):
 
 
 # ---------------------------------------------------------------- sampling in chunks
+@pytest.mark.parametrize("draw", [mc._draw_priors, mc._draw_priors_c], ids=["numpy", "c"])
 @pytest.mark.parametrize("chunk", [1, 777, 10_000, 20_000, 50_000])
-def test_chunked_sampling_equals_one_shot_draw(arm_c, chunk):
+@pytest.mark.parametrize("seed, priors", [
+    (5, dict(mass_rel=0.08, payload_sd=0.7, roll_sd_deg=0.4)),
+    (123, dict(mass_rel=0.0, com_rel=0.0, payload_sd=0.0, attitude_sd_deg=0.0)),
+])
+def test_chunked_sampling_equals_one_shot_draw(arm_c, chunk, draw, seed, priors):
+    """Chunks of either draw (NumPy or C) concatenate to the one-shot NumPy draw, bit for bit."""
     n = 20_000 if chunk > 1 else 500
-    priors = dict(mass_rel=0.08, payload_sd=0.7, roll_sd_deg=0.4)
-    one_shot = sample_priors(arm_c, n, seed=5, **priors)
-    parts = streamed_priors(arm_c, n, 5, chunk, **priors)
+    one_shot = sample_priors(arm_c, n, seed=seed, **priors)
+    parts = streamed_priors(arm_c, n, seed, chunk, draw, **priors)
     assert len(parts) == -(-n // chunk)
     for key in ("p", "d_pitch", "d_roll"):
         joined = np.concatenate([part[key] for part in parts])
         assert joined.tobytes() == one_shot[key].tobytes(), key
 
 
-def test_prior_validation_applies_to_every_chunk(arm_c):
+@pytest.mark.parametrize("backend", ["c", "reference"])
+def test_prior_validation_applies_to_every_chunk(arm_c, backend):
     """A payload prior reaching zero mass: rejected in the chunk holding the first bad sample."""
     n, chunk, mean, sd = 20_000, 1000, 1.0, 0.3
     z = np.random.default_rng(np.random.SeedSequence(42).spawn(2)[1]).standard_normal((n, 3))
@@ -58,11 +65,12 @@ def test_prior_validation_applies_to_every_chunk(arm_c):
     message = (rf"payload_mean/payload_sd: \d+ of {chunk} sampled payload masses "
                rf"\(samples {start} to {start + chunk - 1} of a streamed run\) are <= 0 kg")
     with pytest.raises(ValueError, match=message):
-        monte_carlo(arm_c, Q_MID, n=n, chunk=chunk, payload_mean=mean, payload_sd=sd)
+        monte_carlo(arm_c, Q_MID, n=n, chunk=chunk, payload_mean=mean, payload_sd=sd,
+                    backend=backend)
     near_tip = ArmModel(arm_c.params.replace(com=(0.729, 0.476, 0.5)), backend="c")
     with pytest.raises(ValueError, match=r"com_rel: tool CoM distance sampled beyond the link "
                                          r"length \(.*\) \(samples 0 to 99 of a streamed run\)"):
-        monte_carlo(near_tip, Q_MID, n=1000, chunk=100, com_rel=0.5)
+        monte_carlo(near_tip, Q_MID, n=1000, chunk=100, com_rel=0.5, backend=backend)
 
 
 # ---------------------------------------------------------------- streamed == in memory

@@ -2,11 +2,12 @@
  *
  * Built when the package is built (setup.py) from this file, the generated C
  * (generated/slopesim.c, generated/slopesim_arm.c) and the simulation kernels
- * (ctc_sim.c, mc_kernels.c).  Python binds it in one module only,
+ * (ctc_sim.c, mc_kernels.c, mc_sampling.c; the last with NumPy's libnpyrandom).  Python binds it in one module only,
  * slopesim/native.py; everything here is an implementation detail of that.
  *
  *   Arm                   one-state calls with preallocated outputs (slopesim.fast.FastArm)
  *   batch(name, n, ...)   the strided *_batch functions of the public C API (ArmModel "c")
+ *   mc_draw(...)          the Monte Carlo prior samples (slopesim.montecarlo)
  *   mc_evaluate(...)      the Monte Carlo per-sample kernel (slopesim.montecarlo)
  *   order_stats_i32(...)  bootstrap order statistics (slopesim.montecarlo)
  *   order_stats_f64(...)  two order statistics of a float64 array (slopesim.montecarlo)
@@ -24,6 +25,7 @@
 #include "slopesim.h"
 #include "ctc_sim.h"
 #include "mc_kernels.h"
+#include "mc_sampling.h"
 
 #if defined(__clang__)
 #define COMPILER "clang " __clang_version__
@@ -323,6 +325,73 @@ static PyObject *real_size(PyObject *self, PyObject *unused) {
 }
 
 /* ------------------------------------------------------------------ Monte Carlo */
+
+/* The bit generator inside a numpy BitGenerator's capsule (BitGenerator.capsule). */
+static bitgen_t *bit_generator(PyObject *capsule, const char *fn, const char *name) {
+  bitgen_t *bg;
+  if (!PyCapsule_IsValid(capsule, "BitGenerator")) {
+    PyErr_Format(PyExc_ValueError, "%s: %s must be the capsule of a numpy.random BitGenerator "
+                 "(its .capsule, named \"BitGenerator\"), got %R", fn, name, capsule);
+    return NULL;
+  }
+  bg = (bitgen_t *)PyCapsule_GetPointer(capsule, "BitGenerator");
+  if (!bg || !bg->state || !bg->next_uint64 || !bg->next_double) {
+    PyErr_Clear();
+    PyErr_Format(PyExc_ValueError, "%s: %s: the BitGenerator capsule holds no generator", fn, name);
+    return NULL;
+  }
+  return bg;
+}
+
+/* mc_draw(mech, att, m, p_model, mass_rel, com_rel, payload_mean, payload_sd, pitch_sd,
+ *         roll_sd, p, d_pitch, d_roll)
+ *   -> (status, payload masses <= 0, max c1, max c2, max c3)
+ * mech, att: BitGenerator capsules; the caller holds both generators' locks. */
+static PyObject *mc_draw(PyObject *self, PyObject *args) {
+  static const char fn[] = "slopesim_mc_draw";
+  static const char *const names[4] = {"p_model", "p", "d_pitch", "d_roll"};
+  PyObject *mech_o, *att_o, *m_obj, *o[4];
+  struct slopesim_mc_priors pr;
+  struct slopesim_mc_draw_check check;
+  bitgen_t *mech, *att;
+  Py_buffer b[4];
+  Py_ssize_t need[4];
+  long m;
+  int k, held = 0, st;
+  (void)self;
+  if (!PyArg_ParseTuple(args, "OOOOddddddOOO", &mech_o, &att_o, &m_obj, &o[0], &pr.mass_rel,
+                        &pr.com_rel, &pr.payload_mean, &pr.payload_sd, &pr.pitch_sd, &pr.roll_sd,
+                        &o[1], &o[2], &o[3]))
+    return NULL;
+  if (!(mech = bit_generator(mech_o, fn, "mech")) || !(att = bit_generator(att_o, fn, "att")) ||
+      as_long(m_obj, 0, &m, fn, "m"))
+    return NULL;
+  if (mech == att) {
+    PyErr_Format(PyExc_ValueError, "%s: mech and att must be two different bit generators", fn);
+    return NULL;
+  }
+  if (m > PY_SSIZE_T_MAX / SLOPESIM_NP) {
+    PyErr_Format(PyExc_ValueError, "%s: m = %ld is too large", fn, m);
+    return NULL;
+  }
+  need[0] = SLOPESIM_NP;
+  need[1] = SLOPESIM_NP * (Py_ssize_t)m;
+  need[2] = need[3] = m;
+  for (k = 0; k < 4; ++k) {
+    if (get_buf(o[k], &b[k], k >= 1, 'd', need[k], fn, names[k])) goto fail;
+    held = k + 1;
+  }
+  Py_BEGIN_ALLOW_THREADS
+  st = slopesim_mc_draw(mech, att, m, b[0].buf, &pr, b[1].buf, b[2].buf, b[3].buf, &check);
+  Py_END_ALLOW_THREADS
+  release_all(b, held);
+  if (st) return Py_BuildValue("ilddd", st, 0L, 0.0, 0.0, 0.0);
+  return Py_BuildValue("ilddd", st, check.payload_nonpositive, check.com_max[0], check.com_max[1],
+                       check.com_max[2]);
+fail:
+  release_all(b, held);
+  return NULL;
+}
 
 /* mc_evaluate(n, q, p_model, p, p_stride, alpha0, d_pitch, d_roll, g,
  *             G_model, world_model, G_true, world_true, X) -> status */
@@ -797,6 +866,7 @@ static PyMethodDef module_methods[] = {
     {"status_string", status_string, METH_O, "status_string(status) -> str"},
     {"check_params", check_params, METH_O, "check_params(p) -> status"},
     {"real_size", real_size, METH_NOARGS, "sizeof(slopesim_real)"},
+    {"mc_draw", mc_draw, METH_VARARGS, "Monte Carlo prior samples -> (status, checks)"},
     {"mc_evaluate", mc_evaluate, METH_VARARGS, "Monte Carlo per-sample kernel -> status"},
     {"order_stats_work", order_stats_work, METH_O, "work size of order_stats_i32"},
     {"order_stats_i32", order_stats_i32, METH_VARARGS, "bootstrap order statistics -> status"},
