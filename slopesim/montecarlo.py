@@ -675,59 +675,75 @@ def _raise_for_evaluation(function, status):
 _SIM_E_ZERO_NORM = 17       # slopesim_sim_status (csrc/ctc_sim.h)
 
 
-def _evaluate_samples(arm, q, smp, alpha0, evaluate=_evaluate_numpy):
+#: What evaluating samples gives: the metrics ``X`` (len(METRICS), n), one contiguous row per
+#: metric, ``G_true`` (n, 3), ``G_model`` (3,), ``world_true`` (n, 3), ``world_model`` (3,), and
+#: ``hist``: the metrics' histograms for :func:`_order_stats_c` (C engine, when asked) or None.
+_Evaluation = collections.namedtuple("_Evaluation", "X G_true G_model world_true world_model hist")
+
+
+def _evaluate_samples(arm, q, smp, alpha0, evaluate=_evaluate_numpy, histogram=False):
     """Metrics of the samples ``smp`` (as :func:`sample_priors` returns them) at nominal pitch
-    ``alpha0`` [rad]: row 0 of the attitudes is the model, rows 1..m the samples; returns what
-    ``evaluate`` (:func:`_evaluate_numpy`, the reference, or :func:`_evaluate_c`) returns."""
+    ``alpha0`` [rad]: row 0 of the attitudes is the model, rows 1..m the samples; an
+    :class:`_Evaluation` of what ``evaluate`` (:func:`_evaluate_numpy`, the reference) returns.
+    ``histogram`` is ignored (the NumPy order statistics need none)."""
     pitch = np.concatenate([[alpha0], alpha0 + smp["d_pitch"]])
     roll = np.concatenate([[0.0], smp["d_roll"]])
     g_all = arm.gravity_vector(pitch, roll)                            # (m+1, 3)
-    return evaluate(arm, q, smp["p"], pitch, roll, g_all)
+    return _Evaluation(*evaluate(arm, q, smp["p"], pitch, roll, g_all), hist=None)
 
 
-def _evaluate_c(arm, q, smp, alpha0, g=None):
+def _evaluate_c(arm, q, smp, alpha0, g=None, histogram=False):
     """:func:`_evaluate_samples` in one pass of C (``slopesim_mc_evaluate``, ``csrc/mc_kernels.c``).
 
     The kernel forms each row's pitch, roll, g^S and rotation from ``alpha0`` and the attitude
     errors itself and mirrors every NumPy operation of the reference (same order, no FMA),
     with the C library's sin and cos: bit-identical to :func:`_evaluate_samples` wherever
     NumPy's float64 sin/cos are the C library's, equal to rounding elsewhere.  ``g``: the
-    gravity magnitude, ``arm.params.g`` unless given.
+    gravity magnitude, ``arm.params.g`` unless given; ``histogram``: also return the metrics'
+    histograms (``hist``, for :func:`_order_stats_c`), made as the metrics are computed.
     """
     P = smp["p"]
     n = P.shape[0]
     G_model, world_model = np.empty(3), np.empty(3)
     G_true, world_true = np.empty((n, 3)), np.empty((n, 3))
     X = np.empty((len(METRICS), n))
+    hist = np.empty((len(METRICS), native.F64_BINS), dtype=np.int32) if histogram else None
     status = native.mc_evaluate(
         n, np.ascontiguousarray(q, dtype=float), np.ascontiguousarray(arm.p, dtype=float), P,
         P.shape[1], alpha0, smp["d_pitch"], smp["d_roll"], arm.params.g if g is None else g,
-        G_model, world_model, G_true, world_true, X)
+        G_model, world_model, G_true, world_true, X, hist)
     _raise_for_evaluation("slopesim_mc_evaluate", status)
-    return X, G_true, G_model, world_true, world_model
+    return _Evaluation(X, G_true, G_model, world_true, world_model, hist)
 
 
-def _order_stats_numpy(X, k0, k1):
-    """The k0-th and k1-th smallest value of each row of X (m, n), by ``numpy.partition``."""
+def _order_stats_numpy(ev, k0, k1):
+    """The k0-th and k1-th smallest value of each metric row of the :class:`_Evaluation` ``ev``,
+    by ``numpy.partition``: (len(METRICS), 2)."""
     kth = (k0,) if k1 == k0 else (k0, k1)
-    return np.stack([np.partition(row, kth)[[k0, k1]] for row in X])
+    return np.stack([np.partition(row, kth)[[k0, k1]] for row in ev.X])
 
 
-def _order_stats_c(X, k0, k1):
-    """:func:`_order_stats_numpy` by counting in C (``slopesim_order_stats_f64``): the same values."""
+def _order_stats_c(ev, k0, k1):
+    """:func:`_order_stats_numpy` by counting in C (``slopesim_order_stats_f64``, from the
+    histograms of ``ev.hist``, made here if None): the same values."""
+    X = ev.X
     n = X.shape[1]
     if n >= 2 ** 31:
-        return _order_stats_numpy(X, k0, k1)
-    work, hist, out = np.empty(n), np.empty(native.F64_BINS, dtype=np.int32), np.empty((len(X), 2))
-    for row, o in zip(X, out):
+        return _order_stats_numpy(ev, k0, k1)
+    hist = ev.hist
+    if hist is None:
+        hist = np.empty((len(X), native.F64_BINS), dtype=np.int32)
+        for row, h in zip(X, hist):
+            native.raise_for_status("slopesim_f64_histogram", native.f64_histogram(n, row, h))
+    work, out = np.empty(n), np.empty((len(X), 2))
+    for row, h, o in zip(X, hist, out):
         native.raise_for_status("slopesim_order_stats_f64",
-                                native.order_stats_f64(n, np.ascontiguousarray(row), k0, k1, work,
-                                                       hist, o))
+                                native.order_stats_f64(n, row, k0, k1, h, work, o))
     return out
 
 
 #: What differs between ``backend='reference'`` and ``'c'``: drawing the samples, evaluating
-#: them (returns of :func:`_evaluate_numpy`), the order statistics of the metric rows.
+#: them (an :class:`_Evaluation`), the order statistics of the metric rows.
 _Engine = collections.namedtuple("_Engine", "draw evaluate order_stats")
 _ENGINES = {
     "reference": _Engine(_draw_priors, _evaluate_samples, _order_stats_numpy),
@@ -741,7 +757,8 @@ def _in_memory_run(arm, q, n, seed, priors, alpha0, engine, *, n_boot, percentil
     t0 = time.perf_counter()
     smp = engine.draw(arm, priors, *_prior_streams(seed), n)
     t1 = time.perf_counter()
-    X, G_true, G_model, world_true, world_model = engine.evaluate(arm, q, smp, alpha0)
+    ev = engine.evaluate(arm, q, smp, alpha0, histogram=not n_boot)
+    X = ev.X
     t2 = time.perf_counter()
 
     if n_boot:
@@ -753,15 +770,15 @@ def _in_memory_run(arm, q, n, seed, priors, alpha0, engine, *, n_boot, percentil
     else:
         # only the two order statistics are needed: a selection gives them exactly
         k0, k1, t = _order_positions(n, percentile)
-        lo_hi = engine.order_stats(X, k0, k1)
+        lo_hi = engine.order_stats(ev, k0, k1)
         est = [_lerp(a, b, t) for a, b in lo_hi]
         cis = [None] * len(METRICS)
     t3 = time.perf_counter()
 
     return {"p95": est, "ci": cis, "max": [row.max() for row in X], "mean": [row.mean() for row in X],
             "metrics": dict(zip(METRICS, X)), "samples": smp,
-            "G_true": G_true, "G_model": G_model,
-            "tip_world_true": world_true, "tip_world_model": world_model,
+            "G_true": ev.G_true, "G_model": ev.G_model,
+            "tip_world_true": ev.world_true, "tip_world_model": ev.world_model,
             "timing_s": {"sampling": t1 - t0, "evaluation": t2 - t1, "bootstrap": t3 - t2,
                          "total": t3 - t0}}
 
@@ -822,9 +839,9 @@ def _streamed_run(arm, q, n, seed, priors, alpha0, engine, *, n_boot, percentile
             t0 = time.perf_counter()
             smp = engine.draw(arm, priors, mech_rng, att_rng, m, first)
             t1 = time.perf_counter()
-            out = engine.evaluate(arm, q, smp, alpha0)
-            cols, G_model, world_model = out[0], out[2], out[4]
-            del smp, out            # only the metrics stay alive while the chunk is reduced
+            ev = engine.evaluate(arm, q, smp, alpha0)
+            cols, G_model, world_model = ev.X, ev.G_model, ev.world_model
+            del smp, ev             # only the metrics stay alive while the chunk is reduced
             t2 = time.perf_counter()
             yield cols, G_model, world_model
             timing["sampling"] += t1 - t0

@@ -9,7 +9,8 @@ package calls the functions here:
   C API (``generated/slopesim.h``), behind ``ArmModel(backend="c")``;
 - :class:`Arm` (one state per call, behind :class:`slopesim.FastArm`);
 - :func:`mc_draw`, :func:`mc_evaluate`, :func:`order_stats_i32`, :func:`order_stats_work`,
-  :func:`order_stats_f64`: the Monte Carlo engine (:mod:`slopesim.montecarlo`);
+  :func:`f64_histogram`, :func:`order_stats_f64`: the Monte Carlo engine
+  (:mod:`slopesim.montecarlo`);
 - :func:`ctc_simulate`: the computed-torque engine (:mod:`slopesim.tracking`).
 
 Every call checks the length and type of each array it is given (a
@@ -20,9 +21,9 @@ turns a non-zero one into :class:`SlopesimError`.
 from . import _native
 
 __all__ = ["Arm", "SlopesimError", "STATUS_NAMES", "batch", "batch_functions", "check_params",
-           "ctc_simulate", "mc_draw", "mc_evaluate", "order_stats_f64", "order_stats_i32",
-           "order_stats_work", "raise_for_status", "status_string", "build_info", "DERIVE_SHA256",
-           "F64_BINS"]
+           "ctc_simulate", "f64_histogram", "mc_draw", "mc_evaluate", "order_stats_f64",
+           "order_stats_i32", "order_stats_work", "raise_for_status", "status_string",
+           "build_info", "DERIVE_SHA256", "F64_BINS"]
 
 #: enum slopesim_status (generated/slopesim.h) and enum slopesim_sim_status (csrc/ctc_sim.h).
 STATUS_NAMES = {
@@ -44,11 +45,12 @@ check_params = _native.check_params
 ctc_simulate = _native.ctc_simulate
 mc_draw = _native.mc_draw
 mc_evaluate = _native.mc_evaluate
+f64_histogram = _native.f64_histogram
 order_stats_f64 = _native.order_stats_f64
 order_stats_i32 = _native.order_stats_i32
 order_stats_work = _native.order_stats_work
 status_string = _native.status_string
-#: Entries of the ``hist`` work array of :func:`order_stats_f64`.
+#: Bins of the histograms of :func:`f64_histogram` and :func:`order_stats_f64` (int32 counts).
 F64_BINS = _native.F64_BINS
 #: sha256 of the derive/ sources the compiled code was generated from.
 DERIVE_SHA256 = _native.DERIVE_SHA256

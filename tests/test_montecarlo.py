@@ -185,10 +185,10 @@ def test_c_kernel_rows_with_their_own_geometry(arm_c, name):
     b = mc._evaluate_c(arm_c, Q_MID, smp, alpha0)
     moved = a[3][::3] != mc._evaluate_samples(arm_c, Q_MID, nominal, alpha0)[3][::3]
     assert np.all(np.any(moved, axis=1))                     # every changed row's point moved
-    for x, y in zip(a, b):
+    for x, y in zip(a[:5], b[:5]):
         np.testing.assert_allclose(y, x, rtol=0, atol=ENGINE_RTOL * np.max(np.abs(x)))
     if np.__version__.startswith(RECORDED_NUMPY) and numpy_trig_is_the_c_librarys():
-        for x, y in zip(a, b):
+        for x, y in zip(a[:5], b[:5]):
             assert x.tobytes() == y.tobytes()
 
 
@@ -358,9 +358,10 @@ def test_order_stats_kernel_bad_input():
 def _order_stats_f64(x, k0, k1):
     from slopesim import native
     x = np.ascontiguousarray(x, dtype=float)
-    out = np.full(2, -1.0)
-    st = native.order_stats_f64(x.size, x, k0, k1, np.empty(x.size),
-                                np.empty(native.F64_BINS, dtype=np.int32), out)
+    hist, out = np.empty(native.F64_BINS, dtype=np.int32), np.full(2, -1.0)
+    st = native.f64_histogram(x.size, x, hist)
+    if st == 0:
+        st = native.order_stats_f64(x.size, x, k0, k1, hist, np.empty(x.size), out)
     return st, out
 
 
@@ -395,20 +396,38 @@ def test_order_stats_f64_kernel_equals_partition(rng, kind, n):
 
 
 def test_order_stats_f64_kernel_bad_input():
+    from slopesim import native
     assert _order_stats_f64([1.0, np.nan, 2.0], 0, 1)[0] == 2     # SLOPESIM_E_NONFINITE
     assert _order_stats_f64([1.0, 2.0], 0, 2)[0] == 6             # SLOPESIM_E_ARG: rank >= n
-    from slopesim import native
+    x, hist = np.array([1.0, 2.0, 3.0]), np.zeros(native.F64_BINS, np.int32)
+    args = (np.empty(3), np.empty(2))
+    assert native.order_stats_f64(3, x, 0, 1, hist, *args) == 6   # not a histogram of 3 values
+    native.f64_histogram(3, np.array([1.0, 2.0, 9.0]), hist)
+    assert native.order_stats_f64(3, x, 0, 2, hist, *args) == 6   # not the histogram of x
     with pytest.raises(ValueError, match=r"x must be a float64 array"):
-        native.order_stats_f64(2, np.zeros(2, np.int32), 0, 1, np.empty(2),
-                               np.empty(native.F64_BINS, np.int32), np.empty(2))
+        native.order_stats_f64(2, np.zeros(2, np.int32), 0, 1, hist, *args)
+    with pytest.raises(ValueError, match=r"hist must be a int32 array"):
+        native.f64_histogram(2, np.zeros(2), np.zeros(native.F64_BINS))
 
 
 def test_in_memory_order_statistics_c_equal_numpy(arm_c):
-    """The p95 of a run without interval: C selection and numpy.partition give the same values."""
-    X = monte_carlo(arm_c, Q_MID, n=20_001, n_boot=0)["metrics"]
-    X = np.stack([X[m] for m in METRICS])
+    """The p95 of a run without interval: the C selection, from the histograms the kernel makes
+    or from its own, gives numpy.partition's values."""
+    smp = sample_priors(arm_c, 20_001, seed=3, attitude_sd_deg=0.4)
+    ev = mc._evaluate_c(arm_c, Q_MID, smp, math.radians(10.0), histogram=True)
+    for j, row in enumerate(ev.X):                   # the kernel's histograms are the metrics'
+        assert np.array_equal(ev.hist[j], _histogram(row))
     for k0, k1 in [(19_000, 19_001), (0, 1), (20_000, 20_000)]:
-        assert np.array_equal(mc._order_stats_c(X, k0, k1), mc._order_stats_numpy(X, k0, k1))
+        expected = mc._order_stats_numpy(ev, k0, k1)
+        assert np.array_equal(mc._order_stats_c(ev, k0, k1), expected)
+        assert np.array_equal(mc._order_stats_c(ev._replace(hist=None), k0, k1), expected)
+
+
+def _histogram(x):
+    from slopesim import native
+    hist = np.empty(native.F64_BINS, np.int32)
+    assert native.f64_histogram(x.size, np.ascontiguousarray(x), hist) == 0
+    return hist
 
 
 # ---------------------------------------------------------------- priors

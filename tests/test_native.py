@@ -69,14 +69,18 @@ def test_nonfinite_input_is_a_named_status():
 def test_engine_entry_points_check_lengths():
     with pytest.raises(ValueError, match="X has 0 values, needs at least 7"):
         native.mc_evaluate(1, np.zeros(3), _p(), _p(), 14, 0.1, np.zeros(1), np.zeros(1), 9.81,
-                           np.empty(3), np.empty(3), np.empty(3), np.empty(3), np.empty(0))
+                           np.empty(3), np.empty(3), np.empty(3), np.empty(3), np.empty(0), None)
     with pytest.raises(ValueError, match="d_roll has 1 values, needs at least 2"):
         native.mc_evaluate(2, np.zeros(3), _p(), _p(), 0, 0.1, np.zeros(2), np.zeros(1), 9.81,
-                           np.empty(3), np.empty(3), np.empty(6), np.empty(6), np.empty(14))
+                           np.empty(3), np.empty(3), np.empty(6), np.empty(6), np.empty(14), None)
+    with pytest.raises(ValueError, match=f"hist has 1 values, needs at least {7 * native.F64_BINS}"):
+        native.mc_evaluate(2, np.zeros(3), _p(), _p(), 0, 0.1, np.zeros(2), np.zeros(2), 9.81,
+                           np.empty(3), np.empty(3), np.empty(6), np.empty(6), np.empty(14),
+                           np.empty(1, np.int32))
     with pytest.raises(ValueError, match=f"hist has 10 values, needs at least {native.F64_BINS}"):
-        native.order_stats_f64(3, np.zeros(3), 0, 1, np.empty(3), np.empty(10, np.int32), np.empty(2))
+        native.order_stats_f64(3, np.zeros(3), 0, 1, np.empty(10, np.int32), np.empty(3), np.empty(2))
     with pytest.raises(ValueError, match="work has 2 values, needs at least 3"):
-        native.order_stats_f64(3, np.zeros(3), 0, 1, np.empty(2), np.empty(native.F64_BINS, np.int32),
+        native.order_stats_f64(3, np.zeros(3), 0, 1, np.empty(native.F64_BINS, np.int32), np.empty(2),
                                np.empty(2))
     with pytest.raises(ValueError, match="work has 1 values"):
         native.order_stats_i32(1, 10, np.zeros(10, np.int32), 0, 1, np.empty(1, np.int32),

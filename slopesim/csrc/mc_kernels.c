@@ -41,6 +41,18 @@ static void world_points(double c, double s, double cb, double sb, double x, dou
 static double norm3(double a, double b, double c) { return sqrt(a * a + b * b + c * c); }
 static double norm2(double a, double b) { return sqrt(a * a + b * b); }
 
+/* Histogram key of a float64 (slopesim_f64_histogram): its top 16 bits, made monotonic in x:
+ * the bit pattern with the sign bit set for x >= +0.0, all bits flipped for x <= -0.0 (so -0.0
+ * falls just below +0.0, an order consistent with the values'). */
+#define F64_KEY_SHIFT 48
+
+static long f64_bin(double x) {
+  uint64_t u;
+  memcpy(&u, &x, sizeof u);
+  u ^= (uint64_t)(-(int64_t)(u >> 63)) | ((uint64_t)1 << 63);
+  return (long)(u >> F64_KEY_SHIFT);
+}
+
 /* The entries of p the tool point reads (with q): the lengths and the boom-pivot offset. */
 static int same_geometry(const double *a, const double *b) {
   return a[SLOPESIM_P_L1] == b[SLOPESIM_P_L1] && a[SLOPESIM_P_L2] == b[SLOPESIM_P_L2] &&
@@ -80,7 +92,7 @@ static int model_row(struct mc_model *mdl, const double *q, const double *p_mode
 static int eval_block(const struct mc_model *mdl, long n, long i0, long b, const double *p,
                       long p_stride, const double *g_s, const double *c, const double *s,
                       const double *cb, const double *sb, double *G_true, double *world_true,
-                      double *X, int *zero_norm) {
+                      double *X, uint32_t *hist, int *zero_norm) {
   double G_mech[3 * MC_BLOCK], G_att[3 * MC_BLOCK];
   const double *pb = p + i0 * p_stride, *G_model = mdl->G;
   double *Gt_b = G_true + 3 * i0;
@@ -130,6 +142,10 @@ static int eval_block(const struct mc_model *mdl, long n, long i0, long b, const
     d2 = w_pivot[2] - mdl->pivot[2];
     xi[5 * n] = 100.0 * norm3(d0, d1, d2);
     xi[6 * n] = 100.0 * norm2(d0, d2);
+    if (hist) {
+      int j;
+      for (j = 0; j < SLOPESIM_MC_NMETRICS; ++j) hist[j * SLOPESIM_F64_BINS + f64_bin(xi[j * n])]++;
+    }
   }
   return first;
 }
@@ -160,7 +176,7 @@ static void attitude_row(double pitch, double roll, double g, double g_s[3], dou
 int slopesim_mc_evaluate(long n, const double q[SLOPESIM_NQ], const double p_model[SLOPESIM_NP],
                          const double *p, long p_stride, double alpha0, const double *d_pitch,
                          const double *d_roll, double g, double G_model[3], double world_model[3],
-                         double *G_true, double *world_true, double *X) {
+                         double *G_true, double *world_true, double *X, int32_t *hist) {
   double g_s[3 * MC_BLOCK], c[MC_BLOCK], s[MC_BLOCK], cb[MC_BLOCK], sb[MC_BLOCK];
   struct mc_model mdl;
   long i0, k;
@@ -169,6 +185,7 @@ int slopesim_mc_evaluate(long n, const double q[SLOPESIM_NQ], const double p_mod
   if (!q || !p_model || !p || !d_pitch || !d_roll || !G_model || !world_model || !G_true ||
       !world_true || !X)
     return SLOPESIM_E_NULL;
+  if (hist) memset(hist, 0, SLOPESIM_MC_NMETRICS * SLOPESIM_F64_BINS * sizeof *hist);
   attitude_row(alpha0, 0.0, g, g_s, c, s, cb, sb);
   first = model_row(&mdl, q, p_model, g_s, c[0], s[0], cb[0], sb[0]);
   memcpy(G_model, mdl.G, sizeof mdl.G);
@@ -179,7 +196,7 @@ int slopesim_mc_evaluate(long n, const double q[SLOPESIM_NQ], const double p_mod
       attitude_row(alpha0 + d_pitch[i0 + k], d_roll[i0 + k], g, g_s + 3 * k, c + k, s + k,
                    cb + k, sb + k);
     set_first(&first, eval_block(&mdl, n, i0, b, p, p_stride, g_s, c, s, cb, sb, G_true,
-                                 world_true, X, &zero_norm));
+                                 world_true, X, (uint32_t *)hist, &zero_norm));
   }
   return finish(first, zero_norm);
 }
@@ -280,24 +297,12 @@ int slopesim_order_stats_i32(long b, long n, const int32_t *pos, long k0, long k
 }
 
 /* ------------------------------------------------------------------ order statistics of float64 */
-/* Selection by counting, as for the integers above: one pass histograms the top 16 bits
- * of every value's order-preserving key (the float64 bit pattern with the sign handled),
- * the bin holding each requested rank follows from the cumulative counts, a second pass
- * gathers only that bin's values (or the two bins') and a quickselect among them gives
- * the order statistic.  The k-th smallest value is unique as a number, so the result is
+/* Selection by counting, as for the integers above: a histogram of the values' keys
+ * (f64_bin: slopesim_f64_histogram, or slopesim_mc_evaluate while it computes the metrics),
+ * the bin holding each requested rank from the cumulative counts, one pass gathering only
+ * that bin's values (or the two bins') and a quickselect among them.  The k-th smallest value is unique as a number, so the result is
  * numpy.partition's (where -0.0 and +0.0 are both in x, a zero may come back with either
  * sign, as numpy's may). */
-#define F64_KEY_SHIFT 48
-
-/* Monotonic in x: the bit pattern with the sign bit set for x >= +0.0, all bits flipped for
- * x <= -0.0 (so -0.0 falls just below +0.0, an order consistent with the values'). */
-static long f64_bin(double x) {
-  uint64_t u;
-  memcpy(&u, &x, sizeof u);
-  u ^= (uint64_t)(-(int64_t)(u >> 63)) | ((uint64_t)1 << 63);
-  return (long)(u >> F64_KEY_SHIFT);
-}
-
 static int cmp_f64(const void *a, const void *b) {
   const double x = *(const double *)a, y = *(const double *)b;
   return (x > y) - (x < y);
@@ -352,23 +357,32 @@ static long f64_find_rank(const int32_t *count, long k, long *rank_in_bin) {
   return c;
 }
 
-int slopesim_order_stats_f64(long n, const double *x, long k0, long k1, double *work,
-                             int32_t *hist, double out[2]) {
-  long i, b0, b1, r0, r1, c0 = 0, c1 = 0;
+int slopesim_f64_histogram(long n, const double *x, int32_t *hist) {
   uint32_t *count = (uint32_t *)hist;
+  long i;
   int nan = 0;
-  if (n < 1 || n > 2147483647L || k0 < 0 || k0 >= n || k1 < 0 || k1 >= n) return SLOPESIM_E_ARG;
-  if (!x || !work || !hist || !out) return SLOPESIM_E_NULL;
+  if (n < 0 || n > 2147483647L) return SLOPESIM_E_ARG;
+  if (!x || !hist) return SLOPESIM_E_NULL;
   memset(count, 0, SLOPESIM_F64_BINS * sizeof *count);
   for (i = 0; i < n; ++i) {
     nan |= x[i] != x[i];
     count[f64_bin(x[i])]++;
   }
-  if (nan) return SLOPESIM_E_NONFINITE;  /* a NaN has no rank */
+  return nan ? SLOPESIM_E_NONFINITE : SLOPESIM_OK; /* a NaN has no rank */
+}
+
+int slopesim_order_stats_f64(long n, const double *x, long k0, long k1, const int32_t *hist,
+                             double *work, double out[2]) {
+  long i, b0, b1, r0, r1, c0 = 0, c1 = 0, total = 0;
+  if (n < 1 || n > 2147483647L || k0 < 0 || k0 >= n || k1 < 0 || k1 >= n) return SLOPESIM_E_ARG;
+  if (!x || !work || !hist || !out) return SLOPESIM_E_NULL;
+  for (i = 0; i < SLOPESIM_F64_BINS; ++i) total += (uint32_t)hist[i];
+  if (total != n) return SLOPESIM_E_ARG;  /* not a histogram of n values */
   b0 = f64_find_rank(hist, k0, &r0);
   b1 = f64_find_rank(hist, k1, &r1);
   for (i = 0; i < n; ++i) /* the values of bin b0 into work[0..c0) */
     if (f64_bin(x[i]) == b0) work[c0++] = x[i];
+  if (c0 != (uint32_t)hist[b0]) return SLOPESIM_E_ARG;  /* not the histogram of x */
   out[0] = select_f64(work, c0, r0);
   if (b1 == b0) {
     if (r1 == r0) out[1] = out[0];
@@ -378,6 +392,7 @@ int slopesim_order_stats_f64(long n, const double *x, long k0, long k1, double *
   }
   for (i = 0; i < n; ++i)
     if (f64_bin(x[i]) == b1) work[c1++] = x[i];
+  if (c1 != (uint32_t)hist[b1]) return SLOPESIM_E_ARG;
   out[1] = select_f64(work, c1, r1);
   return SLOPESIM_OK;
 }

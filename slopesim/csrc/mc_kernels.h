@@ -21,8 +21,9 @@
  * bootstrap_percentile().  The k-th smallest integer is unique, so the
  * result equals numpy.partition's exactly.  slopesim_order_stats_f64 does
  * the same for one float64 array (the p95 of monte_carlo() without an
- * interval): a histogram of the values' top bits, then a selection among
- * the values of the bin holding the rank.
+ * interval): from a histogram of the values' top bits (slopesim_mc_evaluate
+ * makes the metrics' as it computes them), a selection among the values of
+ * the bin holding the rank.
  *
  * None allocates: outputs and work arrays are the caller's.
  */
@@ -55,6 +56,8 @@ extern "C" {
  *   out G_true[3 n], world_true[3 n]:  the same per sample
  *   out X[7 n]:                the metrics, one row of n per metric: X[j n + i] is metric j
  *                              of sample i
+ *   out hist:                  NULL, or 7 SLOPESIM_F64_BINS int32 counts: row j the histogram
+ *                              of metric j as slopesim_f64_histogram makes it (n < 2^31)
  * Returns SLOPESIM_OK, the first failing status of a model call (in call order: per block
  * of samples the three torque batches, then the tool points), SLOPESIM_E_NULL /
  * SLOPESIM_E_ARG for bad arguments, or SLOPESIM_SIM_E_ZERO_NORM if ||G_true|| = 0 for
@@ -62,7 +65,7 @@ extern "C" {
 int slopesim_mc_evaluate(long n, const double q[SLOPESIM_NQ], const double p_model[SLOPESIM_NP],
                          const double *p, long p_stride, double alpha0, const double *d_pitch,
                          const double *d_roll, double g, double G_model[3], double world_model[3],
-                         double *G_true, double *world_true, double *X);
+                         double *G_true, double *world_true, double *X, int32_t *hist);
 
 /* For each of the b rows of pos (row r at pos + r * n, values in [0, n)):
  * out0[r] = the k0-th and out1[r] = the k1-th smallest value (0-based ranks,
@@ -74,16 +77,22 @@ long slopesim_order_stats_work(long n);
 int slopesim_order_stats_i32(long b, long n, const int32_t *pos, long k0, long k1,
                              int32_t *out0, int32_t *out1, int32_t *work, long work_len);
 
-/* out[0] = the k0-th and out[1] = the k1-th smallest value of x[0..n) (0-based ranks,
- * 0 <= k0, k1 < n), as numpy.partition(x, (k0, k1))[[k0, k1]].  n <= 2^31 - 1.
- * work: caller's float64 array of n entries (the values of the histogram bins holding the
- * ranks are gathered there; a few thousand for samples of a continuous distribution);
- * hist: caller's int32 array of SLOPESIM_F64_BINS entries.  x is not modified.
- * Returns SLOPESIM_OK, SLOPESIM_E_NULL, SLOPESIM_E_ARG (bad sizes or ranks) or
- * SLOPESIM_E_NONFINITE (a NaN in x: it has no rank). */
+/* Order statistics of one float64 array by counting.  The histogram (hist: SLOPESIM_F64_BINS
+ * int32 counts) has one bin per value of the top 16 bits of a value's order-preserving key
+ * (a bin spans 1/16 of an octave); slopesim_f64_histogram fills it for x[0..n) (n <= 2^31 - 1;
+ * SLOPESIM_E_NONFINITE if x holds a NaN, which has no rank), slopesim_mc_evaluate for each
+ * metric as it computes them.
+ * slopesim_order_stats_f64: out[0] = the k0-th and out[1] = the k1-th smallest value of x
+ * (0-based ranks, 0 <= k0, k1 < n), as numpy.partition(x, (k0, k1))[[k0, k1]] (equal as
+ * numbers: a zero may come back as -0.0 or +0.0 where x holds both, as numpy's may), from
+ * the histogram of x.  work: caller's float64 array of n entries (the values of the bins
+ * holding the ranks are gathered there: a few thousand for samples of a continuous
+ * distribution).  x is not modified.  Returns SLOPESIM_OK, SLOPESIM_E_NULL or SLOPESIM_E_ARG
+ * (bad sizes or ranks, or hist not the histogram of x). */
 #define SLOPESIM_F64_BINS (1L << 16)
-int slopesim_order_stats_f64(long n, const double *x, long k0, long k1, double *work,
-                             int32_t *hist, double out[2]);
+int slopesim_f64_histogram(long n, const double *x, int32_t *hist);
+int slopesim_order_stats_f64(long n, const double *x, long k0, long k1, const int32_t *hist,
+                             double *work, double out[2]);
 
 #ifdef __cplusplus
 }

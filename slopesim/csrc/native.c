@@ -10,7 +10,7 @@
  *   mc_draw(...)          the Monte Carlo prior samples (slopesim.montecarlo)
  *   mc_evaluate(...)      the Monte Carlo per-sample kernel (slopesim.montecarlo)
  *   order_stats_i32(...)  bootstrap order statistics (slopesim.montecarlo)
- *   order_stats_f64(...)  two order statistics of a float64 array (slopesim.montecarlo)
+ *   f64_histogram(...), order_stats_f64(...)  two order statistics of a float64 array
  *   ctc_simulate(...)     closed-loop computed-torque simulation with RK45 (slopesim.tracking)
  *
  * Every array argument is any C-contiguous buffer of the right item type
@@ -394,20 +394,21 @@ fail:
 }
 
 /* mc_evaluate(n, q, p_model, p, p_stride, alpha0, d_pitch, d_roll, g,
- *             G_model, world_model, G_true, world_true, X) -> status */
+ *             G_model, world_model, G_true, world_true, X, hist) -> status
+ * hist: None, or an int32 array of MC_NMETRICS * F64_BINS counts (n < 2^31). */
 static PyObject *mc_evaluate(PyObject *self, PyObject *args) {
   static const char fn[] = "slopesim_mc_evaluate";
-  static const char *const names[10] = {"q", "p_model", "p", "d_pitch", "d_roll", "G_model",
-                                        "world_model", "G_true", "world_true", "X"};
-  PyObject *n_obj, *stride_obj, *o[10];
-  Py_buffer b[10];
-  Py_ssize_t need[10];
+  static const char *const names[11] = {"q", "p_model", "p", "d_pitch", "d_roll", "G_model",
+                                        "world_model", "G_true", "world_true", "X", "hist"};
+  PyObject *n_obj, *stride_obj, *o[11];
+  Py_buffer b[11];
+  Py_ssize_t need[11];
   double alpha0, g;
   long n, p_stride;
   int k, held = 0, st;
   (void)self;
-  if (!PyArg_ParseTuple(args, "OOOOOdOOdOOOOO", &n_obj, &o[0], &o[1], &o[2], &stride_obj,
-                        &alpha0, &o[3], &o[4], &g, &o[5], &o[6], &o[7], &o[8], &o[9]))
+  if (!PyArg_ParseTuple(args, "OOOOOdOOdOOOOOO", &n_obj, &o[0], &o[1], &o[2], &stride_obj,
+                        &alpha0, &o[3], &o[4], &g, &o[5], &o[6], &o[7], &o[8], &o[9], &o[10]))
     return NULL;
   if (as_long(n_obj, 1, &n, fn, "n") || as_long(stride_obj, 0, &p_stride, fn, "p_stride"))
     return NULL;
@@ -422,17 +423,24 @@ static PyObject *mc_evaluate(PyObject *self, PyObject *args) {
   need[5] = need[6] = 3;
   need[7] = need[8] = 3 * (Py_ssize_t)n;
   need[9] = SLOPESIM_MC_NMETRICS * (Py_ssize_t)n;
+  need[10] = SLOPESIM_MC_NMETRICS * SLOPESIM_F64_BINS;
+  if (o[10] != Py_None && n > 2147483647L) {
+    PyErr_Format(PyExc_ValueError, "%s: hist: n = %ld exceeds the int32 counts", fn, n);
+    return NULL;
+  }
   if (need[2] < 0) {
     PyErr_Format(PyExc_ValueError, "%s: p: n * p_stride overflows", fn);
     return NULL;
   }
-  for (k = 0; k < 10; ++k) {
-    if (get_buf(o[k], &b[k], k >= 5, 'd', need[k], fn, names[k])) goto fail;
+  for (k = 0; k < 11; ++k) {
+    if (k == 10 && o[k] == Py_None) break;
+    if (get_buf(o[k], &b[k], k >= 5, k == 10 ? 'i' : 'd', need[k], fn, names[k])) goto fail;
     held = k + 1;
   }
   Py_BEGIN_ALLOW_THREADS
   st = slopesim_mc_evaluate(n, b[0].buf, b[1].buf, b[2].buf, p_stride, alpha0, b[3].buf,
-                            b[4].buf, g, b[5].buf, b[6].buf, b[7].buf, b[8].buf, b[9].buf);
+                            b[4].buf, g, b[5].buf, b[6].buf, b[7].buf, b[8].buf, b[9].buf,
+                            held == 11 ? b[10].buf : NULL);
   Py_END_ALLOW_THREADS
   release_all(b, held);
   return PyLong_FromLong(st);
@@ -484,7 +492,31 @@ fail:
   return NULL;
 }
 
-/* order_stats_f64(n, x, k0, k1, work, hist, out) -> status */
+/* f64_histogram(n, x, hist) -> status */
+static PyObject *f64_histogram(PyObject *self, PyObject *args) {
+  static const char fn[] = "slopesim_f64_histogram";
+  PyObject *on, *o[2];
+  Py_buffer b[2];
+  long n;
+  int held = 0, st;
+  (void)self;
+  if (!PyArg_ParseTuple(args, "OOO", &on, &o[0], &o[1])) return NULL;
+  if (as_long(on, 0, &n, fn, "n")) return NULL;
+  if (get_buf(o[0], &b[0], 0, 'd', n, fn, "x")) return NULL;
+  held = 1;
+  if (get_buf(o[1], &b[1], 1, 'i', SLOPESIM_F64_BINS, fn, "hist")) goto fail;
+  held = 2;
+  Py_BEGIN_ALLOW_THREADS
+  st = slopesim_f64_histogram(n, b[0].buf, b[1].buf);
+  Py_END_ALLOW_THREADS
+  release_all(b, held);
+  return PyLong_FromLong(st);
+fail:
+  release_all(b, held);
+  return NULL;
+}
+
+/* order_stats_f64(n, x, k0, k1, hist, work, out) -> status */
 static PyObject *order_stats_f64(PyObject *self, PyObject *args) {
   static const char fn[] = "slopesim_order_stats_f64";
   PyObject *on, *ok0, *ok1, *o[4];
@@ -497,9 +529,9 @@ static PyObject *order_stats_f64(PyObject *self, PyObject *args) {
     return NULL;
   if (get_buf(o[0], &b[0], 0, 'd', n, fn, "x")) return NULL;
   held = 1;
-  if (get_buf(o[1], &b[1], 1, 'd', n, fn, "work")) goto fail;
+  if (get_buf(o[1], &b[1], 0, 'i', SLOPESIM_F64_BINS, fn, "hist")) goto fail;
   held = 2;
-  if (get_buf(o[2], &b[2], 1, 'i', SLOPESIM_F64_BINS, fn, "hist")) goto fail;
+  if (get_buf(o[2], &b[2], 1, 'd', n, fn, "work")) goto fail;
   held = 3;
   if (get_buf(o[3], &b[3], 1, 'd', 2, fn, "out")) goto fail;
   held = 4;
@@ -870,6 +902,7 @@ static PyMethodDef module_methods[] = {
     {"mc_evaluate", mc_evaluate, METH_VARARGS, "Monte Carlo per-sample kernel -> status"},
     {"order_stats_work", order_stats_work, METH_O, "work size of order_stats_i32"},
     {"order_stats_i32", order_stats_i32, METH_VARARGS, "bootstrap order statistics -> status"},
+    {"f64_histogram", f64_histogram, METH_VARARGS, "histogram of order_stats_f64 -> status"},
     {"order_stats_f64", order_stats_f64, METH_VARARGS, "two order statistics of float64 -> status"},
     {"ctc_simulate", ctc_simulate, METH_VARARGS, "computed-torque simulation -> (status, accepted, rejected, nfev)"},
     {NULL, NULL, 0, NULL}};
