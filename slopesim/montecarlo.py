@@ -386,17 +386,21 @@ def _draw_priors(arm, pr, mech_rng, att_rng, m, first=None):
             "d_roll": math.radians(pr["roll_sd_deg"]) * z[:, 2]}
 
 
-def _draw_priors_c(arm, pr, mech_rng, att_rng, m, first=None):
+def _draw_priors_c(arm, pr, mech_rng, att_rng, m, first=None, out=None):
     """:func:`_draw_priors` in C (``slopesim_mc_draw``, ``csrc/mc_sampling.c``): the same arrays
     bit for bit, the same prior checks and errors.
 
     The C draws with NumPy's own ``random_uniform`` and ``random_standard_normal`` over the
     generators' bit generators (any ``numpy.random.BitGenerator``: their ``capsule``), holding
     each generator's ``lock`` as ``Generator`` does, and continues the streams as
-    ``Generator.uniform`` / ``standard_normal`` would.
+    ``Generator.uniform`` / ``standard_normal`` would.  ``out``: arrays to draw into (from
+    :func:`_c_chunk_buffers`, reused chunk after chunk), new ones if None.
     """
     p0 = np.ascontiguousarray(arm.p, dtype=float)
-    p, d_pitch, d_roll = np.empty((m, p0.size)), np.empty(m), np.empty(m)
+    if out is None:
+        p, d_pitch, d_roll = np.empty((m, p0.size)), np.empty(m), np.empty(m)
+    else:
+        p, d_pitch, d_roll = out["p"][:m], out["d_pitch"][:m], out["d_roll"][:m]
     mech, att = mech_rng.bit_generator, att_rng.bit_generator
     with mech.lock, att.lock:
         status, n_bad, *com_max = native.mc_draw(
@@ -692,7 +696,7 @@ def _evaluate_samples(arm, q, smp, alpha0, evaluate=_evaluate_numpy, histogram=F
     return _Evaluation(*evaluate(arm, q, smp["p"], pitch, roll, g_all), hist=None)
 
 
-def _evaluate_c(arm, q, smp, alpha0, g=None, histogram=False):
+def _evaluate_c(arm, q, smp, alpha0, g=None, histogram=False, out=None):
     """:func:`_evaluate_samples` in one pass of C (``slopesim_mc_evaluate``, ``csrc/mc_kernels.c``).
 
     The kernel forms each row's pitch, roll, g^S and rotation from ``alpha0`` and the attitude
@@ -700,13 +704,18 @@ def _evaluate_c(arm, q, smp, alpha0, g=None, histogram=False):
     with the C library's sin and cos: bit-identical to :func:`_evaluate_samples` wherever
     NumPy's float64 sin/cos are the C library's, equal to rounding elsewhere.  ``g``: the
     gravity magnitude, ``arm.params.g`` unless given; ``histogram``: also return the metrics'
-    histograms (``hist``, for :func:`_order_stats_c`), made as the metrics are computed.
+    histograms (``hist``, for :func:`_order_stats_c`), made as the metrics are computed;
+    ``out``: arrays for the per-sample results (from :func:`_c_chunk_buffers`), new if None.
     """
     P = smp["p"]
     n = P.shape[0]
     G_model, world_model = np.empty(3), np.empty(3)
-    G_true, world_true = np.empty((n, 3)), np.empty((n, 3))
-    X = np.empty((len(METRICS), n))
+    if out is None:
+        G_true, world_true = np.empty((n, 3)), np.empty((n, 3))
+        X = np.empty((len(METRICS), n))
+    else:
+        G_true, world_true = out["G_true"][:n], out["world_true"][:n]
+        X = out["X"][:len(METRICS) * n].reshape(len(METRICS), n)
     hist = np.empty((len(METRICS), native.F64_BINS), dtype=np.int32) if histogram else None
     status = native.mc_evaluate(
         n, np.ascontiguousarray(q, dtype=float), np.ascontiguousarray(arm.p, dtype=float), P,
@@ -742,12 +751,28 @@ def _order_stats_c(ev, k0, k1):
     return out
 
 
+def _c_chunk_buffers(m):
+    """Arrays for the draw and the per-sample results of chunks of up to ``m`` samples of the C
+    engine, reused chunk after chunk by a streamed run (keyword arguments of
+    :func:`_draw_priors_c` and :func:`_evaluate_c`)."""
+    draw = {"p": np.empty((m, len(PARAM_NAMES))), "d_pitch": np.empty(m), "d_roll": np.empty(m)}
+    results = {"G_true": np.empty((m, 3)), "world_true": np.empty((m, 3)),
+               "X": np.empty(len(METRICS) * m)}
+    return {"out": draw}, {"out": results}
+
+
+def _no_chunk_buffers(m):
+    """The reference engine allocates its arrays per chunk."""
+    return {}, {}
+
+
 #: What differs between ``backend='reference'`` and ``'c'``: drawing the samples, evaluating
-#: them (an :class:`_Evaluation`), the order statistics of the metric rows.
-_Engine = collections.namedtuple("_Engine", "draw evaluate order_stats")
+#: them (an :class:`_Evaluation`), the order statistics of the metric rows, and the arrays a
+#: streamed run reuses for its chunks (keyword arguments of ``draw`` and ``evaluate``).
+_Engine = collections.namedtuple("_Engine", "draw evaluate order_stats chunk_buffers")
 _ENGINES = {
-    "reference": _Engine(_draw_priors, _evaluate_samples, _order_stats_numpy),
-    "c": _Engine(_draw_priors_c, _evaluate_c, _order_stats_c),
+    "reference": _Engine(_draw_priors, _evaluate_samples, _order_stats_numpy, _no_chunk_buffers),
+    "c": _Engine(_draw_priors_c, _evaluate_c, _order_stats_c, _c_chunk_buffers),
 }
 
 
@@ -832,14 +857,16 @@ def _streamed_run(arm, q, n, seed, priors, alpha0, engine, *, n_boot, percentile
     timing = {"sampling": 0.0, "evaluation": 0.0, "bootstrap": 0.0}
 
     def metric_chunks(stage):
-        """Per chunk: its metrics, one contiguous row per metric (7, m), G_model, world_model."""
+        """Per chunk: its metrics, one contiguous row per metric (7, m), G_model, world_model.
+        The C engine's metrics are views of arrays the next chunk reuses."""
         mech_rng, att_rng = _prior_streams(seed)
+        draw_buffers, result_buffers = engine.chunk_buffers(min(chunk, n))
         for first in range(0, n, chunk):
             m = min(chunk, n - first)
             t0 = time.perf_counter()
-            smp = engine.draw(arm, priors, mech_rng, att_rng, m, first)
+            smp = engine.draw(arm, priors, mech_rng, att_rng, m, first, **draw_buffers)
             t1 = time.perf_counter()
-            ev = engine.evaluate(arm, q, smp, alpha0)
+            ev = engine.evaluate(arm, q, smp, alpha0, **result_buffers)
             cols, G_model, world_model = ev.X, ev.G_model, ev.world_model
             del smp, ev             # only the metrics stay alive while the chunk is reduced
             t2 = time.perf_counter()
