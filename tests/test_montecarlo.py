@@ -272,6 +272,20 @@ def test_c_engine_bit_identical_with_recorded_numpy(arm_c, posture):
                          monte_carlo(arm_c, POSTURES[posture], n=1000, seed=42))
 
 
+@bit_exact_numpy
+@pytest.mark.parametrize("kwargs", [
+    dict(pitch_sd_deg=0.0, pitch_deg=0.0),           # d_pitch = +-0, pitch 0: sin(pitch) = +-0
+    dict(roll_sd_deg=0.0, pitch_deg=-7.5),           # d_roll = +-0: sin(roll) = +-0
+    dict(attitude_sd_deg=0.0, pitch_deg=0.0, com_rel=0.2),
+    dict(attitude_sd_deg=40.0, pitch_deg=60.0),      # pitches beyond 90 deg: cos(pitch) < 0
+    dict(n=1, n_boot=0),
+])
+def test_c_engine_bit_identical_with_recorded_numpy_edge_attitudes(arm_c, kwargs):
+    kwargs = {"n": 2000, "n_boot": 0, "seed": 5, "check_limits": False, **kwargs}
+    assert_bit_identical(monte_carlo(arm_c, Q_MID, backend="reference", **kwargs),
+                         monte_carlo(arm_c, Q_MID, **kwargs))
+
+
 @pytest.mark.parametrize("kwargs", [
     dict(n=20_000, n_boot=0, seed=3),
     dict(n=3000, n_boot=50, pitch_sd_deg=0.0, pitch_deg=0.0),

@@ -14,21 +14,24 @@ typedef char mc_kernels_needs_double[(sizeof(slopesim_real) == sizeof(double)) ?
  * stack and in cache (about 26 kB). */
 #define MC_BLOCK 256
 
-/* One row's sensing points: R_B^W [x - ox, 0, z - oz] for both pivots, R = R_y(-a) R_x(b).
- * R is the NumPy matmul of the two elementary rotations of slopesim.attitude._rot and the
- * product with v = (dx, 0, dz) is einsum("nij,nj->ni"): every sum in the same order. */
+/* One row's sensing points: R_B^W [x - ox, 0, z - oz] for both pivots, R = R_y(-a) R_x(b),
+ * c = cos(-a), s = sin(-a), cb = cos(b), sb = sin(b).  R is NumPy's matmul of the two
+ * elementary rotations of slopesim.attitude._rot: R[i][j] = ((0 + Ry[i][0] Rx[0][j]) +
+ * Ry[i][1] Rx[1][j]) + Ry[i][2] Rx[2][j] with Ry = [[c, 0, s], [0, 1, 0], [-s, 0, c]] and
+ * Rx = [[1, 0, 0], [0, cb, -sb], [0, sb, cb]].  Written out below without the products by an
+ * exact 0 or 1, which change no bit: x * 1 = x; a product with 0 is a zero, and adding a zero
+ * to a partial sum leaves it unless the sum is a zero itself, where the IEEE sign rules give
+ * +0 (the sum starts at +0; -0 results only from -0 + -0); so R[i][j] is "0.0 + t" for its one
+ * remaining product t (0.0 + t = t but turns -0 into +0), and c, cb (cosines of finite
+ * angles) are never zero.  The product with v = (dx, 0, dz) is einsum("nij,nj->ni"), its
+ * terms summed in the same order. */
 static void world_points(double c, double s, double cb, double sb, double x, double z,
                          double bx, double bz, double swing[3], double pivot[3]) {
-  const double Ry[3][3] = {{c, 0.0, s}, {0.0, 1.0, 0.0}, {-s, 0.0, c}};
-  const double Rx[3][3] = {{1.0, 0.0, 0.0}, {0.0, cb, -sb}, {0.0, sb, cb}};
-  double R[3][3], dx, dz;
-  int i, j, k;
-  for (i = 0; i < 3; ++i)
-    for (j = 0; j < 3; ++j) {
-      double acc = 0.0;
-      for (k = 0; k < 3; ++k) acc += Ry[i][k] * Rx[k][j];
-      R[i][j] = acc;
-    }
+  const double R[3][3] = {{c, 0.0 + s * sb, 0.0 + s * cb},
+                          {0.0, cb, 0.0 + -sb},
+                          {0.0 + -s, 0.0 + c * sb, 0.0 + c * cb}};
+  double dx, dz;
+  int i;
   dx = x - 0.0;
   dz = z - 0.0;
   for (i = 0; i < 3; ++i) swing[i] = R[i][0] * dx + R[i][1] * 0.0 + R[i][2] * dz;
@@ -96,11 +99,12 @@ static int eval_block(const struct mc_model *mdl, long n, long i0, long b, const
   double G_mech[3 * MC_BLOCK], G_att[3 * MC_BLOCK];
   const double *pb = p + i0 * p_stride, *G_model = mdl->G;
   double *Gt_b = G_true + 3 * i0;
-  int first = SLOPESIM_OK;
+  int first = SLOPESIM_OK, st_mech;
   long k;
   /* true arm at the true attitude, true arm at the model attitude, model arm at the true one */
   set_first(&first, slopesim_gravity_torque_batch(b, mdl->q, 0, pb, p_stride, g_s, 3, Gt_b));
-  set_first(&first, slopesim_gravity_torque_batch(b, mdl->q, 0, pb, p_stride, mdl->g_s, 0, G_mech));
+  st_mech = slopesim_gravity_torque_batch(b, mdl->q, 0, pb, p_stride, mdl->g_s, 0, G_mech);
+  set_first(&first, st_mech);
   set_first(&first, slopesim_gravity_torque_batch(b, mdl->q, 0, mdl->p, 0, g_s, 3, G_att));
   for (k = 0; k < b; ++k) {
     const double *pi = pb + k * p_stride, *Gt = Gt_b + 3 * k, *Gm = G_mech + 3 * k,
@@ -109,8 +113,10 @@ static int eval_block(const struct mc_model *mdl, long n, long i0, long b, const
     double own_x[2], J_tool[6], phi, w_swing[3], w_pivot[3], norm_t, d0, d1, d2;
     double *wt = world_true + 3 * (i0 + k), *xi = X + i0 + k;
     /* The tool point is a function of q and the geometry only (tests/test_montecarlo.py
-     * checks it bit for bit): a valid row with the model's geometry has the model's. */
-    if (mdl->tool_status || !same_geometry(pi, mdl->p) || slopesim_check_params(pi)) {
+     * checks it bit for bit): a valid row with the model's geometry has the model's.  The
+     * block's rows are valid if the mechanical-only batch (their p, the model's g^S) passed. */
+    if (mdl->tool_status || !same_geometry(pi, mdl->p) ||
+        (st_mech && slopesim_check_params(pi))) {
       set_first(&first, slopesim_tool_kinematics(mdl->q, pi, own_x, J_tool, &phi));
       x_tool = own_x;
     }
