@@ -129,30 +129,59 @@ row by row.  Hence:
   statistics, do not depend on the chunk size.  The prior checks of
   :func:`sample_priors` apply to every chunk.
 
+``backend='reference'`` (and :func:`sample_priors`) draws with
+``Generator.uniform(-1, 1, size=(m, 5))`` and
+``Generator.standard_normal(size=(m, 3))``.  ``backend='c'`` draws the same
+numbers in C (``slopesim_mc_draw``, ``slopesim/csrc/mc_sampling.c``) with
+NumPy's own distribution functions over the two generators' bit generators
+(their ``capsule``; each generator's ``lock`` held, as ``Generator`` methods
+hold it): ``random_uniform(bitgen, -1, 1 - (-1))``, which is what
+``Generator.uniform(-1, 1)`` computes, ``-1 + 2 * next_double``, and
+``random_standard_normal`` (the ziggurat of ``Generator.standard_normal``),
+from NumPy's static ``npyrandom`` library compiled into the module, in the
+order NumPy fills the arrays; then it scales them with the NumPy code's
+operations.  So both backends draw the same ``p``, ``d_pitch``, ``d_roll``
+bit for bit, leave the generators in the same state (a streamed run's chunks
+continue the streams exactly) and reject the same samples with the same
+messages (tested over seeds, prior widths including zero, chunkings, and
+under NumPy 1.26 and 2.4).
+
 The two ``ArmModel`` backends (C and the CasADi reference) agree to rounding,
 not bit-for-bit; use one backend for reproducible numbers (``'c'`` is the fast one).
 
 Speed
 -----
-On the ``'c'`` backend the per-sample work (three gravity torques, one tool
-point, the world-frame points, the seven metrics) runs in one pass of the C
-kernel ``slopesim_mc_evaluate`` (``slopesim/csrc/mc_kernels.c``,
-``backend='c'``, the default); it mirrors the NumPy reference path
-(``backend='reference'``: batched calls of ``arm`` and NumPy) operation for
-operation; the two agree to 1e-12 relative (tested), and bit for bit where
-NumPy computes every elementary operation as the C does (tested where so).
-``monte_carlo(arm, q, n=10**6, n_boot=0)`` -- sampling, all metrics and
-their p95 / max / mean -- takes about 0.5 s on the 2-core test machine
-(target <= 1 s).  The bootstrap is not part of that figure: it costs
-``n_boot * n`` bounded random integers plus their order statistics (about
-5 ns per integer, e.g. ~1 s for ``n_boot = 200`` at ``n = 10**6``), so at
-``n = 10**6`` use ``n_boot = 0`` or a few hundred resamples.
+On the ``'c'`` backend (the default) all per-sample work runs in C: the draw
+(above), then one pass of the kernel ``slopesim_mc_evaluate``
+(``slopesim/csrc/mc_kernels.c``) that forms each sample's attitude, g^S and
+rotation, its three gravity torques through the public batch API
+(``slopesim_gravity_torque_batch``, one call each per block of 256 samples),
+the tool point (computed once for every sample with the model's geometry,
+which is all of them here: it reads only q, the lengths and the boom-pivot
+offset), the world-frame points and the seven metrics, and a histogram of
+each metric from which ``slopesim_order_stats_f64`` selects the percentile's
+order statistics (one more pass over each metric; max and mean are NumPy's).
+It mirrors the NumPy reference path (``backend='reference'``: the NumPy draw,
+batched calls of ``arm`` and NumPy) operation for operation; the two agree to
+1e-12 relative (tested), and bit for bit where NumPy computes every
+elementary operation as the C does -- in particular where NumPy's float64
+sin/cos are the C library's, as with NumPy 2.4 on x86-64 Linux (tested where
+so).  ``monte_carlo(arm, q, n=10**6, n_boot=0)`` -- sampling, all metrics and
+their p95 / max / mean -- takes about 0.27 s on the 2-core test machine
+(sampling 0.07 s, evaluation 0.17 s, of which the batched gravity torques
+are about 0.1 s, statistics 0.02 s; docs/PERFORMANCE.md), against about
+1.2 s for the reference path; writing the ~230 MB of per-sample arrays the
+call returns into fresh memory is part of it.  The bootstrap is not part of
+that figure: it costs ``n_boot * n`` bounded random integers plus their order
+statistics (about 5 ns per integer, e.g. ~1 s for ``n_boot = 200`` at
+``n = 10**6``), so at ``n = 10**6`` use ``n_boot = 0`` or a few hundred
+resamples.
 
 A streamed run samples and evaluates everything twice (one pass for the
-histograms, one for the selection), about 0.8 us per sample in all on the
-test machine (single-threaded): ``n = 2 * 10**7`` took 17 s and
-``n = 10**8`` 84 s, both with 250 MB peak resident memory (100 MB of it
-the interpreter, NumPy and CasADi), so ``n = 10**9`` takes about 15 minutes
+histograms, one for the selection), about 0.5 us per sample in all on the
+test machine (single-threaded): ``n = 2 * 10**7`` took 11 s and
+``n = 10**8`` 49 s, both with 225 MB peak resident memory (100 MB of it
+the interpreter, NumPy and CasADi), so ``n = 10**9`` takes about 8 minutes
 in about 0.3 GB.  ``progress`` reports
 each chunk; a ``KeyboardInterrupt`` stops the run.
 
@@ -967,9 +996,12 @@ def monte_carlo(arm, q, n=1000, seed=42, pitch_deg=10.0, *, mass_rel=0.05, com_r
     check_limits : bool
         Reject postures outside the joint limits.
     backend : {'c', 'reference'}
-        How the per-sample metrics are evaluated: ``'c'`` (default), one pass
-        of the compiled kernel ``slopesim/csrc/mc_kernels.c``;
-        ``'reference'``, batched model calls through ``arm`` and NumPy.
+        How the samples are drawn and evaluated: ``'c'`` (default), in C
+        (``slopesim/csrc/mc_sampling.c``, one pass of the kernel in
+        ``slopesim/csrc/mc_kernels.c``, the p95's order statistics selected in
+        C); ``'reference'``, the NumPy draw, batched model calls through
+        ``arm`` and NumPy.  Both draw the same samples bit for bit (module
+        docstring, "Random streams").
     ci_method : {'auto', 'bootstrap', 'order_statistic'}
         The percentile interval: ``'bootstrap'`` (:func:`bootstrap_percentile`,
         needs every sample in memory), ``'order_statistic'`` (the
