@@ -77,8 +77,11 @@ check-generated: $(STAMP)
 	  head -40 build/check-generated.diff; exit 1; \
 	fi
 
-# Each compiler: the library in double and in float, the extension's own C.
+# Each compiler: the library in double and in float, the extension's own C (with Python's and
+# NumPy's headers for the glue and the sampling).
 C_CHECK_COMPILERS := $(CC) $(CLANG)
+c-check: PY_INCLUDES = -I"$$($(PY) -c 'import sysconfig; print(sysconfig.get_paths()["include"])')" \
+  -I"$$($(PY) -c 'import numpy; print(numpy.get_include())')"
 c-check: $(STAMP)
 	@mkdir -p build/c-check
 	@set -e; for cc in $(C_CHECK_COMPILERS); do \
@@ -89,10 +92,11 @@ c-check: $(STAMP)
 	    $$cc $(CSTRICT) $(CSTRICT_FLOAT) -O2 -DSLOPESIM_REAL=float -Dcasadi_real=float $(LIB_INC) \
 	      -c $$src -o build/c-check/$$(basename $$src .c)-float.o; \
 	  done; \
+	  $$cc $(CSTRICT) -O2 $(LIB_INC) $(PY_INCLUDES) -c slopesim/csrc/mc_sampling.c -o build/c-check/mc_sampling.o; \
 	  echo "c-check: the C library (double and float) and slopesim/csrc compile cleanly with $$cc"; \
 	done
 	@# the extension glue: PyType_Slot stores function pointers as void * (not ISO C), so no -pedantic
-	$(CC) -std=c99 -Wall -Wextra -Werror -O2 $(LIB_INC) -I"$$($(PY) -c 'import sysconfig; print(sysconfig.get_paths()["include"])')" \
+	$(CC) -std=c99 -Wall -Wextra -Werror -O2 $(LIB_INC) $(PY_INCLUDES) \
 	  -c slopesim/csrc/native.c -o build/c-check/native.o
 	@echo "c-check: strict flags: $(CSTRICT) (float: + $(CSTRICT_FLOAT))"
 

@@ -129,30 +129,59 @@ row by row.  Hence:
   statistics, do not depend on the chunk size.  The prior checks of
   :func:`sample_priors` apply to every chunk.
 
+``backend='reference'`` (and :func:`sample_priors`) draws with
+``Generator.uniform(-1, 1, size=(m, 5))`` and
+``Generator.standard_normal(size=(m, 3))``.  ``backend='c'`` draws the same
+numbers in C (``slopesim_mc_draw``, ``slopesim/csrc/mc_sampling.c``) with
+NumPy's own distribution functions over the two generators' bit generators
+(their ``capsule``; each generator's ``lock`` held, as ``Generator`` methods
+hold it): ``random_uniform(bitgen, -1, 1 - (-1))``, which is what
+``Generator.uniform(-1, 1)`` computes, ``-1 + 2 * next_double``, and
+``random_standard_normal`` (the ziggurat of ``Generator.standard_normal``),
+from NumPy's static ``npyrandom`` library compiled into the module, in the
+order NumPy fills the arrays; then it scales them with the NumPy code's
+operations.  So both backends draw the same ``p``, ``d_pitch``, ``d_roll``
+bit for bit, leave the generators in the same state (a streamed run's chunks
+continue the streams exactly) and reject the same samples with the same
+messages (tested over seeds, prior widths including zero, chunkings, and
+under NumPy 1.26 and 2.4).
+
 The two ``ArmModel`` backends (C and the CasADi reference) agree to rounding,
 not bit-for-bit; use one backend for reproducible numbers (``'c'`` is the fast one).
 
 Speed
 -----
-On the ``'c'`` backend the per-sample work (three gravity torques, one tool
-point, the world-frame points, the seven metrics) runs in one pass of the C
-kernel ``slopesim_mc_evaluate`` (``slopesim/csrc/mc_kernels.c``,
-``backend='c'``, the default); it mirrors the NumPy reference path
-(``backend='reference'``: batched calls of ``arm`` and NumPy) operation for
-operation; the two agree to 1e-12 relative (tested), and bit for bit where
-NumPy computes every elementary operation as the C does (tested where so).
-``monte_carlo(arm, q, n=10**6, n_boot=0)`` -- sampling, all metrics and
-their p95 / max / mean -- takes about 0.5 s on the 2-core test machine
-(target <= 1 s).  The bootstrap is not part of that figure: it costs
-``n_boot * n`` bounded random integers plus their order statistics (about
-5 ns per integer, e.g. ~1 s for ``n_boot = 200`` at ``n = 10**6``), so at
-``n = 10**6`` use ``n_boot = 0`` or a few hundred resamples.
+On the ``'c'`` backend (the default) all per-sample work runs in C: the draw
+(above), then one pass of the kernel ``slopesim_mc_evaluate``
+(``slopesim/csrc/mc_kernels.c``) that forms each sample's attitude, g^S and
+rotation, its three gravity torques through the public batch API
+(``slopesim_gravity_torque_batch``, one call each per block of 256 samples),
+the tool point (computed once for every sample with the model's geometry,
+which is all of them here: it reads only q, the lengths and the boom-pivot
+offset), the world-frame points and the seven metrics, and a histogram of
+each metric from which ``slopesim_order_stats_f64`` selects the percentile's
+order statistics (one more pass over each metric; max and mean are NumPy's).
+It mirrors the NumPy reference path (``backend='reference'``: the NumPy draw,
+batched calls of ``arm`` and NumPy) operation for operation; the two agree to
+1e-12 relative (tested), and bit for bit where NumPy computes every
+elementary operation as the C does -- in particular where NumPy's float64
+sin/cos are the C library's, as with NumPy 2.4 on x86-64 Linux (tested where
+so).  ``monte_carlo(arm, q, n=10**6, n_boot=0)`` -- sampling, all metrics and
+their p95 / max / mean -- takes about 0.27 s on the 2-core test machine
+(sampling 0.07 s, evaluation 0.17 s, of which the batched gravity torques
+are about 0.1 s, statistics 0.02 s; docs/PERFORMANCE.md), against about
+1.2 s for the reference path; writing the ~230 MB of per-sample arrays the
+call returns into fresh memory is part of it.  The bootstrap is not part of
+that figure: it costs ``n_boot * n`` bounded random integers plus their order
+statistics (about 5 ns per integer, e.g. ~1 s for ``n_boot = 200`` at
+``n = 10**6``), so at ``n = 10**6`` use ``n_boot = 0`` or a few hundred
+resamples.
 
 A streamed run samples and evaluates everything twice (one pass for the
-histograms, one for the selection), about 0.8 us per sample in all on the
-test machine (single-threaded): ``n = 2 * 10**7`` took 17 s and
-``n = 10**8`` 84 s, both with 250 MB peak resident memory (100 MB of it
-the interpreter, NumPy and CasADi), so ``n = 10**9`` takes about 15 minutes
+histograms, one for the selection), about 0.5 us per sample in all on the
+test machine (single-threaded): ``n = 2 * 10**7`` took 11 s and
+``n = 10**8`` 49 s, both with 225 MB peak resident memory (100 MB of it
+the interpreter, NumPy and CasADi), so ``n = 10**9`` takes about 8 minutes
 in about 0.3 GB.  ``progress`` reports
 each chunk; a ``KeyboardInterrupt`` stops the run.
 
@@ -165,6 +194,7 @@ Example
 >>> res["summary"]["torque_pct"]["p95"]            # doctest: +SKIP
 """
 
+import collections
 import math
 import time
 
@@ -373,22 +403,64 @@ def _draw_priors(arm, pr, mech_rng, att_rng, m, first=None):
         p[:, _IDX[name]] *= 1.0 + pr["com_rel"] * u[:, col]
     p[:, _IDX["m3"]] = pr["payload_mean"] + pr["payload_sd"] * z[:, 0]
 
-    where = "" if first is None else f" (samples {first} to {first + m - 1} of a streamed run)"
     bad = p[:, _IDX["m3"]] <= 0.0
     if np.any(bad):
-        raise ValueError(f"payload_mean/payload_sd: {int(bad.sum())} of {m} sampled payload masses"
-                         f"{where} are <= 0 kg (Normal({pr['payload_mean']:g}, "
-                         f"{pr['payload_sd']:g}) kg); use a prior that stays positive, "
-                         f"e.g. payload_sd < payload_mean / 6")
+        raise _payload_error(pr, m, first, int(bad.sum()))
     for k, link in enumerate(LINKS):
         c, L = p[:, _IDX[f"c{k + 1}"]], p[:, _IDX[f"L{k + 1}"]]
         if np.any(c > L):
-            raise ValueError(f"com_rel: {link} CoM distance sampled beyond the link length "
-                             f"({c.max():g} > {L[0]:g} m){where}; com_rel = {pr['com_rel']:g} is "
-                             f"too wide for this arm")
+            raise _com_error(pr, m, first, link, c.max(), L[0])
 
     return {"p": p, "d_pitch": math.radians(pr["pitch_sd_deg"]) * z[:, 1],
             "d_roll": math.radians(pr["roll_sd_deg"]) * z[:, 2]}
+
+
+def _draw_priors_c(arm, pr, mech_rng, att_rng, m, first=None, out=None):
+    """:func:`_draw_priors` in C (``slopesim_mc_draw``, ``csrc/mc_sampling.c``): the same arrays
+    bit for bit, the same prior checks and errors.
+
+    The C draws with NumPy's own ``random_uniform`` and ``random_standard_normal`` over the
+    generators' bit generators (any ``numpy.random.BitGenerator``: their ``capsule``), holding
+    each generator's ``lock`` as ``Generator`` does, and continues the streams as
+    ``Generator.uniform`` / ``standard_normal`` would.  ``out``: arrays to draw into (from
+    :func:`_c_chunk_buffers`, reused chunk after chunk), new ones if None.
+    """
+    p0 = np.ascontiguousarray(arm.p, dtype=float)
+    if out is None:
+        p, d_pitch, d_roll = np.empty((m, p0.size)), np.empty(m), np.empty(m)
+    else:
+        p, d_pitch, d_roll = out["p"][:m], out["d_pitch"][:m], out["d_roll"][:m]
+    mech, att = mech_rng.bit_generator, att_rng.bit_generator
+    with mech.lock, att.lock:
+        status, n_bad, *com_max = native.mc_draw(
+            mech.capsule, att.capsule, m, p0, pr["mass_rel"], pr["com_rel"], pr["payload_mean"],
+            pr["payload_sd"], math.radians(pr["pitch_sd_deg"]), math.radians(pr["roll_sd_deg"]),
+            p, d_pitch, d_roll)
+    native.raise_for_status("slopesim_mc_draw", status)
+    if n_bad:
+        raise _payload_error(pr, m, first, n_bad)
+    for k, link in enumerate(LINKS):
+        L = p0[_IDX[f"L{k + 1}"]]
+        if com_max[k] > L:
+            raise _com_error(pr, m, first, link, com_max[k], L)
+    return {"p": p, "d_pitch": d_pitch, "d_roll": d_roll}
+
+
+def _where(m, first):
+    return "" if first is None else f" (samples {first} to {first + m - 1} of a streamed run)"
+
+
+def _payload_error(pr, m, first, n_bad):
+    return ValueError(f"payload_mean/payload_sd: {n_bad} of {m} sampled payload masses"
+                      f"{_where(m, first)} are <= 0 kg (Normal({pr['payload_mean']:g}, "
+                      f"{pr['payload_sd']:g}) kg); use a prior that stays positive, "
+                      f"e.g. payload_sd < payload_mean / 6")
+
+
+def _com_error(pr, m, first, link, c_max, length):
+    return ValueError(f"com_rel: {link} CoM distance sampled beyond the link length "
+                      f"({c_max:g} > {length:g} m){_where(m, first)}; com_rel = {pr['com_rel']:g} "
+                      f"is too wide for this arm")
 
 
 # ---------------------------------------------------------------------- statistics
@@ -589,8 +661,8 @@ def _evaluate_numpy(arm, q, P, pitch, roll, g_all):
     """Per-sample metrics with batched model calls and NumPy (any backend): the reference.
 
     Row 0 of ``pitch``, ``roll``, ``g_all`` is the model, rows 1..n the samples of ``P``.
-    Returns X (n, len(METRICS)), G_true (n, 3), G_model (3,), world_true (n, 3),
-    world_model (3,).
+    Returns X (len(METRICS), n): one contiguous row per metric, G_true (n, 3), G_model (3,),
+    world_true (n, 3), world_model (3,).
     """
     n = P.shape[0]
     p0 = np.asarray(arm.p, dtype=float)
@@ -623,75 +695,144 @@ def _evaluate_numpy(arm, q, P, pitch, roll, g_all):
         if in_plane:
             d = d[:, [0, 2]]
         metrics[name] = 100.0 * np.linalg.norm(d, axis=1)
-    X = np.column_stack([metrics[m] for m in METRICS])
+    X = np.stack([metrics[m] for m in METRICS])
     return X, G_true, G_model, world["swing_origin"][1:], world["swing_origin"][0]
 
 
-def _evaluate_c(arm, q, P, pitch, roll, g_all):
-    """The same as :func:`_evaluate_numpy` in one pass of C (``slopesim/csrc/mc_kernels.c``).
-
-    The C mirrors every NumPy operation of the reference (same order, no FMA) and takes the
-    trigonometric values from NumPy, so the results are bit-identical to it.
-    """
-    n = P.shape[0]
-    P = np.ascontiguousarray(P, dtype=float)
-    p0 = np.ascontiguousarray(arm.p, dtype=float)
-    a = -pitch                                     # R_B^W = R_y(-pitch) R_x(roll), as attitude._rot
-    G_model, world_model = np.empty(3), np.empty(3)
-    G_true, world_true = np.empty((n, 3)), np.empty((n, 3))
-    X = np.empty((n, len(METRICS)))
-    status = native.mc_evaluate(
-        n, np.ascontiguousarray(q, dtype=float), p0, P, P.shape[1],
-        np.ascontiguousarray(g_all, dtype=float), np.cos(a), np.sin(a), np.cos(roll), np.sin(roll),
-        G_model, world_model, G_true, world_true, X)
+def _raise_for_evaluation(function, status):
     if status == _SIM_E_ZERO_NORM:
         raise _zero_norm_error()
-    native.raise_for_status("slopesim_mc_evaluate", status)
-    return X, G_true, G_model, world_true, world_model
+    native.raise_for_status(function, status)
 
 
 _SIM_E_ZERO_NORM = 17       # slopesim_sim_status (csrc/ctc_sim.h)
 
 
-def _evaluate_samples(arm, q, smp, alpha0, evaluate):
+#: What evaluating samples gives: the metrics ``X`` (len(METRICS), n), one contiguous row per
+#: metric, ``G_true`` (n, 3), ``G_model`` (3,), ``world_true`` (n, 3), ``world_model`` (3,), and
+#: ``hist``: the metrics' histograms for :func:`_order_stats_c` (C engine, when asked) or None.
+_Evaluation = collections.namedtuple("_Evaluation", "X G_true G_model world_true world_model hist")
+
+
+def _evaluate_samples(arm, q, smp, alpha0, evaluate=_evaluate_numpy, histogram=False):
     """Metrics of the samples ``smp`` (as :func:`sample_priors` returns them) at nominal pitch
-    ``alpha0`` [rad]: row 0 of the attitudes is the model, rows 1..m the samples; returns what
-    ``evaluate`` (:func:`_evaluate_c` or :func:`_evaluate_numpy`) returns."""
+    ``alpha0`` [rad]: row 0 of the attitudes is the model, rows 1..m the samples; an
+    :class:`_Evaluation` of what ``evaluate`` (:func:`_evaluate_numpy`, the reference) returns.
+    ``histogram`` is ignored (the NumPy order statistics need none)."""
     pitch = np.concatenate([[alpha0], alpha0 + smp["d_pitch"]])
     roll = np.concatenate([[0.0], smp["d_roll"]])
     g_all = arm.gravity_vector(pitch, roll)                            # (m+1, 3)
-    return evaluate(arm, q, smp["p"], pitch, roll, g_all)
+    return _Evaluation(*evaluate(arm, q, smp["p"], pitch, roll, g_all), hist=None)
 
 
-def _in_memory_run(arm, q, n, seed, priors, alpha0, evaluate, *, n_boot, percentile, ci_level,
+def _evaluate_c(arm, q, smp, alpha0, g=None, histogram=False, out=None):
+    """:func:`_evaluate_samples` in one pass of C (``slopesim_mc_evaluate``, ``csrc/mc_kernels.c``).
+
+    The kernel forms each row's pitch, roll, g^S and rotation from ``alpha0`` and the attitude
+    errors itself and mirrors every NumPy operation of the reference (same order, no FMA),
+    with the C library's sin and cos: bit-identical to :func:`_evaluate_samples` wherever
+    NumPy's float64 sin/cos are the C library's, equal to rounding elsewhere.  ``g``: the
+    gravity magnitude, ``arm.params.g`` unless given; ``histogram``: also return the metrics'
+    histograms (``hist``, for :func:`_order_stats_c`), made as the metrics are computed;
+    ``out``: arrays for the per-sample results (from :func:`_c_chunk_buffers`), new if None.
+    """
+    P = smp["p"]
+    n = P.shape[0]
+    G_model, world_model = np.empty(3), np.empty(3)
+    if out is None:
+        G_true, world_true = np.empty((n, 3)), np.empty((n, 3))
+        X = np.empty((len(METRICS), n))
+    else:
+        G_true, world_true = out["G_true"][:n], out["world_true"][:n]
+        X = out["X"][:len(METRICS) * n].reshape(len(METRICS), n)
+    hist = np.empty((len(METRICS), native.F64_BINS), dtype=np.int32) if histogram else None
+    status = native.mc_evaluate(
+        n, np.ascontiguousarray(q, dtype=float), np.ascontiguousarray(arm.p, dtype=float), P,
+        P.shape[1], alpha0, smp["d_pitch"], smp["d_roll"], arm.params.g if g is None else g,
+        G_model, world_model, G_true, world_true, X, hist)
+    _raise_for_evaluation("slopesim_mc_evaluate", status)
+    return _Evaluation(X, G_true, G_model, world_true, world_model, hist)
+
+
+def _order_stats_numpy(ev, k0, k1):
+    """The k0-th and k1-th smallest value of each metric row of the :class:`_Evaluation` ``ev``,
+    by ``numpy.partition``: (len(METRICS), 2)."""
+    kth = (k0,) if k1 == k0 else (k0, k1)
+    return np.stack([np.partition(row, kth)[[k0, k1]] for row in ev.X])
+
+
+def _order_stats_c(ev, k0, k1):
+    """:func:`_order_stats_numpy` by counting in C (``slopesim_order_stats_f64``, from the
+    histograms of ``ev.hist``, made here if None): the same values."""
+    X = ev.X
+    n = X.shape[1]
+    if n >= 2 ** 31:
+        return _order_stats_numpy(ev, k0, k1)
+    hist = ev.hist
+    if hist is None:
+        hist = np.empty((len(X), native.F64_BINS), dtype=np.int32)
+        for row, h in zip(X, hist):
+            native.raise_for_status("slopesim_f64_histogram", native.f64_histogram(n, row, h))
+    work, out = np.empty(n), np.empty((len(X), 2))
+    for row, h, o in zip(X, hist, out):
+        native.raise_for_status("slopesim_order_stats_f64",
+                                native.order_stats_f64(n, row, k0, k1, h, work, o))
+    return out
+
+
+def _c_chunk_buffers(m):
+    """Arrays for the draw and the per-sample results of chunks of up to ``m`` samples of the C
+    engine, reused chunk after chunk by a streamed run (keyword arguments of
+    :func:`_draw_priors_c` and :func:`_evaluate_c`)."""
+    draw = {"p": np.empty((m, len(PARAM_NAMES))), "d_pitch": np.empty(m), "d_roll": np.empty(m)}
+    results = {"G_true": np.empty((m, 3)), "world_true": np.empty((m, 3)),
+               "X": np.empty(len(METRICS) * m)}
+    return {"out": draw}, {"out": results}
+
+
+def _no_chunk_buffers(m):
+    """The reference engine allocates its arrays per chunk."""
+    return {}, {}
+
+
+#: What differs between ``backend='reference'`` and ``'c'``: drawing the samples, evaluating
+#: them (an :class:`_Evaluation`), the order statistics of the metric rows, and the arrays a
+#: streamed run reuses for its chunks (keyword arguments of ``draw`` and ``evaluate``).
+_Engine = collections.namedtuple("_Engine", "draw evaluate order_stats chunk_buffers")
+_ENGINES = {
+    "reference": _Engine(_draw_priors, _evaluate_samples, _order_stats_numpy, _no_chunk_buffers),
+    "c": _Engine(_draw_priors_c, _evaluate_c, _order_stats_c, _c_chunk_buffers),
+}
+
+
+def _in_memory_run(arm, q, n, seed, priors, alpha0, engine, *, n_boot, percentile, ci_level,
                    ci_method, backend):
-    """All ``n`` samples and metrics at once; the statistics of the (n, 7) metric matrix."""
+    """All ``n`` samples and metrics at once; the statistics of the (7, n) metric rows."""
     t0 = time.perf_counter()
-    smp = sample_priors(arm, n, seed, **priors)
+    smp = engine.draw(arm, priors, *_prior_streams(seed), n)
     t1 = time.perf_counter()
-    X, G_true, G_model, world_true, world_model = _evaluate_samples(arm, q, smp, alpha0, evaluate)
+    ev = engine.evaluate(arm, q, smp, alpha0, histogram=not n_boot)
+    X = ev.X
     t2 = time.perf_counter()
 
     if n_boot:
         if ci_method == "bootstrap":
-            iv = bootstrap_percentile(X, percentile, n_boot, seed, ci_level, backend=backend)
+            iv = bootstrap_percentile(X.T, percentile, n_boot, seed, ci_level, backend=backend)
         else:
-            iv = order_statistic_interval(X, percentile, ci_level)
+            iv = order_statistic_interval(X.T, percentile, ci_level)
         est, cis = iv["estimate"], list(zip(iv["ci_low"], iv["ci_high"]))
     else:
-        # only the two order statistics are needed: a partition gives them exactly
+        # only the two order statistics are needed: a selection gives them exactly
         k0, k1, t = _order_positions(n, percentile)
-        kth = (k0,) if k1 == k0 else (k0, k1)
-        lo_hi = [np.partition(X[:, j], kth)[[k0, k1]] for j in range(X.shape[1])]
+        lo_hi = engine.order_stats(ev, k0, k1)
         est = [_lerp(a, b, t) for a, b in lo_hi]
         cis = [None] * len(METRICS)
     t3 = time.perf_counter()
 
-    return {"p95": est, "ci": cis, "max": [X[:, j].max() for j in range(X.shape[1])],
-            "mean": [X[:, j].mean() for j in range(X.shape[1])],
-            "metrics": {m: X[:, j] for j, m in enumerate(METRICS)}, "samples": smp,
-            "G_true": G_true, "G_model": G_model,
-            "tip_world_true": world_true, "tip_world_model": world_model,
+    return {"p95": est, "ci": cis, "max": [row.max() for row in X], "mean": [row.mean() for row in X],
+            "metrics": dict(zip(METRICS, X)), "samples": smp,
+            "G_true": ev.G_true, "G_model": ev.G_model,
+            "tip_world_true": ev.world_true, "tip_world_model": ev.world_model,
             "timing_s": {"sampling": t1 - t0, "evaluation": t2 - t1, "bootstrap": t3 - t2,
                          "total": t3 - t0}}
 
@@ -732,7 +873,7 @@ class _BinValues:
                            f"{_BIN_VALUES_MAX} values in memory.  Use a smaller n")
 
 
-def _streamed_run(arm, q, n, seed, priors, alpha0, evaluate, *, n_boot, percentile, ci_level,
+def _streamed_run(arm, q, n, seed, priors, alpha0, engine, *, n_boot, percentile, ci_level,
                   chunk, progress):
     """The statistics of every metric in bounded memory: two passes over regenerated chunks.
 
@@ -745,16 +886,18 @@ def _streamed_run(arm, q, n, seed, priors, alpha0, evaluate, *, n_boot, percenti
     timing = {"sampling": 0.0, "evaluation": 0.0, "bootstrap": 0.0}
 
     def metric_chunks(stage):
-        """Per chunk: its metrics, one contiguous row per metric (7, m), G_model, world_model."""
+        """Per chunk: its metrics, one contiguous row per metric (7, m), G_model, world_model.
+        The C engine's metrics are views of arrays the next chunk reuses."""
         mech_rng, att_rng = _prior_streams(seed)
+        draw_buffers, result_buffers = engine.chunk_buffers(min(chunk, n))
         for first in range(0, n, chunk):
             m = min(chunk, n - first)
             t0 = time.perf_counter()
-            smp = _draw_priors(arm, priors, mech_rng, att_rng, m, first)
+            smp = engine.draw(arm, priors, mech_rng, att_rng, m, first, **draw_buffers)
             t1 = time.perf_counter()
-            out = _evaluate_samples(arm, q, smp, alpha0, evaluate)
-            cols, G_model, world_model = np.ascontiguousarray(out[0].T), out[2], out[4]
-            del smp, out            # only the metrics stay alive while the chunk is reduced
+            ev = engine.evaluate(arm, q, smp, alpha0, **result_buffers)
+            cols, G_model, world_model = ev.X, ev.G_model, ev.world_model
+            del smp, ev             # only the metrics stay alive while the chunk is reduced
             t2 = time.perf_counter()
             yield cols, G_model, world_model
             timing["sampling"] += t1 - t0
@@ -853,9 +996,12 @@ def monte_carlo(arm, q, n=1000, seed=42, pitch_deg=10.0, *, mass_rel=0.05, com_r
     check_limits : bool
         Reject postures outside the joint limits.
     backend : {'c', 'reference'}
-        How the per-sample metrics are evaluated: ``'c'`` (default), one pass
-        of the compiled kernel ``slopesim/csrc/mc_kernels.c``;
-        ``'reference'``, batched model calls through ``arm`` and NumPy.
+        How the samples are drawn and evaluated: ``'c'`` (default), in C
+        (``slopesim/csrc/mc_sampling.c``, one pass of the kernel in
+        ``slopesim/csrc/mc_kernels.c``, the p95's order statistics selected in
+        C); ``'reference'``, the NumPy draw, batched model calls through
+        ``arm`` and NumPy.  Both draw the same samples bit for bit (module
+        docstring, "Random streams").
     ci_method : {'auto', 'bootstrap', 'order_statistic'}
         The percentile interval: ``'bootstrap'`` (:func:`bootstrap_percentile`,
         needs every sample in memory), ``'order_statistic'`` (the
@@ -949,13 +1095,13 @@ def monte_carlo(arm, q, n=1000, seed=42, pitch_deg=10.0, *, mass_rel=0.05, com_r
         ci_method = "bootstrap" if n <= BOOTSTRAP_MAX_N else "order_statistic"
 
     alpha0 = math.radians(pitch_deg)
-    evaluate = _evaluate_c if backend == "c" else _evaluate_numpy
+    engine = _ENGINES[backend]
     stats = dict(n_boot=n_boot, percentile=percentile, ci_level=ci_level)
     if streamed:
-        run = _streamed_run(arm, q, n, seed, priors, alpha0, evaluate, **stats, chunk=chunk,
+        run = _streamed_run(arm, q, n, seed, priors, alpha0, engine, **stats, chunk=chunk,
                             progress=progress)
     else:
-        run = _in_memory_run(arm, q, n, seed, priors, alpha0, evaluate, **stats,
+        run = _in_memory_run(arm, q, n, seed, priors, alpha0, engine, **stats,
                              ci_method=ci_method, backend=backend)
 
     ci_note = _interval_unsupported(n, percentile, ci_level, ci_method) if n_boot else None

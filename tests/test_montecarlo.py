@@ -162,6 +162,36 @@ def test_inertia_cannot_affect_gravity_or_tip(arm_c):
     assert np.array_equal(arm_c.tool_point(Q_MID, s["p"]), arm_c.tool_point(Q_MID, P2))
 
 
+def test_tool_point_reads_only_the_geometry(arm_c):
+    """The premise of the C kernel computing the tool point once for every sample with the
+    model's geometry: it does not read masses, CoM distances or inertias (bit for bit)."""
+    P = np.tile(arm_c.p, (500, 1))
+    rng = np.random.default_rng(3)
+    for name in ("m1", "m2", "m3", "c1", "c2", "c3", "I1", "I2", "I3"):
+        P[:, IDX[name]] *= rng.uniform(0.5, 1.5, 500)
+    for q in (Q_MID, np.radians([-20.0, -70.0, -12.0]), np.radians([57.33, -65.0, 54.0])):
+        assert np.array_equal(arm_c.tool_point(q, P), np.tile(arm_c.tool_point(q), (500, 1)))
+
+
+@pytest.mark.parametrize("name", ["L1", "L2", "L3", "bx", "bz"])
+def test_c_kernel_rows_with_their_own_geometry(arm_c, name):
+    """Rows whose lengths or boom-pivot offset differ from the model's get their own tool point."""
+    nominal = sample_priors(arm_c, 600, seed=8, attitude_sd_deg=0.5)
+    P = nominal["p"].copy()
+    P[::3, IDX[name]] *= 1.0 + 0.01 * (1 + np.arange(200)) / 200
+    smp = {**nominal, "p": P}
+    alpha0 = math.radians(10.0)
+    a = mc._evaluate_samples(arm_c, Q_MID, smp, alpha0)      # the NumPy reference
+    b = mc._evaluate_c(arm_c, Q_MID, smp, alpha0)
+    moved = a[3][::3] != mc._evaluate_samples(arm_c, Q_MID, nominal, alpha0)[3][::3]
+    assert np.all(np.any(moved, axis=1))                     # every changed row's point moved
+    for x, y in zip(a[:5], b[:5]):
+        np.testing.assert_allclose(y, x, rtol=0, atol=ENGINE_RTOL * np.max(np.abs(x)))
+    if np.__version__.startswith(RECORDED_NUMPY) and numpy_trig_is_the_c_librarys():
+        for x, y in zip(a[:5], b[:5]):
+            assert x.tobytes() == y.tobytes()
+
+
 def test_backends_agree(arm_c, arm_ref):
     a = monte_carlo(arm_c, Q_MID, n=200, n_boot=0)
     b = monte_carlo(arm_ref, Q_MID, n=200, n_boot=0)
@@ -204,14 +234,27 @@ def assert_engines_agree(a, b):
         np.testing.assert_allclose(b[key], ref, rtol=0, atol=ENGINE_RTOL * np.max(np.abs(ref)), err_msg=key)
 
 
+def numpy_trig_is_the_c_librarys():
+    """The C kernel takes sin and cos from the C library (cos(-x) as cos(x), sin(-x) as -sin(x));
+    the NumPy reference calls numpy.sin/cos.  True where those are the C library's functions on
+    pitch- and roll-like values (math.sin/cos are the C library's)."""
+    x = np.random.default_rng(0).normal(0.1, 0.3, 2000)
+    c_cos, c_sin = np.array([math.cos(v) for v in x]), np.array([math.sin(v) for v in x])
+    return (np.array_equal(np.cos(x), c_cos) and np.array_equal(np.sin(x), c_sin)
+            and np.array_equal(np.cos(-x), c_cos) and np.array_equal(np.sin(-x), -c_sin))
+
+
 # The C kernel mirrors every NumPy operation of the reference (mc_kernels.h); with the NumPy it
-# was written against, the two agree bit for bit.  Other NumPy versions may round a vectorised
-# sin/cos, sqrt or reduction differently: there the tolerance check above is the contract.
+# was written against, and where NumPy's float64 sin/cos are the C library's, the two agree bit
+# for bit.  Other NumPy versions may round a vectorised sin/cos, sqrt or reduction differently:
+# there the tolerance check above is the contract.
 RECORDED_NUMPY = "2.4."
 bit_exact_numpy = pytest.mark.skipif(
-    not np.__version__.startswith(RECORDED_NUMPY),
-    reason=f"bit-exact C/NumPy agreement is recorded for NumPy {RECORDED_NUMPY}x, "
-           f"this is {np.__version__} (the 1e-12 tolerance tests still run)")
+    not np.__version__.startswith(RECORDED_NUMPY) or not numpy_trig_is_the_c_librarys(),
+    reason=f"bit-exact C/NumPy agreement is recorded for NumPy {RECORDED_NUMPY}x with the C "
+           f"library's sin/cos; this is {np.__version__} "
+           f"({'' if numpy_trig_is_the_c_librarys() else 'not '}the C library's sin/cos; "
+           f"the 1e-12 tolerance tests still run)")
 
 
 @pytest.mark.parametrize("posture", list(POSTURES))
@@ -222,11 +265,42 @@ def test_c_engine_equals_numpy_reference_paper_setting(arm_c, posture):
     assert_engines_agree(a, b)
 
 
+def batch_trig_is_libms(arm, q):
+    """The C engine's gravity torques run through the SIMD batch, whose sin/cos may differ from
+    the C library's by 1 ulp (docs/EMBEDDING.md); the engine is bit-identical to the NumPy
+    reference where, for this posture's link angles, they do not: the batch then equals the
+    one-state call bit for bit."""
+    from slopesim import native
+    q = np.ascontiguousarray(q, dtype=float)
+    g = np.array([0.3, -0.2, -9.8])
+    G_batch = np.empty((16, 3))
+    assert native.batch("gravity_torque", 16, (q, np.ascontiguousarray(arm.p), g), (0, 0, 0), (G_batch,)) == 0
+    return all(np.array_equal(row, arm.gravity_torque(q, g)) for row in G_batch)
+
+
 @bit_exact_numpy
 @pytest.mark.parametrize("posture", list(POSTURES))
 def test_c_engine_bit_identical_with_recorded_numpy(arm_c, posture):
+    if not batch_trig_is_libms(arm_c, POSTURES[posture]):
+        pytest.skip("the SIMD sin/cos differ from the C library's at this posture's link angles")
     assert_bit_identical(monte_carlo(arm_c, POSTURES[posture], n=1000, seed=42, backend="reference"),
                          monte_carlo(arm_c, POSTURES[posture], n=1000, seed=42))
+
+
+@bit_exact_numpy
+@pytest.mark.parametrize("kwargs", [
+    dict(pitch_sd_deg=0.0, pitch_deg=0.0),           # d_pitch = +-0, pitch 0: sin(pitch) = +-0
+    dict(roll_sd_deg=0.0, pitch_deg=-7.5),           # d_roll = +-0: sin(roll) = +-0
+    dict(attitude_sd_deg=0.0, pitch_deg=0.0, com_rel=0.2),
+    dict(attitude_sd_deg=40.0, pitch_deg=60.0),      # pitches beyond 90 deg: cos(pitch) < 0
+    dict(n=1, n_boot=0),
+])
+def test_c_engine_bit_identical_with_recorded_numpy_edge_attitudes(arm_c, kwargs):
+    if not batch_trig_is_libms(arm_c, Q_MID):
+        pytest.skip("the SIMD sin/cos differ from the C library's at this posture's link angles")
+    kwargs = {"n": 2000, "n_boot": 0, "seed": 5, "check_limits": False, **kwargs}
+    assert_bit_identical(monte_carlo(arm_c, Q_MID, backend="reference", **kwargs),
+                         monte_carlo(arm_c, Q_MID, **kwargs))
 
 
 @pytest.mark.parametrize("kwargs", [
@@ -258,17 +332,18 @@ def test_table5_midrange_values_pinned(arm_c):
 def test_evaluation_errors_same_in_both_paths(arm_c):
     n = 4
     P = np.tile(arm_c.p, (n, 1))
+    smp = {"p": P, "d_pitch": np.zeros(n), "d_roll": np.zeros(n)}
     pitch, roll = np.full(n + 1, 0.1), np.zeros(n + 1)
-    zero_g = np.zeros((n + 1, 3))             # G_true = 0: the relative error is undefined
-    for evaluate in (mc._evaluate_numpy, mc._evaluate_c):
-        with pytest.raises(ValueError, match=r"\|\|G_true\|\| = 0"):
-            evaluate(arm_c, Q_MID, P, pitch, roll, zero_g)
-    g = arm_c.gravity_vector(pitch, roll)
+    with pytest.raises(ValueError, match=r"\|\|G_true\|\| = 0"):   # the relative error is undefined
+        mc._evaluate_numpy(arm_c, Q_MID, P, pitch, roll, np.zeros((n + 1, 3)))
+    with pytest.raises(ValueError, match=r"\|\|G_true\|\| = 0"):
+        mc._evaluate_c(arm_c, Q_MID, smp, 0.1, g=0.0)
     P_bad = P.copy()
     P_bad[2, IDX["m2"]] = -1.0                # a model call fails: RuntimeError with the C status
-    for evaluate in (mc._evaluate_numpy, mc._evaluate_c):
-        with pytest.raises(RuntimeError, match=r"SLOPESIM_E_PARAM \(3\)"):
-            evaluate(arm_c, Q_MID, P_bad, pitch, roll, g)
+    with pytest.raises(RuntimeError, match=r"SLOPESIM_E_PARAM \(3\)"):
+        mc._evaluate_numpy(arm_c, Q_MID, P_bad, pitch, roll, arm_c.gravity_vector(pitch, roll))
+    with pytest.raises(RuntimeError, match=r"slopesim_mc_evaluate: SLOPESIM_E_PARAM \(3\)"):
+        mc._evaluate_c(arm_c, Q_MID, {**smp, "p": P_bad}, 0.1)
 
 
 def test_bootstrap_kernel_equals_partition(rng):
@@ -311,7 +386,202 @@ def test_order_stats_kernel_bad_input():
         _order_stats(np.zeros((1, 3)), 0, 1, work_len=1)
 
 
+def _order_stats_f64(x, k0, k1):
+    from slopesim import native
+    x = np.ascontiguousarray(x, dtype=float)
+    hist, out = np.empty(native.F64_BINS, dtype=np.int32), np.full(2, -1.0)
+    st = native.f64_histogram(x.size, x, hist)
+    if st == 0:
+        st = native.order_stats_f64(x.size, x, k0, k1, hist, np.empty(x.size), out)
+    return st, out
+
+
+F64_SAMPLES = {
+    "normal": lambda rng, n: rng.standard_normal(n),
+    "metric-like": lambda rng, n: 4.0 * np.abs(rng.standard_normal(n)),
+    "ties": lambda rng, n: rng.integers(-3, 4, n).astype(float),
+    "one value": lambda rng, n: np.full(n, 2.5),
+    "zeros of both signs": lambda rng, n: np.where(rng.random(n) < 0.5, -0.0, 0.0) + (rng.random(n) < 0.1),
+    "infinities": lambda rng, n: np.where(rng.random(n) < 0.3, np.inf * np.sign(rng.random(n) - 0.5),
+                                          rng.standard_normal(n)),
+    "sorted": lambda rng, n: np.arange(n, dtype=float),
+    "reversed": lambda rng, n: np.arange(n, 0, -1, dtype=float),
+    "organ pipe": lambda rng, n: -np.abs(np.arange(n) - n / 2.0),
+    "tiny and huge": lambda rng, n: rng.standard_normal(n) * 10.0 ** rng.integers(-300, 300, n),
+}
+
+
+@pytest.mark.parametrize("n", [1, 2, 3, 50, 1000, 100_003])
+@pytest.mark.parametrize("kind", list(F64_SAMPLES))
+def test_order_stats_f64_kernel_equals_partition(rng, kind, n):
+    x = F64_SAMPLES[kind](rng, n)
+    k95 = int(0.95 * (n - 1))
+    ks = {(0, 0), (0, n - 1), (n - 1, n - 1), (k95, min(k95 + 1, n - 1)), (n // 2, n // 3),
+          (min(n - 1, 7), 0)}
+    for k0, k1 in ks:
+        st, out = _order_stats_f64(x, k0, k1)
+        assert st == 0
+        expected = np.partition(x, (min(k0, k1), max(k0, k1)))[[k0, k1]]
+        assert np.array_equal(out, expected), (k0, k1)      # equal as numbers (-0.0 == +0.0)
+        assert np.array_equal(out, np.sort(x)[[k0, k1]])
+
+
+def test_order_stats_f64_kernel_bad_input():
+    from slopesim import native
+    assert _order_stats_f64([1.0, np.nan, 2.0], 0, 1)[0] == 2     # SLOPESIM_E_NONFINITE
+    assert _order_stats_f64([1.0, 2.0], 0, 2)[0] == 6             # SLOPESIM_E_ARG: rank >= n
+    x, hist = np.array([1.0, 2.0, 3.0]), np.zeros(native.F64_BINS, np.int32)
+    args = (np.empty(3), np.empty(2))
+    assert native.order_stats_f64(3, x, 0, 1, hist, *args) == 6   # not a histogram of 3 values
+    native.f64_histogram(3, np.array([1.0, 2.0, 9.0]), hist)
+    assert native.order_stats_f64(3, x, 0, 2, hist, *args) == 6   # not the histogram of x
+    with pytest.raises(ValueError, match=r"x must be a float64 array"):
+        native.order_stats_f64(2, np.zeros(2, np.int32), 0, 1, hist, *args)
+    with pytest.raises(ValueError, match=r"hist must be a int32 array"):
+        native.f64_histogram(2, np.zeros(2), np.zeros(native.F64_BINS))
+
+
+def test_in_memory_order_statistics_c_equal_numpy(arm_c):
+    """The p95 of a run without interval: the C selection, from the histograms the kernel makes
+    or from its own, gives numpy.partition's values."""
+    smp = sample_priors(arm_c, 20_001, seed=3, attitude_sd_deg=0.4)
+    ev = mc._evaluate_c(arm_c, Q_MID, smp, math.radians(10.0), histogram=True)
+    for j, row in enumerate(ev.X):                   # the kernel's histograms are the metrics'
+        assert np.array_equal(ev.hist[j], _histogram(row))
+    for k0, k1 in [(19_000, 19_001), (0, 1), (20_000, 20_000)]:
+        expected = mc._order_stats_numpy(ev, k0, k1)
+        assert np.array_equal(mc._order_stats_c(ev, k0, k1), expected)
+        assert np.array_equal(mc._order_stats_c(ev._replace(hist=None), k0, k1), expected)
+
+
+def _histogram(x):
+    from slopesim import native
+    hist = np.empty(native.F64_BINS, np.int32)
+    assert native.f64_histogram(x.size, np.ascontiguousarray(x), hist) == 0
+    return hist
+
+
 # ---------------------------------------------------------------- priors
+PRIOR_CASES = [
+    {},                                                                  # paper Section 2.5
+    dict(mass_rel=0.2, com_rel=0.1, payload_mean=40.0, payload_sd=3.0, attitude_sd_deg=1.5),
+    dict(mass_rel=0.0, com_rel=0.0, payload_sd=0.0, attitude_sd_deg=0.0),  # zero widths
+    dict(pitch_sd_deg=0.0, roll_sd_deg=0.7, com_rel=0.0),
+]
+
+
+def checked_priors(**priors):
+    return mc._check_priors(**{**mc.PRIOR_DEFAULTS, "pitch_sd_deg": None, "roll_sd_deg": None,
+                               **priors})
+
+
+def assert_same_draw(a, b):
+    for key in ("p", "d_pitch", "d_roll"):
+        assert a[key].shape == b[key].shape and a[key].dtype == b[key].dtype, key
+        assert a[key].tobytes() == b[key].tobytes(), key
+
+
+@pytest.mark.parametrize("seed", [0, 7, 42, 2**40 + 3])
+@pytest.mark.parametrize("priors", PRIOR_CASES)
+def test_c_draw_equals_numpy_draw(arm_c, seed, priors):
+    """slopesim_mc_draw (NumPy's distributions over the generators' bit generators) gives the
+    NumPy draw's arrays bit for bit and leaves the generators where Generator.uniform /
+    standard_normal leave them."""
+    pr = checked_priors(**priors)
+    numpy_rngs, c_rngs = mc._prior_streams(seed), mc._prior_streams(seed)
+    assert_same_draw(mc._draw_priors(arm_c, pr, *numpy_rngs, 3000),
+                     mc._draw_priors_c(arm_c, pr, *c_rngs, 3000))
+    for a, b in zip(numpy_rngs, c_rngs):
+        assert a.bit_generator.state == b.bit_generator.state
+    # and the streams continue alike: the next draw (and a plain NumPy call after it) agree
+    assert_same_draw(mc._draw_priors(arm_c, pr, *numpy_rngs, 1),
+                     mc._draw_priors_c(arm_c, pr, *c_rngs, 1))
+    assert numpy_rngs[1].standard_normal() == c_rngs[1].standard_normal()
+    if not priors:                                  # the public draw is the NumPy one
+        assert_same_draw(sample_priors(arm_c, 3000, seed), mc._draw_priors_c(
+            arm_c, pr, *mc._prior_streams(seed), 3000))
+
+
+@pytest.mark.parametrize("bit_generator", [np.random.PCG64DXSM, np.random.MT19937,
+                                           np.random.Philox, np.random.SFC64])
+def test_c_draw_over_other_bit_generators(arm_c, bit_generator):
+    """Any numpy BitGenerator works (the draw only calls its next_double / next_uint64)."""
+    pr = checked_priors(attitude_sd_deg=0.4)
+    a = [np.random.Generator(bit_generator(s)) for s in np.random.SeedSequence(9).spawn(2)]
+    b = [np.random.Generator(bit_generator(s)) for s in np.random.SeedSequence(9).spawn(2)]
+    for m in (1, 999, 2000):
+        assert_same_draw(mc._draw_priors(arm_c, pr, *a, m), mc._draw_priors_c(arm_c, pr, *b, m))
+
+
+def test_c_draw_holds_the_bit_generator_locks(arm_c, monkeypatch):
+    """The bit generators are drawn from with their locks held, as Generator methods do."""
+    import threading
+    from slopesim import native
+    rngs = mc._prior_streams(1)
+    seen = []
+
+    def held_elsewhere(lock):   # whether another thread could not take the lock now
+        free = []
+
+        def probe():
+            free.append(lock.acquire(blocking=False))
+            if free[0]:
+                lock.release()
+
+        t = threading.Thread(target=probe)
+        t.start()
+        t.join()
+        return not free[0]
+
+    def spy(*args):
+        seen.append([held_elsewhere(r.bit_generator.lock) for r in rngs])
+        return mc_draw(*args)
+
+    mc_draw = native.mc_draw
+    monkeypatch.setattr(native, "mc_draw", spy)
+    mc._draw_priors_c(arm_c, checked_priors(), *rngs, 10)
+    assert seen == [[True, True]]
+    assert [held_elsewhere(r.bit_generator.lock) for r in rngs] == [False, False]
+
+
+def test_c_draw_bad_generators(arm_c):
+    from slopesim import native
+    rng = np.random.default_rng(0)
+    args = (5, np.asarray(arm_c.p), 0.05, 0.05, 15.0, 0.5, 0.01, 0.01, np.empty((5, 14)),
+            np.empty(5), np.empty(5))
+    cap = rng.bit_generator.capsule
+    with pytest.raises(ValueError, match=r"slopesim_mc_draw: mech must be the capsule of a "
+                                         r"numpy.random BitGenerator"):
+        native.mc_draw(rng, cap, *args)
+    with pytest.raises(ValueError, match=r"slopesim_mc_draw: att must be the capsule"):
+        native.mc_draw(cap, rng.bit_generator.ctypes, *args)
+    with pytest.raises(ValueError, match="mech and att must be two different bit generators"):
+        native.mc_draw(cap, cap, *args)
+    with pytest.raises(AttributeError):             # a legacy RandomState has no .bit_generator
+        mc._draw_priors_c(arm_c, checked_priors(), np.random.RandomState(0), rng, 5)
+
+
+@pytest.mark.parametrize("priors, arm_com", [
+    (dict(payload_mean=1.0, payload_sd=1.0), None),
+    (dict(payload_mean=1.0, payload_sd=0.3), None),
+    (dict(com_rel=0.5), (0.729, 0.476, 0.5)),       # the tool CoM beyond the tool length
+    (dict(com_rel=0.9), (1.5, 0.476, 0.2)),         # the boom's
+])
+@pytest.mark.parametrize("first", [None, 2000])
+def test_c_draw_same_prior_errors(arm_c, priors, arm_com, first):
+    """Both draws reject the same samples with the same message (counts and maxima included)."""
+    arm = arm_c if arm_com is None else ArmModel(arm_c.params.replace(com=arm_com), backend="c")
+    pr = checked_priors(**priors)
+    errors = []
+    for draw in (mc._draw_priors, mc._draw_priors_c):
+        with pytest.raises(ValueError) as e:
+            draw(arm, pr, *mc._prior_streams(42), 5000, first)
+        errors.append(str(e.value))
+    assert errors[0] == errors[1]
+    assert errors[0].startswith(("payload_mean/payload_sd: ", "com_rel: "))
+    assert ("of a streamed run" in errors[0]) == (first is not None)
+
+
 def test_sampled_priors_have_requested_statistics(arm_c):
     n = 200_000
     s = sample_priors(arm_c, n, seed=42)

@@ -2,17 +2,19 @@
  *
  * Built when the package is built (setup.py) from this file, the generated C
  * (generated/slopesim.c, generated/slopesim_arm.c) and the simulation kernels
- * (ctc_sim.c, mc_kernels.c).  Python binds it in one module only,
+ * (ctc_sim.c, mc_kernels.c, mc_sampling.c; the last with NumPy's libnpyrandom).  Python binds it in one module only,
  * slopesim/native.py; everything here is an implementation detail of that.
  *
  *   Arm                   one-state calls with preallocated outputs (slopesim.fast.FastArm)
  *   batch(name, n, ...)   the strided *_batch functions of the public C API (ArmModel "c")
+ *   mc_draw(...)          the Monte Carlo prior samples (slopesim.montecarlo)
  *   mc_evaluate(...)      the Monte Carlo per-sample kernel (slopesim.montecarlo)
  *   order_stats_i32(...)  bootstrap order statistics (slopesim.montecarlo)
+ *   f64_histogram(...), order_stats_f64(...)  two order statistics of a float64 array
  *   ctc_simulate(...)     closed-loop computed-torque simulation with RK45 (slopesim.tracking)
  *
  * Every array argument is any C-contiguous buffer of the right item type
- * (float64, or int32 for order_stats_i32) and is checked for length here, so a
+ * (float64, or int32 where named) and is checked for length here, so a
  * wrong size is a ValueError, never an out-of-bounds access.  Long-running
  * calls release the GIL. */
 #define PY_SSIZE_T_CLEAN
@@ -23,6 +25,7 @@
 #include "slopesim.h"
 #include "ctc_sim.h"
 #include "mc_kernels.h"
+#include "mc_sampling.h"
 
 #if defined(__clang__)
 #define COMPILER "clang " __clang_version__
@@ -323,21 +326,89 @@ static PyObject *real_size(PyObject *self, PyObject *unused) {
 
 /* ------------------------------------------------------------------ Monte Carlo */
 
-/* mc_evaluate(n, q, p_model, p, p_stride, g_s, cos_a, sin_a, cos_b, sin_b,
- *             G_model, world_model, G_true, world_true, X) -> status */
+/* The bit generator inside a numpy BitGenerator's capsule (BitGenerator.capsule). */
+static bitgen_t *bit_generator(PyObject *capsule, const char *fn, const char *name) {
+  bitgen_t *bg;
+  if (!PyCapsule_IsValid(capsule, "BitGenerator")) {
+    PyErr_Format(PyExc_ValueError, "%s: %s must be the capsule of a numpy.random BitGenerator "
+                 "(its .capsule, named \"BitGenerator\"), got %R", fn, name, capsule);
+    return NULL;
+  }
+  bg = (bitgen_t *)PyCapsule_GetPointer(capsule, "BitGenerator");
+  if (!bg || !bg->state || !bg->next_uint64 || !bg->next_double) {
+    PyErr_Clear();
+    PyErr_Format(PyExc_ValueError, "%s: %s: the BitGenerator capsule holds no generator", fn, name);
+    return NULL;
+  }
+  return bg;
+}
+
+/* mc_draw(mech, att, m, p_model, mass_rel, com_rel, payload_mean, payload_sd, pitch_sd,
+ *         roll_sd, p, d_pitch, d_roll)
+ *   -> (status, payload masses <= 0, max c1, max c2, max c3)
+ * mech, att: BitGenerator capsules; the caller holds both generators' locks. */
+static PyObject *mc_draw(PyObject *self, PyObject *args) {
+  static const char fn[] = "slopesim_mc_draw";
+  static const char *const names[4] = {"p_model", "p", "d_pitch", "d_roll"};
+  PyObject *mech_o, *att_o, *m_obj, *o[4];
+  struct slopesim_mc_priors pr;
+  struct slopesim_mc_draw_check check;
+  bitgen_t *mech, *att;
+  Py_buffer b[4];
+  Py_ssize_t need[4];
+  long m;
+  int k, held = 0, st;
+  (void)self;
+  if (!PyArg_ParseTuple(args, "OOOOddddddOOO", &mech_o, &att_o, &m_obj, &o[0], &pr.mass_rel,
+                        &pr.com_rel, &pr.payload_mean, &pr.payload_sd, &pr.pitch_sd, &pr.roll_sd,
+                        &o[1], &o[2], &o[3]))
+    return NULL;
+  if (!(mech = bit_generator(mech_o, fn, "mech")) || !(att = bit_generator(att_o, fn, "att")) ||
+      as_long(m_obj, 0, &m, fn, "m"))
+    return NULL;
+  if (mech == att) {
+    PyErr_Format(PyExc_ValueError, "%s: mech and att must be two different bit generators", fn);
+    return NULL;
+  }
+  if (m > PY_SSIZE_T_MAX / SLOPESIM_NP) {
+    PyErr_Format(PyExc_ValueError, "%s: m = %ld is too large", fn, m);
+    return NULL;
+  }
+  need[0] = SLOPESIM_NP;
+  need[1] = SLOPESIM_NP * (Py_ssize_t)m;
+  need[2] = need[3] = m;
+  for (k = 0; k < 4; ++k) {
+    if (get_buf(o[k], &b[k], k >= 1, 'd', need[k], fn, names[k])) goto fail;
+    held = k + 1;
+  }
+  Py_BEGIN_ALLOW_THREADS
+  st = slopesim_mc_draw(mech, att, m, b[0].buf, &pr, b[1].buf, b[2].buf, b[3].buf, &check);
+  Py_END_ALLOW_THREADS
+  release_all(b, held);
+  if (st) return Py_BuildValue("ilddd", st, 0L, 0.0, 0.0, 0.0);
+  return Py_BuildValue("ilddd", st, check.payload_nonpositive, check.com_max[0], check.com_max[1],
+                       check.com_max[2]);
+fail:
+  release_all(b, held);
+  return NULL;
+}
+
+/* mc_evaluate(n, q, p_model, p, p_stride, alpha0, d_pitch, d_roll, g,
+ *             G_model, world_model, G_true, world_true, X, hist) -> status
+ * hist: None, or an int32 array of MC_NMETRICS * F64_BINS counts (n < 2^31). */
 static PyObject *mc_evaluate(PyObject *self, PyObject *args) {
   static const char fn[] = "slopesim_mc_evaluate";
-  static const char *const names[13] = {"q", "p_model", "p", "g_s", "cos_a", "sin_a", "cos_b",
-                                        "sin_b", "G_model", "world_model", "G_true",
-                                        "world_true", "X"};
-  PyObject *n_obj, *stride_obj, *o[13];
-  Py_buffer b[13];
-  Py_ssize_t need[13];
+  static const char *const names[11] = {"q", "p_model", "p", "d_pitch", "d_roll", "G_model",
+                                        "world_model", "G_true", "world_true", "X", "hist"};
+  PyObject *n_obj, *stride_obj, *o[11];
+  Py_buffer b[11];
+  Py_ssize_t need[11];
+  double alpha0, g;
   long n, p_stride;
   int k, held = 0, st;
   (void)self;
-  if (!PyArg_ParseTuple(args, "OOOOOOOOOOOOOOO", &n_obj, &o[0], &o[1], &o[2], &stride_obj, &o[3],
-                        &o[4], &o[5], &o[6], &o[7], &o[8], &o[9], &o[10], &o[11], &o[12]))
+  if (!PyArg_ParseTuple(args, "OOOOOdOOdOOOOOO", &n_obj, &o[0], &o[1], &o[2], &stride_obj,
+                        &alpha0, &o[3], &o[4], &g, &o[5], &o[6], &o[7], &o[8], &o[9], &o[10]))
     return NULL;
   if (as_long(n_obj, 1, &n, fn, "n") || as_long(stride_obj, 0, &p_stride, fn, "p_stride"))
     return NULL;
@@ -348,23 +419,28 @@ static PyObject *mc_evaluate(PyObject *self, PyObject *args) {
   need[0] = SLOPESIM_NQ;
   need[1] = SLOPESIM_NP;
   need[2] = span(n, p_stride, SLOPESIM_NP);
-  need[3] = 3 * (Py_ssize_t)(n + 1);
-  for (k = 4; k < 8; ++k) need[k] = n + 1;
-  need[8] = need[9] = 3;
-  need[10] = need[11] = 3 * (Py_ssize_t)n;
-  need[12] = SLOPESIM_MC_NMETRICS * (Py_ssize_t)n;
+  need[3] = need[4] = n;
+  need[5] = need[6] = 3;
+  need[7] = need[8] = 3 * (Py_ssize_t)n;
+  need[9] = SLOPESIM_MC_NMETRICS * (Py_ssize_t)n;
+  need[10] = SLOPESIM_MC_NMETRICS * SLOPESIM_F64_BINS;
+  if (o[10] != Py_None && n > 2147483647L) {
+    PyErr_Format(PyExc_ValueError, "%s: hist: n = %ld exceeds the int32 counts", fn, n);
+    return NULL;
+  }
   if (need[2] < 0) {
     PyErr_Format(PyExc_ValueError, "%s: p: n * p_stride overflows", fn);
     return NULL;
   }
-  for (k = 0; k < 13; ++k) {
-    if (get_buf(o[k], &b[k], k >= 8, 'd', need[k], fn, names[k])) goto fail;
+  for (k = 0; k < 11; ++k) {
+    if (k == 10 && o[k] == Py_None) break;
+    if (get_buf(o[k], &b[k], k >= 5, k == 10 ? 'i' : 'd', need[k], fn, names[k])) goto fail;
     held = k + 1;
   }
   Py_BEGIN_ALLOW_THREADS
-  st = slopesim_mc_evaluate(n, b[0].buf, b[1].buf, b[2].buf, p_stride, b[3].buf, b[4].buf,
-                            b[5].buf, b[6].buf, b[7].buf, b[8].buf, b[9].buf, b[10].buf,
-                            b[11].buf, b[12].buf);
+  st = slopesim_mc_evaluate(n, b[0].buf, b[1].buf, b[2].buf, p_stride, alpha0, b[3].buf,
+                            b[4].buf, g, b[5].buf, b[6].buf, b[7].buf, b[8].buf, b[9].buf,
+                            held == 11 ? b[10].buf : NULL);
   Py_END_ALLOW_THREADS
   release_all(b, held);
   return PyLong_FromLong(st);
@@ -408,6 +484,59 @@ static PyObject *order_stats_i32(PyObject *self, PyObject *args) {
   Py_BEGIN_ALLOW_THREADS
   st = slopesim_order_stats_i32(nb, n, b[0].buf, k0, k1, b[1].buf, b[2].buf, b[3].buf,
                                 (long)(b[3].len / 4));
+  Py_END_ALLOW_THREADS
+  release_all(b, held);
+  return PyLong_FromLong(st);
+fail:
+  release_all(b, held);
+  return NULL;
+}
+
+/* f64_histogram(n, x, hist) -> status */
+static PyObject *f64_histogram(PyObject *self, PyObject *args) {
+  static const char fn[] = "slopesim_f64_histogram";
+  PyObject *on, *o[2];
+  Py_buffer b[2];
+  long n;
+  int held = 0, st;
+  (void)self;
+  if (!PyArg_ParseTuple(args, "OOO", &on, &o[0], &o[1])) return NULL;
+  if (as_long(on, 0, &n, fn, "n")) return NULL;
+  if (get_buf(o[0], &b[0], 0, 'd', n, fn, "x")) return NULL;
+  held = 1;
+  if (get_buf(o[1], &b[1], 1, 'i', SLOPESIM_F64_BINS, fn, "hist")) goto fail;
+  held = 2;
+  Py_BEGIN_ALLOW_THREADS
+  st = slopesim_f64_histogram(n, b[0].buf, b[1].buf);
+  Py_END_ALLOW_THREADS
+  release_all(b, held);
+  return PyLong_FromLong(st);
+fail:
+  release_all(b, held);
+  return NULL;
+}
+
+/* order_stats_f64(n, x, k0, k1, hist, work, out) -> status */
+static PyObject *order_stats_f64(PyObject *self, PyObject *args) {
+  static const char fn[] = "slopesim_order_stats_f64";
+  PyObject *on, *ok0, *ok1, *o[4];
+  Py_buffer b[4];
+  long n, k0, k1;
+  int held = 0, st;
+  (void)self;
+  if (!PyArg_ParseTuple(args, "OOOOOOO", &on, &o[0], &ok0, &ok1, &o[1], &o[2], &o[3])) return NULL;
+  if (as_long(on, 1, &n, fn, "n") || as_long(ok0, 0, &k0, fn, "k0") || as_long(ok1, 0, &k1, fn, "k1"))
+    return NULL;
+  if (get_buf(o[0], &b[0], 0, 'd', n, fn, "x")) return NULL;
+  held = 1;
+  if (get_buf(o[1], &b[1], 0, 'i', SLOPESIM_F64_BINS, fn, "hist")) goto fail;
+  held = 2;
+  if (get_buf(o[2], &b[2], 1, 'd', n, fn, "work")) goto fail;
+  held = 3;
+  if (get_buf(o[3], &b[3], 1, 'd', 2, fn, "out")) goto fail;
+  held = 4;
+  Py_BEGIN_ALLOW_THREADS
+  st = slopesim_order_stats_f64(n, b[0].buf, k0, k1, b[1].buf, b[2].buf, b[3].buf);
   Py_END_ALLOW_THREADS
   release_all(b, held);
   return PyLong_FromLong(st);
@@ -769,9 +898,12 @@ static PyMethodDef module_methods[] = {
     {"status_string", status_string, METH_O, "status_string(status) -> str"},
     {"check_params", check_params, METH_O, "check_params(p) -> status"},
     {"real_size", real_size, METH_NOARGS, "sizeof(slopesim_real)"},
+    {"mc_draw", mc_draw, METH_VARARGS, "Monte Carlo prior samples -> (status, checks)"},
     {"mc_evaluate", mc_evaluate, METH_VARARGS, "Monte Carlo per-sample kernel -> status"},
     {"order_stats_work", order_stats_work, METH_O, "work size of order_stats_i32"},
     {"order_stats_i32", order_stats_i32, METH_VARARGS, "bootstrap order statistics -> status"},
+    {"f64_histogram", f64_histogram, METH_VARARGS, "histogram of order_stats_f64 -> status"},
+    {"order_stats_f64", order_stats_f64, METH_VARARGS, "two order statistics of float64 -> status"},
     {"ctc_simulate", ctc_simulate, METH_VARARGS, "computed-torque simulation -> (status, accepted, rejected, nfev)"},
     {NULL, NULL, 0, NULL}};
 
@@ -791,7 +923,8 @@ PyMODINIT_FUNC PyInit__native(void) {
   if (PyModule_AddStringConstant(m, "DERIVE_SHA256", SLOPESIM_DERIVE_SHA256) ||
       PyModule_AddStringConstant(m, "COMPILER", COMPILER) ||
       PyModule_AddIntConstant(m, "NP", SLOPESIM_NP) || PyModule_AddIntConstant(m, "NQ", SLOPESIM_NQ) ||
-      PyModule_AddIntConstant(m, "MC_NMETRICS", SLOPESIM_MC_NMETRICS)) {
+      PyModule_AddIntConstant(m, "MC_NMETRICS", SLOPESIM_MC_NMETRICS) ||
+      PyModule_AddIntConstant(m, "F64_BINS", SLOPESIM_F64_BINS)) {
     Py_DECREF(m);
     return NULL;
   }
