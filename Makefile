@@ -207,13 +207,13 @@ simd-test:
 	  echo "simd-test: FAILED: the instruction sets give different result bits"; exit 1; fi; \
 	echo "simd-test: the same result bits from every instruction set this CPU runs"
 	$(CC) $(CSTRICT) -ffp-contract=off -O2 -DSS_VW=2 -Islopesim/csrc/api tests/c/vmath_accuracy.c -lm -o $(C_TEST_DIR)/vmath_2
-	$(C_TEST_DIR)/vmath_2 $(VMATH_ARGS)
+	@out=$$($(C_TEST_DIR)/vmath_2 $(VMATH_ARGS)) || { echo "$$out"; exit 1; }; echo "$$out" | tail -1
 	@if grep -q avx2 /proc/cpuinfo 2> /dev/null; then \
 	  $(CC) $(CSTRICT) -ffp-contract=off -O2 -DSS_VW=4 -mavx2 -DSS_TEST_NO_FMA -Islopesim/csrc/api tests/c/vmath_accuracy.c -lm -o $(C_TEST_DIR)/vmath_4 && \
-	  $(C_TEST_DIR)/vmath_4 $(VMATH_ARGS); fi
+	  { out=$$($(C_TEST_DIR)/vmath_4 $(VMATH_ARGS)) || { echo "$$out"; exit 1; }; echo "$$out" | tail -1; }; fi
 	@if grep -q avx512f /proc/cpuinfo 2> /dev/null; then \
 	  $(CC) $(CSTRICT) -ffp-contract=off -O2 -DSS_VW=8 -mavx512f -DSS_TEST_NO_FMA -Islopesim/csrc/api tests/c/vmath_accuracy.c -lm -o $(C_TEST_DIR)/vmath_8 && \
-	  $(C_TEST_DIR)/vmath_8 $(VMATH_ARGS); fi
+	  { out=$$($(C_TEST_DIR)/vmath_8 $(VMATH_ARGS)) || { echo "$$out"; exit 1; }; echo "$$out" | tail -1; }; fi
 
 # ---------------------------------------------------------------- benchmark
 bench: BENCH_CFLAGS := -std=c99 -O3 -Wall -Wextra -Werror -pedantic

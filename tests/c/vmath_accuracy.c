@@ -6,29 +6,36 @@
  *   $CC $CF -DSS_VW=2              tests/c/vmath_accuracy.c -lm -o vmath_w2 && ./vmath_w2
  *   $CC $CF -DSS_VW=4 -mavx2 -mfma tests/c/vmath_accuracy.c -lm -o vmath_w4 && ./vmath_w4
  *   $CC $CF -DSS_VW=8 -mavx512f    tests/c/vmath_accuracy.c -lm -o vmath_w8 && ./vmath_w8
- *   ./vmath_wN [n]    n arguments per random range (default 10000000: 8-10 s per run)
+ *   ./vmath_wN [n]    n arguments per random range (default 10000000: 10-15 s per run)
  * SS_VFMA is mapped to _mm_/_mm256_/_mm512_fmadd_pd when the flags give FMA (AVX-512F has it);
- * -DSS_TEST_NO_FMA leaves it undefined, testing the header's plain a * b + c.
+ * -DSS_TEST_NO_FMA leaves it undefined, testing the header's plain a * b + c (the library's).
  *
  * Reference: sinl / cosl (x86-64 long double, 64-bit mantissa, accurate to ~2^-63 relative, also
  * at the hardest reductions): the error |y - f(x)| / ulp(f(x)) is that against the exact value
  * (<= 0.5 means correctly rounded; "CR" counts y == (double)sinl(x)).  Also reported: the ulp
  * distance from glibc's sin / cos.  Per range and function: max and mean |error| (ulp), the
- * argument of the max, the share correctly rounded, the max distance from glibc.
+ * argument of the max, the share correctly rounded, the max distance from glibc; and apart, the
+ * results near a zero of sin or cos (|f(x)| < 1e-9, x within 1e-9 of a multiple of pi/2, where
+ * a reduction not accurate to far below 2^-53 absolute shows): how many, their max error in ulp
+ * and absolute (as a power of 2).
  *
  * Ranges (seeded splitmix64, the same stream on every platform): uniform |x| <= pi/4, 2 pi, 100,
- * SS_VMATH_FAST_MAX; log-uniform 2^-40 <= |x| <= 2^20; near multiples of pi/2 (the double
- * nearest k pi/2 for random k <= 667544, moved by -64..64 ulp); beyond the fast range (each lane
- * at random: |x| <= 100, or 2^20 <= |x| < 2^1024, so vectors mix fast and libm lanes).  Then
+ * SS_VMATH_MEDIUM_MAX, SS_VMATH_FAST_MAX; log-uniform 2^-40 <= |x| <= 2^20; near multiples of
+ * pi/2 (the double nearest k pi/2 moved by -64..64 ulp, for random k <= 651 = the medium path,
+ * and k <= 667544); k pi/2 + r for |r| log-uniform in 2^-40 .. 2^-6 (k <= 651 and <= 667544:
+ * results from 1e-12 to 1e-2); mixed lanes (each lane at random |x| <= 100, 2^10 <= |x| < 2^20
+ * or 2^20 <= |x| < 2^1024, so vectors mix the medium, the accurate and the libm path).  Then
  * special values, each in every lane position next to ordinary lanes: +-0, denormals, tiny,
- * +-inf, NaNs, DBL_MAX, the fast-range boundary and its neighbours, multiples k pi/2 (k up to
- * 667544, and 1e5 pi/2) and +-1..3 ulp around them, odd multiples of pi/4 (quadrant edges), and
- * the doubles closest to a multiple of pi/2 in every binade below 2^20 (a scan of every k).
+ * +-inf, NaNs, DBL_MAX, the boundaries of the medium and the fast range and their neighbours,
+ * multiples k pi/2 (k up to 667544, and 1e5 pi/2) and +-1..3 ulp around them, odd multiples of
+ * pi/4 (quadrant edges), and the doubles closest to a multiple of pi/2 in every binade below
+ * 2^20 (a scan of every k).
  *
- * Fails (exit 1) if: any fast-range result is more than SS_VMATH_MAX_ULP from sinl/cosl; a lane
- * beyond the fast range (or not finite) differs from libm sin/cos (NaN where libm gives NaN,
- * otherwise the same bits); sin(+-0) is not +-0, or sin(x) != x, cos(x) != 1 for |x| < 2^-27;
- * ss_vsin / ss_vcos differ from ss_vsincos; a special lane changes its neighbours' results.
+ * Fails (exit 1) if: a result within the fast range (also near a zero) is more than
+ * SS_VMATH_MAX_ULP from sinl/cosl; a lane beyond the fast range (or not finite) differs from
+ * libm sin/cos (NaN where libm gives NaN, otherwise the same bits); sin(+-0) is not +-0, or
+ * sin(x) != x, cos(x) != 1 for |x| < 2^-27; ss_vsin / ss_vcos differ from ss_vsincos; a special
+ * lane changes its neighbours' results.
  */
 #define _GNU_SOURCE /* sincosl */
 #include <float.h>
@@ -61,7 +68,9 @@
 
 #define PIO2L 1.570796326794896619231321691639751442L
 #define KMAX 667544 /* largest k with k pi/2 <= 2^20 */
+#define KMED 651    /* largest k with k pi/2 <= 2^10 = SS_VMATH_MEDIUM_MAX */
 #define BLOCK 4096  /* arguments per batch (a multiple of every SS_VW) */
+#define NEAR_ZERO 1e-9 /* results below it are also reported apart */
 
 static int failures;
 
@@ -109,10 +118,11 @@ static int64_t ulp_dist(double a, double b) {
 static int same(double a, double b) { return (isnan(a) && isnan(b)) || bits_of(a) == bits_of(b); }
 
 struct stats {
-  long n, not_cr, glibc_differ;
+  long n, not_cr, glibc_differ, n_zero;
   double max_err, max_x, sum_err;
   int64_t max_glibc;
   double glibc_x;
+  double zero_ulp, zero_x, zero_abs; /* the results below NEAR_ZERO */
 };
 
 static void record(struct stats *st, double x, double y, long double ref, double libm) {
@@ -124,6 +134,12 @@ static void record(struct stats *st, double x, double y, long double ref, double
   if (y != (double)ref) st->not_cr++;
   if (g) st->glibc_differ++;
   if (g > st->max_glibc) st->max_glibc = g, st->glibc_x = x;
+  if (fabsl(ref) < NEAR_ZERO) {
+    double a = (double)fabsl((long double)y - ref);
+    if (e > st->zero_ulp || st->n_zero == 0) st->zero_ulp = e, st->zero_x = x;
+    if (a > st->zero_abs) st->zero_abs = a;
+    st->n_zero++;
+  }
   if (!(e <= SS_VMATH_MAX_ULP)) {
     if (failures++ < 20)
       printf("FAIL x=%a: %a is %.3f ulp from %.21Lg (bound %.2f)\n", x, y, e, ref, SS_VMATH_MAX_ULP);
@@ -132,11 +148,16 @@ static void record(struct stats *st, double x, double y, long double ref, double
 
 static void report(const char *fn, const char *range, const struct stats *st) {
   if (!st->n) return;
-  printf("W=%d %-5s %s  %-24s n=%-9ld max %.3f ulp (x=%-24a) mean %.4f  CR %6.2f%%  "
+  printf("W=%d %-5s %s  %-26s n=%-9ld max %.3f ulp (x=%-24a) mean %.4f  CR %6.2f%%  "
          "glibc: max %lld ulp, %.3f%% differ\n",
          SS_VW, FMA_NAME, fn, range, st->n, st->max_err, st->max_x, st->sum_err / (double)st->n,
          100.0 * (double)(st->n - st->not_cr) / (double)st->n, (long long)st->max_glibc,
          100.0 * (double)st->glibc_differ / (double)st->n);
+  if (st->n_zero)
+    printf("W=%d %-5s %s  %-26s near zeros (|f| < %g): n=%ld, max %.3f ulp (x=%a), "
+           "max |error| 2^%.1f\n",
+           SS_VW, FMA_NAME, fn, range, NEAR_ZERO, st->n_zero, st->zero_ulp, st->zero_x,
+           st->zero_abs > 0 ? log2(st->zero_abs) : -INFINITY);
 }
 
 /* Runs the three entry points on x[0..n), n a multiple of SS_VW; checks they agree. */
@@ -190,22 +211,37 @@ static double gen_log(uint64_t *s, double r) { /* |x| = 2^u, u in [-40, 20] */
   return splitmix64(s) & 1 ? -x : x;
 }
 
+/* The double nearest k pi/2 for a random 1 <= k <= r, moved by -64..64 ulp. */
 static double gen_nearpio2(uint64_t *s, double r) {
-  long k = 1 + (long)(splitmix64(s) % KMAX);
+  long k = 1 + (long)(splitmix64(s) % (uint64_t)r);
   double x = (double)((long double)k * PIO2L);
   int j = (int)(splitmix64(s) % 129) - 64;
-  (void)r;
   x = from_bits(bits_of(x) + (uint64_t)(int64_t)j);
   return splitmix64(s) & 1 ? -x : x;
 }
 
+/* k pi/2 + d for a random 1 <= k <= r, |d| = 2^u, u uniform in [-40, -6]. */
+static double gen_offpio2(uint64_t *s, double r) {
+  long k = 1 + (long)(splitmix64(s) % (uint64_t)r);
+  long double d = (long double)exp2(-40.0 + 34.0 * unif(s));
+  double x = (double)((long double)k * PIO2L + (splitmix64(s) & 1 ? -d : d));
+  return splitmix64(s) & 1 ? -x : x;
+}
+
+/* Each lane at random in one of the three paths. */
 static double gen_beyond(uint64_t *s, double r) {
   double x;
   (void)r;
-  if (splitmix64(s) & 1)
+  switch (splitmix64(s) % 3) {
+  case 0:
     x = gen_unif(s, 100.0);
-  else
+    break;
+  case 1:
+    x = ldexp(1.0 + unif(s), 10 + (int)(splitmix64(s) % 10)) * (splitmix64(s) & 1 ? -1 : 1);
+    break;
+  default:
     x = ldexp(1.0 + unif(s), 20 + (int)(splitmix64(s) % 1004)) * (splitmix64(s) & 1 ? -1 : 1);
+  }
   return x;
 }
 
@@ -289,11 +325,13 @@ static void run_special(void) {
       1e-20, 1e-10, 0x1p-27, 0x1.fffffffffffffp-28, 0x1.0000000000001p-27, 0x1p-26, 1e-8, 1e-5,
       0.1, 0.5, 0.7853981633974483, 0.7853981633974484, 0.7853981633974482, 1.0, 2.0, 3.0,
       3.141592653589793, 4.0, 6.283185307179586, 10.0, 22.0, 355.0, 100.0, 1e3, 1e4, 1e5, 1e6,
+      SS_VMATH_MEDIUM_MAX, 0x1.0000000000001p10, 0x1.fffffffffffffp9, 1100.0, 2047.0, 2048.0,
       SS_VMATH_FAST_MAX, 0x1.0000000000001p20, 0x1.fffffffffffffp19, 0x1p21, 3e6, 1e7, 1e15,
       1e22, 0x1p52, 0x1p53, 0x1p63, 0x1p64, 1e300, DBL_MAX,
   };
-  static const long ks[] = {100,    128,    1000,   1024,   4096,   10000,  65536, 99999,
-                            100000, 100001, 131072, 262144, 524288, 600000, KMAX - 1, KMAX};
+  static const long ks[] = {100,   128,   512,    KMED - 1, KMED,   KMED + 1, KMED + 2, 1000,
+                            1024,  4096,  10000,  65536,    99999,  100000,   100001,   131072,
+                            262144, 524288, 600000, KMAX - 1, KMAX};
   struct stats ss, cs;
   long n_libm = 0, k;
   size_t i;
@@ -338,10 +376,14 @@ int main(int argc, char **argv) {
   run_range("|x| <= pi/4", gen_unif, 0.78539816339744830962, n, 1);
   run_range("|x| <= 2 pi", gen_unif, 6.283185307179586, n, 2);
   run_range("|x| <= 100", gen_unif, 100.0, n, 3);
+  run_range("|x| <= 2^10 (medium max)", gen_unif, SS_VMATH_MEDIUM_MAX, n, 8);
   run_range("|x| <= 2^20 (fast max)", gen_unif, SS_VMATH_FAST_MAX, n, 4);
   run_range("2^-40 <= |x| <= 2^20 log", gen_log, 0.0, n, 5);
-  run_range("near k pi/2, k <= 667544", gen_nearpio2, 0.0, n / 10, 6);
-  run_range("beyond: mixed lanes", gen_beyond, 0.0, n / 10, 7);
+  run_range("near k pi/2, k <= 651", gen_nearpio2, KMED, n / 10, 9);
+  run_range("near k pi/2, k <= 667544", gen_nearpio2, KMAX, n / 10, 6);
+  run_range("k pi/2 + 2^-40..-6, k<=651", gen_offpio2, KMED, n / 10, 10);
+  run_range("k pi/2 + 2^-40..-6, all k", gen_offpio2, KMAX, n / 10, 11);
+  run_range("mixed lanes, 3 paths", gen_beyond, 0.0, n / 10, 7);
   run_special();
   printf("W=%d %s: %s (%d failures), %.1f s\n", SS_VW, FMA_NAME, failures ? "FAIL" : "OK", failures,
          (double)(clock() - t0) / CLOCKS_PER_SEC);

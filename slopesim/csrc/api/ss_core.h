@@ -70,8 +70,9 @@ struct ss_fn {
 };
 
 /* The SIMD kernels of one instruction set (ss_simd.h): evaluate function simd_id on
- * m <= SS_BLOCK samples, writing contiguous outputs; 1 if every strided input is finite,
- * a strided p in range and every output finite, else 0 (broadcast inputs unchecked). */
+ * m <= SS_BLOCK samples, writing contiguous outputs; 1 if every input is an ordinary
+ * number (finite, 0 or 2^-64 <= |x| <= 2^64), a strided p in range and every output
+ * finite, else 0. */
 typedef int (*ss_vbatch_fn)(int simd_id, long m, const double *const *x, const long *stride,
                             double *const *y);
 /* The best SIMD kernel set of this CPU, or NULL (scalar): chosen once (slopesim_api.c). */

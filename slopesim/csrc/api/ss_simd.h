@@ -12,10 +12,10 @@
  * in registers.  A last, partial group is padded with copies of its last sample, whose
  * results are dropped.
  * The checks of the contract run here too, on the values while they are in vector
- * registers: every strided input finite, a strided parameter vector in range, every
- * output finite.  Broadcast inputs are the caller's to check (once per call).  The
- * entry point returns 1 if all of them hold, 0 if any does not: the caller then
- * recomputes that block sample by sample (ss_core.h), which finds and reports it.
+ * registers: every input an ordinary number (SS_VORDINARY_ACC: finite, and no magnitude
+ * at which the kernels could overflow), a strided parameter vector in range, every
+ * output finite.  The entry point returns 1 if all of them hold, 0 if any does not: the
+ * caller then runs that block through the scalar path, which finds and reports it.
  */
 /* No contraction into FMAs (gcc: -std=c99 and -ffp-contract=off already; clang contracts
  * within an expression by default): the same results on every instruction set. */
@@ -52,6 +52,20 @@ struct ss_vk {
 typedef uint64_t ss_vu __attribute__((vector_size(8 * SS_VW)));
 #define SS_VFINITE_ACC(bad, v) \
   ((bad) |= ((ss_vu)(v) & (ss_vu)ss_vset1i(0x7ff0000000000000)) + (ss_vu)ss_vset1i(0x0010000000000000))
+
+/* Inputs: only ordinary magnitudes, 0 or 2^-64 <= |x| <= 2^64 (NaN and inf are not), take
+ * the vector path.  Beyond, the products and quotients of a kernel can overflow or underflow,
+ * and there a last-bit difference of sin/cos decides between a huge finite result and inf:
+ * such blocks go through the scalar path, so their statuses are the one-state ones. */
+#define SS_ORD_LO UINT64_C(0x3bf0000000000000) /* 2^-64 */
+#define SS_ORD_HI UINT64_C(0x43f0000000000000) /* 2^64 */
+#define SS_VORDINARY_ACC(bad, v)                                                               \
+  do {                                                                                         \
+    const ss_vu a_ = (ss_vu)(v) & (ss_vu)ss_vset1i(INT64_MAX);                                 \
+    (bad) |= (ss_vu)((a_ - (ss_vu)ss_vset1i((int64_t)SS_ORD_LO) >                              \
+                      (ss_vu)ss_vset1i((int64_t)(SS_ORD_HI - SS_ORD_LO))) &                    \
+                     (a_ != (ss_vu)ss_vset1i(0)));                                             \
+  } while (0)
 
 /* Three-element rows (q, qd, tau, g_s, G, h, ...), contiguous: SS_VW rows are 3 vectors,
  * transposed with two-source shuffles instead of lane-by-lane inserts.  Lane l of
@@ -114,17 +128,17 @@ SS_INLINE void ss_vgroup(const struct ss_vk *f, const double *const *x, const lo
     in[i] = xb[i];
     if (f->in_size[i] == 3 && stride[i] == 3) {
       ss_vload3(x[i], xb[i]);
-      SS_VFINITE_ACC(acc, xb[i][0]);
-      SS_VFINITE_ACC(acc, xb[i][1]);
-      SS_VFINITE_ACC(acc, xb[i][2]);
+      SS_VORDINARY_ACC(acc, xb[i][0]);
+      SS_VORDINARY_ACC(acc, xb[i][1]);
+      SS_VORDINARY_ACC(acc, xb[i][2]);
     } else if (f->in_size[i] == 1 && stride[i] == 1) { /* a contiguous scalar: one load */
       memcpy(&xb[i][0], x[i], sizeof(ss_vd));
-      SS_VFINITE_ACC(acc, xb[i][0]);
+      SS_VORDINARY_ACC(acc, xb[i][0]);
     } else if (stride[i]) {
       SS_UNROLL
       for (j = 0; j < f->in_size[i]; ++j) {
         xb[i][j] = SS_GATHER(x[i], stride[i], j);
-        SS_VFINITE_ACC(acc, xb[i][j]);
+        SS_VORDINARY_ACC(acc, xb[i][j]);
       }
     }
   }
@@ -175,7 +189,10 @@ SS_INLINE int ss_vrun(const struct ss_vk *f, long m, const double *const *x, con
   for (i = 0; i < f->n_in; ++i)
     if (!stride[i]) {
       SS_UNROLL
-      for (j = 0; j < f->in_size[i]; ++j) xb[i][j] = ss_vset1(x[i][j]);
+      for (j = 0; j < f->in_size[i]; ++j) {
+        xb[i][j] = ss_vset1(x[i][j]);
+        SS_VORDINARY_ACC(bad, xb[i][j]);
+      }
     }
   for (k = 0; k + SS_VW <= m; k += SS_VW) {
     SS_UNROLL
