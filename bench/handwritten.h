@@ -1,7 +1,7 @@
 /* handwritten.h -- the arm's G and D, h, G written by hand, as a speed yardstick.
  *
  * Same conventions, parameter layout and outputs as the generated public API
- * (generated/slopesim.h, docs/MODEL.md): q relative joint angles [rad],
+ * (slopesim/csrc/api/slopesim.h, docs/MODEL.md): q relative joint angles [rad],
  * p[14] = (m1, m2, m3, c1, c2, c3, L1, L2, L3, I1, I2, I3, bx, bz), g_s the
  * gravity vector in the swing frame, D column-major.  Unlike the public API
  * these functions check nothing and return nothing: they are the arithmetic a

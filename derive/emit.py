@@ -410,7 +410,7 @@ def _strip_null_tests(c_src):
     CasADi lets a caller pass NULL for an input (read as zeros) or an output
     (skipped) and tests every element for it.  Those branches cost a trig
     fusion (GCC no longer merges one sin/cos pair into ``sincos``) and ~10 %
-    of the run time; the public API (``slopesim.c``) always passes every
+    of the run time; the public API (``slopesim/csrc/api/ss_core.h``) always passes every
     pointer, so the ``slopesim_cg_*`` kernels require them (slopesim_layout.h).
     """
     out, n_arg = _ARG_READ.subn(r"arg[\1][\2]", c_src)

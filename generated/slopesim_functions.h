@@ -4,7 +4,7 @@
 #define SLOPESIM_FUNCTIONS_H
 
 /* sha256 of the derive/ sources this code was generated from. */
-#define SLOPESIM_DERIVE_SHA256 "837adc7a5a88b7d6a867290fac2c8970831a0eb137cdf15aaf0a97b098d9a774"
+#define SLOPESIM_DERIVE_SHA256 "a451f8dabde359721630288d7ad33c130b81602f8e0bd30ff97dc4dc9639cb38"
 
 /* Generalised gravity torque G(q; g^S). The gravity-only update: recompute g_s, call this.
  *   in  q[3]: joint angles (boom, stick, tool), relative [rad]

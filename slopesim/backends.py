@@ -56,7 +56,7 @@ class _Backend:
             raise KeyError(f"no generated function {fname!r}") from None
 
 
-# The parameter ranges of the C API (slopesim_check_params, generated/slopesim.c): masses and
+# The parameter ranges of the C API (slopesim_check_params, slopesim/csrc/api/ss_core.h): masses and
 # lengths > 0, inertias >= 0, by index of the runtime parameter vector.
 _POSITIVE = [PARAM_NAMES.index(k) for k in ("m1", "m2", "m3", "L1", "L2", "L3")]
 _NONNEGATIVE = [PARAM_NAMES.index(k) for k in ("I1", "I2", "I3")]
@@ -118,7 +118,7 @@ class CBackend(_Backend):
     """Evaluate the generated C of the native module.
 
     Each call is one ``slopesim_<name>_batch`` of the public C API
-    (``generated/slopesim.h``); an input given once for the whole batch is
+    (``slopesim/csrc/api/slopesim.h``); an input given once for the whole batch is
     passed with stride 0 instead of being copied N times.  A non-zero status
     raises :class:`slopesim.native.SlopesimError`.
     """

@@ -3,7 +3,7 @@
 :class:`~slopesim.ArmModel` validates and broadcasts every input in Python,
 which costs ~20 us per call: right for analyses, too much inside a control
 loop or an ODE right-hand side.  :class:`FastArm` calls the public C API
-(``generated/slopesim.h``) through the package's native module
+(``slopesim/csrc/api/slopesim.h``) through the package's native module
 (:mod:`slopesim.native`) with preallocated output buffers and leaves the
 checking to the C library: every call checks its inputs (NaN/inf, parameter
 ranges) and its results, and a non-zero status is raised as

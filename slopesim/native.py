@@ -6,7 +6,7 @@ checkout) from the generated C (``generated/``) and the kernels of
 package calls the functions here:
 
 - :func:`batch`: the strided ``slopesim_<name>_batch`` functions of the public
-  C API (``generated/slopesim.h``), behind ``ArmModel(backend="c")``;
+  C API (``slopesim/csrc/api/slopesim.h``), behind ``ArmModel(backend="c")``;
 - :class:`Arm` (one state per call, behind :class:`slopesim.FastArm`);
 - :func:`mc_draw`, :func:`mc_evaluate`, :func:`order_stats_i32`, :func:`order_stats_work`,
   :func:`f64_histogram`, :func:`order_stats_f64`: the Monte Carlo engine
@@ -25,7 +25,7 @@ __all__ = ["Arm", "SlopesimError", "STATUS_NAMES", "batch", "batch_functions", "
            "order_stats_i32", "order_stats_work", "raise_for_status", "status_string",
            "build_info", "DERIVE_SHA256", "F64_BINS"]
 
-#: enum slopesim_status (generated/slopesim.h) and enum slopesim_sim_status (csrc/ctc_sim.h).
+#: enum slopesim_status (slopesim/csrc/api/slopesim.h) and enum slopesim_sim_status (csrc/ctc_sim.h).
 STATUS_NAMES = {
     0: "SLOPESIM_OK",
     1: "SLOPESIM_E_NULL",

@@ -8,7 +8,7 @@
  * base.py, ivp.py of SciPy 1.17): same tableau, error norm, step-size
  * controller, initial step selection, max_step handling and the quartic dense
  * output used for t_eval.  Model terms come from the public API
- * (slopesim_all_terms, slopesim_forward_dynamics in generated/slopesim.h).
+ * (slopesim_all_terms, slopesim_forward_dynamics in slopesim/csrc/api/slopesim.h).
  *
  * Conventions: SI units, radians; state y = (q1, q2, q3, qd1, qd2, qd3);
  * gain matrices Kp, Kd are 3x3 ROW-major (Kp[3*i + j] = Kp_ij); e = q_d - q.

@@ -1,7 +1,7 @@
 /* slopesim._native -- the one compiled extension module of slopesim.
  *
  * Built when the package is built (setup.py) from this file, the generated C
- * (generated/slopesim.c, generated/slopesim_arm.c) and the simulation kernels
+ * (slopesim/csrc/api/, generated/) and the simulation kernels
  * (ctc_sim.c, mc_kernels.c, mc_sampling.c; the last with NumPy's libnpyrandom).  Python binds it in one module only,
  * slopesim/native.py; everything here is an implementation detail of that.
  *

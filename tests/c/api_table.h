@@ -1,4 +1,4 @@
-/* api_table.h -- every public function of generated/slopesim.h behind one
+/* api_table.h -- every public function of slopesim/csrc/api/slopesim.h behind one
  * uniform calling convention, and what its contract says a call must return.
  * Shared by test_api.c, fuzz_api.c and float_accuracy.c (header-only, static).
  *
@@ -7,7 +7,7 @@
  * a batch thunk also takes one stride per input.  `aux` is the IK branch (the
  * only int argument of the API); other thunks ignore it.
  *
- * Status precedence, read from generated/slopesim.c:
+ * Status precedence, read from slopesim/csrc/api/ss_core.h and slopesim_api.c:
  *   generated wrappers (slopesim_<name>):
  *       E_NULL (any pointer) > E_NONFINITE (any input, p included) > E_PARAM
  *       > {OK, E_RESULT}

@@ -38,7 +38,7 @@
 #define CASADI_CODEGEN_PREFIX
 #define CODEGEN_PREFIX dbl_slopesim_arm__
 
-/* ---- the public names of generated/slopesim.h ---- */
+/* ---- the public names of slopesim/csrc/api/slopesim.h ---- */
 #define slopesim_real dbl_slopesim_real
 #define slopesim_status dbl_slopesim_status
 #define slopesim_ik_branch dbl_slopesim_ik_branch

@@ -17,7 +17,8 @@
  *     [-pi, pi], g in [9.7, 9.9] m/s^2, a random rotation R_B^W (uniform unit quaternion); g^S
  *     from the double gravity_swing_from_pitch_roll, the IK targets from the double tool
  *     kinematics.  The double reference is the SAME generated C built in double precision:
- *     double_api.h compiles generated/slopesim_arm.c and generated/slopesim.c a second time
+ *     double_api.h compiles the library's scalar sources (slopesim_arm.c, slopesim_api.c,
+ *     slopesim_functions.c) a second time
  *     inside this translation unit with every public name renamed (dbl_slopesim_*), so no second
  *     library and no change to the build command is needed.
  *  2. The 40 VECTOR cases of reference_vectors.h, against their CasADi/Python references (plain

@@ -1,8 +1,8 @@
-/* test_api.c -- unit tests of every public function of generated/slopesim.h.
+/* test_api.c -- unit tests of every public function of slopesim/csrc/api/slopesim.h.
  *
  *   make c-test                      (plain -O2, then under ASan+UBSan, then valgrind)
- *   cc -std=c99 -Igenerated -Itests/c tests/c/test_api.c generated/slopesim_arm.c \
- *      generated/slopesim.c -lm -o test_api && ./test_api [-v] [name-filter]
+ *   cc -std=c99 -Islopesim/csrc/api -Igenerated -Itests/c tests/c/test_api.c \
+ *      slopesim/csrc/api/*.c generated/*.c -lm -o test_api && ./test_api [-v] [name-filter]
  *
  * What is tested (double precision build):
  *  - every function (one-state and *_batch, gravity_update, inverse_kinematics)
