@@ -4,7 +4,7 @@
 #define SLOPESIM_FUNCTIONS_H
 
 /* sha256 of the derive/ sources this code was generated from. */
-#define SLOPESIM_DERIVE_SHA256 "a451f8dabde359721630288d7ad33c130b81602f8e0bd30ff97dc4dc9639cb38"
+#define SLOPESIM_DERIVE_SHA256 "70af1e6f996b02b2679c688007febaeedb80d7693916bd0e20941ed0364ceb54"
 
 /* Generalised gravity torque G(q; g^S). The gravity-only update: recompute g_s, call this.
  *   in  q[3]: joint angles (boom, stick, tool), relative [rad]

@@ -59,6 +59,59 @@ def load_bench():
     return mod
 
 
+#: What every shipped C file compiles under (Makefile CSTRICT).
+C_STRICT = ("-std=c99", "-Wall", "-Wextra", "-Wpedantic", "-Wmissing-prototypes", "-Wredundant-decls",
+            "-Wshadow", "-Wstrict-prototypes", "-Werror")
+
+
+def c_compiler():
+    """The C compiler command ($CC, else gcc, else cc) as a list, or None."""
+    import os
+    import shlex
+    import shutil
+    cc = shlex.split(os.environ.get("CC", "")) or None
+    if cc and shutil.which(cc[0]):
+        return cc
+    for name in ("gcc", "cc"):
+        if shutil.which(name):
+            return [name]
+    return None
+
+
+@pytest.fixture(scope="session")
+def c_library(tmp_path_factory):
+    """The C library compiled once per session (C_STRICT, -O2): (compiler, include flags, objects).
+
+    Building it takes ~12 s (the SIMD units dominate); the tests that link a C program against
+    the library share this build.  Skips without a C compiler.
+    """
+    import subprocess
+    from slopesim.generated import c_include_dirs, c_library_sources
+    cc = c_compiler()
+    if cc is None:
+        pytest.skip("no C compiler (gcc or cc)")
+    out = tmp_path_factory.mktemp("c_library")
+    includes = [f"-I{d}" for d in c_include_dirs()]
+    objects = []
+    for src in c_library_sources():
+        obj = out / (src.stem + ".o")
+        proc = subprocess.run([*cc, *C_STRICT, "-O2", *includes, "-c", str(src), "-o", str(obj)],
+                              capture_output=True, text=True)
+        assert proc.returncode == 0, f"compiling {src.name} failed:\n{proc.stderr}"
+        objects.append(str(obj))
+    return cc, includes, objects
+
+
+@pytest.fixture(scope="session")
+def c_loop_exe(tmp_path_factory):
+    """bench/c_loop.c built once per session (bench/run.py build_c_loop), or None (no compiler)."""
+    bench = load_bench()
+    try:
+        return bench.build_c_loop(tmp_path_factory.mktemp("c_loop"))
+    except RuntimeError:
+        return None
+
+
 def rel_err(a, b):
     """Max error of a vs reference b, relative to the reference's magnitude per sample."""
     a, b = np.asarray(a), np.asarray(b)

@@ -21,9 +21,10 @@ except ImportError:
 
 
 @pytest.fixture(scope="module")
-def quick_run(tmp_path_factory):
+def quick_run(tmp_path_factory, c_loop_exe):
     out = tmp_path_factory.mktemp("bench") / "bench.json"
-    assert main(["--quick", "--json", str(out)]) == 0
+    c_loop = ["--c-loop", str(c_loop_exe)] if c_loop_exe else []
+    assert main(["--quick", "--json", str(out), *c_loop]) == 0
     return json.loads(out.read_text())
 
 

@@ -13,7 +13,6 @@ float accuracy, valgrind) is `make c-test`.
 import difflib
 import os
 import re
-import shutil
 import subprocess
 import sys
 from pathlib import Path
@@ -21,7 +20,6 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from slopesim.generated import c_include_dirs, c_library_sources
 
 RECORDED_NUMPY = "2.4."   # the committed vectors were exported with this NumPy
 ROOT = Path(__file__).resolve().parent.parent
@@ -77,16 +75,13 @@ def test_reference_vectors_are_deterministic(tmp_path, exported):
     assert again == exported
 
 
-def _compiler():
-    return os.environ.get("CC") if os.environ.get("CC") and shutil.which(os.environ["CC"]) else \
-        shutil.which("gcc") or shutil.which("cc")
 
 
-@pytest.mark.skipif(_compiler() is None, reason="no C compiler (gcc or cc)")
-def test_c_api_unit_tests(tmp_path):
+def test_c_api_unit_tests(tmp_path, c_library):
+    cc, includes, objects = c_library
     exe = tmp_path / "test_api"
-    cmd = [_compiler(), *CSTRICT, "-O1", *(f"-I{d}" for d in c_include_dirs()), "-I", str(C_DIR),
-           str(C_DIR / "test_api.c"), *map(str, c_library_sources()), "-lm", "-o", str(exe)]
+    cmd = [*cc, *CSTRICT, "-O1", *includes, "-I", str(C_DIR), str(C_DIR / "test_api.c"), *objects,
+           "-lm", "-o", str(exe)]
     build = subprocess.run(cmd, capture_output=True, text=True)
     assert build.returncode == 0, f"compiling tests/c/test_api.c failed:\n{build.stderr}"
     run = subprocess.run([str(exe)], capture_output=True, text=True, timeout=120)

@@ -7,16 +7,12 @@ does not depend on, or touch, ``build/``); skipped without a C compiler.
 
 import json
 import math
-import os
-import shlex
-import shutil
 import subprocess
 from pathlib import Path
 
 import numpy as np
 import pytest
 
-from slopesim.generated import c_include_dirs, c_library_sources
 
 from slopesim.fixed_step import (DT, IMU_ALPHA, IMU_DECIMATION, IMU_LSB_DEG, MODELS,
                                  PITCH_EST0_DEG, PITCH_TRUE_DEG, QUICK_DURATION, ROLL_EST0_DEG,
@@ -40,26 +36,14 @@ RTOL, ATOL = 1e-9, 1e-12  # relative; absolute (deg, cm) for values near zero
 FLAT_GROUND_TIP_MAX_CM = 0.5375
 
 
-def _compiler():
-    """The C compiler command ($CC, else gcc, else cc), or None."""
-    cc = shlex.split(os.environ.get("CC", "")) or None
-    if cc and shutil.which(cc[0]):
-        return cc
-    for name in ("gcc", "cc"):
-        if shutil.which(name):
-            return [name]
-    return None
 
 
 @pytest.fixture(scope="module")
-def build(tmp_path_factory):
-    """(path of the compiled example, compiler stderr)."""
-    cc = _compiler()
-    if cc is None:
-        pytest.skip("no C compiler (gcc/cc) to build examples/c/ctc_controller.c")
+def build(tmp_path_factory, c_library):
+    """(path of the compiled example, compiler stderr) -- linked with the session's library build."""
+    cc, includes, objects = c_library
     exe = tmp_path_factory.mktemp("ctc_example") / "ctc_controller"
-    cmd = [*cc, *CSTRICT, "-O2", *(f"-I{d}" for d in c_include_dirs()), str(SOURCE),
-           *map(str, c_library_sources()), "-lm", "-o", str(exe)]
+    cmd = [*cc, *CSTRICT, "-O2", *includes, str(SOURCE), *objects, "-lm", "-o", str(exe)]
     proc = subprocess.run(cmd, capture_output=True, text=True)
     assert proc.returncode == 0, f"$ {' '.join(cmd)}\n{proc.stderr}"
     return exe, proc.stderr

@@ -10,7 +10,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from conftest import load_bench, rel_err
+from conftest import rel_err
 from slopesim import ArmModel, default_params
 from slopesim.fast import FastArm, SlopesimError
 
@@ -232,12 +232,10 @@ def test_handwritten_equals_generated(handwritten, rng, ref):
             assert rel_err(qdd, arm.forward_dynamics(q[k], qd[k], tau[k], g_s)) < 1e-11
 
 
-def test_c_loop_harness_self_check(tmp_path):
-    bench_run = load_bench()
-    try:
-        exe = bench_run.build_c_loop(tmp_path)
-    except RuntimeError as exc:
-        pytest.skip(str(exc))
+def test_c_loop_harness_self_check(c_loop_exe):
+    exe = c_loop_exe
+    if exe is None:
+        pytest.skip("no C compiler to build bench/c_loop.c")
     proc = subprocess.run([str(exe), "--check"], capture_output=True, text=True, timeout=120)
     assert proc.returncode == 0, proc.stderr
     import json

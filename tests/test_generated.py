@@ -31,9 +31,11 @@ def test_manifest_hashes_match_files():
         assert hashlib.sha256((gen / name).read_bytes()).hexdigest() == digest, name
 
 
+# (-O2: the warnings that need the optimiser's analysis are on; compiling the SIMD units takes
+# ~10 s per configuration, so one build per compiler and precision)
 @pytest.mark.skipif(not COMPILERS, reason="neither gcc nor clang installed")
 @pytest.mark.parametrize("cc", COMPILERS or ["gcc"])
-@pytest.mark.parametrize("extra", [["-O0"], ["-O2"], ["-O2", *FLOAT]])
+@pytest.mark.parametrize("extra", [["-O2"], ["-O2", *FLOAT]])
 def test_library_c_compiles_strictly(tmp_path, cc, extra):
     for name, src in LIBRARY.items():
         res = subprocess.run([cc, *STRICT, *extra, *INCLUDES, "-c", str(src), "-o", str(tmp_path / "x.o")],
@@ -68,11 +70,12 @@ def writable_symbols(src, workdir, extra=()):
 @pytest.mark.skipif(shutil.which("gcc") is None, reason="gcc not installed")
 @pytest.mark.skipif(shutil.which("nm") is None, reason="nm not installed")
 @pytest.mark.skipif(not sys.platform.startswith("linux"), reason="nm symbol types checked on ELF (Linux) only")
-@pytest.mark.parametrize("extra", [["-O2"], ["-O0"], ["-O2", "-Dcasadi_real=float", "-DSLOPESIM_REAL=float"]])
+@pytest.mark.parametrize("extra", [["-O0"], ["-O0", "-Dcasadi_real=float", "-DSLOPESIM_REAL=float"]])
 @pytest.mark.parametrize("src", sorted(LIBRARY))
 def test_library_has_no_mutable_static_state(tmp_path, src, extra):
     """The compiled objects define no writable data or BSS (a `static double buf[3];` used anywhere
-    in the file, at file or function scope, shows up as 'b'; -O0 too, in case -O2 drops it)."""
+    in the file, at file or function scope, shows up as 'b'; at -O0, where nothing unused is
+    dropped)."""
     assert writable_symbols(LIBRARY[src], tmp_path, extra) == []
 
 

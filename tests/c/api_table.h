@@ -295,6 +295,21 @@ API_MAYBE_UNUSED static int api_valid_status(int st) { return st >= SLOPESIM_OK 
  * and |b - s| <= rel_tol * max |s| over the output.  tests/c/simd_accuracy.c measures the
  * SIMD error over 1e6 states per function; the callers use loose tolerances that catch a
  * wrong lane, sample or output, not a rounding difference. */
+/* 1 if every input of sample k is a number the SIMD kernels take (0 or 2^-64 <= |x| <= 2^64,
+ * ss_core.h ss_ordinary): the samples whose batch values must agree with the one-state call. */
+API_MAYBE_UNUSED static int api_sample_ordinary(const api_fn *f, const slopesim_real *const *in, long k,
+                                                const long *stride) {
+  int i, e;
+  for (i = 0; i < f->n_in; ++i) {
+    if (!in[i]) return 0;
+    for (e = 0; e < f->in_width[i]; ++e) {
+      const double a = fabs((double)in[i][k * stride[i] + e]);
+      if (!(a == 0 || (a >= 0x1p-64 && a <= 0x1p64))) return 0;
+    }
+  }
+  return 1;
+}
+
 API_MAYBE_UNUSED static int api_batch_agrees(const slopesim_real *b, const slopesim_real *s, int n, double rel_tol) {
   double scale = 0, d = 0;
   int i, simd = strcmp(slopesim_simd_path(), "scalar") != 0;
@@ -307,7 +322,7 @@ API_MAYBE_UNUSED static int api_batch_agrees(const slopesim_real *b, const slope
     if (fabs((double)s[i]) > scale) scale = fabs((double)s[i]);
     if (fabs((double)b[i] - (double)s[i]) > d) d = fabs((double)b[i] - (double)s[i]);
   }
-  return d == 0 || d <= rel_tol * scale;
+  return d == 0 || rel_tol == INFINITY || d <= rel_tol * scale;
 }
 
 #endif /* SLOPESIM_TEST_API_TABLE_H */

@@ -20,9 +20,9 @@
  *   - a batch: n == 0 writes nothing; otherwise every sample has the status of
  *     the one-state call on that sample's inputs and equals its result (bitwise,
  *     or both NaN, on the scalar path; on a SIMD path the same NaN pattern, and
- *     for ordinary inputs agreement to 1e-9 of the largest entry -- the SIMD
- *     accuracy itself is measured by simd_accuracy.c), and the batch status is
- *     the first non-OK status of the samples;
+ *     for a valid sample of ordinary magnitudes agreement to 1e-9 of the largest
+ *     entry -- the SIMD accuracy itself is measured by simd_accuracy.c), and the
+ *     batch status is the first non-OK status of the samples;
  *   - gravity_update equals gravity_swing_from_pitch_roll + gravity_torque.
  *   - a batch rejected as a whole (E_ARG for a negative stride with n > 0,
  *     E_NULL): every non-NULL output is NaN over all n samples.
@@ -336,7 +336,8 @@ static void fuzz_batch(const api_fn *f) {
     check_single(f, sin_, sout, 0, sst, 0);
     for (j = 0; j < f->n_out; ++j) {
       const slopesim_real *bo = out[j] + k * f->out_width[j];
-      if (!api_batch_agrees(bo, rep_buf[j], f->out_width[j], ordinary_inputs ? 1e-9 : INFINITY))
+      if (!api_batch_agrees(bo, rep_buf[j], f->out_width[j],
+                            sst == SLOPESIM_OK && api_sample_ordinary(f, in, k, stride) ? 1e-9 : INFINITY))
         violation(f, "batch sample differs from the one-state call", st, sin_, 1);
       if (sst && !api_all_nan(bo, f->out_width[j])) violation(f, "batch: failing sample not NaN", sst, sin_, 1);
       if (!sst && !api_all_finite(bo, f->out_width[j])) violation(f, "batch: OK sample not finite", sst, sin_, 1);

@@ -2,7 +2,7 @@
  *
  *   make c-test                      (plain -O2, then under ASan+UBSan, then valgrind)
  *   cc -std=c99 -Islopesim/csrc/api -Igenerated -Itests/c tests/c/test_api.c \
- *      slopesim/csrc/api/*.c generated/*.c -lm -o test_api && ./test_api [-v] [name-filter]
+ *      slopesim/csrc/api/[every .c] generated/[every .c] -lm -o test_api && ./test_api [-v] [name-filter]
  *
  * What is tested (double precision build):
  *  - every function (one-state and *_batch, gravity_update, inverse_kinematics)
@@ -928,6 +928,45 @@ static void test_batch_multiple_blocks(void) {
   }
 }
 
+/* Nearly singular D (point masses, I = 0, and one CoM 2^-k from its pivot): the forward
+ * dynamics' pivots cancel, and a last-bit difference of sin/cos decides between a huge qdd and
+ * SLOPESIM_E_RESULT.  A batch (SIMD kernels on x86-64) must give every sample the one-state
+ * status and NaN pattern (the SIMD kernels hand such lanes to the scalar ones). */
+#define NS_N 64
+static void test_batch_near_singular(void) {
+  static const slopesim_real p0[SLOPESIM_NP] = {119.285, 51.290, 15.0, 0.729, 0.476, 0.319, 1.620, 1.190,
+                                                0.638, 0, 0, 0, 0.746, 0.551};
+  static slopesim_real q[NS_N * 3], qd[NS_N * 3], tau[NS_N * 3], p[NS_N * 14], gs[NS_N * 3], qdd[NS_N * 3];
+  slopesim_real one[3];
+  unsigned long long r = 20261216ULL;
+  long k;
+  int trial, j, st, st1, n_err = 0;
+  for (trial = 0; trial < 200; ++trial) {
+    for (k = 0; k < NS_N; ++k) {
+      for (j = 0; j < 3; ++j) {
+        r = r * 6364136223846793005ULL + 1442695040888963407ULL;
+        q[3 * k + j] = ((double)(r >> 11) * 0x1.0p-53 - 0.5) * 6.4;
+        qd[3 * k + j] = ((double)(r >> 13) * 0x1.0p-51 - 1.0) * 3;
+        tau[3 * k + j] = ((double)(r >> 12) * 0x1.0p-52 - 0.5) * 1e4;
+        gs[3 * k + j] = j == 2 ? -9.81 : ((double)(r >> 14) * 0x1.0p-50 - 0.5) * 4;
+      }
+      memcpy(p + 14 * k, p0, sizeof p0);
+      p[14 * k + SLOPESIM_P_C1 + (int)(r % 3)] = ldexp(1.0, -(int)((r >> 20) % 60));
+      if ((r >> 30) & 1) q[3 * k + 2] = 0;
+    }
+    st = slopesim_forward_dynamics_batch(NS_N, q, 3, qd, 3, tau, 3, p, 14, gs, 3, qdd);
+    for (k = 0; k < NS_N; ++k) {
+      st1 = slopesim_forward_dynamics(q + 3 * k, qd + 3 * k, tau + 3 * k, p + 14 * k, gs + 3 * k, one);
+      n_err += st1 != SLOPESIM_OK;
+      CHECK(isnan(qdd[3 * k]) == (st1 != SLOPESIM_OK), "near-singular sample %ld: one-state status %d, "
+            "batch qdd[0] = %g", k, st1, (double)qdd[3 * k]);
+      if (st1 == SLOPESIM_OK && st == SLOPESIM_OK)
+        CHECK(api_batch_agrees(qdd + 3 * k, one, 3, 1e-6), "near-singular sample %ld differs", k);
+    }
+  }
+  CHECK(n_err > 0, "the near-singular family produced no singular sample (%d)", n_err);
+}
+
 /* D, h, G and qdd against the INDEPENDENT Newton-Euler references of rnea_vectors.h
  * (tests/reference.py: no code shared with the derivation behind reference_vectors.h), for every
  * case: the separate functions, all_terms, forward_dynamics and their batch forms. */
@@ -1005,6 +1044,7 @@ static const struct { const char *name; void (*fn)(void); } tests[] = {
   {"inverse_kinematics", test_inverse_kinematics},
   {"newton_euler", test_newton_euler},
   {"batch_multiple_blocks", test_batch_multiple_blocks},
+    {"batch_near_singular", test_batch_near_singular},
   {"stateless", test_stateless},
 };
 

@@ -22,11 +22,13 @@
  * a whole returns SLOPESIM_E_ARG (negative stride, or a size or stride whose
  * offsets would overflow a long) or SLOPESIM_E_NULL, with every output NaN;
  * for n < 0 (or n beyond LONG_MAX / width) nothing is written.
- * On x86-64 (gcc/clang) the double-precision batches run SIMD kernels, 2, 4
- * or 8 samples at a time, chosen at run time from the CPU (SSE2, AVX2,
- * AVX-512F; slopesim_simd_path() names it).  They differ from the
- * one-state functions only in sin/cos (a vector polynomial within 1 ulp of
- * the C library's): see docs/EMBEDDING.md for the measured bound.
+ * On x86-64 (gcc/clang, not Windows) the double-precision batches run SIMD
+ * kernels, 2, 4 or 8 samples at a time, chosen at run time from the CPU
+ * (SSE2, AVX2, AVX-512F; slopesim_simd_path() names it), with the same
+ * statuses.  Their values differ from the one-state functions' in the last
+ * bits: the same arithmetic, but a vector sin/cos within 1 ulp of the C
+ * library's (docs/EMBEDDING.md: the measured bound).  Blocks with extreme
+ * magnitudes or a nearly singular D run the scalar kernels.
  *
  * Precision: slopesim_real is double unless the library and every file
  * including this header are built with -DSLOPESIM_REAL=float

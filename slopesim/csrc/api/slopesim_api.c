@@ -33,11 +33,6 @@ int slopesim_check_params(const slopesim_real p[SLOPESIM_NP]) {
 
 /* ------------------------------------------------------------------ SIMD choice */
 #if SS_HAVE_SIMD
-/* the kernel sets of ss_simd_{sse2,avx2,avx512}.c */
-int slopesim__vbatch_sse2(int simd_id, long m, const double *const *x, const long *stride, double *const *y);
-int slopesim__vbatch_avx2(int simd_id, long m, const double *const *x, const long *stride, double *const *y);
-int slopesim__vbatch_avx512(int simd_id, long m, const double *const *x, const long *stride, double *const *y);
-
 /* -DSLOPESIM_SIMD_MAX=1|2|3 caps the choice at SSE2 / AVX2 / AVX-512 (the C tests build
  * each path this way); 0 keeps the scalar kernels. */
 #ifndef SLOPESIM_SIMD_MAX

@@ -38,7 +38,10 @@
 /* SIMD batch kernels: x86-64 with gcc or clang (vector extensions, target attributes);
  * -DSLOPESIM_NO_SIMD leaves them out.  They compute in double: a float build keeps
  * the scalar path (the sizeof test below is a compile-time constant). */
-#if !defined(SLOPESIM_NO_SIMD) && defined(__x86_64__) && (defined(__GNUC__) || defined(__clang__))
+/* (Not on Windows: MinGW's gcc misaligns 32- and 64-byte stack vectors, and clang-cl lacks
+ * the run-time CPU test without compiler-rt; untested there, so left out.) */
+#if !defined(SLOPESIM_NO_SIMD) && defined(__x86_64__) && (defined(__GNUC__) || defined(__clang__)) && \
+    !defined(_WIN32)
 #define SS_HAVE_SIMD 1
 #else
 #define SS_HAVE_SIMD 0
@@ -75,8 +78,12 @@ struct ss_fn {
  * finite, else 0. */
 typedef int (*ss_vbatch_fn)(int simd_id, long m, const double *const *x, const long *stride,
                             double *const *y);
-/* The best SIMD kernel set of this CPU, or NULL (scalar): chosen once (slopesim_api.c). */
+/* The best SIMD kernel set of this CPU, or NULL (scalar): slopesim_api.c. */
 ss_vbatch_fn slopesim__simd_kernels(void);
+/* The kernel sets (ss_simd_{sse2,avx2,avx512}.c). */
+int slopesim__vbatch_sse2(int simd_id, long m, const double *const *x, const long *stride, double *const *y);
+int slopesim__vbatch_avx2(int simd_id, long m, const double *const *x, const long *stride, double *const *y);
+int slopesim__vbatch_avx512(int simd_id, long m, const double *const *x, const long *stride, double *const *y);
 
 /* The bit pattern of every value OR-ed: an all-ones exponent (NaN, inf) plus one
  * exponent step carries into the sign bit.  Integer ORs have no rounding and are
@@ -116,6 +123,16 @@ SS_INLINE int ss_ranges_ok(const slopesim_real *p) {
   return (p[SLOPESIM_P_M1] > 0) & (p[SLOPESIM_P_M2] > 0) & (p[SLOPESIM_P_M3] > 0) &
          (p[SLOPESIM_P_L1] > 0) & (p[SLOPESIM_P_L2] > 0) & (p[SLOPESIM_P_L3] > 0) &
          (p[SLOPESIM_P_I1] >= 0) & (p[SLOPESIM_P_I2] >= 0) & (p[SLOPESIM_P_I3] >= 0);
+}
+
+/* The magnitudes the SIMD kernels take (ss_simd.h SS_VORDINARY_ACC): 0 or 2^-64 <= |x| <= 2^64. */
+static inline int ss_ordinary(const slopesim_real *x, long n) {
+  long i;
+  for (i = 0; i < n; ++i) {
+    const double a = fabs((double)x[i]);
+    if (!(a == 0 || (a >= 0x1p-64 && a <= 0x1p64))) return 0;
+  }
+  return 1;
 }
 
 static inline int ss_params(const slopesim_real *p) {
@@ -214,6 +231,11 @@ SS_INLINE int ss_batch(const struct ss_fn *f, long n, const slopesim_real *const
     if (stride[i] == 0) shared_ok &= ss_finite(in[i], f->in_size[i]);
   }
   if (f->p_index >= 0 && stride[f->p_index] == 0 && shared_ok) p_ranges_ok = ss_ranges_ok(in[f->p_index]);
+#if SS_HAVE_SIMD
+  /* a broadcast input the SIMD kernels would refuse in every block: the scalar path at once */
+  for (i = 0; simd && i < f->n_in; ++i)
+    if (!stride[i] && !ss_ordinary(in[i], f->in_size[i])) simd = NULL;
+#endif
   for (k0 = 0; k0 < n; k0 += SS_BLOCK) {
     m = n - k0 < SS_BLOCK ? n - k0 : SS_BLOCK;
     fast = shared_ok && p_ranges_ok;
@@ -226,7 +248,7 @@ SS_INLINE int ss_batch(const struct ss_fn *f, long n, const slopesim_real *const
       SS_UNROLL
       for (i = 0; i < f->n_out; ++i) ys[i] = (double *)(out[i] + k0 * f->out_size[i]);
       if (simd(f->simd_id, m, xs, stride, ys)) continue;
-      fast = 0;
+      /* a finding: the scalar block path below checks again and recomputes */
     }
 #endif
     fast = fast && plain;

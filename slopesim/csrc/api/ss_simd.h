@@ -17,23 +17,32 @@
  * output finite.  The entry point returns 1 if all of them hold, 0 if any does not: the
  * caller then runs that block through the scalar path, which finds and reports it.
  */
-/* No contraction into FMAs (gcc: -std=c99 and -ffp-contract=off already; clang contracts
- * within an expression by default): the same results on every instruction set. */
+/* No contraction into FMAs, whatever the build's flags (gcc in its GNU modes contracts
+ * freely, clang within an expression by default; -ffp-contract=fast on the command line
+ * still wins over clang's pragma): the same results on every instruction set. */
 #if defined(__clang__)
 #pragma STDC FP_CONTRACT OFF
+#elif defined(__GNUC__)
+#pragma GCC optimize("fp-contract=off")
 #endif
 #include "ss_vmath.h"
 
+typedef uint64_t ss_vu __attribute__((vector_size(8 * SS_VW)));
+
+SS_INLINE ss_vd ss_vabs(ss_vd x) { return (ss_vd)((ss_vu)x & (ss_vu)ss_vset1i(INT64_MAX)); }
+
+/* A divisor d = p +- q that lost more than 30 bits to cancellation (|d| < 2^-30 (|p| + |q|)):
+ * its lane is flagged (top bit set). */
+#define SS_VCANCEL(flag, d, mag) ((flag) |= (ss_vu)(ss_vabs(d) < (mag) * ss_vset1(0x1p-30)))
+
 struct ss_vk {
-  void (*kernel)(const ss_vd *const *in, ss_vd *const *out);
+  void (*kernel)(const ss_vd *const *in, ss_vd *const *out, ss_vu *flag);
   int n_in, n_out;
   int in_size[SS_MAX_IN], out_size[SS_MAX_OUT];
   int p_index; /* which input is the parameter vector, -1: none */
 };
 
 #include "slopesim_vkernels.h"
-
-#define SS_MAX_SIZE 16 /* values per input or output: p has 14, a 3x3 matrix 9 */
 
 /* Element j of SS_VW consecutive samples, the first at p, s values apart. */
 #if SS_VW == 2
@@ -49,7 +58,6 @@ struct ss_vk {
 /* The finiteness test of ss_core.h on lanes, in unsigned arithmetic: an all-ones exponent
  * plus one exponent step carries into the top bit, so *bad has a lane with its top bit set
  * iff some value is NaN or inf (or, from the range test, a parameter out of range). */
-typedef uint64_t ss_vu __attribute__((vector_size(8 * SS_VW)));
 #define SS_VFINITE_ACC(bad, v) \
   ((bad) |= ((ss_vu)(v) & (ss_vu)ss_vset1i(0x7ff0000000000000)) + (ss_vu)ss_vset1i(0x0010000000000000))
 
@@ -118,7 +126,7 @@ SS_INLINE void ss_vstore3(double *p, const ss_vd *c) {
 /* One group of SS_VW samples: input i of lane l at x[i] + l * stride[i].  Accumulates
  * the checks into *bad (a negative lane: a finding). */
 SS_INLINE void ss_vgroup(const struct ss_vk *f, const double *const *x, const long *stride,
-                         ss_vd (*xb)[SS_MAX_SIZE], ss_vd (*yb)[SS_MAX_SIZE], ss_vu *bad) {
+                         ss_vd *const *xb, ss_vd *const *yb, ss_vu *bad) {
   const ss_vd *in[SS_MAX_IN];
   ss_vd *out[SS_MAX_OUT];
   ss_vu acc = *bad;
@@ -151,7 +159,7 @@ SS_INLINE void ss_vgroup(const struct ss_vk *f, const double *const *x, const lo
   }
   SS_UNROLL
   for (i = 0; i < f->n_out; ++i) out[i] = yb[i];
-  f->kernel(in, out);
+  f->kernel(in, out, &acc);
   SS_UNROLL
   for (i = 0; i < f->n_out; ++i) {
     SS_UNROLL
@@ -161,7 +169,7 @@ SS_INLINE void ss_vgroup(const struct ss_vk *f, const double *const *x, const lo
 }
 
 /* Lanes 0..w-1 of the outputs to sample after sample. */
-SS_INLINE void ss_vscatter(const struct ss_vk *f, long w, ss_vd (*yb)[SS_MAX_SIZE], double *const *y, long k) {
+SS_INLINE void ss_vscatter(const struct ss_vk *f, long w, ss_vd *const *yb, double *const *y, long k) {
   int i, j;
   long l;
   SS_UNROLL
@@ -180,11 +188,17 @@ SS_INLINE void ss_vscatter(const struct ss_vk *f, long w, ss_vd (*yb)[SS_MAX_SIZ
 
 SS_INLINE int ss_vrun(const struct ss_vk *f, long m, const double *const *x, const long *stride,
                       double *const *y) {
-  ss_vd xb[SS_MAX_IN][SS_MAX_SIZE], yb[SS_MAX_OUT][SS_MAX_SIZE];
+  /* lane buffers: the values of every input, of every output, one after the other */
+  ss_vd xv[SS_VK_MAX_IN_VALUES], yv[SS_VK_MAX_OUT_VALUES];
+  ss_vd *xb[SS_MAX_IN], *yb[SS_MAX_OUT];
   const double *xk[SS_MAX_IN];
   ss_vu bad = (ss_vu)ss_vset1i(0);
   long k, l;
-  int i, j;
+  int i, j, off;
+  SS_UNROLL
+  for (i = 0, off = 0; i < f->n_in; off += f->in_size[i], ++i) xb[i] = xv + off;
+  SS_UNROLL
+  for (i = 0, off = 0; i < f->n_out; off += f->out_size[i], ++i) yb[i] = yv + off;
   SS_UNROLL
   for (i = 0; i < f->n_in; ++i)
     if (!stride[i]) {
@@ -201,17 +215,18 @@ SS_INLINE int ss_vrun(const struct ss_vk *f, long m, const double *const *x, con
     ss_vscatter(f, SS_VW, yb, y, k);
   }
   if (k < m) { /* the partial group: its samples, then copies of the last one */
-    double pad[SS_MAX_IN][SS_VW * SS_MAX_SIZE];
+    double pad[SS_VW * SS_VK_MAX_IN_VALUES];
     long pad_stride[SS_MAX_IN];
     SS_UNROLL
-    for (i = 0; i < f->n_in; ++i) {
-      xk[i] = pad[i];
+    for (i = 0, off = 0; i < f->n_in; off += f->in_size[i], ++i) {
+      double *dst = pad + SS_VW * off;
+      xk[i] = stride[i] ? dst : x[i];
       pad_stride[i] = stride[i] ? f->in_size[i] : 0;
       if (!stride[i]) continue;
       for (l = 0; l < SS_VW; ++l) {
         const double *src = x[i] + (k + (k + l < m ? l : m - 1 - k)) * stride[i];
         SS_UNROLL
-        for (j = 0; j < f->in_size[i]; ++j) pad[i][l * f->in_size[i] + j] = src[j];
+        for (j = 0; j < f->in_size[i]; ++j) dst[l * f->in_size[i] + j] = src[j];
       }
     }
     ss_vgroup(f, xk, pad_stride, xb, yb, &bad);
@@ -219,8 +234,6 @@ SS_INLINE int ss_vrun(const struct ss_vk *f, long m, const double *const *x, con
   }
   return !ss_vm_any_((ss_vi)(bad >> 63));
 }
-
-int SS_VBATCH_NAME(int simd_id, long m, const double *const *x, const long *stride, double *const *y);
 
 /* One instantiation of the driver per function (SS_VK_CASES: slopesim_vkernels.h). */
 int SS_VBATCH_NAME(int simd_id, long m, const double *const *x, const long *stride, double *const *y) {
