@@ -53,6 +53,7 @@
 
 #include "slopesim.h"
 #include "api_table.h"
+#include "splitmix64.h"
 #include "reference_vectors.h"
 #include "reference_lookup.h"
 
@@ -161,15 +162,7 @@ static double natural_scale(const api_fn *f, int j, const double *const *in) {
   return 0;
 }
 
-/* splitmix64: a tiny, well-mixed, fully specified generator (same stream on every platform) */
-static unsigned long long splitmix64(unsigned long long *s) {
-  unsigned long long z = (*s += 0x9E3779B97F4A7C15ull);
-  z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
-  z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
-  return z ^ (z >> 31);
-}
-
-static double uniform(unsigned long long *s, double lo, double hi) {
+static double uniform(uint64_t *s, double lo, double hi) {
   return lo + (hi - lo) * ((double)(splitmix64(s) >> 11) * (1.0 / 9007199254740992.0));
 }
 
@@ -194,7 +187,7 @@ static const double *state_input(const state *st, const char *name) {
 
 /* A random state within the joint limits (see the header comment); e20: the E20 parameters,
  * else random valid ones. */
-static int draw_state(unsigned long long *s, long k, int e20_only, state *st) {
+static int draw_state(uint64_t *s, long k, int e20_only, state *st) {
   static const double lim_deg[3][2] = {{-20.0, 60.0}, {-100.0, 50.0}, {-120.0, 60.0}};
   const double *e20 = ref_in_p;  /* case 0 of reference_vectors.h: the E20 parameter vector */
   double qw[4], n2, w, x, y, z, R[9];
@@ -299,7 +292,7 @@ static int measure(const api_fn *f, int aux, const double *const *dbl_in, stat *
 }
 
 /* 1. a sweep of n random states; e20_only: the E20 parameters, else random ones */
-static int sweep(long n, unsigned long long seed, int e20_only, stat res[API_N_FN][2][API_MAX_OUT]) {
+static int sweep(long n, uint64_t seed, int e20_only, stat res[API_N_FN][2][API_MAX_OUT]) {
   long k;
   int f_i, aux, ok = 1;
   for (k = 0; k < n; ++k) {

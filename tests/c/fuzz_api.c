@@ -39,6 +39,7 @@
 
 #include "slopesim.h"
 #include "api_table.h"
+#include "splitmix64.h"
 
 #define NMAX 150           /* largest batch: more than two of the library's 64-sample blocks */
 #define NSMALL 6           /* most batches are small (1..NSMALL) */
@@ -48,12 +49,7 @@
 /* ---------------------------------------------------------------- PRNG */
 static uint64_t rng_state;
 
-static uint64_t rnd64(void) {  /* splitmix64 */
-  uint64_t z = (rng_state += UINT64_C(0x9E3779B97F4A7C15));
-  z = (z ^ (z >> 30)) * UINT64_C(0xBF58476D1CE4E5B9);
-  z = (z ^ (z >> 27)) * UINT64_C(0x94D049BB133111EB);
-  return z ^ (z >> 31);
-}
+static uint64_t rnd64(void) { return splitmix64(&rng_state); }
 static double u01(void) { return (double)(rnd64() >> 11) * (1.0 / 9007199254740992.0); }
 static int rnd_int(int n) { return (int)(rnd64() % (uint64_t)n); }
 static double uni(double a, double b) { return a + (b - a) * u01(); }

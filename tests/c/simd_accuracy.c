@@ -30,6 +30,7 @@
 
 #include "slopesim.h"
 #include "api_table.h"
+#include "splitmix64.h"
 
 /* The bounds this test holds the SIMD path to, in units of DBL_EPSILON (docs/EMBEDDING.md):
  * measured maxima over 2 x 1e6 states are <= 11 eps, and 102 eps for the forward dynamics,
@@ -39,12 +40,7 @@
 #define CHUNK 4096
 
 static uint64_t rng_state;
-static uint64_t rnd64(void) { /* splitmix64 */
-  uint64_t z = (rng_state += UINT64_C(0x9E3779B97F4A7C15));
-  z = (z ^ (z >> 30)) * UINT64_C(0xBF58476D1CE4E5B9);
-  z = (z ^ (z >> 27)) * UINT64_C(0x94D049BB133111EB);
-  return z ^ (z >> 31);
-}
+static uint64_t rnd64(void) { return splitmix64(&rng_state); }
 static double uni(double lo, double hi) { return lo + (hi - lo) * (double)(rnd64() >> 11) * 0x1.0p-53; }
 
 static const double P0[SLOPESIM_NP] = {119.285, 51.290, 15.0, 0.729, 0.476, 0.319, 1.620, 1.190, 0.638,
