@@ -27,7 +27,10 @@ API_PREFIX = "slopesim_"
 # Joint-space and parameter sizes get named constants in signatures.
 _SIZE_NAME = {("q", 3): "SLOPESIM_NQ", ("qd", 3): "SLOPESIM_NQ", ("tau", 3): "SLOPESIM_NQ",
               ("G", 3): "SLOPESIM_NQ", ("h", 3): "SLOPESIM_NQ", ("qdd", 3): "SLOPESIM_NQ",
-              ("p", geo.NP): "SLOPESIM_NP"}
+              ("p", geo.NP): "SLOPESIM_NP", ("pi", 12): "SLOPESIM_NPI", ("beta", 9): "SLOPESIM_NBASE",
+              ("Y_T", 12): "SLOPESIM_NPI", ("Y_V", 12): "SLOPESIM_NPI",
+              ("Y", 36): "SLOPESIM_NQ * SLOPESIM_NPI", ("Y_b", 27): "SLOPESIM_NQ * SLOPESIM_NBASE",
+              ("Y_G", 18): "SLOPESIM_NQ * SLOPESIM_NBASE_G"}
 
 # ss_core.h sizes its argument arrays for these.
 MAX_IN, MAX_OUT = 5, 4

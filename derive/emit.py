@@ -28,6 +28,8 @@ import sympy as sp
 from . import attitude, geometry as geo
 from .kinematics import com_jacobians, com_positions, tool_jacobian, tool_point, w as w_sym
 from .capi import CG_PREFIX, api_name, functions_sources
+from .regressor import BASE_NAMES, GRAVITY_BASE_NAMES, STANDARD_NAMES, base_parameters, \
+    derive_regressors, standard_parameters
 from .terms import derive_terms
 from .vkernels import vkernels_source
 
@@ -40,12 +42,17 @@ ROOT = Path(__file__).resolve().parent.parent
 
 @dataclass
 class FunctionSpec:
-    """One generated function: CasADi Function plus documentation."""
+    """One generated function: CasADi Function plus documentation.
+
+    ``simd``: whether its batch gets SIMD twins (:mod:`derive.vkernels`); the
+    regressors' wide outputs would widen every SIMD driver's lane buffers.
+    """
 
     function: ca.Function
     doc: str
     in_doc: dict
     out_doc: dict
+    simd: bool = True
 
 
 # --------------------------------------------------------------------------- SymPy -> SX
@@ -126,7 +133,7 @@ def _trig_syms():
     return list(geo.S) + list(geo.C) + list(geo.Cd.values()) + list(geo.Sd.values())
 
 
-_GEOMETRIC_PARAMS = [geo.P[f"{x}{k + 1}"] for x in ("L", "c") for k in range(geo.NQ)]
+_GEOMETRIC_PARAMS = [geo.P[f"{x}{k + 1}"] for x in ("L", "c", "cn") for k in range(geo.NQ)]
 
 
 def _factor_params(c):
@@ -257,9 +264,11 @@ def _ldlt_solve(D, b):
 def build_functions():
     """Derive everything and return the ordered list of :class:`FunctionSpec`."""
     terms = derive_terms()
+    regs = derive_regressors(terms)
     nq, np_ = geo.NQ, geo.NP
     q = ca.SX.sym("q", nq)
     qd = ca.SX.sym("qd", nq)
+    qdd_in = ca.SX.sym("qdd", nq)
     tau = ca.SX.sym("tau", nq)
     p = ca.SX.sym("p", np_)
     g_s = ca.SX.sym("g_s", 3)
@@ -271,6 +280,7 @@ def build_functions():
     bind.update({w_sym[i]: wi for i, wi in enumerate(_prefix_sums([qd[i] for i in range(nq)]))})
     bind.update({geo.p[i]: p[i] for i in range(np_)})
     bind.update({geo.g_s[i]: g_s[i] for i in range(3)})
+    bind.update({geo.qdd[i]: qdd_in[i] for i in range(nq)})
     moments, rewrite = _moment_combinations(terms.b)
     tr = _Translator(bind)
     for sym, e in moments:
@@ -299,6 +309,11 @@ def build_functions():
     tip, Jtip = sx(tool_point(), tool_jacobian())
     phi_tool = phi[2]
     qdd = _ldlt_solve(D_all, tau - h_all - G_all)
+    Y, = sx(regs.Y)
+    Yb, = sx(regs.Yb)
+    YG, = sx(regs.YG)
+    YT, YV = sx(regs.YT, regs.YV)
+    pi_p, beta_p = sx(standard_parameters(), base_parameters())
 
     # Attitude -> g^S.
     R = ca.SX.sym("R_bw", 3, 3)
@@ -316,10 +331,16 @@ def build_functions():
     PD = f"parameter vector, order {', '.join(geo.PARAM_NAMES)}"
     GS = "gravity vector in the swing frame (x fwd, y left, z up) [m/s^2]"
 
-    def F(name, ins, outs, doc):
+    QDD = "joint accelerations [rad/s^2]"
+    PI = f"standard inertial parameters pi, order {', '.join(STANDARD_NAMES)} (docs/IDENTIFICATION.md)"
+    BETA = f"base parameters beta, order {', '.join(BASE_NAMES)}"
+    BETA_G = f"gravity base parameters, order {', '.join(GRAVITY_BASE_NAMES)}"
+    npi, nb = len(STANDARD_NAMES), len(BASE_NAMES)
+
+    def F(name, ins, outs, doc, simd=True):
         f = ca.Function(PREFIX + name, [v for _, v, _ in ins], [v for _, v, _ in outs],
                         [n for n, _, _ in ins], [n for n, _, _ in outs])
-        return FunctionSpec(f, doc, {n: d for n, _, d in ins}, {n: d for n, _, d in outs})
+        return FunctionSpec(f, doc, {n: d for n, _, d in ins}, {n: d for n, _, d in outs}, simd)
 
     return [
         F("gravity_torque", [("q", q, Q), ("p", p, PD), ("g_s", g_s, GS)],
@@ -367,6 +388,24 @@ def build_functions():
            ("roll", roll, "chassis roll, right-hand about x_B [rad]"),
            ("swing", psi, "swing angle about z_B [rad]"), ("g", gmag, "gravity magnitude [m/s^2]")],
           [("g_s", gs_pr, GS)], "g^S for R_B^W = R_y(-pitch) R_x(roll)   (eq. 1)."),
+        F("regressor", [("q", q, Q), ("qd", qd, QD), ("qdd", qdd_in, QDD), ("p", p, PD), ("g_s", g_s, GS)],
+          [("Y", Y, f"regressor, 3x{npi} column-major: tau = Y pi [N m per unit parameter]; "
+                    "uses only the geometry L1..L3, bx, bz of p")],
+          f"Joint-torque regressor Y(q, qd, qdd; g^S), tau = D qdd + h + G = Y pi; pi: {PI}.", simd=False),
+        F("base_regressor", [("q", q, Q), ("qd", qd, QD), ("qdd", qdd_in, QDD), ("p", p, PD), ("g_s", g_s, GS)],
+          [("Y_b", Yb, f"base regressor, 3x{nb} column-major: tau = Y_b beta")],
+          f"Regressor of the identifiable base parameters, tau = Y_b beta; beta: {BETA}.", simd=False),
+        F("gravity_regressor", [("q", q, Q), ("g_s", g_s, GS)],
+          [("Y_G", YG, f"gravity regressor, 3x{len(GRAVITY_BASE_NAMES)} column-major: G = Y_G beta_G")],
+          f"Static (gravity) regressor Y_G(q; g^S), G = Y_G beta_G; beta_G: {BETA_G}. "
+          "Needs no parameters: the static torque is linear in the first moments alone.", simd=False),
+        F("energy_regressor", [("q", q, Q), ("qd", qd, QD), ("p", p, PD), ("g_s", g_s, GS)],
+          [("Y_T", YT, f"kinetic-energy regressor, 1x{npi}: T = Y_T pi"),
+           ("Y_V", YV, f"potential-energy regressor, 1x{npi}: V = Y_V pi")],
+          f"Energy regressors: T and V linear in the standard parameters pi ({PI}).", simd=False),
+        F("inertial_parameters", [("p", p, PD)],
+          [("pi", pi_p, f"standard parameters [{npi}]: {PI}"), ("beta", beta_p, f"base parameters [{nb}]: {BETA}")],
+          "Standard and base inertial parameters of a runtime parameter vector.", simd=False),
     ]
 
 
@@ -497,6 +536,9 @@ def _layout_header(specs):
         "",
         f"#define SLOPESIM_NQ {geo.NQ}   /* joints: boom, stick, tool */",
         f"#define SLOPESIM_NP {geo.NP}  /* runtime parameters */",
+        f"#define SLOPESIM_NPI {len(STANDARD_NAMES)}  /* standard inertial parameters pi (slopesim_regressor) */",
+        f"#define SLOPESIM_NBASE {len(BASE_NAMES)}  /* base parameters beta (slopesim_base_regressor) */",
+        f"#define SLOPESIM_NBASE_G {len(GRAVITY_BASE_NAMES)}  /* gravity base parameters (slopesim_gravity_regressor) */",
         "",
         "/* Index of each parameter in p[SLOPESIM_NP]. */",
         "enum slopesim_param_index {",
@@ -573,6 +615,9 @@ def emit(outdir):
         "versions": {"sympy": sp.__version__, "casadi": ca.__version__},
         "param_names": list(geo.PARAM_NAMES),
         "nq": geo.NQ,
+        "standard_parameter_names": list(STANDARD_NAMES),
+        "base_parameter_names": list(BASE_NAMES),
+        "gravity_base_parameter_names": list(GRAVITY_BASE_NAMES),
         "functions": {
             s.function.name(): {
                 "inputs": [[s.function.name_in(i), list(s.function.size_in(i))]

@@ -41,6 +41,7 @@ PARAM_NAMES = (
     "L1", "L2", "L3",      # link lengths [m]
     "I1", "I2", "I3",      # rotational inertia about the link CoM, normal to the plane [kg m^2]
     "bx", "bz",            # first-joint offset in the swing frame (x forward, z up) [m]
+    "cn1", "cn2", "cn3",   # CoM offset normal to the pivot-to-pivot line, in the arm plane [m]
 )
 NP = len(PARAM_NAMES)
 
@@ -59,6 +60,9 @@ PARAM_DOC = {
     "I3": "tool rotational inertia about its CoM [kg m^2]",
     "bx": "boom pivot x offset in the swing frame [m]",
     "bz": "boom pivot z offset in the swing frame [m]",
+    "cn1": "boom CoM offset normal to the pivot line, toward +z at zero angle [m]",
+    "cn2": "stick CoM offset normal to the pivot line [m]",
+    "cn3": "tool CoM offset normal to the pivot line [m]",
 }
 
 # Generalised coordinates (relative joint angles), rates, accelerations, torques.

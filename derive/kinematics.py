@@ -6,7 +6,9 @@ Joint angles are relative; the absolute angle of link k is
 with S the lower-triangular matrix of ones (:func:`link_rate_matrix`); the
 absolute link rates are ``w = S qd``.  Joint 1 (boom pivot)
 sits at ``(bx, 0, bz)``; joint k+1 is ``L_k`` further along link k; the CoM of
-link k is ``c_k`` along it; the tool point is the far end of link 3.
+link k is ``c_k`` along it and ``cn_k`` along its in-plane normal
+(:func:`link_normal`: +z_S when the link points along +x_S, a bent boom);
+the tool point is the far end of link 3.
 """
 
 import sympy as sp
@@ -16,6 +18,7 @@ from .trig import diff_phi, diff_q
 
 __all__ = [
     "link_direction",
+    "link_normal",
     "joint_positions",
     "com_positions",
     "com_jacobians",
@@ -38,6 +41,11 @@ def link_direction(k):
     return sp.Matrix([C[k], 0, S[k]])
 
 
+def link_normal(k):
+    """Unit in-plane normal of link k, d(link_direction)/d(phi_k): +z_S for a link along +x_S."""
+    return sp.Matrix([-S[k], 0, C[k]])
+
+
 def joint_positions():
     """Positions of joints 1..3 and of the tool point (list of four 3-vectors)."""
     base = sp.Matrix([P["bx"], 0, P["bz"]])
@@ -50,7 +58,8 @@ def joint_positions():
 def com_positions():
     """CoM position p_ck^S of each link (list of three 3-vectors)."""
     joints = joint_positions()
-    return [joints[k] + P[f"c{k + 1}"] * link_direction(k) for k in range(NQ)]
+    return [joints[k] + P[f"c{k + 1}"] * link_direction(k) + P[f"cn{k + 1}"] * link_normal(k)
+            for k in range(NQ)]
 
 
 def _jacobian(point):

@@ -4,13 +4,13 @@ Lagrange's equations are applied in *absolute* link coordinates first: the
 link angles phi = S q and rates w = S qd (S lower-triangular ones,
 :func:`derive.kinematics.link_rate_matrix`).  There
 
-- T = 1/2 w^T M(phi) w with M_jk = a_jk cos(phi_k - phi_j): every link turns
-  with one coordinate rate, so M couples link pairs only, through constant
-  parameter combinations a_jk;
-- h_abs = M_dot w - dT/dphi is purely centrifugal,
-  h_abs_j = sum_k a_jk sin(phi_j - phi_k) w_k^2 (checked below);
-- G_abs = dV/dphi, G_abs_k = b_k (gx sin phi_k - gz cos phi_k) with the
-  first moments b_k = m_k c_k + L_k sum_{i>k} m_i.
+- T = 1/2 w^T M(phi) w with M_jk = a_jk cos(phi_k - phi_j) + a'_jk sin(phi_k - phi_j)
+  (a'_jk from the normal CoM offsets cn): every link turns with one coordinate
+  rate, so M couples link pairs only, through constant parameter combinations;
+- h_abs = M_dot w - dT/dphi is purely centrifugal (checked below);
+- G_abs = dV/dphi, G_abs_k = b_k (gx sin phi_k - gz cos phi_k) + e_k (gx cos phi_k + gz sin phi_k)
+  with the first moments b_k = m_k c_k + L_k sum_{i>k} m_i along the link and
+  e_k = m_k cn_k normal to it.
 
 The joint-space terms follow exactly from phi = S q: virtual work gives
 tau = S^T tau_abs, so
@@ -33,7 +33,7 @@ code (see :mod:`derive.emit`).
 import sympy as sp
 
 from .energy import kinetic_energy, kinetic_energy_abs, potential_energy
-from .geometry import NQ, C, S, Sd, g_s, qd
+from .geometry import NQ, C, S, g_s, qd
 from .kinematics import link_rate_matrix, w
 from .trig import diff_phi, diff_q, time_derivative, time_derivative_phi, to_relative
 
@@ -48,10 +48,11 @@ class RigidBodyTerms:
     w = S qd, D = S^T M S, h = S^T h_abs, G = S^T G_abs.
     """
 
-    def __init__(self, T, V, D, h, Cmat, G, M, h_abs, G_abs, S, b):
+    def __init__(self, T, V, D, h, Cmat, G, M, h_abs, G_abs, S, b, e):
         self.T, self.V, self.D, self.h, self.C, self.G = T, V, D, h, Cmat, G
         self.M, self.h_abs, self.G_abs, self.S = M, h_abs, G_abs, S
-        self.b = b  # first moments: G_abs_k = b_k (gx S_k - gz C_k)
+        self.b = b  # first moments along the links: G_abs_k = b_k (gx S_k - gz C_k) + e_k (...)
+        self.e = e  # first moments normal to the links
 
 
 def _expand(m):
@@ -59,7 +60,7 @@ def _expand(m):
 
 
 def _check_centrifugal(h_abs):
-    """h_abs_j must be sum_{k != j} (coefficient * Sd) * w_k^2: no w_j w_k products, no w_j^2."""
+    """h_abs_j must be sum_{k != j} (coefficient of Sd, Cd) * w_k^2: no w_j w_k products, no w_j^2."""
     for j in range(NQ):
         for mono in sp.Poly(h_abs[j], *w).monoms():
             if sorted(mono) != [0] * (NQ - 1) + [2] or mono[j] != 0:
@@ -67,12 +68,15 @@ def _check_centrifugal(h_abs):
 
 
 def _first_moments(G_abs):
-    """b_k with G_abs_k = b_k (gx S_k - gz C_k): the link's first mass moment about its proximal joint."""
+    """(b, e) with G_abs_k = b_k (gx S_k - gz C_k) + e_k (gx C_k + gz S_k): the first mass moments
+    about the link's proximal joint, along the link (b_k) and normal to it (e_k)."""
     gx, gz = g_s[0], g_s[2]
     b = [sp.expand(sp.diff(G_abs[k], gx, S[k])) for k in range(NQ)]
-    if any(sp.expand(G_abs[k] - b[k] * (gx * S[k] - gz * C[k])) != 0 for k in range(NQ)):
-        raise AssertionError("G_abs_k is not b_k (gx sin phi_k - gz cos phi_k)")
-    return b
+    e = [sp.expand(sp.diff(G_abs[k], gx, C[k])) for k in range(NQ)]
+    if any(sp.expand(G_abs[k] - b[k] * (gx * S[k] - gz * C[k]) - e[k] * (gx * C[k] + gz * S[k])) != 0
+           for k in range(NQ)):
+        raise AssertionError("G_abs_k is not b_k (gx sin phi_k - gz cos phi_k) + e_k (gx cos phi_k + gz sin phi_k)")
+    return b, e
 
 
 def derive_terms():
@@ -85,9 +89,7 @@ def derive_terms():
     h_abs = _expand(M.applyfunc(lambda e: time_derivative_phi(e, w)) * w - dT_dphi)
     G_abs = sp.Matrix([sp.expand(diff_phi(V, k)) for k in range(NQ)])
     _check_centrifugal(h_abs)
-    b = _first_moments(G_abs)
-    if any(sp.diff(M[j, k], Sd[key]) != 0 for j in range(NQ) for k in range(NQ) for key in Sd):
-        raise AssertionError("M(phi) has sine terms")
+    b, e = _first_moments(G_abs)
 
     # Joint coordinates: phi = S q, w = S qd, tau = S^T tau_abs.
     Sm = link_rate_matrix()
@@ -116,4 +118,4 @@ def derive_terms():
     check = (Cmat * qd - h).applyfunc(sp.expand)
     if any(e != 0 for e in check):
         raise AssertionError("Christoffel C(q, qd) qd differs from h(q, qd)")
-    return RigidBodyTerms(T, V, D, h, Cmat, G, M, h_abs, G_abs, Sm, b)
+    return RigidBodyTerms(T, V, D, h, Cmat, G, M, h_abs, G_abs, Sm, b, e)

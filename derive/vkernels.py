@@ -105,6 +105,7 @@ def vkernels_source(c_src, specs):
             " * kernels (a divisor that cancelled, derive/vkernels.py). */",
             ""]
     ids, table = {}, []
+    specs = [s for s in specs if s.simd]
     for s in specs:
         f = s.function
         name = f.name()

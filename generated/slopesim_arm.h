@@ -240,6 +240,96 @@ int slopesim_cg_gravity_swing_from_pitch_roll_work_bytes(casadi_int *sz_arg, cas
 #define slopesim_cg_gravity_swing_from_pitch_roll_SZ_RES 1
 #define slopesim_cg_gravity_swing_from_pitch_roll_SZ_IW 0
 #define slopesim_cg_gravity_swing_from_pitch_roll_SZ_W 0
+int slopesim_cg_regressor(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem);
+int slopesim_cg_regressor_checkout(void);
+void slopesim_cg_regressor_release(int mem);
+void slopesim_cg_regressor_incref(void);
+void slopesim_cg_regressor_decref(void);
+casadi_int slopesim_cg_regressor_n_in(void);
+casadi_int slopesim_cg_regressor_n_out(void);
+casadi_real slopesim_cg_regressor_default_in(casadi_int i);
+const char* slopesim_cg_regressor_name_in(casadi_int i);
+const char* slopesim_cg_regressor_name_out(casadi_int i);
+const casadi_int* slopesim_cg_regressor_sparsity_in(casadi_int i);
+const casadi_int* slopesim_cg_regressor_sparsity_out(casadi_int i);
+int slopesim_cg_regressor_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w);
+int slopesim_cg_regressor_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w);
+#define slopesim_cg_regressor_SZ_ARG 5
+#define slopesim_cg_regressor_SZ_RES 1
+#define slopesim_cg_regressor_SZ_IW 0
+#define slopesim_cg_regressor_SZ_W 0
+int slopesim_cg_base_regressor(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem);
+int slopesim_cg_base_regressor_checkout(void);
+void slopesim_cg_base_regressor_release(int mem);
+void slopesim_cg_base_regressor_incref(void);
+void slopesim_cg_base_regressor_decref(void);
+casadi_int slopesim_cg_base_regressor_n_in(void);
+casadi_int slopesim_cg_base_regressor_n_out(void);
+casadi_real slopesim_cg_base_regressor_default_in(casadi_int i);
+const char* slopesim_cg_base_regressor_name_in(casadi_int i);
+const char* slopesim_cg_base_regressor_name_out(casadi_int i);
+const casadi_int* slopesim_cg_base_regressor_sparsity_in(casadi_int i);
+const casadi_int* slopesim_cg_base_regressor_sparsity_out(casadi_int i);
+int slopesim_cg_base_regressor_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w);
+int slopesim_cg_base_regressor_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w);
+#define slopesim_cg_base_regressor_SZ_ARG 5
+#define slopesim_cg_base_regressor_SZ_RES 1
+#define slopesim_cg_base_regressor_SZ_IW 0
+#define slopesim_cg_base_regressor_SZ_W 0
+int slopesim_cg_gravity_regressor(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem);
+int slopesim_cg_gravity_regressor_checkout(void);
+void slopesim_cg_gravity_regressor_release(int mem);
+void slopesim_cg_gravity_regressor_incref(void);
+void slopesim_cg_gravity_regressor_decref(void);
+casadi_int slopesim_cg_gravity_regressor_n_in(void);
+casadi_int slopesim_cg_gravity_regressor_n_out(void);
+casadi_real slopesim_cg_gravity_regressor_default_in(casadi_int i);
+const char* slopesim_cg_gravity_regressor_name_in(casadi_int i);
+const char* slopesim_cg_gravity_regressor_name_out(casadi_int i);
+const casadi_int* slopesim_cg_gravity_regressor_sparsity_in(casadi_int i);
+const casadi_int* slopesim_cg_gravity_regressor_sparsity_out(casadi_int i);
+int slopesim_cg_gravity_regressor_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w);
+int slopesim_cg_gravity_regressor_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w);
+#define slopesim_cg_gravity_regressor_SZ_ARG 2
+#define slopesim_cg_gravity_regressor_SZ_RES 1
+#define slopesim_cg_gravity_regressor_SZ_IW 0
+#define slopesim_cg_gravity_regressor_SZ_W 0
+int slopesim_cg_energy_regressor(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem);
+int slopesim_cg_energy_regressor_checkout(void);
+void slopesim_cg_energy_regressor_release(int mem);
+void slopesim_cg_energy_regressor_incref(void);
+void slopesim_cg_energy_regressor_decref(void);
+casadi_int slopesim_cg_energy_regressor_n_in(void);
+casadi_int slopesim_cg_energy_regressor_n_out(void);
+casadi_real slopesim_cg_energy_regressor_default_in(casadi_int i);
+const char* slopesim_cg_energy_regressor_name_in(casadi_int i);
+const char* slopesim_cg_energy_regressor_name_out(casadi_int i);
+const casadi_int* slopesim_cg_energy_regressor_sparsity_in(casadi_int i);
+const casadi_int* slopesim_cg_energy_regressor_sparsity_out(casadi_int i);
+int slopesim_cg_energy_regressor_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w);
+int slopesim_cg_energy_regressor_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w);
+#define slopesim_cg_energy_regressor_SZ_ARG 4
+#define slopesim_cg_energy_regressor_SZ_RES 2
+#define slopesim_cg_energy_regressor_SZ_IW 0
+#define slopesim_cg_energy_regressor_SZ_W 0
+int slopesim_cg_inertial_parameters(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem);
+int slopesim_cg_inertial_parameters_checkout(void);
+void slopesim_cg_inertial_parameters_release(int mem);
+void slopesim_cg_inertial_parameters_incref(void);
+void slopesim_cg_inertial_parameters_decref(void);
+casadi_int slopesim_cg_inertial_parameters_n_in(void);
+casadi_int slopesim_cg_inertial_parameters_n_out(void);
+casadi_real slopesim_cg_inertial_parameters_default_in(casadi_int i);
+const char* slopesim_cg_inertial_parameters_name_in(casadi_int i);
+const char* slopesim_cg_inertial_parameters_name_out(casadi_int i);
+const casadi_int* slopesim_cg_inertial_parameters_sparsity_in(casadi_int i);
+const casadi_int* slopesim_cg_inertial_parameters_sparsity_out(casadi_int i);
+int slopesim_cg_inertial_parameters_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w);
+int slopesim_cg_inertial_parameters_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w);
+#define slopesim_cg_inertial_parameters_SZ_ARG 1
+#define slopesim_cg_inertial_parameters_SZ_RES 2
+#define slopesim_cg_inertial_parameters_SZ_IW 0
+#define slopesim_cg_inertial_parameters_SZ_W 0
 void slopesim_arm__casadi_version(int* major, int* minor, int* patch);
 int slopesim_arm__casadi_int_size(void);
 int slopesim_arm__casadi_real_size(void);

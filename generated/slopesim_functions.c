@@ -3,29 +3,39 @@
 #include "ss_core.h"
 
 typedef char ss_gravity_torque_needs_no_work[(slopesim_cg_gravity_torque_SZ_IW == 0 && slopesim_cg_gravity_torque_SZ_W == 0 && slopesim_cg_gravity_torque_SZ_ARG == 3 && slopesim_cg_gravity_torque_SZ_RES == 1) ? 1 : -1];
-static const struct ss_fn ss_gravity_torque = {slopesim_cg_gravity_torque, 0, 3, 1, {3, 14, 3}, {3}, 1, 14};
+static const struct ss_fn ss_gravity_torque = {slopesim_cg_gravity_torque, 0, 3, 1, {3, 17, 3}, {3}, 1, 17};
 typedef char ss_inertia_matrix_needs_no_work[(slopesim_cg_inertia_matrix_SZ_IW == 0 && slopesim_cg_inertia_matrix_SZ_W == 0 && slopesim_cg_inertia_matrix_SZ_ARG == 2 && slopesim_cg_inertia_matrix_SZ_RES == 1) ? 1 : -1];
-static const struct ss_fn ss_inertia_matrix = {slopesim_cg_inertia_matrix, 1, 2, 1, {3, 14}, {9}, 1, 14};
+static const struct ss_fn ss_inertia_matrix = {slopesim_cg_inertia_matrix, 1, 2, 1, {3, 17}, {9}, 1, 17};
 typedef char ss_coriolis_vector_needs_no_work[(slopesim_cg_coriolis_vector_SZ_IW == 0 && slopesim_cg_coriolis_vector_SZ_W == 0 && slopesim_cg_coriolis_vector_SZ_ARG == 3 && slopesim_cg_coriolis_vector_SZ_RES == 1) ? 1 : -1];
-static const struct ss_fn ss_coriolis_vector = {slopesim_cg_coriolis_vector, 2, 3, 1, {3, 3, 14}, {3}, 2, 14};
+static const struct ss_fn ss_coriolis_vector = {slopesim_cg_coriolis_vector, 2, 3, 1, {3, 3, 17}, {3}, 2, 17};
 typedef char ss_coriolis_matrix_needs_no_work[(slopesim_cg_coriolis_matrix_SZ_IW == 0 && slopesim_cg_coriolis_matrix_SZ_W == 0 && slopesim_cg_coriolis_matrix_SZ_ARG == 3 && slopesim_cg_coriolis_matrix_SZ_RES == 1) ? 1 : -1];
-static const struct ss_fn ss_coriolis_matrix = {slopesim_cg_coriolis_matrix, 3, 3, 1, {3, 3, 14}, {9}, 2, 14};
+static const struct ss_fn ss_coriolis_matrix = {slopesim_cg_coriolis_matrix, 3, 3, 1, {3, 3, 17}, {9}, 2, 17};
 typedef char ss_all_terms_needs_no_work[(slopesim_cg_all_terms_SZ_IW == 0 && slopesim_cg_all_terms_SZ_W == 0 && slopesim_cg_all_terms_SZ_ARG == 4 && slopesim_cg_all_terms_SZ_RES == 3) ? 1 : -1];
-static const struct ss_fn ss_all_terms = {slopesim_cg_all_terms, 4, 4, 3, {3, 3, 14, 3}, {9, 3, 3}, 2, 14};
+static const struct ss_fn ss_all_terms = {slopesim_cg_all_terms, 4, 4, 3, {3, 3, 17, 3}, {9, 3, 3}, 2, 17};
 typedef char ss_forward_dynamics_needs_no_work[(slopesim_cg_forward_dynamics_SZ_IW == 0 && slopesim_cg_forward_dynamics_SZ_W == 0 && slopesim_cg_forward_dynamics_SZ_ARG == 5 && slopesim_cg_forward_dynamics_SZ_RES == 1) ? 1 : -1];
-static const struct ss_fn ss_forward_dynamics = {slopesim_cg_forward_dynamics, 5, 5, 1, {3, 3, 3, 14, 3}, {3}, 3, 14};
+static const struct ss_fn ss_forward_dynamics = {slopesim_cg_forward_dynamics, 5, 5, 1, {3, 3, 3, 17, 3}, {3}, 3, 17};
 typedef char ss_com_kinematics_needs_no_work[(slopesim_cg_com_kinematics_SZ_IW == 0 && slopesim_cg_com_kinematics_SZ_W == 0 && slopesim_cg_com_kinematics_SZ_ARG == 2 && slopesim_cg_com_kinematics_SZ_RES == 4) ? 1 : -1];
-static const struct ss_fn ss_com_kinematics = {slopesim_cg_com_kinematics, 6, 2, 4, {3, 14}, {9, 9, 9, 9}, 1, 14};
+static const struct ss_fn ss_com_kinematics = {slopesim_cg_com_kinematics, 6, 2, 4, {3, 17}, {9, 9, 9, 9}, 1, 17};
 typedef char ss_tool_kinematics_needs_no_work[(slopesim_cg_tool_kinematics_SZ_IW == 0 && slopesim_cg_tool_kinematics_SZ_W == 0 && slopesim_cg_tool_kinematics_SZ_ARG == 2 && slopesim_cg_tool_kinematics_SZ_RES == 3) ? 1 : -1];
-static const struct ss_fn ss_tool_kinematics = {slopesim_cg_tool_kinematics, 7, 2, 3, {3, 14}, {2, 6, 1}, 1, 14};
+static const struct ss_fn ss_tool_kinematics = {slopesim_cg_tool_kinematics, 7, 2, 3, {3, 17}, {2, 6, 1}, 1, 17};
 typedef char ss_kinetic_energy_needs_no_work[(slopesim_cg_kinetic_energy_SZ_IW == 0 && slopesim_cg_kinetic_energy_SZ_W == 0 && slopesim_cg_kinetic_energy_SZ_ARG == 3 && slopesim_cg_kinetic_energy_SZ_RES == 1) ? 1 : -1];
-static const struct ss_fn ss_kinetic_energy = {slopesim_cg_kinetic_energy, 8, 3, 1, {3, 3, 14}, {1}, 2, 14};
+static const struct ss_fn ss_kinetic_energy = {slopesim_cg_kinetic_energy, 8, 3, 1, {3, 3, 17}, {1}, 2, 17};
 typedef char ss_potential_energy_needs_no_work[(slopesim_cg_potential_energy_SZ_IW == 0 && slopesim_cg_potential_energy_SZ_W == 0 && slopesim_cg_potential_energy_SZ_ARG == 3 && slopesim_cg_potential_energy_SZ_RES == 1) ? 1 : -1];
-static const struct ss_fn ss_potential_energy = {slopesim_cg_potential_energy, 9, 3, 1, {3, 14, 3}, {1}, 1, 14};
+static const struct ss_fn ss_potential_energy = {slopesim_cg_potential_energy, 9, 3, 1, {3, 17, 3}, {1}, 1, 17};
 typedef char ss_gravity_swing_from_rotation_needs_no_work[(slopesim_cg_gravity_swing_from_rotation_SZ_IW == 0 && slopesim_cg_gravity_swing_from_rotation_SZ_W == 0 && slopesim_cg_gravity_swing_from_rotation_SZ_ARG == 3 && slopesim_cg_gravity_swing_from_rotation_SZ_RES == 1) ? 1 : -1];
 static const struct ss_fn ss_gravity_swing_from_rotation = {slopesim_cg_gravity_swing_from_rotation, 10, 3, 1, {9, 1, 1}, {3}, -1, 9};
 typedef char ss_gravity_swing_from_pitch_roll_needs_no_work[(slopesim_cg_gravity_swing_from_pitch_roll_SZ_IW == 0 && slopesim_cg_gravity_swing_from_pitch_roll_SZ_W == 0 && slopesim_cg_gravity_swing_from_pitch_roll_SZ_ARG == 4 && slopesim_cg_gravity_swing_from_pitch_roll_SZ_RES == 1) ? 1 : -1];
 static const struct ss_fn ss_gravity_swing_from_pitch_roll = {slopesim_cg_gravity_swing_from_pitch_roll, 11, 4, 1, {1, 1, 1, 1}, {3}, -1, 3};
+typedef char ss_regressor_needs_no_work[(slopesim_cg_regressor_SZ_IW == 0 && slopesim_cg_regressor_SZ_W == 0 && slopesim_cg_regressor_SZ_ARG == 5 && slopesim_cg_regressor_SZ_RES == 1) ? 1 : -1];
+static const struct ss_fn ss_regressor = {slopesim_cg_regressor, -1, 5, 1, {3, 3, 3, 17, 3}, {36}, 3, 36};
+typedef char ss_base_regressor_needs_no_work[(slopesim_cg_base_regressor_SZ_IW == 0 && slopesim_cg_base_regressor_SZ_W == 0 && slopesim_cg_base_regressor_SZ_ARG == 5 && slopesim_cg_base_regressor_SZ_RES == 1) ? 1 : -1];
+static const struct ss_fn ss_base_regressor = {slopesim_cg_base_regressor, -1, 5, 1, {3, 3, 3, 17, 3}, {27}, 3, 27};
+typedef char ss_gravity_regressor_needs_no_work[(slopesim_cg_gravity_regressor_SZ_IW == 0 && slopesim_cg_gravity_regressor_SZ_W == 0 && slopesim_cg_gravity_regressor_SZ_ARG == 2 && slopesim_cg_gravity_regressor_SZ_RES == 1) ? 1 : -1];
+static const struct ss_fn ss_gravity_regressor = {slopesim_cg_gravity_regressor, -1, 2, 1, {3, 3}, {18}, -1, 18};
+typedef char ss_energy_regressor_needs_no_work[(slopesim_cg_energy_regressor_SZ_IW == 0 && slopesim_cg_energy_regressor_SZ_W == 0 && slopesim_cg_energy_regressor_SZ_ARG == 4 && slopesim_cg_energy_regressor_SZ_RES == 2) ? 1 : -1];
+static const struct ss_fn ss_energy_regressor = {slopesim_cg_energy_regressor, -1, 4, 2, {3, 3, 17, 3}, {12, 12}, 2, 17};
+typedef char ss_inertial_parameters_needs_no_work[(slopesim_cg_inertial_parameters_SZ_IW == 0 && slopesim_cg_inertial_parameters_SZ_W == 0 && slopesim_cg_inertial_parameters_SZ_ARG == 1 && slopesim_cg_inertial_parameters_SZ_RES == 2) ? 1 : -1];
+static const struct ss_fn ss_inertial_parameters = {slopesim_cg_inertial_parameters, -1, 1, 2, {17}, {12, 9}, 0, 17};
 
 int slopesim_gravity_torque(const slopesim_real q[SLOPESIM_NQ], const slopesim_real p[SLOPESIM_NP], const slopesim_real g_s[3], slopesim_real G[SLOPESIM_NQ]) {
   const slopesim_real *in[3] = {q, p, g_s};
@@ -169,4 +179,64 @@ int slopesim_gravity_swing_from_pitch_roll_batch(long n, const slopesim_real *pi
   const long stride[4] = {pitch_stride, roll_stride, swing_stride, g_stride};
   slopesim_real *out[1] = {g_s};
   return ss_batch(&ss_gravity_swing_from_pitch_roll, n, in, stride, out);
+}
+
+int slopesim_regressor(const slopesim_real q[SLOPESIM_NQ], const slopesim_real qd[SLOPESIM_NQ], const slopesim_real qdd[SLOPESIM_NQ], const slopesim_real p[SLOPESIM_NP], const slopesim_real g_s[3], slopesim_real Y[SLOPESIM_NQ * SLOPESIM_NPI]) {
+  const slopesim_real *in[5] = {q, qd, qdd, p, g_s};
+  slopesim_real *out[1] = {Y};
+  return ss_eval(&ss_regressor, in, out);
+}
+int slopesim_regressor_batch(long n, const slopesim_real *q, long q_stride, const slopesim_real *qd, long qd_stride, const slopesim_real *qdd, long qdd_stride, const slopesim_real *p, long p_stride, const slopesim_real *g_s, long g_s_stride, slopesim_real *Y) {
+  const slopesim_real *in[5] = {q, qd, qdd, p, g_s};
+  const long stride[5] = {q_stride, qd_stride, qdd_stride, p_stride, g_s_stride};
+  slopesim_real *out[1] = {Y};
+  return ss_batch(&ss_regressor, n, in, stride, out);
+}
+
+int slopesim_base_regressor(const slopesim_real q[SLOPESIM_NQ], const slopesim_real qd[SLOPESIM_NQ], const slopesim_real qdd[SLOPESIM_NQ], const slopesim_real p[SLOPESIM_NP], const slopesim_real g_s[3], slopesim_real Y_b[SLOPESIM_NQ * SLOPESIM_NBASE]) {
+  const slopesim_real *in[5] = {q, qd, qdd, p, g_s};
+  slopesim_real *out[1] = {Y_b};
+  return ss_eval(&ss_base_regressor, in, out);
+}
+int slopesim_base_regressor_batch(long n, const slopesim_real *q, long q_stride, const slopesim_real *qd, long qd_stride, const slopesim_real *qdd, long qdd_stride, const slopesim_real *p, long p_stride, const slopesim_real *g_s, long g_s_stride, slopesim_real *Y_b) {
+  const slopesim_real *in[5] = {q, qd, qdd, p, g_s};
+  const long stride[5] = {q_stride, qd_stride, qdd_stride, p_stride, g_s_stride};
+  slopesim_real *out[1] = {Y_b};
+  return ss_batch(&ss_base_regressor, n, in, stride, out);
+}
+
+int slopesim_gravity_regressor(const slopesim_real q[SLOPESIM_NQ], const slopesim_real g_s[3], slopesim_real Y_G[SLOPESIM_NQ * SLOPESIM_NBASE_G]) {
+  const slopesim_real *in[2] = {q, g_s};
+  slopesim_real *out[1] = {Y_G};
+  return ss_eval(&ss_gravity_regressor, in, out);
+}
+int slopesim_gravity_regressor_batch(long n, const slopesim_real *q, long q_stride, const slopesim_real *g_s, long g_s_stride, slopesim_real *Y_G) {
+  const slopesim_real *in[2] = {q, g_s};
+  const long stride[2] = {q_stride, g_s_stride};
+  slopesim_real *out[1] = {Y_G};
+  return ss_batch(&ss_gravity_regressor, n, in, stride, out);
+}
+
+int slopesim_energy_regressor(const slopesim_real q[SLOPESIM_NQ], const slopesim_real qd[SLOPESIM_NQ], const slopesim_real p[SLOPESIM_NP], const slopesim_real g_s[3], slopesim_real Y_T[SLOPESIM_NPI], slopesim_real Y_V[SLOPESIM_NPI]) {
+  const slopesim_real *in[4] = {q, qd, p, g_s};
+  slopesim_real *out[2] = {Y_T, Y_V};
+  return ss_eval(&ss_energy_regressor, in, out);
+}
+int slopesim_energy_regressor_batch(long n, const slopesim_real *q, long q_stride, const slopesim_real *qd, long qd_stride, const slopesim_real *p, long p_stride, const slopesim_real *g_s, long g_s_stride, slopesim_real *Y_T, slopesim_real *Y_V) {
+  const slopesim_real *in[4] = {q, qd, p, g_s};
+  const long stride[4] = {q_stride, qd_stride, p_stride, g_s_stride};
+  slopesim_real *out[2] = {Y_T, Y_V};
+  return ss_batch(&ss_energy_regressor, n, in, stride, out);
+}
+
+int slopesim_inertial_parameters(const slopesim_real p[SLOPESIM_NP], slopesim_real pi[SLOPESIM_NPI], slopesim_real beta[SLOPESIM_NBASE]) {
+  const slopesim_real *in[1] = {p};
+  slopesim_real *out[2] = {pi, beta};
+  return ss_eval(&ss_inertial_parameters, in, out);
+}
+int slopesim_inertial_parameters_batch(long n, const slopesim_real *p, long p_stride, slopesim_real *pi, slopesim_real *beta) {
+  const slopesim_real *in[1] = {p};
+  const long stride[1] = {p_stride};
+  slopesim_real *out[2] = {pi, beta};
+  return ss_batch(&ss_inertial_parameters, n, in, stride, out);
 }

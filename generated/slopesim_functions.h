@@ -4,11 +4,11 @@
 #define SLOPESIM_FUNCTIONS_H
 
 /* sha256 of the derive/ sources this code was generated from. */
-#define SLOPESIM_DERIVE_SHA256 "70af1e6f996b02b2679c688007febaeedb80d7693916bd0e20941ed0364ceb54"
+#define SLOPESIM_DERIVE_SHA256 "6ab5b3d3c7700305764d4e23dffd028b0f44b260bea9c3a19c5783a37addd545"
 
 /* Generalised gravity torque G(q; g^S). The gravity-only update: recompute g_s, call this.
  *   in  q[3]: joint angles (boom, stick, tool), relative [rad]
- *   in  p[14]: parameter vector, order m1, m2, m3, c1, c2, c3, L1, L2, L3, I1, I2, I3, bx, bz
+ *   in  p[17]: parameter vector, order m1, m2, m3, c1, c2, c3, L1, L2, L3, I1, I2, I3, bx, bz, cn1, cn2, cn3
  *   in  g_s[3]: gravity vector in the swing frame (x fwd, y left, z up) [m/s^2]
  *   out G[3]: generalised gravity torque dV/dq [N m] (eq. 4)
  * Returns SLOPESIM_OK, or an error code with every output set to NaN. */
@@ -17,7 +17,7 @@ int slopesim_gravity_torque_batch(long n, const slopesim_real *q, long q_stride,
 
 /* Joint-space inertia matrix D(q) = d^2T/dqd^2; independent of attitude (Lemma 1).
  *   in  q[3]: joint angles (boom, stick, tool), relative [rad]
- *   in  p[14]: parameter vector, order m1, m2, m3, c1, c2, c3, L1, L2, L3, I1, I2, I3, bx, bz
+ *   in  p[17]: parameter vector, order m1, m2, m3, c1, c2, c3, L1, L2, L3, I1, I2, I3, bx, bz, cn1, cn2, cn3
  *   out D[9]: joint-space inertia matrix, 3x3 column-major, symmetric [kg m^2]
  * Returns SLOPESIM_OK, or an error code with every output set to NaN. */
 int slopesim_inertia_matrix(const slopesim_real q[SLOPESIM_NQ], const slopesim_real p[SLOPESIM_NP], slopesim_real D[9]);
@@ -26,7 +26,7 @@ int slopesim_inertia_matrix_batch(long n, const slopesim_real *q, long q_stride,
 /* Coriolis/centrifugal torque h(q, qd) = D_dot qd - dT/dq (gravity excluded).
  *   in  q[3]: joint angles (boom, stick, tool), relative [rad]
  *   in  qd[3]: joint rates [rad/s]
- *   in  p[14]: parameter vector, order m1, m2, m3, c1, c2, c3, L1, L2, L3, I1, I2, I3, bx, bz
+ *   in  p[17]: parameter vector, order m1, m2, m3, c1, c2, c3, L1, L2, L3, I1, I2, I3, bx, bz, cn1, cn2, cn3
  *   out h[3]: Coriolis/centrifugal torque [N m], no gravity
  * Returns SLOPESIM_OK, or an error code with every output set to NaN. */
 int slopesim_coriolis_vector(const slopesim_real q[SLOPESIM_NQ], const slopesim_real qd[SLOPESIM_NQ], const slopesim_real p[SLOPESIM_NP], slopesim_real h[SLOPESIM_NQ]);
@@ -35,7 +35,7 @@ int slopesim_coriolis_vector_batch(long n, const slopesim_real *q, long q_stride
 /* Christoffel-form Coriolis matrix C(q, qd) with C qd = h and D_dot - 2C skew.
  *   in  q[3]: joint angles (boom, stick, tool), relative [rad]
  *   in  qd[3]: joint rates [rad/s]
- *   in  p[14]: parameter vector, order m1, m2, m3, c1, c2, c3, L1, L2, L3, I1, I2, I3, bx, bz
+ *   in  p[17]: parameter vector, order m1, m2, m3, c1, c2, c3, L1, L2, L3, I1, I2, I3, bx, bz, cn1, cn2, cn3
  *   out C[9]: Christoffel-form matrix, 3x3 column-major [N m s]
  * Returns SLOPESIM_OK, or an error code with every output set to NaN. */
 int slopesim_coriolis_matrix(const slopesim_real q[SLOPESIM_NQ], const slopesim_real qd[SLOPESIM_NQ], const slopesim_real p[SLOPESIM_NP], slopesim_real C[9]);
@@ -44,7 +44,7 @@ int slopesim_coriolis_matrix_batch(long n, const slopesim_real *q, long q_stride
 /* D, h and G together, sharing subexpressions: the full recompute.
  *   in  q[3]: joint angles (boom, stick, tool), relative [rad]
  *   in  qd[3]: joint rates [rad/s]
- *   in  p[14]: parameter vector, order m1, m2, m3, c1, c2, c3, L1, L2, L3, I1, I2, I3, bx, bz
+ *   in  p[17]: parameter vector, order m1, m2, m3, c1, c2, c3, L1, L2, L3, I1, I2, I3, bx, bz, cn1, cn2, cn3
  *   in  g_s[3]: gravity vector in the swing frame (x fwd, y left, z up) [m/s^2]
  *   out D[9]: inertia matrix, 3x3 column-major
  *   out h[3]: Coriolis/centrifugal torque
@@ -57,7 +57,7 @@ int slopesim_all_terms_batch(long n, const slopesim_real *q, long q_stride, cons
  *   in  q[3]: joint angles (boom, stick, tool), relative [rad]
  *   in  qd[3]: joint rates [rad/s]
  *   in  tau[3]: joint torques [N m]
- *   in  p[14]: parameter vector, order m1, m2, m3, c1, c2, c3, L1, L2, L3, I1, I2, I3, bx, bz
+ *   in  p[17]: parameter vector, order m1, m2, m3, c1, c2, c3, L1, L2, L3, I1, I2, I3, bx, bz, cn1, cn2, cn3
  *   in  g_s[3]: gravity vector in the swing frame (x fwd, y left, z up) [m/s^2]
  *   out qdd[3]: joint accelerations [rad/s^2]
  * Returns SLOPESIM_OK, or an error code with every output set to NaN. */
@@ -66,7 +66,7 @@ int slopesim_forward_dynamics_batch(long n, const slopesim_real *q, long q_strid
 
 /* Centre-of-mass positions p_ck^S(q) and translational Jacobians J_ck^S(q).
  *   in  q[3]: joint angles (boom, stick, tool), relative [rad]
- *   in  p[14]: parameter vector, order m1, m2, m3, c1, c2, c3, L1, L2, L3, I1, I2, I3, bx, bz
+ *   in  p[17]: parameter vector, order m1, m2, m3, c1, c2, c3, L1, L2, L3, I1, I2, I3, bx, bz, cn1, cn2, cn3
  *   out p_c[9]: CoM positions in the swing frame, column k = link k, 3x3 column-major [m]
  *   out J_c1[9]: boom CoM Jacobian dp_c1/dq, 3x3 column-major [m/rad]
  *   out J_c2[9]: stick CoM Jacobian, 3x3 column-major [m/rad]
@@ -77,7 +77,7 @@ int slopesim_com_kinematics_batch(long n, const slopesim_real *q, long q_stride,
 
 /* Tool-point position, its Jacobian and the absolute tool angle.
  *   in  q[3]: joint angles (boom, stick, tool), relative [rad]
- *   in  p[14]: parameter vector, order m1, m2, m3, c1, c2, c3, L1, L2, L3, I1, I2, I3, bx, bz
+ *   in  p[17]: parameter vector, order m1, m2, m3, c1, c2, c3, L1, L2, L3, I1, I2, I3, bx, bz, cn1, cn2, cn3
  *   out x_tool[2]: tool point (x, z) in the swing frame [m]
  *   out J_tool[6]: d(x, z)/dq, 2x3 column-major [m/rad]
  *   out phi_tool[1]: tool orientation q1+q2+q3 [rad]
@@ -88,7 +88,7 @@ int slopesim_tool_kinematics_batch(long n, const slopesim_real *q, long q_stride
 /* Kinetic energy T(q, qd).
  *   in  q[3]: joint angles (boom, stick, tool), relative [rad]
  *   in  qd[3]: joint rates [rad/s]
- *   in  p[14]: parameter vector, order m1, m2, m3, c1, c2, c3, L1, L2, L3, I1, I2, I3, bx, bz
+ *   in  p[17]: parameter vector, order m1, m2, m3, c1, c2, c3, L1, L2, L3, I1, I2, I3, bx, bz, cn1, cn2, cn3
  *   out T[1]: kinetic energy [J]
  * Returns SLOPESIM_OK, or an error code with every output set to NaN. */
 int slopesim_kinetic_energy(const slopesim_real q[SLOPESIM_NQ], const slopesim_real qd[SLOPESIM_NQ], const slopesim_real p[SLOPESIM_NP], slopesim_real *T);
@@ -96,7 +96,7 @@ int slopesim_kinetic_energy_batch(long n, const slopesim_real *q, long q_stride,
 
 /* Potential energy V(q; g^S) = -sum m_k g^S . p_ck (eq. 3).
  *   in  q[3]: joint angles (boom, stick, tool), relative [rad]
- *   in  p[14]: parameter vector, order m1, m2, m3, c1, c2, c3, L1, L2, L3, I1, I2, I3, bx, bz
+ *   in  p[17]: parameter vector, order m1, m2, m3, c1, c2, c3, L1, L2, L3, I1, I2, I3, bx, bz, cn1, cn2, cn3
  *   in  g_s[3]: gravity vector in the swing frame (x fwd, y left, z up) [m/s^2]
  *   out V[1]: potential energy [J] (zero at the swing-frame origin)
  * Returns SLOPESIM_OK, or an error code with every output set to NaN. */
@@ -121,5 +121,54 @@ int slopesim_gravity_swing_from_rotation_batch(long n, const slopesim_real *R_bw
  * Returns SLOPESIM_OK, or an error code with every output set to NaN. */
 int slopesim_gravity_swing_from_pitch_roll(slopesim_real pitch, slopesim_real roll, slopesim_real swing, slopesim_real g, slopesim_real g_s[3]);
 int slopesim_gravity_swing_from_pitch_roll_batch(long n, const slopesim_real *pitch, long pitch_stride, const slopesim_real *roll, long roll_stride, const slopesim_real *swing, long swing_stride, const slopesim_real *g, long g_stride, slopesim_real *g_s);
+
+/* Joint-torque regressor Y(q, qd, qdd; g^S), tau = D qdd + h + G = Y pi; pi: standard inertial parameters pi, order m1, mx1, mz1, jyy1, m2, mx2, mz2, jyy2, m3, mx3, mz3, jyy3 (docs/IDENTIFICATION.md).
+ *   in  q[3]: joint angles (boom, stick, tool), relative [rad]
+ *   in  qd[3]: joint rates [rad/s]
+ *   in  qdd[3]: joint accelerations [rad/s^2]
+ *   in  p[17]: parameter vector, order m1, m2, m3, c1, c2, c3, L1, L2, L3, I1, I2, I3, bx, bz, cn1, cn2, cn3
+ *   in  g_s[3]: gravity vector in the swing frame (x fwd, y left, z up) [m/s^2]
+ *   out Y[36]: regressor, 3x12 column-major: tau = Y pi [N m per unit parameter]; uses only the geometry L1..L3, bx, bz of p
+ * Returns SLOPESIM_OK, or an error code with every output set to NaN. */
+int slopesim_regressor(const slopesim_real q[SLOPESIM_NQ], const slopesim_real qd[SLOPESIM_NQ], const slopesim_real qdd[SLOPESIM_NQ], const slopesim_real p[SLOPESIM_NP], const slopesim_real g_s[3], slopesim_real Y[SLOPESIM_NQ * SLOPESIM_NPI]);
+int slopesim_regressor_batch(long n, const slopesim_real *q, long q_stride, const slopesim_real *qd, long qd_stride, const slopesim_real *qdd, long qdd_stride, const slopesim_real *p, long p_stride, const slopesim_real *g_s, long g_s_stride, slopesim_real *Y);
+
+/* Regressor of the identifiable base parameters, tau = Y_b beta; beta: base parameters beta, order MXR1, MZR1, YYR1, MXR2, MZR2, YYR2, MXR3, MZR3, YYR3.
+ *   in  q[3]: joint angles (boom, stick, tool), relative [rad]
+ *   in  qd[3]: joint rates [rad/s]
+ *   in  qdd[3]: joint accelerations [rad/s^2]
+ *   in  p[17]: parameter vector, order m1, m2, m3, c1, c2, c3, L1, L2, L3, I1, I2, I3, bx, bz, cn1, cn2, cn3
+ *   in  g_s[3]: gravity vector in the swing frame (x fwd, y left, z up) [m/s^2]
+ *   out Y_b[27]: base regressor, 3x9 column-major: tau = Y_b beta
+ * Returns SLOPESIM_OK, or an error code with every output set to NaN. */
+int slopesim_base_regressor(const slopesim_real q[SLOPESIM_NQ], const slopesim_real qd[SLOPESIM_NQ], const slopesim_real qdd[SLOPESIM_NQ], const slopesim_real p[SLOPESIM_NP], const slopesim_real g_s[3], slopesim_real Y_b[SLOPESIM_NQ * SLOPESIM_NBASE]);
+int slopesim_base_regressor_batch(long n, const slopesim_real *q, long q_stride, const slopesim_real *qd, long qd_stride, const slopesim_real *qdd, long qdd_stride, const slopesim_real *p, long p_stride, const slopesim_real *g_s, long g_s_stride, slopesim_real *Y_b);
+
+/* Static (gravity) regressor Y_G(q; g^S), G = Y_G beta_G; beta_G: gravity base parameters, order MXR1, MZR1, MXR2, MZR2, MXR3, MZR3. Needs no parameters: the static torque is linear in the first moments alone.
+ *   in  q[3]: joint angles (boom, stick, tool), relative [rad]
+ *   in  g_s[3]: gravity vector in the swing frame (x fwd, y left, z up) [m/s^2]
+ *   out Y_G[18]: gravity regressor, 3x6 column-major: G = Y_G beta_G
+ * Returns SLOPESIM_OK, or an error code with every output set to NaN. */
+int slopesim_gravity_regressor(const slopesim_real q[SLOPESIM_NQ], const slopesim_real g_s[3], slopesim_real Y_G[SLOPESIM_NQ * SLOPESIM_NBASE_G]);
+int slopesim_gravity_regressor_batch(long n, const slopesim_real *q, long q_stride, const slopesim_real *g_s, long g_s_stride, slopesim_real *Y_G);
+
+/* Energy regressors: T and V linear in the standard parameters pi (standard inertial parameters pi, order m1, mx1, mz1, jyy1, m2, mx2, mz2, jyy2, m3, mx3, mz3, jyy3 (docs/IDENTIFICATION.md)).
+ *   in  q[3]: joint angles (boom, stick, tool), relative [rad]
+ *   in  qd[3]: joint rates [rad/s]
+ *   in  p[17]: parameter vector, order m1, m2, m3, c1, c2, c3, L1, L2, L3, I1, I2, I3, bx, bz, cn1, cn2, cn3
+ *   in  g_s[3]: gravity vector in the swing frame (x fwd, y left, z up) [m/s^2]
+ *   out Y_T[12]: kinetic-energy regressor, 1x12: T = Y_T pi
+ *   out Y_V[12]: potential-energy regressor, 1x12: V = Y_V pi
+ * Returns SLOPESIM_OK, or an error code with every output set to NaN. */
+int slopesim_energy_regressor(const slopesim_real q[SLOPESIM_NQ], const slopesim_real qd[SLOPESIM_NQ], const slopesim_real p[SLOPESIM_NP], const slopesim_real g_s[3], slopesim_real Y_T[SLOPESIM_NPI], slopesim_real Y_V[SLOPESIM_NPI]);
+int slopesim_energy_regressor_batch(long n, const slopesim_real *q, long q_stride, const slopesim_real *qd, long qd_stride, const slopesim_real *p, long p_stride, const slopesim_real *g_s, long g_s_stride, slopesim_real *Y_T, slopesim_real *Y_V);
+
+/* Standard and base inertial parameters of a runtime parameter vector.
+ *   in  p[17]: parameter vector, order m1, m2, m3, c1, c2, c3, L1, L2, L3, I1, I2, I3, bx, bz, cn1, cn2, cn3
+ *   out pi[12]: standard parameters [12]: standard inertial parameters pi, order m1, mx1, mz1, jyy1, m2, mx2, mz2, jyy2, m3, mx3, mz3, jyy3 (docs/IDENTIFICATION.md)
+ *   out beta[9]: base parameters [9]: base parameters beta, order MXR1, MZR1, YYR1, MXR2, MZR2, YYR2, MXR3, MZR3, YYR3
+ * Returns SLOPESIM_OK, or an error code with every output set to NaN. */
+int slopesim_inertial_parameters(const slopesim_real p[SLOPESIM_NP], slopesim_real pi[SLOPESIM_NPI], slopesim_real beta[SLOPESIM_NBASE]);
+int slopesim_inertial_parameters_batch(long n, const slopesim_real *p, long p_stride, slopesim_real *pi, slopesim_real *beta);
 
 #endif /* SLOPESIM_FUNCTIONS_H */

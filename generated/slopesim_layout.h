@@ -14,7 +14,10 @@
 #define SLOPESIM_LAYOUT_H
 
 #define SLOPESIM_NQ 3   /* joints: boom, stick, tool */
-#define SLOPESIM_NP 14  /* runtime parameters */
+#define SLOPESIM_NP 17  /* runtime parameters */
+#define SLOPESIM_NPI 12  /* standard inertial parameters pi (slopesim_regressor) */
+#define SLOPESIM_NBASE 9  /* base parameters beta (slopesim_base_regressor) */
+#define SLOPESIM_NBASE_G 6  /* gravity base parameters (slopesim_gravity_regressor) */
 
 /* Index of each parameter in p[SLOPESIM_NP]. */
 enum slopesim_param_index {
@@ -32,37 +35,40 @@ enum slopesim_param_index {
   SLOPESIM_P_I3 = 11,  /* tool rotational inertia about its CoM [kg m^2] */
   SLOPESIM_P_BX = 12,  /* boom pivot x offset in the swing frame [m] */
   SLOPESIM_P_BZ = 13,  /* boom pivot z offset in the swing frame [m] */
+  SLOPESIM_P_CN1 = 14,  /* boom CoM offset normal to the pivot line, toward +z at zero angle [m] */
+  SLOPESIM_P_CN2 = 15,  /* stick CoM offset normal to the pivot line [m] */
+  SLOPESIM_P_CN3 = 16,  /* tool CoM offset normal to the pivot line [m] */
 };
 
 /* Generated functions (CasADi calling convention, see slopesim_arm.h):
  *
  * slopesim_cg_gravity_torque: Generalised gravity torque G(q; g^S). The gravity-only update: recompute g_s, call this.
  *   in  q[3]: joint angles (boom, stick, tool), relative [rad]
- *   in  p[14]: parameter vector, order m1, m2, m3, c1, c2, c3, L1, L2, L3, I1, I2, I3, bx, bz
+ *   in  p[17]: parameter vector, order m1, m2, m3, c1, c2, c3, L1, L2, L3, I1, I2, I3, bx, bz, cn1, cn2, cn3
  *   in  g_s[3]: gravity vector in the swing frame (x fwd, y left, z up) [m/s^2]
  *   out G[3]: generalised gravity torque dV/dq [N m] (eq. 4)
  *
  * slopesim_cg_inertia_matrix: Joint-space inertia matrix D(q) = d^2T/dqd^2; independent of attitude (Lemma 1).
  *   in  q[3]: joint angles (boom, stick, tool), relative [rad]
- *   in  p[14]: parameter vector, order m1, m2, m3, c1, c2, c3, L1, L2, L3, I1, I2, I3, bx, bz
+ *   in  p[17]: parameter vector, order m1, m2, m3, c1, c2, c3, L1, L2, L3, I1, I2, I3, bx, bz, cn1, cn2, cn3
  *   out D[9]: joint-space inertia matrix, 3x3 column-major, symmetric [kg m^2]
  *
  * slopesim_cg_coriolis_vector: Coriolis/centrifugal torque h(q, qd) = D_dot qd - dT/dq (gravity excluded).
  *   in  q[3]: joint angles (boom, stick, tool), relative [rad]
  *   in  qd[3]: joint rates [rad/s]
- *   in  p[14]: parameter vector, order m1, m2, m3, c1, c2, c3, L1, L2, L3, I1, I2, I3, bx, bz
+ *   in  p[17]: parameter vector, order m1, m2, m3, c1, c2, c3, L1, L2, L3, I1, I2, I3, bx, bz, cn1, cn2, cn3
  *   out h[3]: Coriolis/centrifugal torque [N m], no gravity
  *
  * slopesim_cg_coriolis_matrix: Christoffel-form Coriolis matrix C(q, qd) with C qd = h and D_dot - 2C skew.
  *   in  q[3]: joint angles (boom, stick, tool), relative [rad]
  *   in  qd[3]: joint rates [rad/s]
- *   in  p[14]: parameter vector, order m1, m2, m3, c1, c2, c3, L1, L2, L3, I1, I2, I3, bx, bz
+ *   in  p[17]: parameter vector, order m1, m2, m3, c1, c2, c3, L1, L2, L3, I1, I2, I3, bx, bz, cn1, cn2, cn3
  *   out C[9]: Christoffel-form matrix, 3x3 column-major [N m s]
  *
  * slopesim_cg_all_terms: D, h and G together, sharing subexpressions: the full recompute.
  *   in  q[3]: joint angles (boom, stick, tool), relative [rad]
  *   in  qd[3]: joint rates [rad/s]
- *   in  p[14]: parameter vector, order m1, m2, m3, c1, c2, c3, L1, L2, L3, I1, I2, I3, bx, bz
+ *   in  p[17]: parameter vector, order m1, m2, m3, c1, c2, c3, L1, L2, L3, I1, I2, I3, bx, bz, cn1, cn2, cn3
  *   in  g_s[3]: gravity vector in the swing frame (x fwd, y left, z up) [m/s^2]
  *   out D[9]: inertia matrix, 3x3 column-major
  *   out h[3]: Coriolis/centrifugal torque
@@ -72,13 +78,13 @@ enum slopesim_param_index {
  *   in  q[3]: joint angles (boom, stick, tool), relative [rad]
  *   in  qd[3]: joint rates [rad/s]
  *   in  tau[3]: joint torques [N m]
- *   in  p[14]: parameter vector, order m1, m2, m3, c1, c2, c3, L1, L2, L3, I1, I2, I3, bx, bz
+ *   in  p[17]: parameter vector, order m1, m2, m3, c1, c2, c3, L1, L2, L3, I1, I2, I3, bx, bz, cn1, cn2, cn3
  *   in  g_s[3]: gravity vector in the swing frame (x fwd, y left, z up) [m/s^2]
  *   out qdd[3]: joint accelerations [rad/s^2]
  *
  * slopesim_cg_com_kinematics: Centre-of-mass positions p_ck^S(q) and translational Jacobians J_ck^S(q).
  *   in  q[3]: joint angles (boom, stick, tool), relative [rad]
- *   in  p[14]: parameter vector, order m1, m2, m3, c1, c2, c3, L1, L2, L3, I1, I2, I3, bx, bz
+ *   in  p[17]: parameter vector, order m1, m2, m3, c1, c2, c3, L1, L2, L3, I1, I2, I3, bx, bz, cn1, cn2, cn3
  *   out p_c[9]: CoM positions in the swing frame, column k = link k, 3x3 column-major [m]
  *   out J_c1[9]: boom CoM Jacobian dp_c1/dq, 3x3 column-major [m/rad]
  *   out J_c2[9]: stick CoM Jacobian, 3x3 column-major [m/rad]
@@ -86,7 +92,7 @@ enum slopesim_param_index {
  *
  * slopesim_cg_tool_kinematics: Tool-point position, its Jacobian and the absolute tool angle.
  *   in  q[3]: joint angles (boom, stick, tool), relative [rad]
- *   in  p[14]: parameter vector, order m1, m2, m3, c1, c2, c3, L1, L2, L3, I1, I2, I3, bx, bz
+ *   in  p[17]: parameter vector, order m1, m2, m3, c1, c2, c3, L1, L2, L3, I1, I2, I3, bx, bz, cn1, cn2, cn3
  *   out x_tool[2]: tool point (x, z) in the swing frame [m]
  *   out J_tool[6]: d(x, z)/dq, 2x3 column-major [m/rad]
  *   out phi_tool[1]: tool orientation q1+q2+q3 [rad]
@@ -94,12 +100,12 @@ enum slopesim_param_index {
  * slopesim_cg_kinetic_energy: Kinetic energy T(q, qd).
  *   in  q[3]: joint angles (boom, stick, tool), relative [rad]
  *   in  qd[3]: joint rates [rad/s]
- *   in  p[14]: parameter vector, order m1, m2, m3, c1, c2, c3, L1, L2, L3, I1, I2, I3, bx, bz
+ *   in  p[17]: parameter vector, order m1, m2, m3, c1, c2, c3, L1, L2, L3, I1, I2, I3, bx, bz, cn1, cn2, cn3
  *   out T[1]: kinetic energy [J]
  *
  * slopesim_cg_potential_energy: Potential energy V(q; g^S) = -sum m_k g^S . p_ck (eq. 3).
  *   in  q[3]: joint angles (boom, stick, tool), relative [rad]
- *   in  p[14]: parameter vector, order m1, m2, m3, c1, c2, c3, L1, L2, L3, I1, I2, I3, bx, bz
+ *   in  p[17]: parameter vector, order m1, m2, m3, c1, c2, c3, L1, L2, L3, I1, I2, I3, bx, bz, cn1, cn2, cn3
  *   in  g_s[3]: gravity vector in the swing frame (x fwd, y left, z up) [m/s^2]
  *   out V[1]: potential energy [J] (zero at the swing-frame origin)
  *
@@ -115,6 +121,40 @@ enum slopesim_param_index {
  *   in  swing[1]: swing angle about z_B [rad]
  *   in  g[1]: gravity magnitude [m/s^2]
  *   out g_s[3]: gravity vector in the swing frame (x fwd, y left, z up) [m/s^2]
+ *
+ * slopesim_cg_regressor: Joint-torque regressor Y(q, qd, qdd; g^S), tau = D qdd + h + G = Y pi; pi: standard inertial parameters pi, order m1, mx1, mz1, jyy1, m2, mx2, mz2, jyy2, m3, mx3, mz3, jyy3 (docs/IDENTIFICATION.md).
+ *   in  q[3]: joint angles (boom, stick, tool), relative [rad]
+ *   in  qd[3]: joint rates [rad/s]
+ *   in  qdd[3]: joint accelerations [rad/s^2]
+ *   in  p[17]: parameter vector, order m1, m2, m3, c1, c2, c3, L1, L2, L3, I1, I2, I3, bx, bz, cn1, cn2, cn3
+ *   in  g_s[3]: gravity vector in the swing frame (x fwd, y left, z up) [m/s^2]
+ *   out Y[36]: regressor, 3x12 column-major: tau = Y pi [N m per unit parameter]; uses only the geometry L1..L3, bx, bz of p
+ *
+ * slopesim_cg_base_regressor: Regressor of the identifiable base parameters, tau = Y_b beta; beta: base parameters beta, order MXR1, MZR1, YYR1, MXR2, MZR2, YYR2, MXR3, MZR3, YYR3.
+ *   in  q[3]: joint angles (boom, stick, tool), relative [rad]
+ *   in  qd[3]: joint rates [rad/s]
+ *   in  qdd[3]: joint accelerations [rad/s^2]
+ *   in  p[17]: parameter vector, order m1, m2, m3, c1, c2, c3, L1, L2, L3, I1, I2, I3, bx, bz, cn1, cn2, cn3
+ *   in  g_s[3]: gravity vector in the swing frame (x fwd, y left, z up) [m/s^2]
+ *   out Y_b[27]: base regressor, 3x9 column-major: tau = Y_b beta
+ *
+ * slopesim_cg_gravity_regressor: Static (gravity) regressor Y_G(q; g^S), G = Y_G beta_G; beta_G: gravity base parameters, order MXR1, MZR1, MXR2, MZR2, MXR3, MZR3. Needs no parameters: the static torque is linear in the first moments alone.
+ *   in  q[3]: joint angles (boom, stick, tool), relative [rad]
+ *   in  g_s[3]: gravity vector in the swing frame (x fwd, y left, z up) [m/s^2]
+ *   out Y_G[18]: gravity regressor, 3x6 column-major: G = Y_G beta_G
+ *
+ * slopesim_cg_energy_regressor: Energy regressors: T and V linear in the standard parameters pi (standard inertial parameters pi, order m1, mx1, mz1, jyy1, m2, mx2, mz2, jyy2, m3, mx3, mz3, jyy3 (docs/IDENTIFICATION.md)).
+ *   in  q[3]: joint angles (boom, stick, tool), relative [rad]
+ *   in  qd[3]: joint rates [rad/s]
+ *   in  p[17]: parameter vector, order m1, m2, m3, c1, c2, c3, L1, L2, L3, I1, I2, I3, bx, bz, cn1, cn2, cn3
+ *   in  g_s[3]: gravity vector in the swing frame (x fwd, y left, z up) [m/s^2]
+ *   out Y_T[12]: kinetic-energy regressor, 1x12: T = Y_T pi
+ *   out Y_V[12]: potential-energy regressor, 1x12: V = Y_V pi
+ *
+ * slopesim_cg_inertial_parameters: Standard and base inertial parameters of a runtime parameter vector.
+ *   in  p[17]: parameter vector, order m1, m2, m3, c1, c2, c3, L1, L2, L3, I1, I2, I3, bx, bz, cn1, cn2, cn3
+ *   out pi[12]: standard parameters [12]: standard inertial parameters pi, order m1, mx1, mz1, jyy1, m2, mx2, mz2, jyy2, m3, mx3, mz3, jyy3 (docs/IDENTIFICATION.md)
+ *   out beta[9]: base parameters [9]: base parameters beta, order MXR1, MZR1, YYR1, MXR2, MZR2, YYR2, MXR3, MZR3, YYR3
  */
 
 #endif /* SLOPESIM_LAYOUT_H */

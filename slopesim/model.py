@@ -144,6 +144,36 @@ class ArmModel:
         return self._call("potential_energy", [("q", q, NQ), ("p", self._p(p), NP), ("g_s", g_s, 3)],
                           [()])[0]
 
+    # ------------------------------------------------------------------ regressors
+    def regressor(self, q, qd, qdd, g_s, p=None):
+        """Y(q, qd, qdd; g^S), shape (3, 12): tau = D qdd + h + G = Y pi.
+
+        pi: the standard inertial parameters (:data:`slopesim.regressor.STANDARD_NAMES`);
+        Y uses only the geometry (lengths, boom pivot) of ``p``.
+        """
+        return self._call("regressor", [("q", q, NQ), ("qd", qd, NQ), ("qdd", qdd, NQ),
+                                        ("p", self._p(p), NP), ("g_s", g_s, 3)], [(NQ, 12)])[0]
+
+    def base_regressor(self, q, qd, qdd, g_s, p=None):
+        """Y_b, shape (3, 9): tau = Y_b beta, beta the base parameters
+        (:data:`slopesim.regressor.BASE_NAMES`)."""
+        return self._call("base_regressor", [("q", q, NQ), ("qd", qd, NQ), ("qdd", qdd, NQ),
+                                             ("p", self._p(p), NP), ("g_s", g_s, 3)], [(NQ, 9)])[0]
+
+    def gravity_regressor(self, q, g_s):
+        """Y_G(q; g^S), shape (3, 6): G = Y_G beta_G, beta_G the gravity base parameters
+        (:data:`slopesim.regressor.GRAVITY_BASE_NAMES`); needs no parameters."""
+        return self._call("gravity_regressor", [("q", q, NQ), ("g_s", g_s, 3)], [(NQ, 6)])[0]
+
+    def energy_regressors(self, q, qd, g_s, p=None):
+        """(Y_T, Y_V), each shape (12,): T = Y_T pi and V = Y_V pi."""
+        return tuple(self._call("energy_regressor", [("q", q, NQ), ("qd", qd, NQ), ("p", self._p(p), NP),
+                                                     ("g_s", g_s, 3)], [(12,), (12,)]))
+
+    def inertial_parameters(self, p=None):
+        """(pi, beta): standard (12) and base (9) inertial parameters of a parameter vector."""
+        return tuple(self._call("inertial_parameters", [("p", self._p(p), NP)], [(12,), (9,)]))
+
     # ------------------------------------------------------------------ kinematics
     def com_positions(self, q, p=None):
         """CoM of each link in the swing frame: shape (3 links, 3 coords) per state [m]."""

@@ -34,16 +34,16 @@ LINKS = ("boom", "stick", "tool")
 # Order of the runtime parameter vector p of every generated function.
 # Must match derive/geometry.py; the model checks it against generated/manifest.json.
 PARAM_NAMES = ("m1", "m2", "m3", "c1", "c2", "c3", "L1", "L2", "L3",
-               "I1", "I2", "I3", "bx", "bz")
+               "I1", "I2", "I3", "bx", "bz", "cn1", "cn2", "cn3")
 
 DEFAULT_PARAMS_FILE = "e20.toml"
 
 _SECTION_KEYS = {
     "gravity": {"g"},
     "base": {"x", "z"},
-    **{link: {"mass", "length", "com", "inertia", "limits_deg"} for link in LINKS},
+    **{link: {"mass", "length", "com", "com_normal", "inertia", "limits_deg"} for link in LINKS},
 }
-_OPTIONAL = {(link, "inertia") for link in LINKS}
+_OPTIONAL = {(link, key) for link in LINKS for key in ("inertia", "com_normal")}
 
 
 @dataclass(frozen=True)
@@ -54,13 +54,18 @@ class ArmParams:
     ----------
     mass, length, com, inertia : tuple of float
         Per link (boom, stick, tool): mass [kg], length [m], CoM distance from
-        the proximal joint [m], rotational inertia about the CoM [kg m^2].
+        the proximal joint along the pivot-to-pivot line [m], rotational
+        inertia about the CoM [kg m^2].
     base : tuple of float
         Boom pivot (x, z) in the swing frame [m].
     g : float
         Gravity magnitude [m/s^2].
     limits : tuple of (float, float)
         Joint limits (lower, upper) [rad] per joint.
+    com_normal : tuple of float
+        Per link: CoM offset normal to the pivot-to-pivot line, in the arm
+        plane [m], positive toward +z_S when the link points along +x_S (a
+        bent boom); default 0.
     source : str
         Where the parameters came from (file path or description).
     """
@@ -72,11 +77,13 @@ class ArmParams:
     base: tuple
     g: float
     limits: tuple
+    com_normal: tuple = (0.0, 0.0, 0.0)
     source: str = field(default="", compare=False)
 
     def vector(self):
         """Runtime parameter vector p in the generated functions' order (see PARAM_NAMES)."""
-        return np.array([*self.mass, *self.com, *self.length, *self.inertia, *self.base], dtype=float)
+        return np.array([*self.mass, *self.com, *self.length, *self.inertia, *self.base, *self.com_normal],
+                        dtype=float)
 
     @property
     def limits_array(self):
@@ -93,6 +100,7 @@ class ArmParams:
         """Plain-dict form (for provenance records)."""
         return {
             "mass_kg": list(self.mass), "length_m": list(self.length), "com_m": list(self.com),
+            "com_normal_m": list(self.com_normal),
             "inertia_kg_m2": list(self.inertia), "base_m": list(self.base), "g_m_s2": self.g,
             "limits_deg": [[math.degrees(a), math.degrees(b)] for a, b in self.limits],
             "source": self.source,
@@ -130,11 +138,11 @@ def _positive(value, key, unit):
 MIN_PIVOT_INERTIA_FRACTION = 1e-6
 
 
-def _pivot_inertia(inertia, mass, com, length, link):
-    about_pivot = inertia + mass * com * com
+def _pivot_inertia(inertia, mass, com, length, link, com_normal=0.0):
+    about_pivot = inertia + mass * (com * com + com_normal * com_normal)
     floor = MIN_PIVOT_INERTIA_FRACTION * mass * length * length
     if not about_pivot >= floor:
-        raise ValueError(f"{link}.inertia: the link's inertia about its pivot, inertia + mass com^2 = "
+        raise ValueError(f"{link}.inertia: the link's inertia about its pivot, inertia + mass (com^2 + com_normal^2) = "
                          f"{about_pivot:.3g} kg m^2, must be >= {MIN_PIVOT_INERTIA_FRACTION:g} mass length^2 "
                          f"= {floor:.3g} kg m^2 (else the inertia matrix D(q) is singular)")
 
@@ -150,6 +158,15 @@ def _com(value, length, link):
     value = _number(value, f"{link}.com")
     if not 0.0 <= value <= length:
         raise ValueError(f"{link}.com: must be within [0, {link}.length] = [0, {length:g}] m, got {value:g}")
+    return value
+
+
+def _com_normal(value, length, link):
+    """The normal CoM offset of a bent link: within a link length of the pivot line."""
+    value = _number(value, f"{link}.com_normal")
+    if not -length <= value <= length:
+        raise ValueError(f"{link}.com_normal: must be within [-{link}.length, {link}.length] = "
+                         f"[{-length:g}, {length:g}] m, got {value:g}")
     return value
 
 
@@ -177,17 +194,18 @@ def params_from_toml(data, source="<dict>"):
 
     g = _positive(data["gravity"]["g"], "gravity.g", "m/s^2")
     base = (_offset(data["base"]["x"], "base.x"), _offset(data["base"]["z"], "base.z"))
-    mass, length, com, inertia, limits = [], [], [], [], []
+    mass, length, com, inertia, limits, normal = [], [], [], [], [], []
     for link in LINKS:
         t = data[link]
         m = _positive(t["mass"], f"{link}.mass", "kg")
         L = _positive(t["length"], f"{link}.length", "m")
         c = _com(t["com"], L, link)
+        cn = _com_normal(t.get("com_normal", 0.0), L, link)
         if "inertia" in t:
             inertia_k = _positive(t["inertia"], f"{link}.inertia", "kg m^2")
         else:
             inertia_k = m * L * L / 12.0  # slender rod about its CoM (Table 2 gives none)
-        _pivot_inertia(inertia_k, m, c, L, link)
+        _pivot_inertia(inertia_k, m, c, L, link, cn)
         lim = t["limits_deg"]
         if not isinstance(lim, list) or len(lim) != 2:
             raise ValueError(f"{link}.limits_deg: expected [lower, upper] in degrees, got {lim!r}")
@@ -199,22 +217,24 @@ def params_from_toml(data, source="<dict>"):
         length.append(L)
         com.append(c)
         inertia.append(inertia_k)
+        normal.append(cn)
         limits.append((math.radians(lo), math.radians(hi)))
     return ArmParams(tuple(mass), tuple(length), tuple(com), tuple(inertia), base, g,
-                     tuple(limits), source=source)
+                     tuple(limits), com_normal=tuple(normal), source=source)
 
 
 def _validate_values(prm):
     """Validate an ArmParams built in code (e.g. by Monte Carlo perturbation)."""
-    for name in ("mass", "length", "com", "inertia", "limits"):
+    for name in ("mass", "length", "com", "com_normal", "inertia", "limits"):
         if len(getattr(prm, name)) != 3:
             raise ValueError(f"{name}: expected 3 values (boom, stick, tool), got {getattr(prm, name)!r}")
     for k, link in enumerate(LINKS):
         _positive(prm.mass[k], f"{link}.mass", "kg")
         L = _positive(prm.length[k], f"{link}.length", "m")
         _com(prm.com[k], L, link)
+        _com_normal(prm.com_normal[k], L, link)
         _positive(prm.inertia[k], f"{link}.inertia", "kg m^2")
-        _pivot_inertia(prm.inertia[k], prm.mass[k], prm.com[k], L, link)
+        _pivot_inertia(prm.inertia[k], prm.mass[k], prm.com[k], L, link, prm.com_normal[k])
         lo, hi = prm.limits[k]
         if not lo < hi:
             raise ValueError(f"{link}.limits: lower must be < upper, got [{lo:g}, {hi:g}] rad")

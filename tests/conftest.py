@@ -42,7 +42,7 @@ def ref():
 def random_cases(rng, n):
     """n random (q, qd, qdd, p, g_s) cases: states within the joint limits, random parameters/attitudes."""
     q, qd, qdd = reference.random_states(rng, n)
-    p = np.array([reference.random_params(rng) for _ in range(n)])
+    p = np.array([reference.random_params(rng, cn=True) for _ in range(n)])
     g_s = np.array([reference.random_gravity(rng) for _ in range(n)])
     return q, qd, qdd, p, g_s
 

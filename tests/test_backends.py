@@ -17,7 +17,7 @@ def _random_inputs(rng, fname, n):
     pitch = rng.uniform(-0.5, 0.5, n)
     roll = rng.uniform(-0.5, 0.5, n)
     R = rotation_from_pitch_roll(pitch, roll)
-    pool = {"q": q, "qd": qd, "tau": qdd * 100.0, "p": p, "g_s": g_s,
+    pool = {"q": q, "qd": qd, "qdd": qdd, "tau": qdd * 100.0, "p": p, "g_s": g_s,
             "R_bw": np.swapaxes(R, 1, 2).reshape(n, 9),  # column-major per sample
             "swing": rng.uniform(-3, 3, (n, 1)), "g": rng.uniform(9.7, 9.9, (n, 1)),
             "pitch": pitch[:, None], "roll": roll[:, None]}

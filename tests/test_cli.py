@@ -115,7 +115,7 @@ def test_c_sources(tmp_path):
     (tmp_path / "main.c").write_text(
         '#include <stdio.h>\n#include "slopesim.h"\n'
         "int main(void) {\n"
-        "  double p[SLOPESIM_NP] = {250, 120, 15, .9, .7, .2, 1.8, 1.1, .35, 30, 10, .5, .3, .9};\n"
+        "  double p[SLOPESIM_NP] = {250, 120, 15, .9, .7, .2, 1.8, 1.1, .35, 30, 10, .5, .3, .9, .05, -.02, .01};\n"
         "  double q[3] = {.6, -1, .3}, g_s[3] = {0, 0, -9.81}, G[3];\n"
         "  int st = slopesim_gravity_torque(q, p, g_s, G);\n"
         '  printf("%d %.17g\\n", st, G[0]);\n'
@@ -128,7 +128,7 @@ def test_c_sources(tmp_path):
     out = subprocess.run([str(exe)], capture_output=True, text=True)
     assert out.returncode == 0 and out.stdout.split()[0] == "0"
     from slopesim import casadi_function
-    p = [250, 120, 15, .9, .7, .2, 1.8, 1.1, .35, 30, 10, .5, .3, .9]
+    p = [250, 120, 15, .9, .7, .2, 1.8, 1.1, .35, 30, 10, .5, .3, .9, .05, -.02, .01]
     G = float(casadi_function("slopesim_cg_gravity_torque")([.6, -1, .3], p, [0, 0, -9.81])[0])
     assert abs(float(out.stdout.split()[1]) - G) <= 1e-12 * abs(G)
 

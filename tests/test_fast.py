@@ -21,7 +21,9 @@ TOL = 1e-12
 def _params_from_vector(p, g=9.81):
     base = default_params()
     return dataclasses.replace(base, mass=tuple(p[0:3]), com=tuple(p[3:6]), length=tuple(p[6:9]),
-                               inertia=tuple(p[9:12]), base=tuple(p[12:14]), g=g, source="random")
+                               inertia=tuple(p[9:12]), base=tuple(p[12:14]),
+                               com_normal=tuple(p[14:17]) if len(p) > 14 else (0.0, 0.0, 0.0), g=g,
+                               source="random")
 
 
 def _param_sets(rng, k=4):

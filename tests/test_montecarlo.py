@@ -547,7 +547,7 @@ def test_c_draw_holds_the_bit_generator_locks(arm_c, monkeypatch):
 def test_c_draw_bad_generators(arm_c):
     from slopesim import native
     rng = np.random.default_rng(0)
-    args = (5, np.asarray(arm_c.p), 0.05, 0.05, 15.0, 0.5, 0.01, 0.01, np.empty((5, 14)),
+    args = (5, np.asarray(arm_c.p), 0.05, 0.05, 15.0, 0.5, 0.01, 0.01, np.empty((5, len(PARAM_NAMES))),
             np.empty(5), np.empty(5))
     cap = rng.bit_generator.capsule
     with pytest.raises(ValueError, match=r"slopesim_mc_draw: mech must be the capsule of a "

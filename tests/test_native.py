@@ -72,10 +72,10 @@ def test_engine_entry_points_check_lengths():
                            np.empty(3), np.empty(3), np.empty(3), np.empty(3), np.empty(0), None)
     with pytest.raises(ValueError, match="d_roll has 1 values, needs at least 2"):
         native.mc_evaluate(2, np.zeros(3), _p(), _p(), 0, 0.1, np.zeros(2), np.zeros(1), 9.81,
-                           np.empty(3), np.empty(3), np.empty(6), np.empty(6), np.empty(14), None)
+                           np.empty(3), np.empty(3), np.empty(6), np.empty(6), np.empty(len(_p())), None)
     with pytest.raises(ValueError, match=f"hist has 1 values, needs at least {7 * native.F64_BINS}"):
         native.mc_evaluate(2, np.zeros(3), _p(), _p(), 0, 0.1, np.zeros(2), np.zeros(2), 9.81,
-                           np.empty(3), np.empty(3), np.empty(6), np.empty(6), np.empty(14),
+                           np.empty(3), np.empty(3), np.empty(6), np.empty(6), np.empty(len(_p())),
                            np.empty(1, np.int32))
     with pytest.raises(ValueError, match=f"hist has 10 values, needs at least {native.F64_BINS}"):
         native.order_stats_f64(3, np.zeros(3), 0, 1, np.empty(10, np.int32), np.empty(3), np.empty(2))

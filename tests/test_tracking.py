@@ -9,7 +9,7 @@ import math
 import numpy as np
 import pytest
 
-from slopesim import default_params
+from slopesim import PARAM_NAMES, default_params
 from slopesim.paper.scenarios import SCENARIO_NAMES, run_scenarios, table6_scenarios
 from slopesim.tracking import (PAPER_Q_END_DEG, PAPER_Q_START_DEG, _integrate_c, computed_torque,
                                gain_matrix, minimum_jerk, perturbed_params, simulate_tracking,
@@ -300,7 +300,7 @@ def _call_ctc(args):
     ({"t_eval": np.array([0.0, 0.2])}, 6),                 # beyond t_final
     ({"y0": np.array([0.0, 0.0, np.nan, 0.0, 0.0, 0.0])}, 2),
     ({"Kp": np.full(9, np.inf)}, 2),
-    ({"p_plant": np.where(np.arange(14) == 6, 0.0, default_params().vector())}, 3),
+    ({"p_plant": np.where(np.arange(len(PARAM_NAMES)) == 6, 0.0, default_params().vector())}, 3),
 ])
 def test_c_simulate_validates_its_inputs(arm_c, over, status):
     st, y, stats = _call_ctc(_ctc_args(arm_c, **over))
@@ -322,14 +322,14 @@ def test_c_simulate_validates_its_inputs(arm_c, over, status):
     ({"q_start": [0.1, 0.2]}, r"q_start: expected shape \(3,\)"),
     ({"q0": np.zeros((3, 1))}, r"q0: expected shape \(3,\)"),
     ({"g_model": [0.0, -9.81]}, r"g_model: expected shape \(3,\)"),
-    ({"p_plant": np.ones(5)}, r"p_plant: expected shape \(14,\)"),
+    ({"p_plant": np.ones(5)}, rf"p_plant: expected shape \({len(PARAM_NAMES)},\)"),
     ({"dt": 0.0}, "dt: must be > 0"),
     ({"t_final": -5.0}, "t_final: must be > 0"),
     ({"max_step": 0.0}, "max_step: must be > 0"),
     ({"backend": "fortran"}, "backend: expected one of 'c', 'reference', got 'fortran'"),
-    ({"p_plant": np.where(np.arange(14) == 1, -2.0, 1.0)}, r"p_plant: m2 = p\[1\] must be > 0"),
-    ({"p_model": np.where(np.arange(14) == 10, -1.0, 1.0)}, r"p_model: I2 = p\[10\] must be >= 0"),
-    ({"p_model": np.full(14, np.nan)}, "p_model: must be finite"),
+    ({"p_plant": np.where(np.arange(len(PARAM_NAMES)) == 1, -2.0, 1.0)}, r"p_plant: m2 = p\[1\] must be > 0"),
+    ({"p_model": np.where(np.arange(len(PARAM_NAMES)) == 10, -1.0, 1.0)}, r"p_model: I2 = p\[10\] must be >= 0"),
+    ({"p_model": np.full(len(PARAM_NAMES), np.nan)}, "p_model: must be finite"),
 ])
 def test_simulate_bad_inputs(arm_c, kwargs, message):
     with pytest.raises(ValueError, match=message):

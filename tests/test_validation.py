@@ -13,7 +13,7 @@ from slopesim import ArmModel
     (lambda a: a.gravity_torque([0.1, 0.2, 0.3], [0, 0, np.inf]), "g_s: must be finite"),
     (lambda a: a.gravity_torque([0.1, 0.2, 0.3], [0, -9.81]), r"g_s: expected shape \(3,\)"),
     (lambda a: a.coriolis_vector([0, 0, 0], [0, 0, np.inf]), "qd: must be finite"),
-    (lambda a: a.inertia_matrix([0, 0, 0], p=np.ones(5)), r"p: expected shape \(14,\)"),
+    (lambda a: a.inertia_matrix([0, 0, 0], p=np.ones(5)), r"p: expected shape \(17,\)"),
     (lambda a: a.forward_dynamics([0, 0, 0], [0, 0, 0], ["a", 0, 0], a.gravity_vector()), "tau: expected numbers"),
     (lambda a: a.gravity_torque(np.zeros((4, 3)), np.zeros((5, 3))), r"batch sizes do not match \(q: 4, p: 1, g_s: 5\)"),
     (lambda a: a.gravity_torque(np.zeros((0, 3)), a.gravity_vector()), r"q: expected shape"),

@@ -142,7 +142,21 @@ typedef int (*batch_call)(long n, const double *const *x, const long *s, double 
                                 y[0]);                                                           \
   }
 
+#define CALL_1_2(f)                                                                              \
+  static int call_##f(long n, const double *const *x, const long *s, double *const *y) {        \
+    return slopesim_##f##_batch(n, x[0], s[0], y[0], y[1]);                                      \
+  }
+#define CALL_4_2(f)                                                                              \
+  static int call_##f(long n, const double *const *x, const long *s, double *const *y) {        \
+    return slopesim_##f##_batch(n, x[0], s[0], x[1], s[1], x[2], s[2], x[3], s[3], y[0], y[1]);  \
+  }
+
 CALL_4_3(all_terms)
+CALL_5_1(base_regressor)
+CALL_4_2(energy_regressor)
+CALL_2_1(gravity_regressor)
+CALL_1_2(inertial_parameters)
+CALL_5_1(regressor)
 CALL_2_4(com_kinematics)
 CALL_3_1(coriolis_matrix)
 CALL_3_1(coriolis_vector)
@@ -171,6 +185,16 @@ static const struct batch_entry {
 } batch_table[] = {
     {"all_terms", call_all_terms, 4, 3, {"q", "qd", "p", "g_s"}, {3, 3, SLOPESIM_NP, 3},
      {"D", "h", "G"}, {9, 3, 3}},
+    {"base_regressor", call_base_regressor, 5, 1, {"q", "qd", "qdd", "p", "g_s"},
+     {3, 3, 3, SLOPESIM_NP, 3}, {"Y_b"}, {SLOPESIM_NQ * SLOPESIM_NBASE}},
+    {"energy_regressor", call_energy_regressor, 4, 2, {"q", "qd", "p", "g_s"}, {3, 3, SLOPESIM_NP, 3},
+     {"Y_T", "Y_V"}, {SLOPESIM_NPI, SLOPESIM_NPI}},
+    {"gravity_regressor", call_gravity_regressor, 2, 1, {"q", "g_s"}, {3, 3}, {"Y_G"},
+     {SLOPESIM_NQ * SLOPESIM_NBASE_G}},
+    {"inertial_parameters", call_inertial_parameters, 1, 2, {"p"}, {SLOPESIM_NP}, {"pi", "beta"},
+     {SLOPESIM_NPI, SLOPESIM_NBASE}},
+    {"regressor", call_regressor, 5, 1, {"q", "qd", "qdd", "p", "g_s"}, {3, 3, 3, SLOPESIM_NP, 3},
+     {"Y"}, {SLOPESIM_NQ * SLOPESIM_NPI}},
     {"com_kinematics", call_com_kinematics, 2, 4, {"q", "p"}, {3, SLOPESIM_NP},
      {"p_c", "J_c1", "J_c2", "J_c3"}, {9, 9, 9, 9}},
     {"coriolis_matrix", call_coriolis_matrix, 3, 1, {"q", "qd", "p"}, {3, 3, SLOPESIM_NP},

@@ -82,7 +82,8 @@ def _random_params(rng, e20, zero_inertia=False):
     c = L * rng.uniform(0.0, 1.0, 3)
     inertia = np.zeros(3) if zero_inertia else m * L * L / 12.0 * rng.uniform(0.0, 2.0, 3)
     base = rng.uniform(-1.0, 1.0, 2)
-    return np.concatenate([m, c, L, inertia, base])
+    normal = L * rng.uniform(-0.3, 0.3, 3)      # a bent link's CoM off its pivot line
+    return np.concatenate([m, c, L, inertia, base, normal])
 
 
 def build_cases():
@@ -90,7 +91,7 @@ def build_cases():
     rng = np.random.default_rng(SEED)
     e20 = ArmModel(backend="reference").p.copy()
     lo, hi = np.radians(LIMITS_DEG[:, 0]), np.radians(LIMITS_DEG[:, 1])
-    p = np.empty((N, 14))
+    p = np.empty((N, e20.size))
     q = np.empty((N, 3))
     qd = np.empty((N, 3))
     for k in range(N):
@@ -115,10 +116,11 @@ def build_cases():
     quat /= np.linalg.norm(quat, axis=1, keepdims=True)
     R = rotation_from_quaternion(quat)                       # (N, 3, 3)
     R_bw = np.array([R[k].ravel(order="F") for k in range(N)])  # column-major
+    qdd = rng.uniform(-5.0, 5.0, (N, 3))
     # the g^S used by the dynamics: the pitch/roll attitude, from slopesim.attitude
     g_s = np.array([gravity_swing_from_pitch_roll(float(pitch[k]), float(roll[k]), float(swing[k]),
                                                   float(g[k])) for k in range(N)])
-    return {"q": q, "qd": qd, "tau": tau, "p": p, "g_s": g_s,
+    return {"q": q, "qd": qd, "qdd": qdd, "tau": tau, "p": p, "g_s": g_s,
             "pitch": pitch[:, None], "roll": roll[:, None], "swing": swing[:, None],
             "g": g[:, None], "R_bw": R_bw}
 
