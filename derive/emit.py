@@ -28,7 +28,7 @@ import sympy as sp
 from . import attitude, geometry as geo
 from .kinematics import com_jacobians, com_positions, tool_jacobian, tool_point, w as w_sym
 from .capi import CG_PREFIX, api_name, functions_sources
-from .regressor import BASE_NAMES, GRAVITY_BASE_NAMES, STANDARD_NAMES, base_parameters, \
+from .regressor import BASE_NAMES, GRAVITY_BASE_NAMES, STANDARD_NAMES, base_expressions, base_parameters, \
     derive_regressors, standard_parameters
 from .terms import derive_terms
 from .vkernels import vkernels_source
@@ -618,6 +618,9 @@ def emit(outdir):
         "standard_parameter_names": list(STANDARD_NAMES),
         "base_parameter_names": list(BASE_NAMES),
         "gravity_base_parameter_names": list(GRAVITY_BASE_NAMES),
+        # each base parameter in the standard ones, and each standard one in the runtime p
+        "base_parameter_expressions": dict(zip(BASE_NAMES, map(sp.sstr, base_expressions()))),
+        "standard_parameter_expressions": dict(zip(STANDARD_NAMES, map(sp.sstr, standard_parameters()))),
         "functions": {
             s.function.name(): {
                 "inputs": [[s.function.name_in(i), list(s.function.size_in(i))]

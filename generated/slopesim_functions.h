@@ -4,7 +4,7 @@
 #define SLOPESIM_FUNCTIONS_H
 
 /* sha256 of the derive/ sources this code was generated from. */
-#define SLOPESIM_DERIVE_SHA256 "6ab5b3d3c7700305764d4e23dffd028b0f44b260bea9c3a19c5783a37addd545"
+#define SLOPESIM_DERIVE_SHA256 "a76bdf305755a02ebcaa05a082755c342039205367dd6e4e7fa9eeb11228f458"
 
 /* Generalised gravity torque G(q; g^S). The gravity-only update: recompute g_s, call this.
  *   in  q[3]: joint angles (boom, stick, tool), relative [rad]

@@ -170,6 +170,12 @@ def build_parser():
 
     pr = sub.add_parser("params", help="print the default parameter file (TOML)")
     pr.add_argument("--params", metavar="FILE", help="validate FILE and print it instead")
+
+    # Commands whose parser lives beside their code: each add_parsers(sub) registers its
+    # subcommands with set_defaults(run=callable(args)).
+    from . import experiment, identification
+    for module in (identification, experiment):
+        module.add_parsers(sub)
     return ap
 
 
@@ -281,7 +287,9 @@ def main(argv=None):
     parser = build_parser()
     args = parser.parse_args(_join_negative_values(sys.argv[1:] if argv is None else list(argv), parser))
     try:
-        if args.command == "eval":
+        if getattr(args, "run", None) is not None:
+            args.run(args)
+        elif args.command == "eval":
             _eval(args)
         elif args.command == "reproduce":
             from .paper.reproduce import reproduce
