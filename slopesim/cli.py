@@ -140,6 +140,9 @@ def build_parser():
     mc.add_argument("--attitude-sd-deg", type=_finite("--attitude-sd-deg"), default=0.25, metavar="DEG",
                     help="pitch/roll estimation error standard deviation [deg] (default 0.25)")
     mc.add_argument("--params", metavar="FILE", help="parameter TOML (default: shipped E20 set)")
+    mc.add_argument("--identified", metavar="DIR",
+                    help="sample the identified posterior of 'slopesim identify --out DIR' (its "
+                         "identified.toml is the model) instead of the paper's mechanical priors")
     backend_option(mc, "per-sample engine (reference: NumPy)")
 
     st = sub.add_parser("static", help="gravity torque vs pitch at one posture (Table 4, Figure 3)")
@@ -245,11 +248,18 @@ def _mc(args):
     from .paper.postures import POSTURE_NAMES, find_postures, posture
     if args.posture not in POSTURE_NAMES:
         raise ValueError(f"--posture: unknown posture {args.posture!r} (valid: {', '.join(POSTURE_NAMES)})")
-    arm = ArmModel(args.params, backend="c")
+    params, posterior = args.params, None
+    if args.identified is not None:
+        if args.params is not None:
+            raise ValueError("--identified: takes its parameters from DIR/identified.toml; "
+                             "give --params or --identified, not both")
+        from .posterior import load_identified
+        params, posterior = load_identified(args.identified)
+    arm = ArmModel(params, backend="c")
     found = find_postures(arm) if args.posture != "midrange" else None
     res = monte_carlo(arm, posture(args.posture, found), n=args.n, seed=args.seed, pitch_deg=args.pitch,
                       attitude_sd_deg=args.attitude_sd_deg, backend=args.backend, n_boot=args.n_boot,
-                      ci_method=args.ci_method, progress=_ProgressLine("mc"))
+                      ci_method=args.ci_method, progress=_ProgressLine("mc"), posterior=posterior)
     summary = {k: {"p95": v["p95"], "ci95": None if v["ci"] is None else list(v["ci"]), "max": v["max"],
                    "mean": v["mean"]} for k, v in res["summary"].items()}
     _print_json({"posture": args.posture, "config": res["config"], "summary": summary})

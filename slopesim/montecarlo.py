@@ -415,6 +415,27 @@ def _draw_priors(arm, pr, mech_rng, att_rng, m, first=None):
             "d_roll": math.radians(pr["roll_sd_deg"]) * z[:, 2]}
 
 
+def _draw_posterior(arm, pr, mech_rng, att_rng, m, first=None, out=None):
+    """The next ``m`` samples with the mechanical prior replaced by an identified posterior.
+
+    The mechanical stream draws ``(m, 6)`` standard normals for the gravity base parameters
+    (:meth:`slopesim.posterior.GravityPosterior.sample`); the attitude stream is drawn as
+    :func:`_draw_priors` draws it (its first column, the payload's normal, is unused), so a
+    posterior run and a prior run with the same seed see the same attitude errors.  NumPy on
+    either backend; ``out`` (the C engine's chunk arrays) is filled when given.
+    """
+    post = pr["posterior"]
+    beta_g = post.sample(mech_rng, m)
+    z = att_rng.standard_normal(size=(m, 3))
+    p = post.parameter_vectors(arm.p, beta_g)
+    d_pitch = math.radians(pr["pitch_sd_deg"]) * z[:, 1]
+    d_roll = math.radians(pr["roll_sd_deg"]) * z[:, 2]
+    if out is not None:
+        out["p"][:m], out["d_pitch"][:m], out["d_roll"][:m] = p, d_pitch, d_roll
+        p, d_pitch, d_roll = out["p"][:m], out["d_pitch"][:m], out["d_roll"][:m]
+    return {"p": p, "d_pitch": d_pitch, "d_roll": d_roll}
+
+
 def _draw_priors_c(arm, pr, mech_rng, att_rng, m, first=None, out=None):
     """:func:`_draw_priors` in C (``slopesim_mc_draw``, ``csrc/mc_sampling.c``): the same arrays
     bit for bit, the same prior checks and errors.
@@ -958,7 +979,7 @@ def _streamed_run(arm, q, n, seed, priors, alpha0, engine, *, n_boot, percentile
 def monte_carlo(arm, q, n=1000, seed=42, pitch_deg=10.0, *, mass_rel=0.05, com_rel=0.05,
                 payload_mean=15.0, payload_sd=0.5, attitude_sd_deg=0.25, pitch_sd_deg=None,
                 roll_sd_deg=None, n_boot=2000, percentile=95.0, ci_level=0.95, check_limits=True,
-                backend="c", ci_method="auto", chunk=None, progress=None):
+                backend="c", ci_method="auto", chunk=None, progress=None, posterior=None):
     """Monte Carlo gravity-torque and sensing-point uncertainty at one posture (Table 5).
 
     Definitions of "true", "model" and every metric: module docstring.  Up to
@@ -1025,6 +1046,12 @@ def monte_carlo(arm, q, n=1000, seed=42, pitch_deg=10.0, *, mass_rel=0.05, com_r
         pass).  Never called on the in-memory path.  An exception it raises
         (``KeyboardInterrupt`` to stop a run) propagates; nothing is left
         behind.
+    posterior : slopesim.posterior.GravityPosterior, optional
+        Replace the mechanical priors (``mass_rel``, ``com_rel``, ``payload_*``,
+        then ignored) by an identified posterior of the gravity base
+        parameters (:func:`slopesim.posterior.load_identified`); ``arm`` is
+        then the identified set, the model.  The attitude errors are drawn as
+        without it.  Samples are drawn with NumPy on both backends.
 
     Returns
     -------
@@ -1096,6 +1123,14 @@ def monte_carlo(arm, q, n=1000, seed=42, pitch_deg=10.0, *, mass_rel=0.05, com_r
 
     alpha0 = math.radians(pitch_deg)
     engine = _ENGINES[backend]
+    if posterior is not None:
+        from .posterior import GravityPosterior
+        if not isinstance(posterior, GravityPosterior):
+            raise ValueError(f"posterior: expected a GravityPosterior (slopesim.posterior.load_identified) "
+                             f"or None, got {type(posterior).__name__}")
+        priors = {"pitch_sd_deg": priors["pitch_sd_deg"], "roll_sd_deg": priors["roll_sd_deg"],
+                  "attitude_sd_deg": priors["attitude_sd_deg"], "posterior": posterior}
+        engine = engine._replace(draw=_draw_posterior)
     stats = dict(n_boot=n_boot, percentile=percentile, ci_level=ci_level)
     if streamed:
         run = _streamed_run(arm, q, n, seed, priors, alpha0, engine, **stats, chunk=chunk,
@@ -1114,8 +1149,9 @@ def monte_carlo(arm, q, n=1000, seed=42, pitch_deg=10.0, *, mass_rel=0.05, com_r
 
     interval = ({"bootstrap_rng": f"numpy.random.default_rng([{seed}, {_BOOT_STREAM}])"}
                 if ci_method == "bootstrap" else {})
+    shown = {k: (v.describe() if k == "posterior" else v) for k, v in priors.items()}
     config = {"q_rad": q.tolist(), "q_deg": np.degrees(q).tolist(), "n": n, "seed": seed,
-              "pitch_deg": pitch_deg, **priors, "n_boot": n_boot, "percentile": percentile,
+              "pitch_deg": pitch_deg, **shown, "n_boot": n_boot, "percentile": percentile,
               "ci_level": ci_level, "ci_method": ci_method, **interval,
               "inertia": "nominal (G and the tool point do not depend on I_k)",
               "arm_backend": arm.backend.name, "backend": backend, "params_source": arm.params.source,
