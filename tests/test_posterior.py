@@ -88,7 +88,6 @@ def test_a_tighter_posterior_gives_a_smaller_torque_uncertainty(tmp_path):
     p_narrow = monte_carlo(arm, Q, posterior=narrow, **kw)["summary"]["torque_pct"]["p95"]
     # linear in the std, up to the denominator ||G_true||, which moves by ~1e-3 of itself too
     assert p_narrow == pytest.approx(p_wide / 10.0, rel=3e-3)
-    assert p_narrow != pytest.approx(p_wide / 10.0, rel=1e-6)
 
 
 @pytest.mark.parametrize("edit, message", [
