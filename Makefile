@@ -11,7 +11,7 @@ CSTRICT := -std=c99 -Wall -Wextra -Wpedantic -Wmissing-prototypes -Wredundant-de
 CSTRICT_FLOAT := -Wdouble-promotion -Wfloat-conversion
 CLANG  ?= $(shell command -v clang 2> /dev/null)
 # The C library: the hand-written API core and the generated kernels and tables.
-LIB_SRC  := $(addprefix slopesim/csrc/api/,slopesim_api.c ss_simd_sse2.c ss_simd_avx2.c ss_simd_avx512.c) \
+LIB_SRC  := $(addprefix slopesim/csrc/api/,slopesim_api.c slopesim_rls.c ss_simd_sse2.c ss_simd_avx2.c ss_simd_avx512.c) \
             generated/slopesim_arm.c generated/slopesim_functions.c
 LIB_HDR  := $(addprefix slopesim/csrc/api/,slopesim.h ss_core.h ss_simd.h ss_vmath.h) \
             $(addprefix generated/,slopesim_arm.h slopesim_functions.h slopesim_layout.h slopesim_vkernels.h)
@@ -29,8 +29,8 @@ help:
 	@echo "make c-check          compile generated C with $(CSTRICT)"
 	@echo "make lib              static + shared C library into $(LIBDIR)/ (C compiler and make only;"
 	@echo "                      CC=..., CFLAGS=..., PRECISION=float)"
-	@echo "make examples         build the C examples (examples/c/) into build/examples/"
-	@echo "make c-test           C unit tests, ASan+UBSan, fuzz, SIMD accuracy, float accuracy, valgrind, clang"
+	@echo "make examples         build the C examples (examples/c/: ctc_controller, online_gravity_id) into build/examples/"
+	@echo "make c-test           C unit tests (API, RLS), ASan+UBSan, fuzz, SIMD accuracy, float accuracy, valgrind, clang"
 	@echo "make bench            side-by-side speed benchmark (docs/PERFORMANCE.md)"
 
 $(STAMP): pyproject.toml setup.py
@@ -135,14 +135,16 @@ $(LIBDIR)/obj/%.o: %.c $(LIB_HDR) $(LIB_FLAGS_STAMP)
 	@mkdir -p $(dir $@)
 	$(CC) $(LIB_CFLAGS) -c $< -o $@
 
+# (a fresh archive: `ar r` into an old one would keep members of sources since removed)
 $(LIBDIR)/libslopesim.a: $(LIB_OBJ)
+	@rm -f $@
 	$(AR) rcs $@ $^
 
 $(LIBDIR)/libslopesim.so: $(LIB_OBJ)
 	$(CC) -shared $(CFLAGS) -o $@ $^ -lm
 
 # ---------------------------------------------------------------- C examples
-EXAMPLES := $(EXDIR)/ctc_controller
+EXAMPLES := $(EXDIR)/ctc_controller $(EXDIR)/online_gravity_id
 
 examples: $(EXAMPLES)
 
@@ -157,7 +159,9 @@ $(EXDIR)/%: examples/c/%.c lib
 # tests/c/export_vectors.py and kept current by tests/test_c_vectors.py -- and the
 # error contract; fuzz_api.c feeds FUZZ_INPUTS seeded random/extreme inputs to every function and checks
 # the contract on each; float_accuracy.c measures the float library against the same
-# code built in double over 2 x 1e5 random states.  Plain -O2, under ASan+UBSan, and valgrind.
+# code built in double over 2 x 1e5 random states; test_rls.c tests the online gravity
+# identification (slopesim_rls.c), double and float, and examples/c/online_gravity_id must
+# converge.  Plain -O2, under ASan+UBSan, and valgrind.
 C_TEST_DIR := build/c-test
 C_TEST_INC := $(LIB_INC) -Itests/c
 SAN_FLAGS  := -O1 -g -fno-omit-frame-pointer -fsanitize=address,undefined -fno-sanitize-recover=all
@@ -172,6 +176,13 @@ c-test: examples
 	$(C_TEST_DIR)/test_api_san
 	$(CC) $(CSTRICT) $(SAN_FLAGS) $(C_TEST_INC) tests/c/fuzz_api.c $(LIB_SRC) -lm -o $(C_TEST_DIR)/fuzz_api_san
 	$(C_TEST_DIR)/fuzz_api_san $(FUZZ_INPUTS)
+	@# the online gravity identification (slopesim_rls.c): unit tests, sanitizers, the example
+	$(CC) $(CSTRICT) -O2 $(C_TEST_INC) tests/c/test_rls.c $(LIB_SRC) -lm -o $(C_TEST_DIR)/test_rls
+	$(C_TEST_DIR)/test_rls
+	$(CC) $(CSTRICT) $(SAN_FLAGS) $(C_TEST_INC) tests/c/test_rls.c $(LIB_SRC) -lm -o $(C_TEST_DIR)/test_rls_san
+	$(C_TEST_DIR)/test_rls_san | tail -1
+	$(EXDIR)/online_gravity_id > $(C_TEST_DIR)/online_gravity_id.txt || { cat $(C_TEST_DIR)/online_gravity_id.txt; exit 1; }
+	@tail -1 $(C_TEST_DIR)/online_gravity_id.txt
 	@# the SIMD kernels: each instruction set (SLOPESIM_SIMD_MAX 1..3, as far as this CPU
 	@# goes) against the one-state functions, and the same result bits from every one
 	@$(MAKE) --no-print-directory simd-test
@@ -179,17 +190,24 @@ c-test: examples
 	$(CC) $(CSTRICT) -O2 -DSLOPESIM_REAL=float -Dcasadi_real=float -Ibuild/lib-float -Itests/c \
 	  tests/c/float_accuracy.c build/lib-float/libslopesim.a -lm -o $(C_TEST_DIR)/float_accuracy
 	$(C_TEST_DIR)/float_accuracy
+	$(CC) $(CSTRICT) -O2 -DSLOPESIM_REAL=float -Dcasadi_real=float -Ibuild/lib-float -Itests/c \
+	  tests/c/test_rls.c build/lib-float/libslopesim.a -lm -o $(C_TEST_DIR)/test_rls_float
+	$(C_TEST_DIR)/test_rls_float | tail -1
 	@command -v valgrind > /dev/null || { \
 	  echo "c-test: FAILED: valgrind not found (install it, e.g. apt-get install valgrind)"; exit 1; }
 	$(VALGRIND) $(C_TEST_DIR)/test_api > /dev/null
 	$(VALGRIND) $(EXDIR)/ctc_controller --quick > /dev/null
+	$(VALGRIND) $(C_TEST_DIR)/test_rls > /dev/null
+	$(VALGRIND) $(EXDIR)/online_gravity_id --quick > /dev/null
 	@if [ -n "$(CLANG)" ]; then \
 	  $(CLANG) $(CSTRICT) -O2 $(C_TEST_INC) tests/c/test_api.c $(LIB_SRC) -lm -o $(C_TEST_DIR)/test_api_clang && \
 	  $(C_TEST_DIR)/test_api_clang | tail -1 && \
+	  $(CLANG) $(CSTRICT) -O2 $(C_TEST_INC) tests/c/test_rls.c $(LIB_SRC) -lm -o $(C_TEST_DIR)/test_rls_clang && \
+	  $(C_TEST_DIR)/test_rls_clang | tail -1 && \
 	  $(CLANG) $(CSTRICT) -O2 -DSLOPESIM_SIMD_MAX=2 $(C_TEST_INC) tests/c/simd_accuracy.c $(LIB_SRC) -lm \
 	    -o $(C_TEST_DIR)/simd_accuracy_clang && $(C_TEST_DIR)/simd_accuracy_clang $(SIMD_STATES) | tail -1; \
 	else echo "c-test: clang not installed: the clang build is skipped"; fi
-	@echo "c-test: all C tests passed (unit, ASan+UBSan, fuzz, SIMD accuracy, float accuracy, valgrind, clang)"
+	@echo "c-test: all C tests passed (unit, RLS, ASan+UBSan, fuzz, SIMD accuracy, float accuracy, valgrind, clang)"
 
 # tests/c/simd_accuracy.c per instruction set (the digests must agree) and the vector
 # sin/cos of ss_vmath.h (tests/c/vmath_accuracy.c) at 2, 4 and 8 lanes.

@@ -27,6 +27,7 @@ except ImportError:  # pragma: no cover - older setuptools (the build requires >
 # tables in generated/; slopesim.generated lists the same files) and the extension's own C.
 LIBRARY_SOURCES = [
     "slopesim/csrc/api/slopesim_api.c",
+    "slopesim/csrc/api/slopesim_rls.c",
     "slopesim/csrc/api/ss_simd_sse2.c",
     "slopesim/csrc/api/ss_simd_avx2.c",
     "slopesim/csrc/api/ss_simd_avx512.c",

@@ -13,7 +13,9 @@
  * slopesim_simd_path()), "c_simd_handwritten" (G batched by hand with AVX2 and
  * glibc's vector sin/cos, bench/handwritten_simd.c: the limit of a batch; only
  * where the CPU has AVX2) and "c_profile" (building blocks: an empty loop, three
- * sin/cos pairs, the parameter check, g^S alone).
+ * sin/cos pairs, the parameter check, g^S alone).  The "gravity_rls_update" row
+ * (path "c_loop") is one step of the online gravity identification,
+ * slopesim_gravity_rls_update, on a static hold (G of the state plus noise).
  *
  * Every call takes the next of NSTATE pre-generated random states (cycling), so
  * nothing can be hoisted or cached across calls, and every result is folded
@@ -51,6 +53,8 @@
 static double Q[NSTATE][3], QD[NSTATE][3], TAU[NSTATE][3], GS[NSTATE][3];
 static double PITCH[NSTATE], ROLL[NSTATE], XT[NSTATE][2], PHI[NSTATE];
 static int BRANCH[NSTATE];
+static double HOLD_TAU[NSTATE][3]; /* the torques of a static hold at Q[k]: G plus noise */
+static struct slopesim_gravity_rls RLS;
 static double P[SLOPESIM_NP] = {119.285, 51.290, 15.0, 0.729, 0.476, 0.319, 1.620, 1.190, 0.638,
                                 0.0, 0.0, 0.0, 0.746, 0.551};
 static const double GRAV = 9.81, SWING = 0.0;
@@ -88,6 +92,12 @@ static void make_inputs(void) {
     if (slopesim_gravity_swing_from_pitch_roll(PITCH[k], ROLL[k], SWING, GRAV, GS[k])) fail("g_s setup");
     if (slopesim_tool_kinematics(Q[k], P, XT[k], J, &PHI[k])) fail("IK target setup");
     BRANCH[k] = Q[k][1] <= 0 ? SLOPESIM_BRANCH_UP : SLOPESIM_BRANCH_DOWN;
+    if (slopesim_gravity_torque(Q[k], P, GS[k], HOLD_TAU[k])) fail("hold torque setup");
+    for (j = 0; j < 3; ++j) HOLD_TAU[k][j] += uniform(-5.0, 5.0);
+  }
+  {
+    const double P0[SLOPESIM_NBASE_G] = {1e4, 1e4, 1e4, 1e4, 1e4, 1e4};
+    if (slopesim_gravity_rls_init(&RLS, NULL, P0, 0.995)) fail("RLS setup");
   }
 }
 
@@ -420,6 +430,19 @@ static void t_ik_api(long m) {
   sink = acc;
 }
 
+/* one RLS step per call: the state carries over from call to call, as in a controller */
+static void t_rls_update(long m) {
+  static const double sd[3] = {5.0, 5.0, 5.0};
+  double acc = 0;
+  long i;
+  for (i = 0; i < m; ++i) {
+    long k = i & MASK;
+    acc += slopesim_gravity_rls_update(&RLS, Q[k], GS[k], HOLD_TAU[k], sd);
+  }
+  if (acc != 0) fail("slopesim_gravity_rls_update failed");
+  sink = acc + RLS.beta[0];
+}
+
 struct row {
   const char *operation, *path;
   loop_fn fn;
@@ -440,6 +463,7 @@ static struct row rows[] = {
     {"forward_dynamics", "c_loop_raw", t_fd_raw, NULL},
     {"forward_dynamics", "c_handwritten", t_fd_hw, NULL},
     {"ik", "c_loop", t_ik_api, NULL},
+    {"gravity_rls_update", "c_loop", t_rls_update, NULL},
     {"empty_loop", "c_profile", t_empty, NULL},
     {"sincos_x3", "c_profile", t_sincos3, NULL},
     {"check_params", "c_profile", t_check_params, NULL},

@@ -59,7 +59,7 @@ __all__ = ["OPERATIONS", "PATHS", "EXPECTED", "run_bench", "format_table", "buil
            "pinocchio_arm", "main_bench"]
 
 OPERATIONS = ("gravity_update", "full_terms", "ik", "forward_dynamics", "gravity_torque",
-              "monte_carlo", "ctc_simulation")
+              "gravity_rls_update", "monte_carlo", "ctc_simulation")
 PATHS = ("python_baseline", "casadi", "armmodel_c", "c_from_python",
          "batched", "c_loop", "c_loop_raw", "c_handwritten", "c_batch", "c_simd_handwritten",
          "pinocchio", "c_engine", "python_reference")
@@ -72,7 +72,8 @@ EXPECTED = {
     "armmodel_c": _CORE,
     "c_from_python": ("gravity_update", "full_terms", "ik", "forward_dynamics"),
     "batched": ("gravity_update", "gravity_torque", "full_terms", "forward_dynamics"),
-    "c_loop": ("gravity_update", "gravity_torque", "full_terms", "forward_dynamics", "ik"),
+    # gravity_rls_update: one step of the online gravity identification (slopesim_gravity_rls_update)
+    "c_loop": ("gravity_update", "gravity_torque", "full_terms", "forward_dynamics", "ik", "gravity_rls_update"),
     "c_loop_raw": ("gravity_update", "gravity_torque", "full_terms", "forward_dynamics"),
     "c_handwritten": ("gravity_update", "gravity_torque", "full_terms", "forward_dynamics"),
     "c_batch": ("gravity_update", "gravity_torque", "full_terms", "forward_dynamics"),

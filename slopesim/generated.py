@@ -26,7 +26,7 @@ C_GENERATED_SOURCES = ("slopesim_arm.c", "slopesim_functions.c")
 C_GENERATED_HEADERS = ("slopesim_arm.h", "slopesim_functions.h", "slopesim_layout.h", "slopesim_vkernels.h")
 #: ... and the hand-written API core (slopesim/csrc/api/).  Compile every source;
 #: include slopesim.h.
-C_API_SOURCES = ("slopesim_api.c", "ss_simd_sse2.c", "ss_simd_avx2.c", "ss_simd_avx512.c")
+C_API_SOURCES = ("slopesim_api.c", "slopesim_rls.c", "ss_simd_sse2.c", "ss_simd_avx2.c", "ss_simd_avx512.c")
 C_API_HEADERS = ("slopesim.h", "ss_core.h", "ss_simd.h", "ss_vmath.h")
 
 

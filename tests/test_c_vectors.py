@@ -87,3 +87,32 @@ def test_c_api_unit_tests(tmp_path, c_library):
     run = subprocess.run([str(exe)], capture_output=True, text=True, timeout=120)
     assert run.returncode == 0, f"tests/c/test_api.c failed:\n{run.stdout}\n{run.stderr}"
     assert " 0 failed" in run.stdout.splitlines()[-1]
+
+
+def test_c_rls_unit_tests(tmp_path, c_library):
+    """tests/c/test_rls.c: the online gravity identification (slopesim_rls.c), double build."""
+    cc, includes, objects = c_library
+    exe = tmp_path / "test_rls"
+    cmd = [*cc, *CSTRICT, "-O1", *includes, "-I", str(C_DIR), str(C_DIR / "test_rls.c"), *objects,
+           "-lm", "-o", str(exe)]
+    build = subprocess.run(cmd, capture_output=True, text=True)
+    assert build.returncode == 0, f"compiling tests/c/test_rls.c failed:\n{build.stderr}"
+    run = subprocess.run([str(exe)], capture_output=True, text=True, timeout=120)
+    assert run.returncode == 0, f"tests/c/test_rls.c failed:\n{run.stdout}\n{run.stderr}"
+    assert " 0 failed" in run.stdout.splitlines()[-1]
+
+
+def test_online_gravity_id_example(tmp_path, c_library):
+    """examples/c/online_gravity_id.c builds strictly and its RLS estimate converges."""
+    cc, includes, objects = c_library
+    exe = tmp_path / "online_gravity_id"
+    cmd = [*cc, *CSTRICT, "-O2", *includes, str(ROOT / "examples" / "c" / "online_gravity_id.c"), *objects,
+           "-lm", "-o", str(exe)]
+    build = subprocess.run(cmd, capture_output=True, text=True)
+    assert build.returncode == 0 and build.stderr == "", build.stderr
+    for args in ([], ["--quick"]):
+        run = subprocess.run([str(exe), *args], capture_output=True, text=True, timeout=120)
+        assert run.returncode == 0, run.stdout + run.stderr
+        assert "online_gravity_id: converged" in run.stdout.splitlines()[-1]
+    bad = subprocess.run([str(exe), "--bogus"], capture_output=True, text=True, timeout=60)
+    assert bad.returncode == 2 and "usage" in bad.stderr

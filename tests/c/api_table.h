@@ -35,7 +35,8 @@
 
 #define API_MAX_IN 6
 #define API_MAX_OUT 4
-#define API_MAX_WIDTH 14
+#define API_MAX_WIDTH SLOPESIM_NP                       /* the widest input: p */
+#define API_MAX_OUT_WIDTH (SLOPESIM_NQ * SLOPESIM_NPI)  /* the widest output: the regressor Y, 3x12 */
 
 enum api_arg_kind {
   ARG_ARRAY = 0,   /* const slopesim_real x[width] */
@@ -66,6 +67,8 @@ typedef struct {
   int out_optional[API_MAX_OUT];  /* may be NULL without an error */
   api_call_fn call;
   api_batch_fn batch;             /* NULL: no batch form */
+  int simd;                       /* 1: the batch has SIMD kernels (ss_fn simd_id >= 0, x86-64 double
+                                   * builds); 0: it runs the scalar kernels, bitwise the one-state call */
 } api_fn;
 
 /* ------------------------------------------------------------ the thunks */
@@ -157,6 +160,41 @@ static int b_gravity_swing_from_pitch_roll(long n, const slopesim_real *const *i
                                            slopesim_real *const *o) {
   return slopesim_gravity_swing_from_pitch_roll_batch(n, i[0], s[0], i[1], s[1], i[2], s[2], i[3], s[3], o[0]);
 }
+static int t_regressor(const slopesim_real *const *i, slopesim_real *const *o, int aux) {
+  API_UNUSED(aux);
+  return slopesim_regressor(i[0], i[1], i[2], i[3], i[4], o[0]);
+}
+static int b_regressor(long n, const slopesim_real *const *i, const long *s, slopesim_real *const *o) {
+  return slopesim_regressor_batch(n, i[0], s[0], i[1], s[1], i[2], s[2], i[3], s[3], i[4], s[4], o[0]);
+}
+static int t_base_regressor(const slopesim_real *const *i, slopesim_real *const *o, int aux) {
+  API_UNUSED(aux);
+  return slopesim_base_regressor(i[0], i[1], i[2], i[3], i[4], o[0]);
+}
+static int b_base_regressor(long n, const slopesim_real *const *i, const long *s, slopesim_real *const *o) {
+  return slopesim_base_regressor_batch(n, i[0], s[0], i[1], s[1], i[2], s[2], i[3], s[3], i[4], s[4], o[0]);
+}
+static int t_gravity_regressor(const slopesim_real *const *i, slopesim_real *const *o, int aux) {
+  API_UNUSED(aux);
+  return slopesim_gravity_regressor(i[0], i[1], o[0]);
+}
+static int b_gravity_regressor(long n, const slopesim_real *const *i, const long *s, slopesim_real *const *o) {
+  return slopesim_gravity_regressor_batch(n, i[0], s[0], i[1], s[1], o[0]);
+}
+static int t_energy_regressor(const slopesim_real *const *i, slopesim_real *const *o, int aux) {
+  API_UNUSED(aux);
+  return slopesim_energy_regressor(i[0], i[1], i[2], i[3], o[0], o[1]);
+}
+static int b_energy_regressor(long n, const slopesim_real *const *i, const long *s, slopesim_real *const *o) {
+  return slopesim_energy_regressor_batch(n, i[0], s[0], i[1], s[1], i[2], s[2], i[3], s[3], o[0], o[1]);
+}
+static int t_inertial_parameters(const slopesim_real *const *i, slopesim_real *const *o, int aux) {
+  API_UNUSED(aux);
+  return slopesim_inertial_parameters(i[0], o[0], o[1]);
+}
+static int b_inertial_parameters(long n, const slopesim_real *const *i, const long *s, slopesim_real *const *o) {
+  return slopesim_inertial_parameters_batch(n, i[0], s[0], o[0], o[1]);
+}
 static int t_gravity_update(const slopesim_real *const *i, slopesim_real *const *o, int aux) {
   API_UNUSED(aux);
   return slopesim_gravity_update(i[0], i[1], *i[2], *i[3], *i[4], *i[5], o[0], o[1]);
@@ -169,39 +207,60 @@ static int t_inverse_kinematics(const slopesim_real *const *i, slopesim_real *co
 #define A ARG_ARRAY
 #define P ARG_PARAMS
 #define S ARG_SCALAR
+#define NQ SLOPESIM_NQ
+#define NP SLOPESIM_NP
+#define NPI SLOPESIM_NPI
+#define NBASE SLOPESIM_NBASE
+#define NBASE_G SLOPESIM_NBASE_G
 static const api_fn api_table[] = {
-  {"gravity_torque", API_GENERATED, 3, {"q", "p", "g_s"}, {3, 14, 3}, {A, P, A},
-   1, {"G"}, {3}, {0}, t_gravity_torque, b_gravity_torque},
-  {"inertia_matrix", API_GENERATED, 2, {"q", "p"}, {3, 14}, {A, P},
-   1, {"D"}, {9}, {0}, t_inertia_matrix, b_inertia_matrix},
-  {"coriolis_vector", API_GENERATED, 3, {"q", "qd", "p"}, {3, 3, 14}, {A, A, P},
-   1, {"h"}, {3}, {0}, t_coriolis_vector, b_coriolis_vector},
-  {"coriolis_matrix", API_GENERATED, 3, {"q", "qd", "p"}, {3, 3, 14}, {A, A, P},
-   1, {"C"}, {9}, {0}, t_coriolis_matrix, b_coriolis_matrix},
-  {"all_terms", API_GENERATED, 4, {"q", "qd", "p", "g_s"}, {3, 3, 14, 3}, {A, A, P, A},
-   3, {"D", "h", "G"}, {9, 3, 3}, {0, 0, 0}, t_all_terms, b_all_terms},
-  {"forward_dynamics", API_GENERATED, 5, {"q", "qd", "tau", "p", "g_s"}, {3, 3, 3, 14, 3}, {A, A, A, P, A},
-   1, {"qdd"}, {3}, {0}, t_forward_dynamics, b_forward_dynamics},
-  {"com_kinematics", API_GENERATED, 2, {"q", "p"}, {3, 14}, {A, P},
-   4, {"p_c", "J_c1", "J_c2", "J_c3"}, {9, 9, 9, 9}, {0, 0, 0, 0}, t_com_kinematics, b_com_kinematics},
-  {"tool_kinematics", API_GENERATED, 2, {"q", "p"}, {3, 14}, {A, P},
-   3, {"x_tool", "J_tool", "phi_tool"}, {2, 6, 1}, {0, 0, 0}, t_tool_kinematics, b_tool_kinematics},
-  {"kinetic_energy", API_GENERATED, 3, {"q", "qd", "p"}, {3, 3, 14}, {A, A, P},
-   1, {"T"}, {1}, {0}, t_kinetic_energy, b_kinetic_energy},
-  {"potential_energy", API_GENERATED, 3, {"q", "p", "g_s"}, {3, 14, 3}, {A, P, A},
-   1, {"V"}, {1}, {0}, t_potential_energy, b_potential_energy},
+  {"gravity_torque", API_GENERATED, 3, {"q", "p", "g_s"}, {3, NP, 3}, {A, P, A},
+   1, {"G"}, {3}, {0}, t_gravity_torque, b_gravity_torque, 1},
+  {"inertia_matrix", API_GENERATED, 2, {"q", "p"}, {3, NP}, {A, P},
+   1, {"D"}, {9}, {0}, t_inertia_matrix, b_inertia_matrix, 1},
+  {"coriolis_vector", API_GENERATED, 3, {"q", "qd", "p"}, {3, 3, NP}, {A, A, P},
+   1, {"h"}, {3}, {0}, t_coriolis_vector, b_coriolis_vector, 1},
+  {"coriolis_matrix", API_GENERATED, 3, {"q", "qd", "p"}, {3, 3, NP}, {A, A, P},
+   1, {"C"}, {9}, {0}, t_coriolis_matrix, b_coriolis_matrix, 1},
+  {"all_terms", API_GENERATED, 4, {"q", "qd", "p", "g_s"}, {3, 3, NP, 3}, {A, A, P, A},
+   3, {"D", "h", "G"}, {9, 3, 3}, {0, 0, 0}, t_all_terms, b_all_terms, 1},
+  {"forward_dynamics", API_GENERATED, 5, {"q", "qd", "tau", "p", "g_s"}, {3, 3, 3, NP, 3}, {A, A, A, P, A},
+   1, {"qdd"}, {3}, {0}, t_forward_dynamics, b_forward_dynamics, 1},
+  {"com_kinematics", API_GENERATED, 2, {"q", "p"}, {3, NP}, {A, P},
+   4, {"p_c", "J_c1", "J_c2", "J_c3"}, {9, 9, 9, 9}, {0, 0, 0, 0}, t_com_kinematics, b_com_kinematics, 1},
+  {"tool_kinematics", API_GENERATED, 2, {"q", "p"}, {3, NP}, {A, P},
+   3, {"x_tool", "J_tool", "phi_tool"}, {2, 6, 1}, {0, 0, 0}, t_tool_kinematics, b_tool_kinematics, 1},
+  {"kinetic_energy", API_GENERATED, 3, {"q", "qd", "p"}, {3, 3, NP}, {A, A, P},
+   1, {"T"}, {1}, {0}, t_kinetic_energy, b_kinetic_energy, 1},
+  {"potential_energy", API_GENERATED, 3, {"q", "p", "g_s"}, {3, NP, 3}, {A, P, A},
+   1, {"V"}, {1}, {0}, t_potential_energy, b_potential_energy, 1},
   {"gravity_swing_from_rotation", API_GENERATED, 3, {"R_bw", "swing", "g"}, {9, 1, 1}, {A, S, S},
-   1, {"g_s"}, {3}, {0}, t_gravity_swing_from_rotation, b_gravity_swing_from_rotation},
+   1, {"g_s"}, {3}, {0}, t_gravity_swing_from_rotation, b_gravity_swing_from_rotation, 1},
   {"gravity_swing_from_pitch_roll", API_GENERATED, 4, {"pitch", "roll", "swing", "g"}, {1, 1, 1, 1},
-   {S, S, S, S}, 1, {"g_s"}, {3}, {0}, t_gravity_swing_from_pitch_roll, b_gravity_swing_from_pitch_roll},
-  {"gravity_update", API_GRAVITY_UPDATE, 6, {"q", "p", "pitch", "roll", "swing", "g"}, {3, 14, 1, 1, 1, 1},
-   {A, P, S, S, S, S}, 2, {"G", "g_s"}, {3, 3}, {0, 1}, t_gravity_update, NULL},
-  {"inverse_kinematics", API_IK, 3, {"x_tool", "phi_tool", "p"}, {2, 1, 14}, {A, S, P},
-   1, {"q"}, {3}, {0}, t_inverse_kinematics, NULL},
+   {S, S, S, S}, 1, {"g_s"}, {3}, {0}, t_gravity_swing_from_pitch_roll, b_gravity_swing_from_pitch_roll, 1},
+  /* the identification functions: scalar batches (no SIMD twins) */
+  {"regressor", API_GENERATED, 5, {"q", "qd", "qdd", "p", "g_s"}, {3, 3, 3, NP, 3}, {A, A, A, P, A},
+   1, {"Y"}, {NQ * NPI}, {0}, t_regressor, b_regressor, 0},
+  {"base_regressor", API_GENERATED, 5, {"q", "qd", "qdd", "p", "g_s"}, {3, 3, 3, NP, 3}, {A, A, A, P, A},
+   1, {"Y_b"}, {NQ * NBASE}, {0}, t_base_regressor, b_base_regressor, 0},
+  {"gravity_regressor", API_GENERATED, 2, {"q", "g_s"}, {3, 3}, {A, A},
+   1, {"Y_G"}, {NQ * NBASE_G}, {0}, t_gravity_regressor, b_gravity_regressor, 0},
+  {"energy_regressor", API_GENERATED, 4, {"q", "qd", "p", "g_s"}, {3, 3, NP, 3}, {A, A, P, A},
+   2, {"Y_T", "Y_V"}, {NPI, NPI}, {0, 0}, t_energy_regressor, b_energy_regressor, 0},
+  {"inertial_parameters", API_GENERATED, 1, {"p"}, {NP}, {P},
+   2, {"pi", "beta"}, {NPI, NBASE}, {0, 0}, t_inertial_parameters, b_inertial_parameters, 0},
+  {"gravity_update", API_GRAVITY_UPDATE, 6, {"q", "p", "pitch", "roll", "swing", "g"}, {3, NP, 1, 1, 1, 1},
+   {A, P, S, S, S, S}, 2, {"G", "g_s"}, {3, 3}, {0, 1}, t_gravity_update, NULL, 0},
+  {"inverse_kinematics", API_IK, 3, {"x_tool", "phi_tool", "p"}, {2, 1, NP}, {A, S, P},
+   1, {"q"}, {3}, {0}, t_inverse_kinematics, NULL, 0},
 };
 #undef A
 #undef P
 #undef S
+#undef NQ
+#undef NP
+#undef NPI
+#undef NBASE
+#undef NBASE_G
 #define API_N_FN ((int)(sizeof api_table / sizeof api_table[0]))
 
 /* ------------------------------------------------------------ the contract */

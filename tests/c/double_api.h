@@ -12,7 +12,7 @@
  *    CasADi kernels (slopesim_cg_*) and their metadata have internal linkage here (the later
  *    plain declarations in slopesim_arm.h keep that linkage, C99 6.2.2p4-5), and with a codegen
  *    prefix for its few non-exported helpers (casadi_sq);
- *  - slopesim/csrc/api/slopesim_api.c, generated/slopesim_functions.c and slopesim.h (re-read:
+ *  - slopesim/csrc/api/slopesim_api.c, slopesim_rls.c, generated/slopesim_functions.c and slopesim.h (re-read:
  *    its include guards are dropped) see the renames below, with the SIMD kernels left out;
  *    slopesim_layout.h (precision-independent) is shared with the float part.
  *
@@ -79,6 +79,20 @@
 #define slopesim_gravity_swing_from_pitch_roll dbl_slopesim_gravity_swing_from_pitch_roll
 #define slopesim_gravity_swing_from_pitch_roll_batch dbl_slopesim_gravity_swing_from_pitch_roll_batch
 #define slopesim_gravity_update dbl_slopesim_gravity_update
+#define slopesim_regressor dbl_slopesim_regressor
+#define slopesim_regressor_batch dbl_slopesim_regressor_batch
+#define slopesim_base_regressor dbl_slopesim_base_regressor
+#define slopesim_base_regressor_batch dbl_slopesim_base_regressor_batch
+#define slopesim_gravity_regressor dbl_slopesim_gravity_regressor
+#define slopesim_gravity_regressor_batch dbl_slopesim_gravity_regressor_batch
+#define slopesim_energy_regressor dbl_slopesim_energy_regressor
+#define slopesim_energy_regressor_batch dbl_slopesim_energy_regressor_batch
+#define slopesim_inertial_parameters dbl_slopesim_inertial_parameters
+#define slopesim_inertial_parameters_batch dbl_slopesim_inertial_parameters_batch
+#define slopesim_gravity_rls dbl_slopesim_gravity_rls
+#define slopesim_gravity_rls_init dbl_slopesim_gravity_rls_init
+#define slopesim_gravity_rls_update dbl_slopesim_gravity_rls_update
+#define slopesim_gravity_rls_predict dbl_slopesim_gravity_rls_predict
 #define slopesim_inverse_kinematics dbl_slopesim_inverse_kinematics
 #define slopesim_simd_path dbl_slopesim_simd_path
 #define slopesim__simd_kernels dbl_slopesim__simd_kernels
@@ -91,6 +105,7 @@
 #define SLOPESIM_ARM_STATIC_COPY
 #include "../../generated/slopesim_arm.c"
 #include "../../slopesim/csrc/api/slopesim_api.c"
+#include "../../slopesim/csrc/api/slopesim_rls.c"
 #include "../../generated/slopesim_functions.c"
 
 typedef char double_api_is_double[(sizeof(slopesim_real) == sizeof(double)) ? 1 : -1];

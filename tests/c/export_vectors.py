@@ -10,7 +10,10 @@ Two headers, from the same seeded cases:
   recursive Newton-Euler formulation that shares no code with the derivation (D column by
   column as rnea(q, 0, e_i, p, 0), h = rnea(q, qd, 0, p, 0), G = rnea(q, 0, 0, p, g_s); qdd
   solves D qdd = tau - h - G by Gaussian elimination with partial pivoting in plain Python
-  floats, and must reproduce tau through rnea(q, qd, qdd, p, g_s) to 1e-12).
+  floats, and must reproduce tau through rnea(q, qd, qdd, p, g_s) to 1e-12); and its
+  regressors and inertial parameters at the same inputs (the case's qdd input): Y (standard,
+  each column a Newton-Euler pass with a unit parameter), Y_b, the gravity base regressor Y_G,
+  the energy regressors Y_T, Y_V, pi, beta and beta_G.
 
 The references of reference_vectors.h come from the Python side, never from the C under test:
 
@@ -221,6 +224,7 @@ def render():
         "/* ---- inputs ---- */",
     ]
     for name, comment in (("q", "joint angles [rad]"), ("qd", "joint rates [rad/s]"),
+                          ("qdd", "joint accelerations [rad/s^2] (the regressors)"),
                           ("tau", "joint torques [N m]"), ("p", "parameter vector (slopesim_layout.h)"),
                           ("g_s", "g^S of (pitch, roll, swing, g) [m/s^2]"),
                           ("pitch", "chassis pitch [rad]"), ("roll", "chassis roll [rad]"),
@@ -281,6 +285,16 @@ def compute_rnea(cases):
             sys.exit(f"export_vectors: case {k}: rnea(q, qd, qdd) misses tau by {np.max(np.abs(res)):.3g}")
         out["D"][k] = D.ravel(order="F")
         out["h"][k], out["G"][k], out["qdd"][k] = h, G, qdd
+    # the independent regressors at the case's (q, qd, qdd input, p, g_s): column-major per sample
+    q, qd, qdd, p, g_s = (cases[n] for n in ("q", "qd", "qdd", "p", "g_s"))
+    colmajor = lambda a: np.ascontiguousarray(np.swapaxes(a, -1, -2)).reshape(N, -1)  # noqa: E731
+    out["Y"] = colmajor(rnea_reference.regressor(q, qd, qdd, p, g_s))
+    out["Y_b"] = colmajor(rnea_reference.base_regressor(q, qd, qdd, p, g_s))
+    out["Y_G"] = colmajor(rnea_reference.gravity_base_regressor(q, p, g_s))
+    out["Y_T"], out["Y_V"] = rnea_reference.energy_regressors(q, qd, p, g_s)
+    out["pi"] = rnea_reference.standard_parameters(p)
+    out["beta"] = rnea_reference.base_parameters(p)
+    out["beta_G"] = rnea_reference.gravity_base_parameters(p)
     return out
 
 
@@ -296,7 +310,9 @@ def render_rnea():
         " * formulation that shares no code with the SymPy/CasADi derivation behind every",
         " * number of reference_vectors.h.  qdd solves D qdd = tau - h - G (Gaussian",
         " * elimination with partial pivoting) and reproduces tau through the Newton-Euler",
-        " * recursion to 1e-12.  Flat arrays, sample after sample, D column-major.",
+        " * recursion to 1e-12.  The regressors: each column a Newton-Euler pass with a",
+        " * unit inertial parameter (tests/reference.py regressor), at the qdd INPUT of",
+        " * reference_vectors.h.  Flat arrays, sample after sample, matrices column-major.",
         " */",
         "#ifndef SLOPESIM_RNEA_VECTORS_H",
         "#define SLOPESIM_RNEA_VECTORS_H",
@@ -310,7 +326,15 @@ def render_rnea():
     for name, comment in (("D", "D(q) = [rnea(q, 0, e_i, p, 0)]_i, 3x3 column-major"),
                           ("h", "h(q, qd) = rnea(q, qd, 0, p, 0)"),
                           ("G", "G(q; g_s) = rnea(q, 0, 0, p, g_s)"),
-                          ("qdd", "qdd with rnea(q, qd, qdd, p, g_s) = tau")):
+                          ("qdd", "qdd with rnea(q, qd, qdd, p, g_s) = tau"),
+                          ("Y", "standard regressor at (q, qd, ref_in_qdd, p, g_s), 3x12 column-major"),
+                          ("Y_b", "base regressor, 3x9 column-major"),
+                          ("Y_G", "gravity base regressor at (q, g_s), 3x6 column-major"),
+                          ("Y_T", "kinetic-energy regressor at (q, qd, p), 1x12"),
+                          ("Y_V", "potential-energy regressor at (q, p, g_s), 1x12"),
+                          ("pi", "standard inertial parameters of p"),
+                          ("beta", "base parameters of p"),
+                          ("beta_G", "gravity base parameters of p (beta at MXR_k, MZR_k)")):
         text += [_array(f"rnea_{name}", out[name], comment), ""]
     text += ["#endif /* SLOPESIM_RNEA_VECTORS_H */", ""]
     return "\n".join(text)

@@ -66,6 +66,9 @@ typedef char float_accuracy_needs_float[(sizeof(slopesim_real) == sizeof(float))
 /* The double build of the same sources (defined at the end of this file, after double_api.h). */
 static int dbl_call(const api_fn *f, const double *const *in, double *const *out, int aux);
 static int dbl_real_size(void);
+static int dbl_gravity_torque(const double *q, const double *p, const double *g_s, double *G);
+static int dbl_rls(long n, const double *q, const double *g_s, const double *tau, const double *sd, double lambda,
+                   double beta[SLOPESIM_NBASE_G]);
 
 /* ------------------------------------------------------------------ bounds */
 /* Per output: e20 holds the E20 sweep, rand the random-parameter sweep and the 32 "limits" vector
@@ -73,29 +76,36 @@ static int dbl_real_size(void);
  * -O2; the figures are printed by the program and listed in docs/EMBEDDING.md). */
 static const struct { const char *fn, *out; double e20, rand, wide; } bounds[] = {
   /* function                        output      e20      rand     wide        measured: e20 / rand / wide */
-  {"gravity_torque",                 "G",        2e-5,    4e-5,    3.2e-6},  /* 7.2e-6 / 1.4e-5 / 1.3e-6 */
-  {"inertia_matrix",                 "D",        5e-7,    8e-7,    6e-7},    /* 1.9e-7 / 3.1e-7 / 2.3e-7 */
-  {"coriolis_vector",                "h",        3e-5,    1.4e-4,  1.4e-5},  /* 1.0e-5 / 5.3e-5 / 5.6e-6 */
-  {"coriolis_matrix",                "C",        2.2e-5,  1.3e-4,  1.1e-5},  /* 8.5e-6 / 5.1e-5 / 4.4e-6 */
-  {"all_terms",                      "D",        5e-7,    8e-7,    6e-7},    /* 1.9e-7 / 3.0e-7 / 2.3e-7 */
-  {"all_terms",                      "h",        3e-5,    1.4e-4,  1.4e-5},  /* 1.0e-5 / 5.3e-5 / 5.6e-6 */
-  {"all_terms",                      "G",        2e-5,    4e-5,    3.2e-6},  /* 7.2e-6 / 1.4e-5 / 1.3e-6 */
-  {"forward_dynamics",               "qdd",      1e-5,    3.1e-3,  2.2e-5},  /* 3.7e-6 / 1.2e-3 / 8.5e-6 */
-  {"com_kinematics",                 "p_c",      5e-7,    1.1e-6,  8e-6},    /* 1.9e-7 / 4.3e-7 / 2.8e-6 */
-  {"com_kinematics",                 "J_c1",     4e-7,    4e-7,    7e-6},    /* 1.6e-7 / 1.5e-7 / 2.5e-6 */
-  {"com_kinematics",                 "J_c2",     4e-7,    6e-7,    7e-6},    /* 1.6e-7 / 2.2e-7 / 2.5e-6 */
-  {"com_kinematics",                 "J_c3",     6e-7,    6e-7,    8e-6},    /* 2.3e-7 / 2.3e-7 / 3.1e-6 */
-  {"tool_kinematics",                "x_tool",   9e-7,    1e-5,    3.1e-6},  /* 3.5e-7 / 3.7e-6 / 1.2e-6 */
-  {"tool_kinematics",                "J_tool",   8e-7,    9e-7,    8e-6},    /* 3.0e-7 / 3.3e-7 / 3.2e-6 */
-  {"tool_kinematics",                "phi_tool", 3.2e-7,  3.3e-7,  1.4e-7},  /* 1.3e-7 / 1.3e-7 / 5.3e-8 */
-  {"kinetic_energy",                 "T",        3e-6,    1.1e-5,  1.2e-6},  /* 1.1e-6 / 4.1e-6 / 4.8e-7 */
-  {"potential_energy",               "V",        6e-7,    1.2e-6,  7e-6},    /* 2.3e-7 / 4.6e-7 / 2.4e-6 */
-  {"gravity_swing_from_rotation",    "g_s",      7e-7,    8e-7,    3.3e-7},  /* 2.6e-7 / 3.0e-7 / 1.3e-7 */
-  {"gravity_swing_from_pitch_roll",  "g_s",      6e-7,    7e-7,    4e-7},    /* 2.3e-7 / 2.5e-7 / 1.4e-7 */
-  {"gravity_update",                 "G",        1.6e-5,  4e-5,    3.2e-6},  /* 6.4e-6 / 1.4e-5 / 1.3e-6 */
-  {"gravity_update",                 "g_s",      6e-7,    7e-7,    4e-7},    /* 2.3e-7 / 2.5e-7 / 1.4e-7 */
-  {"inverse_kinematics (up)",        "q",        4e-5,    3.1e-5,  1.1e-5},  /* 1.5e-5 / 1.2e-5 / 4.2e-6, x |sin q2| */
-  {"inverse_kinematics (down)",      "q",        7e-5,    2e-5,    5e-6},    /* 2.6e-5 / 6.7e-6 / 1.9e-6, x |sin q2| */
+  {"gravity_torque",                 "G",        2e-5,    4e-5,    7.4e-6},    /* 6.2e-6 / 6.4e-6 / 3.0e-6 */
+  {"inertia_matrix",                 "D",        5e-7,    8e-7,    1.3e-6},    /* 1.9e-7 / 3.2e-7 / 5.1e-7 */
+  {"coriolis_vector",                "h",        7.3e-5,  0.00014, 1.4e-5},    /* 2.9e-5 / 3.6e-5 / 9.8e-7 */
+  {"coriolis_matrix",                "C",        3.3e-5,  0.00013, 1.1e-5},    /* 1.3e-5 / 1.8e-5 / 1.1e-6 */
+  {"all_terms",                      "D",        5e-7,    8e-7,    1.3e-6},    /* 1.8e-7 / 3.2e-7 / 5.1e-7 */
+  {"all_terms",                      "h",        7.2e-5,  0.00014, 1.4e-5},    /* 2.9e-5 / 2.9e-5 / 9.9e-7 */
+  {"all_terms",                      "G",        2e-5,    4e-5,    7.4e-6},    /* 6.2e-6 / 6.4e-6 / 3.0e-6 */
+  {"forward_dynamics",               "qdd",      2.1e-5,  0.0031,  2.2e-5},    /* 8.3e-6 / 1.8e-5 / 4.0e-7 */
+  {"com_kinematics",                 "p_c",      5e-7,    2.3e-6,  8e-6},      /* 1.8e-7 / 8.9e-7 / 3.2e-6 */
+  {"com_kinematics",                 "J_c1",     4.1e-7,  4.7e-7,  7.1e-6},    /* 1.6e-7 / 1.9e-7 / 2.8e-6 */
+  {"com_kinematics",                 "J_c2",     4.2e-7,  6.6e-7,  7e-6},      /* 1.7e-7 / 2.6e-7 / 2.5e-6 */
+  {"com_kinematics",                 "J_c3",     6e-7,    7.6e-7,  9e-6},      /* 2.2e-7 / 3.0e-7 / 3.6e-6 */
+  {"tool_kinematics",                "x_tool",   9e-7,    1e-5,    1.1e-5},    /* 2.7e-7 / 3.4e-6 / 4.0e-6 */
+  {"tool_kinematics",                "J_tool",   8e-7,    9e-7,    1.1e-5},    /* 2.9e-7 / 3.2e-7 / 4.4e-6 */
+  {"tool_kinematics",                "phi_tool", 3.5e-7,  3.3e-7,  1.4e-7},    /* 1.4e-7 / 1.3e-7 / 5.2e-8 */
+  {"kinetic_energy",                 "T",        3.3e-6,  1.2e-5,  1.2e-6},    /* 1.3e-6 / 4.6e-6 / 2.2e-7 */
+  {"potential_energy",               "V",        6e-7,    1.7e-6,  7e-6},      /* 1.8e-7 / 6.7e-7 / 1.4e-6 */
+  {"gravity_swing_from_rotation",    "g_s",      7.2e-7,  8e-7,    4.1e-7},    /* 2.9e-7 / 2.6e-7 / 1.6e-7 */
+  {"gravity_swing_from_pitch_roll",  "g_s",      6e-7,    7e-7,    4e-7},      /* 2.2e-7 / 2.3e-7 / 1.0e-7 */
+  {"gravity_update",                 "G",        2.7e-5,  4e-5,    7.4e-6},    /* 1.0e-5 / 1.0e-5 / 3.0e-6 */
+  {"gravity_update",                 "g_s",      6e-7,    7e-7,    4e-7},      /* 2.2e-7 / 2.3e-7 / 1.0e-7 */
+  {"regressor",                      "Y",        2e-6,    3e-6,    1.4e-5},    /* 7.6e-7 / 1.2e-6 / 5.2e-6 */
+  {"base_regressor",                 "Y_b",      1.4e-6,  1.5e-6,  1.4e-5},    /* 5.4e-7 / 5.7e-7 / 5.2e-6 */
+  {"gravity_regressor",              "Y_G",      7.8e-7,  9.4e-7,  1.6e-5},    /* 3.1e-7 / 3.7e-7 / 6.3e-6 */
+  {"energy_regressor",               "Y_T",      1.6e-6,  1.5e-6,  1.3e-5},    /* 6.2e-7 / 6.0e-7 / 5.1e-6 */
+  {"energy_regressor",               "Y_V",      1.1e-6,  1.4e-6,  6.2e-6},    /* 4.0e-7 / 5.3e-7 / 2.5e-6 */
+  {"inertial_parameters",            "pi",       7.7e-8,  6.6e-7,  2.5e-7},    /* 3.1e-8 / 2.6e-7 / 9.6e-8 */
+  {"inertial_parameters",            "beta",     1.8e-7,  6.1e-7,  3.1e-7},    /* 7.1e-8 / 2.4e-7 / 1.2e-7 */
+  {"inverse_kinematics (up)",        "q",        4e-5,    3.1e-5,  1.1e-5},    /* 1.1e-5 / 1.1e-5 / 1.7e-6, x |sin q2| */
+  {"inverse_kinematics (down)",      "q",        7e-5,    2.2e-5,  1.1e-5},    /* 1.0e-5 / 8.5e-6 / 4.3e-6, x |sin q2| */
 };
 #define N_BOUNDS ((int)(sizeof bounds / sizeof bounds[0]))
 
@@ -168,12 +178,12 @@ static double uniform(uint64_t *s, double lo, double hi) {
 
 /* One state: every input any function takes, by name (as in reference_lookup.h), in double. */
 typedef struct {
-  double q[3], qd[3], tau[3], p[SLOPESIM_NP], g_s[3], pitch, roll, swing, g, R_bw[9], x_tool[2], phi_tool;
+  double q[3], qd[3], qdd[3], tau[3], p[SLOPESIM_NP], g_s[3], pitch, roll, swing, g, R_bw[9], x_tool[2], phi_tool;
 } state;
 
 static const double *state_input(const state *st, const char *name) {
   static const struct { const char *name; size_t off; } t[] = {
-    {"q", offsetof(state, q)}, {"qd", offsetof(state, qd)}, {"tau", offsetof(state, tau)},
+    {"q", offsetof(state, q)}, {"qd", offsetof(state, qd)}, {"qdd", offsetof(state, qdd)}, {"tau", offsetof(state, tau)},
     {"p", offsetof(state, p)}, {"g_s", offsetof(state, g_s)}, {"pitch", offsetof(state, pitch)},
     {"roll", offsetof(state, roll)}, {"swing", offsetof(state, swing)}, {"g", offsetof(state, g)},
     {"R_bw", offsetof(state, R_bw)}, {"x_tool", offsetof(state, x_tool)}, {"phi_tool", offsetof(state, phi_tool)},
@@ -226,6 +236,10 @@ static int draw_state(uint64_t *s, long k, int e20_only, state *st) {
   R[1] = 2 * (x * y + w * z);     R[4] = 1 - 2 * (x * x + z * z); R[7] = 2 * (y * z - w * x);
   R[2] = 2 * (x * z - w * y);     R[5] = 2 * (y * z + w * x);     R[8] = 1 - 2 * (x * x + y * y);
   memcpy(st->R_bw, R, sizeof R);
+  /* drawn last, so the states above are those of the 14-parameter sweeps */
+  for (i = 0; i < 3; ++i) st->qdd[i] = uniform(s, -5.0, 5.0);
+  if (!e20_only)
+    for (i = 0; i < 3; ++i) st->p[SLOPESIM_P_CN1 + i] = st->p[SLOPESIM_P_L1 + i] * uniform(s, -0.3, 0.3);
   /* g^S and the IK targets from the double build */
   in[0] = &st->pitch, in[1] = &st->roll, in[2] = &st->swing, in[3] = &st->g;
   out[0] = st->g_s;
@@ -261,8 +275,8 @@ static double ik_unreachable_max_q2;
 /* Call f in float (inputs rounded) and in double on one state and record every output's error;
  * dbl_in: the double inputs.  Returns 0 on a failing status. */
 static int measure(const api_fn *f, int aux, const double *const *dbl_in, stat *stats, long k) {
-  slopesim_real in_buf[API_MAX_IN][API_MAX_WIDTH], out_buf[API_MAX_OUT][9];
-  double dout_buf[API_MAX_OUT][9];
+  slopesim_real in_buf[API_MAX_IN][API_MAX_WIDTH], out_buf[API_MAX_OUT][API_MAX_OUT_WIDTH];
+  double dout_buf[API_MAX_OUT][API_MAX_OUT_WIDTH];
   const slopesim_real *in[API_MAX_IN];
   slopesim_real *out[API_MAX_OUT];
   double *dout[API_MAX_OUT];
@@ -319,7 +333,7 @@ static int vectors(stat lim[API_N_FN][2][API_MAX_OUT], stat wide[API_N_FN][2][AP
     for (f_i = 0; f_i < API_N_FN; ++f_i) {
       const api_fn *f = &api_table[f_i];
       for (aux = 0; aux < (f->kind == API_IK ? 2 : 1); ++aux) {
-        slopesim_real in_buf[API_MAX_IN][API_MAX_WIDTH], out_buf[API_MAX_OUT][9];
+        slopesim_real in_buf[API_MAX_IN][API_MAX_WIDTH], out_buf[API_MAX_OUT][API_MAX_OUT_WIDTH];
         const slopesim_real *in[API_MAX_IN];
         const double *din[API_MAX_IN];
         slopesim_real *out[API_MAX_OUT];
@@ -346,6 +360,62 @@ static int vectors(stat lim[API_N_FN][2][API_MAX_OUT], stat wide[API_N_FN][2][AP
     }
   }
   return ok;
+}
+
+/* 3. the online gravity identification (slopesim_rls.c: its state is double in either build, its
+ * inputs and the regressor are float here): RLS_N noisy holds on a slope, the float estimate against
+ * the double build's on the unrounded inputs, relative to the largest |beta|. */
+#define RLS_N 3000
+#define RLS_BOUND 2e-7 /* measured (gcc 12, x86-64, -O2): 4.5e-8 (lambda 1), 4.4e-8 (lambda 0.99) */
+static int rls_accuracy(double worst[2]) {
+  static double q[RLS_N * 3], gs[RLS_N * 3], tau[RLS_N * 3];
+  static const double sd[3] = {40.0, 20.0, 4.0}, lambdas[2] = {1.0, 0.99};
+  double p[SLOPESIM_NP], G[3], bd[SLOPESIM_NBASE_G];
+  uint64_t seed = SWEEP_SEED + 2;
+  long k;
+  int i, l;
+  memcpy(p, ref_in_p, sizeof p); /* E20, with bent links */
+  p[SLOPESIM_P_CN1] = 0.12, p[SLOPESIM_P_CN2] = -0.04, p[SLOPESIM_P_CN3] = 0.05;
+  for (k = 0; k < RLS_N; ++k) {
+    static const double lim_deg[3][2] = {{-20.0, 60.0}, {-100.0, 50.0}, {-120.0, 60.0}};
+    const double a = 12 * PI / 180, r = -7 * PI / 180, sw = uniform(&seed, -PI / 2, PI / 2);
+    /* g^S = R_z(sw)' R_B^W' (0, 0, -g), R_B^W = R_y(-a) R_x(r): the double formula */
+    const double gb[3] = {9.81 * sin(a), -9.81 * cos(a) * sin(r), -9.81 * cos(a) * cos(r)};
+    gs[3 * k] = cos(sw) * gb[0] + sin(sw) * gb[1];
+    gs[3 * k + 1] = -sin(sw) * gb[0] + cos(sw) * gb[1];
+    gs[3 * k + 2] = gb[2];
+    for (i = 0; i < 3; ++i) q[3 * k + i] = uniform(&seed, lim_deg[i][0], lim_deg[i][1]) * (PI / 180.0);
+    if (dbl_gravity_torque(q + 3 * k, p, gs + 3 * k, G) != SLOPESIM_OK) return 0;
+    for (i = 0; i < 3; ++i) { /* Box-Muller noise */
+      double u = uniform(&seed, 1e-300, 1.0), v = uniform(&seed, 0.0, 1.0);
+      tau[3 * k + i] = G[i] + sd[i] * sqrt(-2.0 * log(u)) * cos(2.0 * PI * v);
+    }
+  }
+  for (l = 0; l < 2; ++l) {
+    struct slopesim_gravity_rls st;
+    slopesim_real P0[SLOPESIM_NBASE_G], sdf[3];
+    double scale = 0, e = 0;
+    for (i = 0; i < SLOPESIM_NBASE_G; ++i) P0[i] = (slopesim_real)1e6;
+    for (i = 0; i < 3; ++i) sdf[i] = (slopesim_real)sd[i];
+    if (slopesim_gravity_rls_init(&st, NULL, P0, (slopesim_real)lambdas[l]) != SLOPESIM_OK) return 0;
+    for (k = 0; k < RLS_N; ++k) {
+      slopesim_real qf[3], gf[3], tf[3];
+      for (i = 0; i < 3; ++i) {
+        qf[i] = (slopesim_real)q[3 * k + i];
+        gf[i] = (slopesim_real)gs[3 * k + i];
+        tf[i] = (slopesim_real)tau[3 * k + i];
+      }
+      if (slopesim_gravity_rls_update(&st, qf, gf, tf, sdf) != SLOPESIM_OK) return 0;
+    }
+    /* the double build: lambda rounded to float as the float state holds it */
+    if (dbl_rls(RLS_N, q, gs, tau, sd, st.lambda, bd) != SLOPESIM_OK) return 0;
+    for (i = 0; i < SLOPESIM_NBASE_G; ++i) {
+      scale = fmax(scale, fabs(bd[i]));
+      e = fmax(e, fabs(st.beta[i] - bd[i]));
+    }
+    worst[l] = e / scale;
+  }
+  return 1;
 }
 
 int main(int argc, char **argv) {
@@ -392,6 +462,14 @@ int main(int argc, char **argv) {
   printf("  float IK: %ld of %ld calls near the stretched/folded posture (max |q2| or |pi - q2| %.2g rad)\n"
          "  found the target rounded to float just out of reach (E_UNREACHABLE; accepted there)\n",
          ik_unreachable, 4 * n, ik_unreachable_max_q2);
+  {
+    double rls_err[2] = {INFINITY, INFINITY};
+    int ok = rls_accuracy(rls_err);
+    int bad = !ok || !(rls_err[0] <= RLS_BOUND) || !(rls_err[1] <= RLS_BOUND);
+    printf("  gravity RLS, %d noisy holds, float vs double estimate: %.3g (lambda 1), %.3g (lambda 0.99), "
+           "bound %.2g  %s\n", RLS_N, rls_err[0], rls_err[1], RLS_BOUND, bad ? "FAIL" : "ok");
+    failed |= bad;
+  }
   printf("float_accuracy: %s (2 x %ld + %d states; per-output bounds)\n", failed ? "FAILED" : "ok", n, REF_N);
   return failed;
 }
@@ -401,6 +479,24 @@ int main(int argc, char **argv) {
 #include "double_api.h"
 
 static int dbl_real_size(void) { return slopesim_real_size(); }
+
+static int dbl_gravity_torque(const double *q, const double *p, const double *g_s, double *G) {
+  return slopesim_gravity_torque(q, p, g_s, G);
+}
+
+static int dbl_rls(long n, const double *q, const double *g_s, const double *tau, const double *sd, double lambda,
+                   double beta[SLOPESIM_NBASE_G]) {
+  struct slopesim_gravity_rls st;
+  double P0[SLOPESIM_NBASE_G];
+  long k;
+  int i, r;
+  for (i = 0; i < SLOPESIM_NBASE_G; ++i) P0[i] = 1e6;
+  if ((r = slopesim_gravity_rls_init(&st, NULL, P0, lambda)) != SLOPESIM_OK) return r;
+  for (k = 0; k < n; ++k)
+    if ((r = slopesim_gravity_rls_update(&st, q + 3 * k, g_s + 3 * k, tau + 3 * k, sd)) != SLOPESIM_OK) return r;
+  memcpy(beta, st.beta, sizeof st.beta);
+  return SLOPESIM_OK;
+}
 
 static int dbl_call(const api_fn *f, const double *const *i, double *const *o, int aux) {
   const char *n = f->name;
@@ -417,6 +513,11 @@ static int dbl_call(const api_fn *f, const double *const *i, double *const *o, i
   if (!strcmp(n, "gravity_swing_from_rotation")) return slopesim_gravity_swing_from_rotation(i[0], *i[1], *i[2], o[0]);
   if (!strcmp(n, "gravity_swing_from_pitch_roll"))
     return slopesim_gravity_swing_from_pitch_roll(*i[0], *i[1], *i[2], *i[3], o[0]);
+  if (!strcmp(n, "regressor")) return slopesim_regressor(i[0], i[1], i[2], i[3], i[4], o[0]);
+  if (!strcmp(n, "base_regressor")) return slopesim_base_regressor(i[0], i[1], i[2], i[3], i[4], o[0]);
+  if (!strcmp(n, "gravity_regressor")) return slopesim_gravity_regressor(i[0], i[1], o[0]);
+  if (!strcmp(n, "energy_regressor")) return slopesim_energy_regressor(i[0], i[1], i[2], i[3], o[0], o[1]);
+  if (!strcmp(n, "inertial_parameters")) return slopesim_inertial_parameters(i[0], o[0], o[1]);
   if (!strcmp(n, "gravity_update")) return slopesim_gravity_update(i[0], i[1], *i[2], *i[3], *i[4], *i[5], o[0], o[1]);
   if (!strcmp(n, "inverse_kinematics")) return slopesim_inverse_kinematics(i[0], *i[1], i[2], aux, o[0]);
   printf("FAIL: no double dispatch for %s (add it to dbl_call)\n", n);

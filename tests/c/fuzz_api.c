@@ -21,7 +21,8 @@
  *     the one-state call on that sample's inputs and equals its result (bitwise,
  *     or both NaN, on the scalar path; on a SIMD path the same NaN pattern, and
  *     for a valid sample of ordinary magnitudes agreement to 1e-9 of the largest
- *     entry -- the SIMD accuracy itself is measured by simd_accuracy.c), and the
+ *     entry -- the SIMD accuracy itself is measured by simd_accuracy.c; bitwise always
+ *     for the functions without SIMD kernels, the identification regressors), and the
  *     batch status is the first non-OK status of the samples;
  *   - gravity_update equals gravity_swing_from_pitch_roll + gravity_torque.
  *   - a batch rejected as a whole (E_ARG for a negative stride with n > 0,
@@ -43,7 +44,7 @@
 
 #define NMAX 150           /* largest batch: more than two of the library's 64-sample blocks */
 #define NSMALL 6           /* most batches are small (1..NSMALL) */
-#define BUF ((NMAX - 1) * (14 + 3) + 14 + 1)  /* elements per input buffer */
+#define BUF ((NMAX - 1) * (API_MAX_WIDTH + 3) + API_MAX_WIDTH + 1)  /* elements per input buffer */
 #define OUT_SENTINEL ((slopesim_real)7.25)
 
 /* ---------------------------------------------------------------- PRNG */
@@ -91,7 +92,7 @@ static double extreme(void) {
 
 /* E20-like magnitudes (Table 2) */
 static const double e20[SLOPESIM_NP] = {119.285, 51.29, 15.0, 0.729, 0.476, 0.319, 1.62, 1.19, 0.638,
-                                        26.09, 6.05, 0.51, 0.746, 0.551};
+                                        26.09, 6.05, 0.51, 0.746, 0.551, 0.0, 0.0, 0.0};
 
 static void valid_params(slopesim_real *p) {
   int k;
@@ -101,6 +102,7 @@ static void valid_params(slopesim_real *p) {
     p[SLOPESIM_P_L1 + k] = (slopesim_real)L;
     p[SLOPESIM_P_C1 + k] = (slopesim_real)(L * u01());
     p[SLOPESIM_P_I1 + k] = (slopesim_real)(chance(0.05) ? 0.0 : m * L * L / 12.0 * uni(0.01, 3.0));
+    p[SLOPESIM_P_CN1 + k] = (slopesim_real)(chance(0.2) ? 0.0 : L * uni(-0.3, 0.3));  /* a bent link */
   }
   p[SLOPESIM_P_BX] = (slopesim_real)uni(-2, 2);
   p[SLOPESIM_P_BZ] = (slopesim_real)uni(-2, 2);
@@ -111,6 +113,7 @@ static slopesim_real ordinary(const char *name, int e) {
   if (!strcmp(name, "q") || !strcmp(name, "phi_tool")) return (slopesim_real)uni(-4, 4);
   if (!strcmp(name, "pitch") || !strcmp(name, "roll") || !strcmp(name, "swing")) return (slopesim_real)uni(-4, 4);
   if (!strcmp(name, "qd")) return (slopesim_real)uni(-10, 10);
+  if (!strcmp(name, "qdd")) return (slopesim_real)uni(-20, 20);
   if (!strcmp(name, "tau")) return (slopesim_real)uni(-5000, 5000);
   if (!strcmp(name, "g_s")) return (slopesim_real)uni(-15, 15);
   if (!strcmp(name, "g")) return (slopesim_real)uni(0, 20);
@@ -206,8 +209,8 @@ static void check_single(const api_fn *f, const slopesim_real *const *in, slopes
 
 /* ---------------------------------------------------------------- one-state calls */
 static slopesim_real in_buf[API_MAX_IN][BUF];
-static slopesim_real out_buf[API_MAX_OUT][NMAX * 9];
-static slopesim_real rep_buf[API_MAX_OUT][9];
+static slopesim_real out_buf[API_MAX_OUT][NMAX * API_MAX_OUT_WIDTH];
+static slopesim_real rep_buf[API_MAX_OUT][API_MAX_OUT_WIDTH];
 
 static void fuzz_single(const api_fn *f) {
   const slopesim_real *in[API_MAX_IN];
@@ -225,7 +228,7 @@ static void fuzz_single(const api_fn *f) {
     }
   }
   for (j = 0; j < f->n_out; ++j) {
-    for (i = 0; i < 9; ++i) out_buf[j][i] = OUT_SENTINEL;
+    for (i = 0; i < API_MAX_OUT_WIDTH; ++i) out_buf[j][i] = OUT_SENTINEL;
     out[j] = out_buf[j];
     if ((mode == M_NULL && chance(0.3)) || (f->out_optional[j] && chance(0.3))) {
       out[j] = NULL;
@@ -294,7 +297,7 @@ static void fuzz_batch(const api_fn *f) {
     if (null_mode && chance(0.3)) in[i] = NULL;
   }
   for (j = 0; j < f->n_out; ++j) {
-    for (k = 0; k < NMAX * 9; ++k) out_buf[j][k] = OUT_SENTINEL;
+    for (k = 0; k < NMAX * API_MAX_OUT_WIDTH; ++k) out_buf[j][k] = OUT_SENTINEL;
     out[j] = out_buf[j];
     if (null_mode && chance(0.3)) out[j] = NULL;
   }
@@ -335,6 +338,9 @@ static void fuzz_batch(const api_fn *f) {
       if (!api_batch_agrees(bo, rep_buf[j], f->out_width[j],
                             sst == SLOPESIM_OK && api_sample_ordinary(f, in, k, stride) ? 1e-9 : INFINITY))
         violation(f, "batch sample differs from the one-state call", st, sin_, 1);
+      /* a batch without SIMD kernels runs the scalar kernels: bitwise the one-state call */
+      if (!f->simd && !same_or_both_nan(bo, rep_buf[j], f->out_width[j]))
+        violation(f, "scalar batch sample not bitwise the one-state call", st, sin_, 1);
       if (sst && !api_all_nan(bo, f->out_width[j])) violation(f, "batch: failing sample not NaN", sst, sin_, 1);
       if (!sst && !api_all_finite(bo, f->out_width[j])) violation(f, "batch: OK sample not finite", sst, sin_, 1);
     }

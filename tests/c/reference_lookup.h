@@ -13,7 +13,7 @@
 /* Reference input arrays by name ("x_tool"/"phi_tool": the IK targets). */
 static const double *ref_input(const char *name) {
   static const struct { const char *name; const double *v; } t[] = {
-    {"q", ref_in_q}, {"qd", ref_in_qd}, {"tau", ref_in_tau}, {"p", ref_in_p}, {"g_s", ref_in_g_s},
+    {"q", ref_in_q}, {"qd", ref_in_qd}, {"qdd", ref_in_qdd}, {"tau", ref_in_tau}, {"p", ref_in_p}, {"g_s", ref_in_g_s},
     {"pitch", ref_in_pitch}, {"roll", ref_in_roll}, {"swing", ref_in_swing}, {"g", ref_in_g},
     {"R_bw", ref_in_R_bw}, {"x_tool", ref_tool_kinematics_x_tool}, {"phi_tool", ref_tool_kinematics_phi_tool},
   };
@@ -46,6 +46,13 @@ static const double *ref_output(const api_fn *f, int j, int aux) {
     {"potential_energy", "V", ref_potential_energy_V},
     {"gravity_swing_from_rotation", "g_s", ref_gravity_swing_from_rotation_g_s},
     {"gravity_swing_from_pitch_roll", "g_s", ref_gravity_swing_from_pitch_roll_g_s},
+    {"regressor", "Y", ref_regressor_Y},
+    {"base_regressor", "Y_b", ref_base_regressor_Y_b},
+    {"gravity_regressor", "Y_G", ref_gravity_regressor_Y_G},
+    {"energy_regressor", "Y_T", ref_energy_regressor_Y_T},
+    {"energy_regressor", "Y_V", ref_energy_regressor_Y_V},
+    {"inertial_parameters", "pi", ref_inertial_parameters_pi},
+    {"inertial_parameters", "beta", ref_inertial_parameters_beta},
     {"gravity_update", "G", ref_gravity_update_G},
     {"gravity_update", "g_s", ref_gravity_update_g_s},
   };

@@ -20,6 +20,9 @@
  * samples, and a digest of every batch result bit, which must be the same for every
  * instruction set (no FMA anywhere: the same operations in the same order).  Exits 1 if
  * an "err" exceeds its bound (SIMD_REL_BOUND, SIMD_REL_BOUND_FD) or a status is not OK.
+ * The functions without SIMD kernels (api_fn.simd == 0: the identification regressors) run
+ * their batches through the scalar kernels: every sample must be bitwise the one-state call
+ * (they are left out of the digest).
  */
 #include <float.h>
 #include <math.h>
@@ -33,7 +36,7 @@
 #include "splitmix64.h"
 
 /* The bounds this test holds the SIMD path to, in units of DBL_EPSILON (docs/EMBEDDING.md):
- * measured maxima over 2 x 1e6 states are <= 11 eps, and 102 eps for the forward dynamics,
+ * measured maxima over 1e6 states are <= 12 eps, and 48 eps for the forward dynamics,
  * whose solve with D amplifies the sin/cos differences on ill-conditioned samples. */
 #define SIMD_REL_BOUND 32.0
 #define SIMD_REL_BOUND_FD 512.0
@@ -44,7 +47,7 @@ static uint64_t rnd64(void) { return splitmix64(&rng_state); }
 static double uni(double lo, double hi) { return lo + (hi - lo) * (double)(rnd64() >> 11) * 0x1.0p-53; }
 
 static const double P0[SLOPESIM_NP] = {119.285, 51.290, 15.0, 0.729, 0.476, 0.319, 1.620, 1.190, 0.638,
-                                       2.5, 0.9, 0.4, 0.746, 0.551};
+                                       2.5, 0.9, 0.4, 0.746, 0.551, 0.1, -0.05, 0.03};
 
 static void draw(const char *name, int kind, int width, double *x) {
   int j;
@@ -52,11 +55,14 @@ static void draw(const char *name, int kind, int width, double *x) {
     for (j = 0; j < width; ++j) x[j] = P0[j] * uni(0.5, 1.5);
     x[SLOPESIM_P_BX] = uni(-1, 1);
     x[SLOPESIM_P_BZ] = uni(-1, 1);
+    for (j = 0; j < 3; ++j) x[SLOPESIM_P_CN1 + j] = uni(-0.3, 0.3) * x[SLOPESIM_P_L1 + j];
   } else if (!strcmp(name, "q") || !strcmp(name, "pitch") || !strcmp(name, "roll") || !strcmp(name, "swing")) {
     const double r = (rnd64() % 10 == 0) ? 100.0 : 3.141592653589793;
     for (j = 0; j < width; ++j) x[j] = uni(-r, r);
   } else if (!strcmp(name, "qd")) {
     for (j = 0; j < width; ++j) x[j] = uni(-3, 3);
+  } else if (!strcmp(name, "qdd")) {
+    for (j = 0; j < width; ++j) x[j] = uni(-10, 10);
   } else if (!strcmp(name, "tau")) {
     for (j = 0; j < width; ++j) x[j] = uni(-5e3, 5e3);
   } else if (!strcmp(name, "g")) {
@@ -75,7 +81,8 @@ int main(int argc, char **argv) {
   long n = argc > 1 ? atol(argv[1]) : 1000000, done, k;
   uint64_t digest = UINT64_C(1469598103934665603); /* FNV-1a over the batch results */
   int f, failed = 0;
-  static double in[API_MAX_IN][CHUNK * API_MAX_WIDTH], outb[API_MAX_OUT][CHUNK * 9], out1[API_MAX_OUT][9];
+  static double in[API_MAX_IN][CHUNK * API_MAX_WIDTH], outb[API_MAX_OUT][CHUNK * API_MAX_OUT_WIDTH],
+      out1[API_MAX_OUT][API_MAX_OUT_WIDTH];
   double *errs = malloc(sizeof(double) * (size_t)n);
   if (n < 1 || !errs) return 2;
   rng_state = argc > 2 ? strtoull(argv[2], NULL, 0) : UINT64_C(20261216);
@@ -86,7 +93,10 @@ int main(int argc, char **argv) {
     double worst = 0, worst_scale = 0, worst_err = 0, scale[API_MAX_OUT], bound;
     long same = 0, status_diff = 0;
     if (!fn->batch) continue;
-    bound = strcmp(fn->name, "forward_dynamics") ? SIMD_REL_BOUND : SIMD_REL_BOUND_FD;
+    /* no SIMD kernels (the identification functions): the batch runs the scalar kernels, so its
+     * every sample must be bitwise the one-state call (bound 0); not in the digest, which is the
+     * SIMD paths' */
+    bound = !fn->simd ? 0.0 : strcmp(fn->name, "forward_dynamics") ? SIMD_REL_BOUND : SIMD_REL_BOUND_FD;
     for (done = 0; done < n; done += CHUNK) {
       const long m = n - done < CHUNK ? n - done : CHUNK;
       const slopesim_real *ip[API_MAX_IN];
@@ -133,7 +143,7 @@ int main(int argc, char **argv) {
             d = fmax(d, fabs(b[j] - out1[i][j]));
             bitwise &= memcmp(&b[j], &out1[i][j], sizeof(double)) == 0;
             memcpy(&bits, &b[j], sizeof bits);
-            digest = (digest ^ bits) * UINT64_C(1099511628211);
+            if (fn->simd) digest = (digest ^ bits) * UINT64_C(1099511628211);
           }
           e = fmax(e, big > 0 ? d / big / DBL_EPSILON : (d > 0 ? INFINITY : 0));
         }
@@ -153,10 +163,11 @@ int main(int argc, char **argv) {
       if (st != SLOPESIM_OK) ++status_diff;
     }
     qsort(errs, (size_t)n, sizeof(double), cmp_double);
-    printf("  %-30s err %6.2f | own %8.2f (p99.99 %6.2f) | typ %6.2f eps | bit-identical %5.1f %%%s\n",
+    printf("  %-30s err %6.2f | own %8.2f (p99.99 %6.2f) | typ %6.2f eps | bit-identical %5.1f %%%s%s\n",
            fn->name, worst_err, worst, errs[(long)(0.9999 * (double)(n - 1))], worst_scale,
-           100.0 * (double)same / (double)n, worst_err > bound || status_diff ? "  FAIL" : "");
-    failed |= worst_err > bound || status_diff;
+           100.0 * (double)same / (double)n, fn->simd ? "" : " (scalar batch: must be 100 %)",
+           worst_err > bound || status_diff || (!fn->simd && same != n) ? "  FAIL" : "");
+    failed |= worst_err > bound || status_diff || (!fn->simd && same != n);
   }
   printf("simd_accuracy: digest %016llx (%s)\n", (unsigned long long)digest, slopesim_simd_path());
   free(errs);

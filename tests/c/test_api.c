@@ -19,6 +19,14 @@
  *  - batches: natural, padded and zero (broadcast) strides, n == 0, a failing
  *    sample gets NaN while the others are still correct, the first error is
  *    returned;
+ *  - the identification functions (regressor, base_regressor, gravity_regressor,
+ *    energy_regressor, inertial_parameters; the table covers them in every test
+ *    above) against the INDEPENDENT regressors of rnea_vectors.h (each column a
+ *    Newton-Euler pass with a unit parameter), Y(q, qd, qdd_NE) pi = tau, and
+ *    their identities: Y pi = Y_b beta = D qdd + h + G, Y_G beta_G = G,
+ *    Y_T pi = T, Y_V pi = V, Y_b = Y's (mx, mz, jyy) columns, Y_b(q, 0, 0) =
+ *    [Y_G | 0], Y and Y_b independent of p's masses, CoMs and inertias, pi and
+ *    beta from their formulas;
  *  - identities: D symmetric positive definite, h(q, 0) = 0, C qd = h,
  *    T = qd'D qd / 2, D qdd + h + G = tau, all_terms == the separate terms,
  *    G = dV/dq and J_tool = dx_tool/dq (central differences), G linear in g^S,
@@ -156,7 +164,7 @@ static double worst_err[API_N_FN + 1];
 /* One call's worth of inputs (copies, so tests may spoil them) and outputs. */
 typedef struct {
   slopesim_real in_buf[API_MAX_IN][API_MAX_WIDTH];
-  slopesim_real out_buf[API_MAX_OUT][9];
+  slopesim_real out_buf[API_MAX_OUT][API_MAX_OUT_WIDTH];
   const slopesim_real *in[API_MAX_IN];
   slopesim_real *out[API_MAX_OUT];
 } call_args;
@@ -171,7 +179,7 @@ static void args_from_case(const api_fn *f, int k, call_args *a) {
     a->in[i] = a->in_buf[i];
   }
   for (i = 0; i < f->n_out; ++i) {
-    fill(a->out_buf[i], 9, SENTINEL);
+    fill(a->out_buf[i], API_MAX_OUT_WIDTH, SENTINEL);
     a->out[i] = a->out_buf[i];
   }
 }
@@ -222,9 +230,12 @@ static void test_meta(void) {
   size_t i, j;
   CHECK(slopesim_real_size() == (int)sizeof(slopesim_real), "slopesim_real_size() = %d", slopesim_real_size());
   CHECK(slopesim_real_size() == 8, "double build: slopesim_real_size() = %d", slopesim_real_size());
-  CHECK(SLOPESIM_NQ == 3 && SLOPESIM_NP == 14, "sizes NQ %d NP %d", SLOPESIM_NQ, SLOPESIM_NP);
+  CHECK(SLOPESIM_NQ == 3 && SLOPESIM_NP == 17, "sizes NQ %d NP %d", SLOPESIM_NQ, SLOPESIM_NP);
+  CHECK(SLOPESIM_NPI == 12 && SLOPESIM_NBASE == 9 && SLOPESIM_NBASE_G == 6, "sizes NPI %d NBASE %d NBASE_G %d",
+        SLOPESIM_NPI, SLOPESIM_NBASE, SLOPESIM_NBASE_G);
   CHECK(SLOPESIM_P_M1 == 0 && SLOPESIM_P_C1 == 3 && SLOPESIM_P_L1 == 6 && SLOPESIM_P_I1 == 9 &&
-        SLOPESIM_P_BX == 12 && SLOPESIM_P_BZ == 13, "parameter layout");
+        SLOPESIM_P_BX == 12 && SLOPESIM_P_BZ == 13 && SLOPESIM_P_CN1 == 14 && SLOPESIM_P_CN2 == 15 &&
+        SLOPESIM_P_CN3 == 16, "parameter layout");
   CHECK(SLOPESIM_OK == 0, "SLOPESIM_OK is 0 (if (status) ... idiom)");
   CHECK(strlen(SLOPESIM_DERIVE_SHA256) == 64, "SLOPESIM_DERIVE_SHA256 is a sha256");
   for (i = 0; i < sizeof codes / sizeof codes[0]; ++i) {
@@ -299,6 +310,11 @@ static void test_check_params(void) {
   p[SLOPESIM_P_BX] = -1e300;
   p[SLOPESIM_P_BZ] = 1e300;
   CHECK_STATUS(slopesim_check_params(p), SLOPESIM_OK, "c and b unconstrained");
+  /* nor the normal CoM offsets: any finite sign and size (a bent link) */
+  p[SLOPESIM_P_CN1] = -3;
+  p[SLOPESIM_P_CN2] = 1e300;
+  p[SLOPESIM_P_CN3] = -0.0;
+  CHECK_STATUS(slopesim_check_params(p), SLOPESIM_OK, "cn unconstrained");
 }
 
 /* Every one-state function on every reference case (IK: both branches). */
@@ -321,11 +337,11 @@ static void test_reference_single(void) {
  * reading it would fail the sample), all-zero strides and a broadcast parameter vector. */
 #define BMAX (REF_N * (API_MAX_WIDTH + 3))
 static slopesim_real b_in[API_MAX_IN][BMAX];
-static slopesim_real b_out[API_MAX_OUT][REF_N * 9];
+static slopesim_real b_out[API_MAX_OUT][REF_N * API_MAX_OUT_WIDTH];
 
 static void batch_outputs_reset(const api_fn *f) {
   int j;
-  for (j = 0; j < f->n_out; ++j) fill(b_out[j], REF_N * 9, SENTINEL);
+  for (j = 0; j < f->n_out; ++j) fill(b_out[j], REF_N * API_MAX_OUT_WIDTH, SENTINEL);
 }
 
 static void check_batch_sample(const api_fn *f, slopesim_real *const *out, long s, int k, const char *what) {
@@ -495,7 +511,10 @@ static void test_batch_failing_sample(void) {
       if (p_arg >= 0) {
         int s_par = order ? bad_first : bad_second, s_nf = order ? bad_second : bad_first;
         b_in[p_arg][s_par * SLOPESIM_NP + SLOPESIM_P_M2] = -1.0;
-        b_in[x_arg][s_nf * f->in_width[x_arg] + f->in_width[x_arg] - 1] = order ? -inf_v() : nan_v();
+        if (x_arg >= 0)
+          b_in[x_arg][s_nf * f->in_width[x_arg] + f->in_width[x_arg] - 1] = order ? -inf_v() : nan_v();
+        else /* p is the only input (inertial_parameters): the non-finite value goes into p */
+          b_in[p_arg][s_nf * SLOPESIM_NP + SLOPESIM_P_CN3] = order ? -inf_v() : nan_v();
         want = order ? SLOPESIM_E_PARAM : SLOPESIM_E_NONFINITE;
       } else {
         b_in[x_arg][bad_first * f->in_width[x_arg]] = order ? inf_v() : nan_v();
@@ -622,6 +641,21 @@ static void test_result_errors(void) {
   CHECK_STATUS(slopesim_all_terms(q, qd, p, gs, D, h, G), SLOPESIM_E_RESULT, "all_terms overflow");
   CHECK(api_all_nan(D, 9) && api_all_nan(h, 3) && api_all_nan(G, 3), "all_terms overflow: NaN");
   CHECK_STATUS(slopesim_kinetic_energy(q, qd, p, &T), SLOPESIM_E_RESULT, "T overflow");
+  /* the identification functions overflow too: a huge qdd times L^2, qd^2, L^2 M, g^S near DBL_MAX */
+  {
+    slopesim_real Y[36], Yb[27], YG[18], YT[12], YV[12], pi[12], beta[9], qddh[3] = {1e300, -1e300, 1e300};
+    slopesim_real qdh[3] = {1e200, 1e200, -1e200}, gsh[3] = {DBL_MAX, 0, DBL_MAX}, ql[3] = {0.7, 0.1, 0.2};
+    CHECK_STATUS(slopesim_regressor(q, qd, qddh, p, gs, Y), SLOPESIM_E_RESULT, "Y overflow");
+    CHECK(api_all_nan(Y, 36), "Y overflow: NaN");
+    CHECK_STATUS(slopesim_base_regressor(q, qd, qddh, p, gs, Yb), SLOPESIM_E_RESULT, "Y_b overflow");
+    CHECK(api_all_nan(Yb, 27), "Y_b overflow: NaN");
+    CHECK_STATUS(slopesim_gravity_regressor(ql, gsh, YG), SLOPESIM_E_RESULT, "Y_G overflow");
+    CHECK(api_all_nan(YG, 18), "Y_G overflow: NaN");
+    CHECK_STATUS(slopesim_energy_regressor(q, qdh, p, gs, YT, YV), SLOPESIM_E_RESULT, "Y_T overflow");
+    CHECK(api_all_nan(YT, 12) && api_all_nan(YV, 12), "Y_T overflow: Y_T and Y_V NaN");
+    CHECK_STATUS(slopesim_inertial_parameters(p, pi, beta), SLOPESIM_E_RESULT, "pi overflow");
+    CHECK(api_all_nan(pi, 12) && api_all_nan(beta, 9), "pi overflow: pi and beta NaN");
+  }
   /* tool link with its CoM on its joint and no inertia: D row/column 3 vanish, D is singular */
   memcpy(p, ref_in_p, sizeof p);
   p[SLOPESIM_P_C3] = 0;
@@ -892,7 +926,7 @@ static void test_inverse_kinematics(void) {
  * with the others untouched, and the first error (in sample order) is returned. */
 #define MB_N 150
 static void test_batch_multiple_blocks(void) {
-  static slopesim_real q[MB_N * 3], qd[MB_N * 3], tau[MB_N * 3], p[MB_N * 14], gs[MB_N * 3];
+  static slopesim_real q[MB_N * 3], qd[MB_N * 3], tau[MB_N * 3], p[MB_N * SLOPESIM_NP], gs[MB_N * 3];
   static slopesim_real G[MB_N * 3], qdd[MB_N * 3];
   slopesim_real G1[3], qdd1[3];
   long k;
@@ -903,23 +937,23 @@ static void test_batch_multiple_blocks(void) {
       memcpy(q + 3 * k, ref_in_q + 3 * c, 3 * sizeof q[0]);
       memcpy(qd + 3 * k, ref_in_qd + 3 * c, 3 * sizeof q[0]);
       memcpy(tau + 3 * k, ref_in_tau + 3 * c, 3 * sizeof q[0]);
-      memcpy(p + 14 * k, ref_in_p + 14 * c, 14 * sizeof p[0]);
+      memcpy(p + SLOPESIM_NP * k, ref_in_p + SLOPESIM_NP * c, SLOPESIM_NP * sizeof p[0]);
       memcpy(gs + 3 * k, ref_in_g_s + 3 * c, 3 * sizeof q[0]);
     }
     /* block 2: a bad mass; block 3: a NaN joint angle (order 1: the other way round) */
-    p[14 * (order ? 130 : 70) + SLOPESIM_P_M2] = -1.0;
+    p[SLOPESIM_NP * (order ? 130 : 70) + SLOPESIM_P_M2] = -1.0;
     q[3 * (order ? 70 : 130) + 1] = nan_v();
-    st = slopesim_gravity_torque_batch(MB_N, q, 3, p, 14, gs, 3, G);
+    st = slopesim_gravity_torque_batch(MB_N, q, 3, p, SLOPESIM_NP, gs, 3, G);
     CHECK_STATUS(st, order ? SLOPESIM_E_NONFINITE : SLOPESIM_E_PARAM, "gravity_torque_batch, 150 samples");
-    st = slopesim_forward_dynamics_batch(MB_N, q, 3, qd, 3, tau, 3, p, 14, gs, 3, qdd);
+    st = slopesim_forward_dynamics_batch(MB_N, q, 3, qd, 3, tau, 3, p, SLOPESIM_NP, gs, 3, qdd);
     CHECK_STATUS(st, order ? SLOPESIM_E_NONFINITE : SLOPESIM_E_PARAM, "forward_dynamics_batch, 150 samples");
     for (k = 0; k < MB_N; ++k) {
       int fail = k == 70 || k == 130;
-      st1 = slopesim_gravity_torque(q + 3 * k, p + 14 * k, gs + 3 * k, G1);
+      st1 = slopesim_gravity_torque(q + 3 * k, p + SLOPESIM_NP * k, gs + 3 * k, G1);
       CHECK((st1 != SLOPESIM_OK) == fail, "sample %ld: one-state status %d", k, st1);
       CHECK(fail ? (isnan(G[3 * k]) && isnan(G1[0])) : api_batch_agrees(G + 3 * k, G1, 3, 64 * DBL_EPSILON),
             "gravity_torque_batch sample %ld differs from the one-state call", k);
-      slopesim_forward_dynamics(q + 3 * k, qd + 3 * k, tau + 3 * k, p + 14 * k, gs + 3 * k, qdd1);
+      slopesim_forward_dynamics(q + 3 * k, qd + 3 * k, tau + 3 * k, p + SLOPESIM_NP * k, gs + 3 * k, qdd1);
       CHECK(fail ? (isnan(qdd[3 * k]) && isnan(qdd1[0])) : api_batch_agrees(qdd + 3 * k, qdd1, 3, 64 * DBL_EPSILON),
             "forward_dynamics_batch sample %ld differs from the one-state call", k);
       for (j = 0; j < 3; ++j)
@@ -935,8 +969,8 @@ static void test_batch_multiple_blocks(void) {
 #define NS_N 64
 static void test_batch_near_singular(void) {
   static const slopesim_real p0[SLOPESIM_NP] = {119.285, 51.290, 15.0, 0.729, 0.476, 0.319, 1.620, 1.190,
-                                                0.638, 0, 0, 0, 0.746, 0.551};
-  static slopesim_real q[NS_N * 3], qd[NS_N * 3], tau[NS_N * 3], p[NS_N * 14], gs[NS_N * 3], qdd[NS_N * 3];
+                                                0.638, 0, 0, 0, 0.746, 0.551, 0, 0, 0};
+  static slopesim_real q[NS_N * 3], qd[NS_N * 3], tau[NS_N * 3], p[NS_N * SLOPESIM_NP], gs[NS_N * 3], qdd[NS_N * 3];
   slopesim_real one[3];
   unsigned long long r = 20261216ULL;
   long k;
@@ -950,13 +984,13 @@ static void test_batch_near_singular(void) {
         tau[3 * k + j] = ((double)(r >> 12) * 0x1.0p-52 - 0.5) * 1e4;
         gs[3 * k + j] = j == 2 ? -9.81 : ((double)(r >> 14) * 0x1.0p-50 - 0.5) * 4;
       }
-      memcpy(p + 14 * k, p0, sizeof p0);
-      p[14 * k + SLOPESIM_P_C1 + (int)(r % 3)] = ldexp(1.0, -(int)((r >> 20) % 60));
+      memcpy(p + SLOPESIM_NP * k, p0, sizeof p0);
+      p[SLOPESIM_NP * k + SLOPESIM_P_C1 + (int)(r % 3)] = ldexp(1.0, -(int)((r >> 20) % 60));
       if ((r >> 30) & 1) q[3 * k + 2] = 0;
     }
-    st = slopesim_forward_dynamics_batch(NS_N, q, 3, qd, 3, tau, 3, p, 14, gs, 3, qdd);
+    st = slopesim_forward_dynamics_batch(NS_N, q, 3, qd, 3, tau, 3, p, SLOPESIM_NP, gs, 3, qdd);
     for (k = 0; k < NS_N; ++k) {
-      st1 = slopesim_forward_dynamics(q + 3 * k, qd + 3 * k, tau + 3 * k, p + 14 * k, gs + 3 * k, one);
+      st1 = slopesim_forward_dynamics(q + 3 * k, qd + 3 * k, tau + 3 * k, p + SLOPESIM_NP * k, gs + 3 * k, one);
       n_err += st1 != SLOPESIM_OK;
       CHECK(isnan(qdd[3 * k]) == (st1 != SLOPESIM_OK), "near-singular sample %ld: one-state status %d, "
             "batch qdd[0] = %g", k, st1, (double)qdd[3 * k]);
@@ -1019,12 +1053,210 @@ static void test_newton_euler(void) {
   }
 }
 
+/* ---------------------------------------------------------------- identification */
+/* y = M x for a 3 x ncol column-major M */
+static void matvec_n(const slopesim_real *M, int ncol, const slopesim_real *x, double y[3]) {
+  int i, j;
+  for (i = 0; i < 3; ++i) {
+    y[i] = 0;
+    for (j = 0; j < ncol; ++j) y[i] += (double)M[3 * j + i] * (double)x[j];
+  }
+}
+
+static double dot_n(const slopesim_real *a, const slopesim_real *b, int n) {
+  double s = 0;
+  int i;
+  for (i = 0; i < n; ++i) s += (double)a[i] * (double)b[i];
+  return s;
+}
+
+/* beta_G: the entries MXR_k, MZR_k of beta (slopesim_regressor.h orders; GRAVITY_BASE_INDEX in Python) */
+static const int grav_base_index[SLOPESIM_NBASE_G] = {0, 1, 3, 4, 6, 7};
+/* the columns (mx_k, mz_k, jyy_k) of the standard regressor that the base regressor keeps */
+static const int base_cols[SLOPESIM_NBASE] = {1, 2, 3, 5, 6, 7, 9, 10, 11};
+
+/* The regressors against the model they linearise, on every reference case:
+ *   Y pi = Y_b beta = D qdd + h + G  (pi, beta from inertial_parameters; D, h, G from all_terms),
+ *   Y_G beta_G = G,  Y(q, 0, 0) pi = G,  Y_T pi = T,  Y_V pi = V;
+ * the structure: Y_b = the columns (mx, mz, jyy) of Y, Y_b(q, 0, 0) = [Y_G | 0] (no inertia in a
+ * static torque), Y and Y_b use only the geometry of p (bitwise the same with other masses, CoMs,
+ * inertias), Y_G linear in g^S, Y_T(q, 0) = 0, Y_V(g^S = 0) = 0. */
+static void test_regressor_identities(void) {
+  int k, i, j;
+  for (k = 0; k < REF_N; ++k) {
+    const slopesim_real *q = ref_in_q + 3 * k, *qd = ref_in_qd + 3 * k, *qdd = ref_in_qdd + 3 * k;
+    const slopesim_real *p = ref_in_p + SLOPESIM_NP * k, *gs = ref_in_g_s + 3 * k;
+    slopesim_real pi[SLOPESIM_NPI], beta[SLOPESIM_NBASE], beta_G[SLOPESIM_NBASE_G], D[9], h[3], G[3], T, V;
+    slopesim_real Y[3 * SLOPESIM_NPI], Yb[3 * SLOPESIM_NBASE], YG[3 * SLOPESIM_NBASE_G], YT[SLOPESIM_NPI],
+        YV[SLOPESIM_NPI], Y0[3 * SLOPESIM_NPI], Yb0[3 * SLOPESIM_NBASE], Y2[3 * SLOPESIM_NPI],
+        Yb2[3 * SLOPESIM_NBASE], YG2[3 * SLOPESIM_NBASE_G], YT0[SLOPESIM_NPI], YV0[SLOPESIM_NPI];
+    slopesim_real zero[3] = {0, 0, 0}, gs2[3], p2[SLOPESIM_NP];
+    double tau[3], t1[3], t2[3], t3[3], t4[3], scale, sY;
+    CHECK_STATUS(slopesim_inertial_parameters(p, pi, beta), SLOPESIM_OK, "inertial_parameters case %d", k);
+    for (i = 0; i < SLOPESIM_NBASE_G; ++i) beta_G[i] = beta[grav_base_index[i]];
+    CHECK_STATUS(slopesim_all_terms(q, qd, p, gs, D, h, G), SLOPESIM_OK, "all_terms case %d", k);
+    CHECK_STATUS(slopesim_kinetic_energy(q, qd, p, &T), SLOPESIM_OK, "T case %d", k);
+    CHECK_STATUS(slopesim_potential_energy(q, p, gs, &V), SLOPESIM_OK, "V case %d", k);
+    CHECK_STATUS(slopesim_regressor(q, qd, qdd, p, gs, Y), SLOPESIM_OK, "Y case %d", k);
+    CHECK_STATUS(slopesim_base_regressor(q, qd, qdd, p, gs, Yb), SLOPESIM_OK, "Y_b case %d", k);
+    CHECK_STATUS(slopesim_gravity_regressor(q, gs, YG), SLOPESIM_OK, "Y_G case %d", k);
+    CHECK_STATUS(slopesim_energy_regressor(q, qd, p, gs, YT, YV), SLOPESIM_OK, "Y_T, Y_V case %d", k);
+    CHECK_STATUS(slopesim_regressor(q, zero, zero, p, gs, Y0), SLOPESIM_OK, "Y(q, 0, 0) case %d", k);
+    CHECK_STATUS(slopesim_base_regressor(q, zero, zero, p, gs, Yb0), SLOPESIM_OK, "Y_b(q, 0, 0) case %d", k);
+    /* tau = D qdd + h + G */
+    matvec(D, qdd, gs2);
+    for (i = 0; i < 3; ++i) tau[i] = (double)gs2[i] + h[i] + G[i];
+    scale = fmax(vmax3(gs2, h, G), 1e-300);
+    matvec_n(Y, SLOPESIM_NPI, pi, t1);
+    matvec_n(Yb, SLOPESIM_NBASE, beta, t2);
+    matvec_n(YG, SLOPESIM_NBASE_G, beta_G, t3);
+    matvec_n(Y0, SLOPESIM_NPI, pi, t4);
+    for (i = 0; i < 3; ++i) {
+      CHECK(fabs(t1[i] - tau[i]) <= 1e-12 * scale, "Y pi = D qdd + h + G case %d [%d]: %.17g vs %.17g", k, i, t1[i],
+            tau[i]);
+      CHECK(fabs(t2[i] - tau[i]) <= 1e-12 * scale, "Y_b beta = D qdd + h + G case %d [%d]: %.17g vs %.17g", k, i,
+            t2[i], tau[i]);
+      CHECK(fabs(t3[i] - G[i]) <= 1e-13 * (vmax3(G, NULL, NULL) + 1e-300), "Y_G beta_G = G case %d [%d]", k, i);
+      CHECK(fabs(t4[i] - G[i]) <= 1e-13 * (vmax3(G, NULL, NULL) + 1e-300), "Y(q, 0, 0) pi = G case %d [%d]", k, i);
+    }
+    CHECK(fabs(dot_n(YT, pi, SLOPESIM_NPI) - T) <= 1e-12 * fabs(T), "Y_T pi = T case %d: %.17g vs %.17g", k,
+          dot_n(YT, pi, SLOPESIM_NPI), T);
+    {
+      double sV = 0;
+      for (i = 0; i < SLOPESIM_NPI; ++i) sV = fmax(sV, fabs((double)YV[i] * pi[i]));
+      CHECK(fabs(dot_n(YV, pi, SLOPESIM_NPI) - V) <= 1e-13 * sV, "Y_V pi = V case %d: %.17g vs %.17g", k,
+            dot_n(YV, pi, SLOPESIM_NPI), V);
+    }
+    /* Y_b is Y's (mx, mz, jyy) columns; at rest it is [Y_G | 0] */
+    sY = 0;
+    for (i = 0; i < 3 * SLOPESIM_NPI; ++i) sY = fmax(sY, fabs(Y[i]));
+    for (j = 0; j < SLOPESIM_NBASE; ++j)
+      for (i = 0; i < 3; ++i) {
+        CHECK(fabs(Yb[3 * j + i] - Y[3 * base_cols[j] + i]) <= 1e-13 * sY, "Y_b column %d = Y column %d case %d", j,
+              base_cols[j], k);
+        if (j % 3 == 2)
+          CHECK(Yb0[3 * j + i] == 0, "Y_b(q, 0, 0): YYR column %d is 0 case %d (%g)", j, k, Yb0[3 * j + i]);
+      }
+    for (j = 0; j < SLOPESIM_NBASE_G; ++j)
+      for (i = 0; i < 3; ++i)
+        CHECK(fabs(Yb0[3 * grav_base_index[j] + i] - YG[3 * j + i]) <= 1e-13 * (max_abs(YG, 18) + 1e-300),
+              "Y_b(q, 0, 0) column %d = Y_G column %d case %d", grav_base_index[j], j, k);
+    /* only the geometry (L, b) of p enters Y and Y_b */
+    memcpy(p2, p, sizeof p2);
+    for (i = 0; i < 3; ++i) {
+      p2[SLOPESIM_P_M1 + i] *= 3.0;
+      p2[SLOPESIM_P_C1 + i] = 0.1 * (i + 1);
+      p2[SLOPESIM_P_I1 + i] = 0.0;
+      p2[SLOPESIM_P_CN1 + i] = -0.05 * (i + 1);
+    }
+    CHECK_STATUS(slopesim_regressor(q, qd, qdd, p2, gs, Y2), SLOPESIM_OK, "Y(p2) case %d", k);
+    CHECK_STATUS(slopesim_base_regressor(q, qd, qdd, p2, gs, Yb2), SLOPESIM_OK, "Y_b(p2) case %d", k);
+    CHECK(!memcmp(Y, Y2, sizeof Y) && !memcmp(Yb, Yb2, sizeof Yb),
+          "Y, Y_b depend on p's masses, CoMs or inertias case %d", k);
+    /* Y_G linear in g^S (scaling by 2 is exact) */
+    for (i = 0; i < 3; ++i) gs2[i] = 2 * gs[i];
+    CHECK_STATUS(slopesim_gravity_regressor(q, gs2, YG2), SLOPESIM_OK, "Y_G(2 g_s) case %d", k);
+    for (i = 0; i < 3 * SLOPESIM_NBASE_G; ++i) CHECK(YG2[i] == 2 * YG[i], "Y_G linear in g_s case %d [%d]", k, i);
+    /* at rest no kinetic energy; without gravity no potential energy */
+    CHECK_STATUS(slopesim_energy_regressor(q, zero, p, zero, YT0, YV0), SLOPESIM_OK, "Y_T(q, 0) case %d", k);
+    for (i = 0; i < SLOPESIM_NPI; ++i)
+      CHECK(YT0[i] == 0 && YV0[i] == 0, "Y_T(q, 0) = 0 and Y_V(g = 0) = 0 case %d [%d]", k, i);
+    /* the inertial parameters: pi = (m, m c, m cn, I + m (c^2 + cn^2)) per link, beta regroups the masses */
+    for (i = 0; i < 3; ++i) {
+      double m = p[SLOPESIM_P_M1 + i], c = p[SLOPESIM_P_C1 + i], cn = p[SLOPESIM_P_CN1 + i];
+      double L = p[SLOPESIM_P_L1 + i], I = p[SLOPESIM_P_I1 + i], M = 0;
+      for (j = i + 1; j < 3; ++j) M += p[SLOPESIM_P_M1 + j];
+      CHECK(pi[4 * i] == m, "pi m%d case %d", i + 1, k);
+      CHECK(fabs(pi[4 * i + 1] - m * c) <= 1e-15 * fabs(m * c) && fabs(pi[4 * i + 2] - m * cn) <= 1e-15 * fabs(m * cn) &&
+            fabs(pi[4 * i + 3] - (I + m * (c * c + cn * cn))) <= 1e-14 * (I + m * (c * c + cn * cn)),
+            "pi of link %d case %d", i + 1, k);
+      CHECK(fabs(beta[3 * i] - (m * c + L * M)) <= 1e-14 * fabs(m * c + L * M) &&
+            fabs(beta[3 * i + 1] - m * cn) <= 1e-15 * fabs(m * cn) &&
+            fabs(beta[3 * i + 2] - (I + m * (c * c + cn * cn) + L * L * M)) <=
+                1e-14 * (I + m * (c * c + cn * cn) + L * L * M),
+            "beta of link %d case %d", i + 1, k);
+    }
+  }
+}
+
+/* The regressors and inertial parameters against the INDEPENDENT references of rnea_vectors.h
+ * (tests/reference.py: each column of Y a Newton-Euler pass with a unit parameter), and the
+ * closed loop through the Newton-Euler forward dynamics: Y(q, qd, rnea_qdd) pi = tau. */
+static void test_regressor_newton_euler(void) {
+  static slopesim_real Y[REF_N * 36], Yb[REF_N * 27], YG[REF_N * 18], YT[REF_N * 12], YV[REF_N * 12];
+  static slopesim_real pib[REF_N * 12], betab[REF_N * 9];
+  int k, i;
+  double worst[8] = {0, 0, 0, 0, 0, 0, 0, 0};
+  for (k = 0; k < REF_N; ++k) {
+    const slopesim_real *q = ref_in_q + 3 * k, *qd = ref_in_qd + 3 * k, *qdd = ref_in_qdd + 3 * k;
+    const slopesim_real *p = ref_in_p + SLOPESIM_NP * k, *gs = ref_in_g_s + 3 * k, *tau = ref_in_tau + 3 * k;
+    slopesim_real Y1[36], Yb1[27], YG1[18], YT1[12], YV1[12], pi[12], beta[9], YN[36];
+    double t[3], scale, e;
+    CHECK_STATUS(slopesim_regressor(q, qd, qdd, p, gs, Y1), SLOPESIM_OK, "Y case %d", k);
+    CHECK_STATUS(slopesim_base_regressor(q, qd, qdd, p, gs, Yb1), SLOPESIM_OK, "Y_b case %d", k);
+    CHECK_STATUS(slopesim_gravity_regressor(q, gs, YG1), SLOPESIM_OK, "Y_G case %d", k);
+    CHECK_STATUS(slopesim_energy_regressor(q, qd, p, gs, YT1, YV1), SLOPESIM_OK, "Y_T case %d", k);
+    CHECK_STATUS(slopesim_inertial_parameters(p, pi, beta), SLOPESIM_OK, "pi case %d", k);
+    /* tolerances: the rounding of two formulations (measured <= 6e-16, printed with -v) */
+    e = rel_err(Y1, rnea_Y + 36 * k, 36);
+    worst[0] = fmax(worst[0], e);
+    CHECK(e <= 1e-14, "regressor case %d: Y differs from the Newton-Euler reference by %.3g", k, e);
+    e = rel_err(Yb1, rnea_Y_b + 27 * k, 27);
+    worst[1] = fmax(worst[1], e);
+    CHECK(e <= 1e-14, "base_regressor case %d: Y_b differs from the Newton-Euler reference by %.3g", k, e);
+    e = rel_err(YG1, rnea_Y_G + 18 * k, 18);
+    worst[2] = fmax(worst[2], e);
+    CHECK(e <= 1e-14, "gravity_regressor case %d: Y_G differs from the Newton-Euler reference by %.3g", k, e);
+    e = fmax(rel_err(YT1, rnea_Y_T + 12 * k, 12), rel_err(YV1, rnea_Y_V + 12 * k, 12));
+    worst[3] = fmax(worst[3], e);
+    CHECK(e <= 1e-14, "energy_regressor case %d: Y_T, Y_V differ from the references by %.3g", k, e);
+    e = fmax(rel_err(pi, rnea_pi + 12 * k, 12), rel_err(beta, rnea_beta + 9 * k, 9));
+    worst[4] = fmax(worst[4], e);
+    CHECK(e <= 1e-15, "inertial_parameters case %d: pi, beta differ from the references by %.3g", k, e);
+    for (i = 0; i < SLOPESIM_NBASE_G; ++i)
+      CHECK(beta[grav_base_index[i]] == rnea_beta_G[6 * k + i] ||
+                fabs(beta[grav_base_index[i]] - rnea_beta_G[6 * k + i]) <= 1e-15 * fabs(rnea_beta_G[6 * k + i]),
+            "beta_G[%d] case %d", i, k);
+    /* closed loop: the Newton-Euler qdd of (q, qd, tau) through the generated regressor gives tau back */
+    CHECK_STATUS(slopesim_regressor(q, qd, rnea_qdd + 3 * k, p, gs, YN), SLOPESIM_OK, "Y(rnea qdd) case %d", k);
+    matvec_n(YN, SLOPESIM_NPI, pi, t);
+    scale = fmax(fmax(max_abs(tau, 3), max_abs(rnea_h + 3 * k, 3)), max_abs(rnea_G + 3 * k, 3));
+    e = 0;
+    for (i = 0; i < 3; ++i) e = fmax(e, fabs(t[i] - tau[i]) / scale);
+    worst[5] = fmax(worst[5], e);
+    CHECK(e <= 1e-12, "Y(q, qd, qdd_NE) pi = tau case %d: relative residual %.3g", k, e);
+  }
+  /* the batch forms: every case at once, one-state results bitwise (scalar batches) */
+  CHECK_STATUS(slopesim_regressor_batch(REF_N, ref_in_q, 3, ref_in_qd, 3, ref_in_qdd, 3, ref_in_p, SLOPESIM_NP,
+                                        ref_in_g_s, 3, Y), SLOPESIM_OK, "regressor_batch");
+  CHECK_STATUS(slopesim_base_regressor_batch(REF_N, ref_in_q, 3, ref_in_qd, 3, ref_in_qdd, 3, ref_in_p,
+                                             SLOPESIM_NP, ref_in_g_s, 3, Yb), SLOPESIM_OK, "base_regressor_batch");
+  CHECK_STATUS(slopesim_gravity_regressor_batch(REF_N, ref_in_q, 3, ref_in_g_s, 3, YG), SLOPESIM_OK,
+               "gravity_regressor_batch");
+  CHECK_STATUS(slopesim_energy_regressor_batch(REF_N, ref_in_q, 3, ref_in_qd, 3, ref_in_p, SLOPESIM_NP, ref_in_g_s, 3,
+                                               YT, YV), SLOPESIM_OK, "energy_regressor_batch");
+  CHECK_STATUS(slopesim_inertial_parameters_batch(REF_N, ref_in_p, SLOPESIM_NP, pib, betab), SLOPESIM_OK,
+               "inertial_parameters_batch");
+  for (k = 0; k < REF_N; ++k) {
+    CHECK(rel_err(Y + 36 * k, rnea_Y + 36 * k, 36) <= 1e-14, "regressor_batch case %d vs Newton-Euler", k);
+    CHECK(rel_err(Yb + 27 * k, rnea_Y_b + 27 * k, 27) <= 1e-14, "base_regressor_batch case %d vs Newton-Euler", k);
+    CHECK(rel_err(YG + 18 * k, rnea_Y_G + 18 * k, 18) <= 1e-14, "gravity_regressor_batch case %d", k);
+    CHECK(rel_err(YT + 12 * k, rnea_Y_T + 12 * k, 12) <= 1e-14 && rel_err(YV + 12 * k, rnea_Y_V + 12 * k, 12) <= 1e-14,
+          "energy_regressor_batch case %d", k);
+    CHECK(rel_err(pib + 12 * k, rnea_pi + 12 * k, 12) <= 1e-15 && rel_err(betab + 9 * k, rnea_beta + 9 * k, 9) <= 1e-15,
+          "inertial_parameters_batch case %d", k);
+  }
+  if (verbose)
+    printf("  regressors vs Newton-Euler: Y %.3g, Y_b %.3g, Y_G %.3g, Y_T/Y_V %.3g, pi/beta %.3g, "
+           "Y(qdd_NE) pi - tau %.3g\n", worst[0], worst[1], worst[2], worst[3], worst[4], worst[5]);
+}
+
 /* No hidden state: interleaved calls give bitwise the same results. */
 static void test_stateless(void) {
   slopesim_real a1[3], a2[3], b[3];
   const slopesim_real *q0 = ref_in_q, *q1 = ref_in_q + 3, *qd = ref_in_qd, *tau = ref_in_tau, *gs = ref_in_g_s;
   CHECK_STATUS(slopesim_forward_dynamics(q0, qd, tau, ref_in_p, gs, a1), SLOPESIM_OK, "fd 1");
-  CHECK_STATUS(slopesim_forward_dynamics(q1, qd + 3, tau + 3, ref_in_p + 14, gs + 3, b), SLOPESIM_OK, "fd 2");
+  CHECK_STATUS(slopesim_forward_dynamics(q1, qd + 3, tau + 3, ref_in_p + SLOPESIM_NP, gs + 3, b), SLOPESIM_OK, "fd 2");
   CHECK_STATUS(slopesim_forward_dynamics(q0, qd, tau, ref_in_p, gs, a2), SLOPESIM_OK, "fd 3");
   CHECK(same_or_both_nan(a1, a2, 3), "forward_dynamics is stateless");
 }
@@ -1043,8 +1275,10 @@ static const struct { const char *name; void (*fn)(void); } tests[] = {
   {"gravity", test_gravity},
   {"inverse_kinematics", test_inverse_kinematics},
   {"newton_euler", test_newton_euler},
+  {"regressor_identities", test_regressor_identities},
+  {"regressor_newton_euler", test_regressor_newton_euler},
   {"batch_multiple_blocks", test_batch_multiple_blocks},
-    {"batch_near_singular", test_batch_near_singular},
+  {"batch_near_singular", test_batch_near_singular},
   {"stateless", test_stateless},
 };
 

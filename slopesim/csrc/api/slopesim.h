@@ -14,7 +14,9 @@
  *     lengths <= 0 or inertias < 0 -> SLOPESIM_E_PARAM; and its results:
  *     non-finite -> SLOPESIM_E_RESULT;
  *   - allocates nothing and keeps no state (work arrays are on the stack):
- *     reentrant and thread-safe, no init/checkout/release.
+ *     reentrant and thread-safe, no init/checkout/release.  (The online
+ *     gravity identification at the end keeps its estimate in a struct the
+ *     caller owns and passes in: no state of the library's own either.)
  * *_batch(n, x, x_stride, ..., out...) loops over n samples; input x of
  * sample k is x + k * x_stride (stride 0 broadcasts one value); outputs are
  * contiguous, sample after sample.  Every sample is computed; failing samples
@@ -63,9 +65,9 @@ enum slopesim_status {
   SLOPESIM_E_NULL = 1,         /* a pointer argument is NULL */
   SLOPESIM_E_NONFINITE = 2,    /* an input is NaN or infinite */
   SLOPESIM_E_PARAM = 3,        /* a parameter is out of range (mass and length must be > 0, inertia >= 0) */
-  SLOPESIM_E_RESULT = 4,       /* the result is not finite (overflow, or a singular inertia matrix) */
+  SLOPESIM_E_RESULT = 4,       /* the result is not finite (overflow, or a singular inertia matrix or RLS covariance) */
   SLOPESIM_E_UNREACHABLE = 5,  /* inverse kinematics: the target is out of reach */
-  SLOPESIM_E_ARG = 6           /* an invalid argument (IK branch, negative batch size or stride) */
+  SLOPESIM_E_ARG = 6           /* an invalid argument (IK branch, negative batch size or stride, RLS setting) */
 };
 
 /* Branches of the closed-form inverse kinematics. */
@@ -114,6 +116,82 @@ int slopesim_gravity_update(const slopesim_real q[SLOPESIM_NQ], const slopesim_r
 int slopesim_inverse_kinematics(const slopesim_real x_tool[2], slopesim_real phi_tool,
                                 const slopesim_real p[SLOPESIM_NP], int branch,
                                 slopesim_real q[SLOPESIM_NQ]);
+
+/* ------------------------------------------------ online gravity identification (RLS)
+ * Recursive least squares of the six gravity base parameters
+ *     beta_G = (MXR1, MZR1, MXR2, MZR2, MXR3, MZR3)   [kg m]
+ * (MXR_k = m_k c_k + L_k sum_{i>k} m_i, MZR_k = m_k cn_k: the first moments of each
+ * link with the distal masses regrouped; slopesim_gravity_regressor) from static
+ * holds: at rest tau = G(q; g_s) = Y_G(q, g_s) beta_G, one 3-row measurement (the
+ * three joint torques) per update.  Implementation: slopesim_rls.c; the choice of
+ * lambda, excitation and timing: docs/EMBEDDING.md, "Online gravity identification".
+ *
+ * The state is a caller-owned struct (no globals, no allocation): functions on
+ * different states are reentrant and thread-safe; one state must not be updated
+ * from two threads at once.  It is kept in double in every build (also
+ * SLOPESIM_REAL=float): P's condition number grows beyond what float carries.
+ * Read its fields freely; write them only through slopesim_gravity_rls_init
+ * (trace_max may be changed between updates).
+ *
+ * The update (measurement rows whitened by the noise standard deviations sd_i):
+ *   lambda_eff = min(1, max(lambda, trace(P) / trace_max))   (the trace cap)
+ *   P-  = P / lambda_eff,  H = W Y_G,  e = W (tau - Y_G beta),  W = diag(1/sd)
+ *   S = H P- H' + I (3x3, Cholesky),  K = P- H' S^-1
+ *   beta += K e,  P = (I - K H) P- (I - K H)' + K K'   (Joseph form, mirrored: exactly symmetric)
+ * and an update is accepted only if the new P passes an LDL' positive-definiteness
+ * test and beta and P are finite.  Forgetting (lambda < 1) discounts a hold k
+ * steps old by lambda^k (memory ~ 1 / (1 - lambda) holds).  Without excitation
+ * (the same posture held again and again, which measures only 3 of the 6
+ * directions) plain forgetting would let P grow without bound in the unmeasured
+ * directions; the cap keeps trace(P) <= trace_max (default trace(P0)): when the
+ * trace reaches it, forgetting pauses (lambda_eff -> 1) until new information
+ * shrinks P again.  With lambda = 1 and correct sd, P is the covariance of beta. */
+struct slopesim_gravity_rls {
+  double beta[SLOPESIM_NBASE_G];                   /* estimate beta_G, order above [kg m] */
+  double P[SLOPESIM_NBASE_G * SLOPESIM_NBASE_G];   /* its covariance, 6x6 column-major, symmetric PD [(kg m)^2] */
+  double lambda;                                   /* forgetting factor, 0 < lambda <= 1 */
+  double trace_max;                                /* cap on trace(P) (> 0); init: trace(P0) */
+  long n_updates;                                  /* accepted updates since init (saturates at LONG_MAX) */
+};
+
+/* Start an estimate: beta = beta0 (NULL: zeros), P = diag(P0_diag), forgetting factor
+ * lambda, trace_max = trace(P0).
+ *   in  beta0[6]: prior estimate [kg m] (may be NULL)
+ *   in  P0_diag[6]: prior variances, each > 0 [(kg m)^2], e.g. (the prior's error)^2
+ *   in  lambda: forgetting factor in (0, 1]; 1: no forgetting; 0.99: ~100 holds of memory
+ * Returns SLOPESIM_OK; SLOPESIM_E_NULL (rls or P0_diag NULL; nothing written if rls
+ * is NULL), SLOPESIM_E_NONFINITE (a NaN or inf in beta0, P0_diag, lambda), SLOPESIM_E_ARG
+ * (a P0_diag entry <= 0, lambda outside (0, 1]).  On any error the state is made
+ * invalid (NaN: every later update and predict returns SLOPESIM_E_NONFINITE). */
+int slopesim_gravity_rls_init(struct slopesim_gravity_rls *rls, const slopesim_real beta0[SLOPESIM_NBASE_G],
+                              const slopesim_real P0_diag[SLOPESIM_NBASE_G], slopesim_real lambda);
+
+/* One RLS step with a static hold: the arm at rest at q under gravity g_s, measured
+ * joint torques tau.
+ *   in  q[3]: joint angles [rad];  g_s[3]: swing-frame gravity [m/s^2]
+ *   in  tau[3]: measured joint torques at rest [N m]
+ *   in  noise_sd[3]: standard deviation of each torque's noise, > 0 [N m] (may be
+ *       NULL: 1 N m each); only the ratios matter for beta, the scale for P
+ * Returns SLOPESIM_OK (state updated, n_updates + 1), or with the state UNCHANGED:
+ * SLOPESIM_E_NULL (rls, q, g_s or tau NULL), SLOPESIM_E_NONFINITE (a NaN or inf in an
+ * input or in the state), SLOPESIM_E_ARG (noise_sd <= 0, or the state's lambda
+ * outside (0, 1] or trace_max <= 0), SLOPESIM_E_RESULT (the regressor or the update is
+ * not finite, or the new P fails the positive-definiteness test).  Checks in that order. */
+int slopesim_gravity_rls_update(struct slopesim_gravity_rls *rls, const slopesim_real q[SLOPESIM_NQ],
+                                const slopesim_real g_s[3], const slopesim_real tau[SLOPESIM_NQ],
+                                const slopesim_real noise_sd[SLOPESIM_NQ]);
+
+/* The gravity torque of the current estimate, G = Y_G(q, g_s) beta, and its standard
+ * deviation from the estimate's uncertainty, G_sd_i = sqrt((Y_G P Y_G')_ii).
+ *   in  q[3], g_s[3] as above
+ *   out G[3]: predicted gravity torque [N m]
+ *   out G_sd[3]: its standard deviation [N m] (may be NULL)
+ * Returns SLOPESIM_OK, SLOPESIM_E_NULL, SLOPESIM_E_NONFINITE (inputs or state),
+ * SLOPESIM_E_ARG (state's lambda or trace_max out of range) or SLOPESIM_E_RESULT, with
+ * every output NaN on error.  Reads the state only. */
+int slopesim_gravity_rls_predict(const struct slopesim_gravity_rls *rls, const slopesim_real q[SLOPESIM_NQ],
+                                 const slopesim_real g_s[3], slopesim_real G[SLOPESIM_NQ],
+                                 slopesim_real G_sd[SLOPESIM_NQ]);
 
 #ifdef __cplusplus
 }

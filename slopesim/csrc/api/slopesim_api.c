@@ -1,7 +1,8 @@
 /* slopesim_api.c -- the hand-written part of the public C API (slopesim.h):
  * status strings, the parameter check, the SIMD kernel choice, the gravity-only
  * update and the closed-form inverse kinematics.  The per-function entry points
- * are generated (slopesim_functions.c) over ss_core.h. */
+ * are generated (slopesim_functions.c) over ss_core.h; the online gravity
+ * identification is slopesim_rls.c. */
 #include "ss_core.h"
 
 typedef char slopesim_real_matches_casadi_real[(sizeof(slopesim_real) == sizeof(casadi_real)) ? 1 : -1];
@@ -14,9 +15,9 @@ const char *slopesim_status_string(int status) {
     case SLOPESIM_E_NULL: return "a pointer argument is NULL";
     case SLOPESIM_E_NONFINITE: return "an input is NaN or infinite";
     case SLOPESIM_E_PARAM: return "a parameter is out of range (mass and length must be > 0, inertia >= 0)";
-    case SLOPESIM_E_RESULT: return "the result is not finite (overflow, or a singular inertia matrix)";
+    case SLOPESIM_E_RESULT: return "the result is not finite (overflow, or a singular inertia matrix or RLS covariance)";
     case SLOPESIM_E_UNREACHABLE: return "inverse kinematics: the target is out of reach";
-    case SLOPESIM_E_ARG: return "an invalid argument (IK branch, negative batch size or stride)";
+    case SLOPESIM_E_ARG: return "an invalid argument (IK branch, negative batch size or stride, RLS setting)";
     default: return "unknown slopesim status";
   }
 }
