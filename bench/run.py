@@ -59,10 +59,10 @@ __all__ = ["OPERATIONS", "PATHS", "EXPECTED", "run_bench", "format_table", "buil
            "pinocchio_arm", "main_bench"]
 
 OPERATIONS = ("gravity_update", "full_terms", "ik", "forward_dynamics", "gravity_torque",
-              "gravity_rls_update", "monte_carlo", "ctc_simulation")
+              "gravity_rls_update", "monte_carlo", "ctc_simulation", "identification")
 PATHS = ("python_baseline", "casadi", "armmodel_c", "c_from_python",
          "batched", "c_loop", "c_loop_raw", "c_handwritten", "c_batch", "c_simd_handwritten",
-         "pinocchio", "c_engine", "python_reference")
+         "pinocchio", "c_engine", "python_reference", "python_api")
 
 _CORE = ("gravity_update", "full_terms", "forward_dynamics")
 #: The (operation, path) rows of a run with every tool present.
@@ -84,6 +84,8 @@ EXPECTED = {
     # one 5 s computed-torque simulation at the paper's RK45 settings
     "c_engine": ("monte_carlo", "ctc_simulation"),
     "python_reference": ("monte_carlo", "ctc_simulation"),
+    # slopesim.identification.identify on ~10^5 logged samples (rates filtered from the angles)
+    "python_api": ("identification",),
 }
 
 #: Compiler flags of the C harness when this script builds it (as ``make bench``).
@@ -314,6 +316,8 @@ def _analysis_records(params, quick):
     the seven metrics, p95/max/mean).  ``ctc_simulation``: one 5 s
     :func:`slopesim.tracking.simulate_tracking` at the paper's settings (RK45,
     rtol 1e-8, atol 1e-10, max step 0.01 s, metrics on the 1 ms grid).
+    ``identification``: :func:`slopesim.identification.identify` on 96 000 simulated samples
+    (:func:`_identification_data`), rates and accelerations filtered from the angles.
     """
     from slopesim import ArmModel
     from slopesim.montecarlo import monte_carlo
@@ -332,6 +336,9 @@ def _analysis_records(params, quick):
         ("ctc_simulation", "python_reference"): (lambda: simulate_tracking(arm, backend="reference"),
                                                  1 if quick else 3, 1),
     }
+    meas = _identification_data(arm.params, quick)
+    from slopesim.identification import identify
+    runs[("identification", "python_api")] = (lambda: identify(meas), 1 if quick else 5, 1)
     out = []
     for (op, path), (fn, rounds, n) in runs.items():
         fn()  # warm up: builds and loads the C library, touches the memory
@@ -342,6 +349,20 @@ def _analysis_records(params, quick):
             times.append(time.perf_counter_ns() - t0)
         out.append(_record(op, path, times, n, unit="run"))
     return out
+
+
+def _identification_data(params, quick):
+    """Simulated logs for the identification timing: designed holds and sweeps on flat ground
+    and a 10 deg slope at 500 Hz, 1 % torque noise: 96 000 samples (7 200 at 100 Hz with quick)."""
+    from slopesim.experiment import ExperimentDesign, design_holds, design_sweep, simulate_measurements
+    from slopesim.measurements import measurements_from_arrays
+    holds = design_holds(params, n_holds=8, pitch_deg=[0.0, 10.0], seed=0, starts=1, max_iter=30)
+    sweep = design_sweep(params, harmonics=4, period_s=20.0, pitch_deg=[0.0, 10.0], seed=0, max_iter=30)
+    design = ExperimentDesign(holds=holds, sweep=sweep.trajectory, hold_s=2.0, attitudes=holds.attitudes)
+    d = simulate_measurements(design, params, rate_hz=100.0 if quick else 500.0, periods=1 if quick else 4,
+                              seed=0)
+    return measurements_from_arrays(d["t_s"], d["q_rad"], d["tau_Nm"], d["pitch_rad"], d["roll_rad"],
+                                    segment=d["segment"])
 
 
 def _python_profile(rounds, round_s):

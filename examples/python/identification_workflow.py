@@ -1,6 +1,6 @@
 """The identification workflow end to end, on a simulated machine, and what it buys.
 
-    .venv/bin/python examples/python/identification_workflow.py [--out DIR] [--noise-pct 1]
+    python examples/python/identification_workflow.py [--out DIR] [--noise-pct 1] [--n 100000]
 
 1. ``slopesim excite``: static holds and a slow Fourier sweep on flat ground and a 10 deg slope;
 2. ``slopesim simulate-measurements``: the "true" arm is the E20 set with a bent boom and a
@@ -17,6 +17,7 @@ import argparse
 import json
 import subprocess
 import sys
+import tempfile
 from pathlib import Path
 
 SLOPESIM = [sys.executable, "-m", "slopesim"]
@@ -55,12 +56,19 @@ def run(*args):
 
 def main():
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    ap.add_argument("--out", default="identification_workflow", help="work folder")
+    ap.add_argument("--out", help="work folder to keep (default: a temporary one)")
     ap.add_argument("--noise-pct", type=float, default=1.0, help="torque noise, %% of each joint's RMS torque")
-    ap.add_argument("--n", type=int, default=100000, help="Monte Carlo samples per posture")
+    ap.add_argument("--n", type=int, default=10000, help="Monte Carlo samples per posture (default 10000)")
     args = ap.parse_args()
-    out = Path(args.out)
-    out.mkdir(parents=True, exist_ok=True)
+    if args.out is None:
+        with tempfile.TemporaryDirectory() as tmp:
+            workflow(Path(tmp), args)
+    else:
+        Path(args.out).mkdir(parents=True, exist_ok=True)
+        workflow(Path(args.out), args)
+
+
+def workflow(out, args):
     (out / "true_arm.toml").write_text(TRUE_ARM)
 
     run("excite", "--out", out / "design", "--pitch-deg", "0,10")
