@@ -176,8 +176,8 @@ def build_parser():
 
     # Commands whose parser lives beside their code: each add_parsers(sub) registers its
     # subcommands with set_defaults(run=callable(args)).
-    from . import experiment, identification
-    for module in (identification, experiment):
+    from . import experiment, identification, sweep, sweep_plot
+    for module in (identification, experiment, sweep, sweep_plot):
         module.add_parsers(sub)
     return ap
 
