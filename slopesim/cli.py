@@ -127,7 +127,13 @@ def build_parser():
 
     mc = sub.add_parser("mc", help="Monte Carlo uncertainty at one posture (Table 5 row)",
                         description="Monte Carlo gravity-torque and sensing-point uncertainty (paper Section 2.5).")
-    mc.add_argument("--posture", default="midrange", help="midrange, extended or tucked (default midrange)")
+    mc.add_argument("--posture", default=None,
+                    help="midrange, extended or tucked (default midrange); or give --q")
+    mc.add_argument("--q", type=_triple("--q"), default=None, metavar="B,S,T",
+                    help="joint angles boom,stick,tool [deg], e.g. 35,-50,10, instead of --posture "
+                         "(within the joint limits unless --allow-outside-limits)")
+    mc.add_argument("--allow-outside-limits", action="store_true",
+                    help="accept --q outside the joint limits of the parameters (an error otherwise)")
     mc.add_argument("--n", type=_integer("--n", 1, 10**10), default=1000,
                     help="samples (default 1000); above 2e6 they are streamed in chunks (bounded memory)")
     mc.add_argument("--seed", type=_integer("--seed", 0), default=42, help="seed (default 42)")
@@ -136,7 +142,10 @@ def build_parser():
     mc.add_argument("--ci-method", choices=("auto", "bootstrap", "order_statistic"), default="auto",
                     help="p95 interval: bootstrap up to 1e5 samples, distribution-free order statistic "
                          "above (auto, default), or either one")
-    mc.add_argument("--pitch", type=_finite("--pitch"), default=10.0, metavar="DEG", help="nominal pitch [deg]")
+    mc.add_argument("--pitch", type=_finite("--pitch"), default=10.0, metavar="DEG",
+                    help="nominal pitch [deg], in (-90, 90) (default 10)")
+    mc.add_argument("--roll", type=_finite("--roll"), default=0.0, metavar="DEG",
+                    help="nominal roll, right-hand about x_B [deg], in (-90, 90) (default 0)")
     mc.add_argument("--attitude-sd-deg", type=_finite("--attitude-sd-deg"), default=0.25, metavar="DEG",
                     help="pitch/roll estimation error standard deviation [deg] (default 0.25)")
     mc.add_argument("--params", metavar="FILE", help="parameter TOML (default: shipped E20 set)")
@@ -246,8 +255,14 @@ def _mc(args):
     from .model import ArmModel
     from .montecarlo import monte_carlo
     from .paper.postures import POSTURE_NAMES, find_postures, posture
-    if args.posture not in POSTURE_NAMES:
-        raise ValueError(f"--posture: unknown posture {args.posture!r} (valid: {', '.join(POSTURE_NAMES)})")
+    if args.q is not None and args.posture is not None:
+        raise ValueError("--q: give the joint angles (--q) or a named posture (--posture), not both")
+    name = "midrange" if args.q is None and args.posture is None else args.posture
+    if name is not None and name not in POSTURE_NAMES:
+        raise ValueError(f"--posture: unknown posture {name!r} (valid: {', '.join(POSTURE_NAMES)})")
+    for option, value in (("--pitch", args.pitch), ("--roll", args.roll)):
+        if not -90.0 < value < 90.0:
+            raise ValueError(f"{option}: nominal {option[2:]} must be in (-90, 90) deg, got {value:g}")
     params, posterior = args.params, None
     if args.identified is not None:
         if args.params is not None:
@@ -256,13 +271,17 @@ def _mc(args):
         from .posterior import load_identified
         params, posterior = load_identified(args.identified)
     arm = ArmModel(params, backend="c")
-    found = find_postures(arm) if args.posture != "midrange" else None
-    res = monte_carlo(arm, posture(args.posture, found), n=args.n, seed=args.seed, pitch_deg=args.pitch,
+    if name is None:
+        q = _joint_angles(arm, args.q, args.allow_outside_limits)
+    else:
+        q = posture(name, find_postures(arm) if name != "midrange" else None)
+    res = monte_carlo(arm, q, n=args.n, seed=args.seed, pitch_deg=args.pitch, roll_deg=args.roll,
                       attitude_sd_deg=args.attitude_sd_deg, backend=args.backend, n_boot=args.n_boot,
-                      ci_method=args.ci_method, progress=_ProgressLine("mc"), posterior=posterior)
+                      ci_method=args.ci_method, progress=_ProgressLine("mc"), posterior=posterior,
+                      check_limits=not args.allow_outside_limits)
     summary = {k: {"p95": v["p95"], "ci95": None if v["ci"] is None else list(v["ci"]), "max": v["max"],
                    "mean": v["mean"]} for k, v in res["summary"].items()}
-    _print_json({"posture": args.posture, "config": res["config"], "summary": summary})
+    _print_json({"posture": name, "config": res["config"], "summary": summary})
 
 
 def _c_sources(args):

@@ -2,8 +2,9 @@
 
 What is sampled
 ---------------
-``n`` independent samples at a nominal chassis pitch ``alpha_0`` (10 deg in the
-paper), roll 0, swing 0.  Per sample ``i``:
+``n`` independent samples at a nominal chassis attitude: pitch ``alpha_0`` (10 deg
+in the paper) and roll ``beta_0`` (0 in the paper; ``roll_deg``), swing 0.  Per
+sample ``i``:
 
 - boom and stick masses ``m1, m2`` and the CoM distances ``c1, c2, c3``:
   independent, ``nominal * (1 + mass_rel * u)`` resp. ``nominal * (1 + com_rel * u)``
@@ -21,13 +22,15 @@ paper), roll 0, swing 0.  Per sample ``i``:
 "True" and "model"
 ------------------
 - **true**: the sampled arm ``p_i`` (perturbed masses, CoMs, payload) at the
-  true chassis attitude ``(pitch, roll) = (alpha_0 + d_alpha_i, d_beta_i)``;
+  true chassis attitude ``(pitch, roll) = (alpha_0 + d_alpha_i, beta_0 + d_beta_i)``;
 - **model**: the nominal parameters ``arm.p`` at the nominal attitude estimate
-  ``(alpha_0, 0)``.  Equivalently, the model believes the IMU, which reads
-  ``(alpha_0, 0)`` while the chassis is at ``(alpha_0 + d_alpha, d_beta)``;
-  the estimation error is ``d`` up to a sign, immaterial for a zero-mean
-  symmetric prior.  The model is one fixed configuration shared by all
-  samples.
+  ``(alpha_0, beta_0)``.  Equivalently, the model believes the IMU, which reads
+  ``(alpha_0, beta_0)`` while the chassis is at
+  ``(alpha_0 + d_alpha, beta_0 + d_beta)``; the estimation error is ``d`` up to
+  a sign, immaterial for a zero-mean symmetric prior.  The model is one fixed
+  configuration shared by all samples.  With zero attitude errors the two
+  attitudes coincide exactly (any nominal roll): the attitude-only metrics are
+  then 0.
 
 Both are evaluated at the same commanded joint posture ``q``.
 
@@ -35,9 +38,13 @@ Metrics (per sample)
 --------------------
 ``torque_pct``
     ``100 * ||G_true - G_model||_2 / ||G_true||_2`` with
-    ``G_true = G(q; g^S(alpha_0 + d_alpha, d_beta), p_i)`` and
-    ``G_model = G(q; g^S(alpha_0, 0), p_nominal)`` (eq. 4; the lateral
-    ``g^S_y`` does no work on the planar coordinates).
+    ``G_true = G(q; g^S(alpha_0 + d_alpha, beta_0 + d_beta), p_i)`` and
+    ``G_model = G(q; g^S(alpha_0, beta_0), p_nominal)`` (eq. 4; the lateral
+    ``g^S_y`` does no work on the planar coordinates).  With swing 0 the
+    in-plane gravity is ``(-g sin(pitch), -g cos(pitch) cos(roll))``, so a roll
+    error enters the torque through ``cos(beta_0 + d_beta) - cos(beta_0)``:
+    at second order in ``d_beta`` for ``beta_0 = 0``, at first order
+    (``-sin(beta_0) d_beta``) for a nominal roll.
 ``torque_mech_only_pct``, ``torque_att_only_pct``
     The same metric with only the mechanical part (``p_i`` at the model
     attitude) or only the attitude part (nominal ``p`` at the true attitude)
@@ -48,12 +55,19 @@ Metrics (per sample)
     ``r^W = R_B^W(pitch, roll) [x, 0, z]^T`` (swing 0, so S = B), with
     ``(x, z)`` the swing-frame tool point of ``arm.tool_point``.  The error is
     the Euclidean 3-D norm ``||r^W_true - r^W_model||`` [cm], true =
-    ``R_B^W(alpha_0 + d_alpha, d_beta)`` and ``(x, z)`` of ``p_i``, model =
-    ``R_B^W(alpha_0, 0)`` and ``(x, z)`` of the nominal ``p``.  Lengths are
-    nominal, so both tool points coincide and the tip error is purely
-    attitude-driven.  Because ``R_B^W = R_y(-alpha) R_x(beta)``, the error
-    equals ``||(R_y(-d_alpha) R_x(d_beta) - I) [x, 0, z]^T||``: it does not
-    depend on the nominal pitch.
+    ``R_B^W(alpha_0 + d_alpha, beta_0 + d_beta)`` and ``(x, z)`` of ``p_i``,
+    model = ``R_B^W(alpha_0, beta_0)`` and ``(x, z)`` of the nominal ``p``.
+    Lengths are nominal, so both tool points coincide and the tip error is
+    purely attitude-driven.  Because ``R_B^W = R_y(-alpha) R_x(beta)`` and
+    rotations about one axis compose, ``R_B^W(true) = R_y(-alpha_0)
+    R_y(-d_alpha) R_x(d_beta) R_x(beta_0)`` and ``R_B^W(model) = R_y(-alpha_0)
+    R_x(beta_0)``; ``R_y(-alpha_0)`` preserves the 3-D norm (and the world
+    ``(x, z)`` norm and ``y``), so the error equals
+    ``||(R_y(-d_alpha) R_x(d_beta) - I) R_x(beta_0) [x, 0, z]^T||`` with
+    ``R_x(beta_0) [x, 0, z]^T = [x, -z sin(beta_0), z cos(beta_0)]^T``: it does
+    not depend on the nominal pitch, but does depend on the nominal roll
+    (for ``beta_0 = 0`` it is ``||(R_y(-d_alpha) R_x(d_beta) - I) [x, 0, z]^T||``).
+    The same holds for the in-plane and pivot variants below.
 ``tip_inplane_cm``
     The same with the lateral world ``y`` component excluded (world ``x, z``).
 ``tip_pivot_cm``, ``tip_pivot_inplane_cm``
@@ -153,8 +167,9 @@ Speed
 -----
 On the ``'c'`` backend (the default) all per-sample work runs in C: the draw
 (above), then one pass of the kernel ``slopesim_mc_evaluate``
-(``slopesim/csrc/mc_kernels.c``) that forms each sample's attitude, g^S and
-rotation, its three gravity torques through the public batch API
+(``slopesim/csrc/mc_kernels.c``) that forms each sample's attitude (from the
+nominal pitch and roll and the sample's errors, added as the reference adds
+them), g^S and rotation, its three gravity torques through the public batch API
 (``slopesim_gravity_torque_batch``, one call each per block of 256 samples),
 the tool point (computed once for every sample with the model's geometry,
 which is all of them here: it reads only q, the lengths and the boom-pivot
@@ -329,6 +344,13 @@ def _check_pitch(pitch_deg):
     if not -90.0 < pitch_deg < 90.0:
         raise ValueError(f"pitch_deg: nominal pitch must be in (-90, 90) deg, got {pitch_deg:g}")
     return pitch_deg
+
+
+def _check_roll(roll_deg):
+    roll_deg = finite_number("roll_deg", roll_deg)
+    if not -90.0 < roll_deg < 90.0:
+        raise ValueError(f"roll_deg: nominal roll must be in (-90, 90) deg, got {roll_deg:g}")
+    return roll_deg
 
 
 # ---------------------------------------------------------------------- sampling
@@ -735,22 +757,28 @@ _SIM_E_ZERO_NORM = 17       # slopesim_sim_status (csrc/ctc_sim.h)
 _Evaluation = collections.namedtuple("_Evaluation", "X G_true G_model world_true world_model hist")
 
 
-def _evaluate_samples(arm, q, smp, alpha0, evaluate=_evaluate_numpy, histogram=False):
+def _evaluate_samples(arm, q, smp, alpha0, evaluate=_evaluate_numpy, histogram=False, *,
+                      beta0=0.0):
     """Metrics of the samples ``smp`` (as :func:`sample_priors` returns them) at nominal pitch
-    ``alpha0`` [rad]: row 0 of the attitudes is the model, rows 1..m the samples; an
+    ``alpha0`` and roll ``beta0`` [rad]: row 0 of the attitudes is the model
+    ``(alpha0, beta0)``, rows 1..m the samples ``(alpha0 + d_pitch, beta0 + d_roll)``; an
     :class:`_Evaluation` of what ``evaluate`` (:func:`_evaluate_numpy`, the reference) returns.
-    ``histogram`` is ignored (the NumPy order statistics need none)."""
+    ``histogram`` is ignored (the NumPy order statistics need none).  With ``beta0 = 0`` the
+    sample rolls ``0.0 + d_roll`` are ``d_roll`` except that a roll error of -0.0 becomes +0.0,
+    which changes no result: the sign of a zero roll reaches only sin(roll), hence g^S_y, which
+    the gravity torque does not read, and the rotation entries that are sums ``0 + t`` (+0 for
+    either sign); tests/test_montecarlo.py checks roll_deg=0 against the roll-free values."""
     pitch = np.concatenate([[alpha0], alpha0 + smp["d_pitch"]])
-    roll = np.concatenate([[0.0], smp["d_roll"]])
+    roll = np.concatenate([[beta0], beta0 + smp["d_roll"]])
     g_all = arm.gravity_vector(pitch, roll)                            # (m+1, 3)
     return _Evaluation(*evaluate(arm, q, smp["p"], pitch, roll, g_all), hist=None)
 
 
-def _evaluate_c(arm, q, smp, alpha0, g=None, histogram=False, out=None):
+def _evaluate_c(arm, q, smp, alpha0, g=None, histogram=False, out=None, *, beta0=0.0):
     """:func:`_evaluate_samples` in one pass of C (``slopesim_mc_evaluate``, ``csrc/mc_kernels.c``).
 
-    The kernel forms each row's pitch, roll, g^S and rotation from ``alpha0`` and the attitude
-    errors itself and mirrors every NumPy operation of the reference (same order, no FMA),
+    The kernel forms each row's pitch, roll, g^S and rotation from ``alpha0``, ``beta0`` (the
+    nominal pitch and roll [rad]) and the attitude errors itself and mirrors every NumPy operation of the reference (same order, no FMA),
     with the C library's sin and cos: bit-identical to :func:`_evaluate_samples` wherever
     NumPy's float64 sin/cos are the C library's, equal to rounding elsewhere.  ``g``: the
     gravity magnitude, ``arm.params.g`` unless given; ``histogram``: also return the metrics'
@@ -770,7 +798,7 @@ def _evaluate_c(arm, q, smp, alpha0, g=None, histogram=False, out=None):
     status = native.mc_evaluate(
         n, np.ascontiguousarray(q, dtype=float), np.ascontiguousarray(arm.p, dtype=float), P,
         P.shape[1], alpha0, smp["d_pitch"], smp["d_roll"], arm.params.g if g is None else g,
-        G_model, world_model, G_true, world_true, X, hist)
+        G_model, world_model, G_true, world_true, X, hist, beta0)
     _raise_for_evaluation("slopesim_mc_evaluate", status)
     return _Evaluation(X, G_true, G_model, world_true, world_model, hist)
 
@@ -826,13 +854,13 @@ _ENGINES = {
 }
 
 
-def _in_memory_run(arm, q, n, seed, priors, alpha0, engine, *, n_boot, percentile, ci_level,
-                   ci_method, backend):
+def _in_memory_run(arm, q, n, seed, priors, alpha0, beta0, engine, *, n_boot, percentile,
+                   ci_level, ci_method, backend):
     """All ``n`` samples and metrics at once; the statistics of the (7, n) metric rows."""
     t0 = time.perf_counter()
     smp = engine.draw(arm, priors, *_prior_streams(seed), n)
     t1 = time.perf_counter()
-    ev = engine.evaluate(arm, q, smp, alpha0, histogram=not n_boot)
+    ev = engine.evaluate(arm, q, smp, alpha0, histogram=not n_boot, beta0=beta0)
     X = ev.X
     t2 = time.perf_counter()
 
@@ -894,8 +922,8 @@ class _BinValues:
                            f"{_BIN_VALUES_MAX} values in memory.  Use a smaller n")
 
 
-def _streamed_run(arm, q, n, seed, priors, alpha0, engine, *, n_boot, percentile, ci_level,
-                  chunk, progress):
+def _streamed_run(arm, q, n, seed, priors, alpha0, beta0, engine, *, n_boot, percentile,
+                  ci_level, chunk, progress):
     """The statistics of every metric in bounded memory: two passes over regenerated chunks.
 
     Pass 1: exact maximum, per-chunk sums (their total by ``math.fsum``) and a histogram of
@@ -916,7 +944,7 @@ def _streamed_run(arm, q, n, seed, priors, alpha0, engine, *, n_boot, percentile
             t0 = time.perf_counter()
             smp = engine.draw(arm, priors, mech_rng, att_rng, m, first, **draw_buffers)
             t1 = time.perf_counter()
-            ev = engine.evaluate(arm, q, smp, alpha0, **result_buffers)
+            ev = engine.evaluate(arm, q, smp, alpha0, beta0=beta0, **result_buffers)
             cols, G_model, world_model = ev.X, ev.G_model, ev.world_model
             del smp, ev             # only the metrics stay alive while the chunk is reduced
             t2 = time.perf_counter()
@@ -976,7 +1004,7 @@ def _streamed_run(arm, q, n, seed, priors, alpha0, engine, *, n_boot, percentile
             "tip_world_true": None, "tip_world_model": world_model, "timing_s": timing}
 
 
-def monte_carlo(arm, q, n=1000, seed=42, pitch_deg=10.0, *, mass_rel=0.05, com_rel=0.05,
+def monte_carlo(arm, q, n=1000, seed=42, pitch_deg=10.0, roll_deg=0.0, *, mass_rel=0.05, com_rel=0.05,
                 payload_mean=15.0, payload_sd=0.5, attitude_sd_deg=0.25, pitch_sd_deg=None,
                 roll_sd_deg=None, n_boot=2000, percentile=95.0, ci_level=0.95, check_limits=True,
                 backend="c", ci_method="auto", chunk=None, progress=None, posterior=None):
@@ -1002,6 +1030,10 @@ def monte_carlo(arm, q, n=1000, seed=42, pitch_deg=10.0, *, mass_rel=0.05, com_r
         Non-negative seed (paper: 42).
     pitch_deg : float
         Nominal chassis pitch [deg], in (-90, 90) (paper: 10).
+    roll_deg : float
+        Nominal chassis roll [deg], in (-90, 90) (paper: 0).  The model's attitude is
+        ``(pitch_deg, roll_deg)``, each sample's ``(pitch_deg + d_alpha, roll_deg +
+        d_beta)``; with 0 the results are those of the roll-free model bit for bit.
     mass_rel, com_rel, payload_mean, payload_sd, attitude_sd_deg : float
         The priors; see :func:`sample_priors`.  Defaults: paper Section 2.5.
     pitch_sd_deg, roll_sd_deg : float, optional
@@ -1063,7 +1095,8 @@ def monte_carlo(arm, q, n=1000, seed=42, pitch_deg=10.0, *, mass_rel=0.05, com_r
         ``G_true`` (n, 3), ``G_model`` (3,) [N m];
         ``tip_world_true`` (n, 3), ``tip_world_model`` (3,) [m] (about the
         swing-frame origin);
-        ``config``: the arguments and conventions used, with ``ci_method``
+        ``config``: the arguments and conventions used (``pitch_deg`` and
+        ``roll_deg`` included), with ``ci_method``
         as resolved (``'bootstrap'`` or ``'order_statistic'``), ``streamed``
         (bool) and ``chunk`` (samples per chunk, None in memory);
         ``timing_s``: wall time of the sampling, evaluation and statistics
@@ -1092,6 +1125,7 @@ def monte_carlo(arm, q, n=1000, seed=42, pitch_deg=10.0, *, mass_rel=0.05, com_r
                          f"the bins around the percentile: ~1 GB at {MAX_N:.0e}), got {n}")
     seed = integer_at_least("seed", seed, 0)
     pitch_deg = _check_pitch(pitch_deg)
+    roll_deg = _check_roll(roll_deg)
     priors = _check_priors(mass_rel, com_rel, payload_mean, payload_sd, attitude_sd_deg,
                            pitch_sd_deg, roll_sd_deg)
     n_boot = _check_n_boot(integer_at_least("n_boot", n_boot, 0))
@@ -1121,7 +1155,7 @@ def monte_carlo(arm, q, n=1000, seed=42, pitch_deg=10.0, *, mass_rel=0.05, com_r
     elif ci_method == "auto":
         ci_method = "bootstrap" if n <= BOOTSTRAP_MAX_N else "order_statistic"
 
-    alpha0 = math.radians(pitch_deg)
+    alpha0, beta0 = math.radians(pitch_deg), math.radians(roll_deg)
     engine = _ENGINES[backend]
     if posterior is not None:
         from .posterior import GravityPosterior
@@ -1133,10 +1167,10 @@ def monte_carlo(arm, q, n=1000, seed=42, pitch_deg=10.0, *, mass_rel=0.05, com_r
         engine = engine._replace(draw=_draw_posterior)
     stats = dict(n_boot=n_boot, percentile=percentile, ci_level=ci_level)
     if streamed:
-        run = _streamed_run(arm, q, n, seed, priors, alpha0, engine, **stats, chunk=chunk,
+        run = _streamed_run(arm, q, n, seed, priors, alpha0, beta0, engine, **stats, chunk=chunk,
                             progress=progress)
     else:
-        run = _in_memory_run(arm, q, n, seed, priors, alpha0, engine, **stats,
+        run = _in_memory_run(arm, q, n, seed, priors, alpha0, beta0, engine, **stats,
                              ci_method=ci_method, backend=backend)
 
     ci_note = _interval_unsupported(n, percentile, ci_level, ci_method) if n_boot else None
@@ -1151,7 +1185,7 @@ def monte_carlo(arm, q, n=1000, seed=42, pitch_deg=10.0, *, mass_rel=0.05, com_r
                 if ci_method == "bootstrap" else {})
     shown = {k: (v.describe() if k == "posterior" else v) for k, v in priors.items()}
     config = {"q_rad": q.tolist(), "q_deg": np.degrees(q).tolist(), "n": n, "seed": seed,
-              "pitch_deg": pitch_deg, **shown, "n_boot": n_boot, "percentile": percentile,
+              "pitch_deg": pitch_deg, "roll_deg": roll_deg, **shown, "n_boot": n_boot, "percentile": percentile,
               "ci_level": ci_level, "ci_method": ci_method, **interval,
               "inertia": "nominal (G and the tool point do not depend on I_k)",
               "arm_backend": arm.backend.name, "backend": backend, "params_source": arm.params.source,
@@ -1180,7 +1214,8 @@ def p95_convergence(arm, q, ns=(1000, 10000, 100000), seed=42, *, n_boot=2000, *
     n_boot : int
         Bootstrap resamples per size (0 skips the intervals).
     **kwargs
-        Further keyword arguments of :func:`monte_carlo` (priors, pitch_deg, ...).
+        Further keyword arguments of :func:`monte_carlo` (priors, pitch_deg, roll_deg,
+        posterior, chunk, ...), passed to every run.
 
     Returns
     -------
@@ -1214,8 +1249,9 @@ def format_summary(result):
         interval = f"order-statistic {100 * cfg['ci_level']:g} % interval"
     else:
         interval = "no interval"
-    lines = [f"Monte Carlo at q = ({', '.join(f'{v:g}' for v in cfg['q_deg'])}) deg, "
-             f"pitch {cfg['pitch_deg']:g} deg, N = {cfg['n']}, seed {cfg['seed']}, {interval}",
+    lines = [(f"Monte Carlo at q = ({', '.join(f'{v:g}' for v in cfg['q_deg'])}) deg, "
+              f"pitch {cfg['pitch_deg']:g} deg, roll {cfg.get('roll_deg', 0.0):g} deg, "
+              f"N = {cfg['n']}, seed {cfg['seed']}, {interval}"),
              f"{'metric':<22} {'p95':>8} {'p95 CI':>19} {'max':>8} {'mean':>8}"]
     for m, s in result["summary"].items():
         ci = "" if s["ci"] is None else f"[{s['ci'][0]:.3f}, {s['ci'][1]:.3f}]"

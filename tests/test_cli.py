@@ -146,3 +146,57 @@ def test_backend_switch_on_the_engines(command):
             assert v == pytest.approx(out["reference"]["nominal"][k], rel=1e-9, abs=1e-12), k
     res = run(*command, "--backend", "casadi")
     assert res.returncode == 2 and "invalid choice: 'casadi'" in res.stderr
+
+
+def test_mc_q_and_roll_end_to_end():
+    """mc --q B,S,T --roll DEG: the posture in degrees (a negative first angle too) and the nominal
+    roll reach monte_carlo; the JSON is the Python API's result, roll_deg and q in its config."""
+    from slopesim.montecarlo import monte_carlo
+    arm = ArmModel(backend="c")
+    for q_text, q_deg, extra in (("30,-60,5", [30.0, -60.0, 5.0], []),
+                                 ("-10,-70,-12", [-10.0, -70.0, -12.0], ["--backend", "reference"])):
+        res = run("mc", "--n", "300", "--n-boot", "0", "--q", q_text, "--roll", "-7.5", "--pitch", "12",
+                  *extra)
+        assert res.returncode == 0, res.stderr
+        out = json.loads(res.stdout)
+        assert out["posture"] is None
+        cfg = out["config"]
+        assert cfg["roll_deg"] == -7.5 and cfg["pitch_deg"] == 12.0
+        np.testing.assert_allclose(cfg["q_deg"], q_deg, rtol=1e-14)
+        backend = "reference" if extra else "c"
+        direct = monte_carlo(arm, np.radians(q_deg), n=300, n_boot=0, pitch_deg=12.0, roll_deg=-7.5,
+                             backend=backend)
+        for m, s in direct["summary"].items():
+            assert out["summary"][m]["p95"] == s["p95"] and out["summary"][m]["max"] == s["max"], m
+            assert out["summary"][m]["mean"] == pytest.approx(s["mean"], rel=1e-15)
+        flat = monte_carlo(arm, np.radians(q_deg), n=300, n_boot=0, pitch_deg=12.0, backend=backend)
+        assert out["summary"]["torque_pct"]["p95"] != flat["summary"]["torque_pct"]["p95"]
+    # defaults: the mid-range posture, roll 0
+    out = json.loads(run("mc", "--n", "100", "--n-boot", "0").stdout)
+    assert out["posture"] == "midrange" and out["config"]["roll_deg"] == 0.0
+    np.testing.assert_allclose(out["config"]["q_deg"], [35.0, -50.0, 10.0], rtol=1e-14)
+    # outside the joint limits on request
+    res = run("mc", "--n", "50", "--n-boot", "0", "--q", "35,-50,70", "--allow-outside-limits")
+    assert res.returncode == 0, res.stderr
+    np.testing.assert_allclose(json.loads(res.stdout)["config"]["q_deg"], [35.0, -50.0, 70.0], rtol=1e-14)
+
+
+@pytest.mark.parametrize("args, message", [
+    (["--roll", "95"], "slopesim: error: --roll: nominal roll must be in (-90, 90) deg, got 95"),
+    (["--roll", "-90"], "slopesim: error: --roll: nominal roll must be in (-90, 90) deg, got -90"),
+    (["--pitch", "90"], "slopesim: error: --pitch: nominal pitch must be in (-90, 90) deg, got 90"),
+    (["--q", "70,-50,10"], ("slopesim: error: --q: boom angle --q[0] = 70.0000 deg is outside its joint "
+                            "limits [-20, 60] deg (angles in degrees; --allow-outside-limits")),
+    (["--q", "35,-50,70"], ("slopesim: error: --q: tool angle --q[2] = 70.0000 deg is outside its joint "
+                            "limits [-120, 60] deg")),
+    (["--q", "35,-50,10", "--posture", "midrange"],
+     "slopesim: error: --q: give the joint angles (--q) or a named posture (--posture), not both"),
+    (["--posture", "flat"], "slopesim: error: --posture: unknown posture 'flat'"),
+])
+def test_mc_bad_q_roll_posture(args, message):
+    """Exit status 2 and one line on stderr naming the option and its valid range."""
+    res = run("mc", "--n", "50", "--n-boot", "0", *args)
+    assert res.returncode == 2
+    assert res.stdout == ""
+    lines = res.stderr.strip().splitlines()
+    assert len(lines) == 1 and lines[0].startswith(message), res.stderr

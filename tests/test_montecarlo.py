@@ -746,3 +746,218 @@ def test_other_bad_inputs(arm_c):
     near_tip = ArmModel(arm_c.params.replace(com=(0.729, 0.476, 0.5)), backend="c")
     with pytest.raises(ValueError, match=r"com_rel: tool CoM distance sampled beyond the link length"):
         sample_priors(near_tip, 1000, com_rel=0.5)
+
+
+# ---------------------------------------------------------------- nominal roll
+def rotation_closed_form(pitch, roll):
+    """R_B^W = R_y(-a) R_x(b), written out (batched over the leading axis)."""
+    ca, sa, cb, sb = np.cos(pitch), np.sin(pitch), np.cos(roll), np.sin(roll)
+    zero, one = np.zeros_like(ca), np.ones_like(ca)
+    Ry = np.stack([np.stack([ca, zero, -sa], -1), np.stack([zero, one, zero], -1),
+                   np.stack([sa, zero, ca], -1)], -2)
+    Rx = np.stack([np.stack([one, zero, zero], -1), np.stack([zero, cb, -sb], -1),
+                   np.stack([zero, sb, cb], -1)], -2)
+    return Ry @ Rx
+
+
+def test_roll_zero_is_the_roll_free_evaluation(arm_c):
+    """roll_deg = 0 (given or default) is the roll-free run bit for bit: the reference's metrics
+    equal a direct evaluation at the attitudes (alpha0 + d_alpha, d_beta), -0.0 errors included
+    (roll_sd_deg = 0 draws d_beta = +-0), and both backends' explicit roll 0 is the default."""
+    alpha0 = math.radians(10.0)
+    for kwargs in (dict(n=2000, seed=3), dict(n=500, seed=5, roll_sd_deg=0.0)):
+        ref_run = monte_carlo(arm_c, Q_MID, n_boot=0, backend="reference", roll_deg=0.0, **kwargs)
+        smp = ref_run["samples"]
+        if "roll_sd_deg" in kwargs:
+            assert np.any(np.signbit(smp["d_roll"]))          # some -0.0 errors are exercised
+        pitch = np.concatenate([[alpha0], alpha0 + smp["d_pitch"]])
+        roll = np.concatenate([[0.0], smp["d_roll"]])
+        X, G_true, G_model, w_true, w_model = mc._evaluate_numpy(
+            arm_c, Q_MID, smp["p"], pitch, roll, arm_c.gravity_vector(pitch, roll))
+        for j, m in enumerate(METRICS):
+            assert ref_run["metrics"][m].tobytes() == X[j].tobytes(), m
+        for key, v in (("G_true", G_true), ("G_model", G_model), ("tip_world_true", w_true),
+                       ("tip_world_model", w_model)):
+            assert ref_run[key].tobytes() == v.tobytes(), key
+        for backend in ("c", "reference"):
+            a = monte_carlo(arm_c, Q_MID, n_boot=20, backend=backend, **kwargs)
+            b = monte_carlo(arm_c, Q_MID, n_boot=20, backend=backend, roll_deg=0, **kwargs)
+            assert_bit_identical(a, b)
+            assert a["config"]["roll_deg"] == b["config"]["roll_deg"] == 0.0
+
+
+ROLL_CASES = [5.0, -12.0, 30.0, 75.0]
+
+
+@pytest.mark.parametrize("roll_deg", ROLL_CASES)
+@pytest.mark.parametrize("posture", list(POSTURES))
+def test_c_engine_equals_numpy_reference_with_nominal_roll(arm_c, posture, roll_deg):
+    kwargs = dict(n=1000, seed=42, pitch_deg=8.0, roll_deg=roll_deg)
+    a = monte_carlo(arm_c, POSTURES[posture], backend="reference", **kwargs)
+    b = monte_carlo(arm_c, POSTURES[posture], **kwargs)
+    assert_engines_agree(a, b)
+    assert a["config"]["roll_deg"] == b["config"]["roll_deg"] == roll_deg
+
+
+@pytest.mark.parametrize("kwargs", [
+    dict(n=3000, n_boot=0, roll_sd_deg=0.0, roll_deg=20.0),        # true roll = the nominal one
+    dict(n=3000, n_boot=50, pitch_sd_deg=0.0, pitch_deg=0.0, roll_deg=-40.0),
+    dict(n=2000, n_boot=0, attitude_sd_deg=40.0, pitch_deg=30.0, roll_deg=70.0,
+         check_limits=False),                                      # rolls beyond 90 deg
+    dict(n=500, n_boot=20, roll_deg=15.0, **ZERO),
+    dict(n=1, n_boot=5, roll_deg=-3.0),
+])
+def test_c_engine_equals_numpy_reference_nominal_roll_edges(arm_c, kwargs):
+    assert_engines_agree(monte_carlo(arm_c, Q_MID, backend="reference", **kwargs),
+                         monte_carlo(arm_c, Q_MID, backend="c", **kwargs))
+
+
+@bit_exact_numpy
+@pytest.mark.parametrize("kwargs", [
+    dict(roll_deg=12.0),
+    dict(roll_deg=-33.0, pitch_deg=-5.0),
+    dict(roll_deg=20.0, roll_sd_deg=0.0),
+    dict(roll_deg=70.0, pitch_deg=30.0, attitude_sd_deg=40.0),
+])
+@pytest.mark.parametrize("posture", list(POSTURES))
+def test_c_engine_bit_identical_with_nominal_roll(arm_c, posture, kwargs):
+    if not batch_trig_is_libms(arm_c, POSTURES[posture]):
+        pytest.skip("the SIMD sin/cos differ from the C library's at this posture's link angles")
+    kwargs = {"n": 2000, "n_boot": 0, "seed": 5, "check_limits": False, **kwargs}
+    assert_bit_identical(monte_carlo(arm_c, POSTURES[posture], backend="reference", **kwargs),
+                         monte_carlo(arm_c, POSTURES[posture], **kwargs))
+
+
+@pytest.mark.parametrize("backend", ["c", "reference"])
+@pytest.mark.parametrize("roll_deg", [-30.0, 15.0, 89.0])
+def test_nominal_roll_without_errors_true_equals_model(arm_c, ref, backend, roll_deg):
+    """Zero priors and zero attitude errors at a nominal roll: true and model coincide (every
+    metric exactly 0), and the model is G(q; g^S(alpha0, beta0)) and R_B^W(alpha0, beta0) r."""
+    alpha0, beta0 = math.radians(10.0), math.radians(roll_deg)
+    res = monte_carlo(arm_c, Q_MID, n=50, pitch_deg=10.0, roll_deg=roll_deg, n_boot=20,
+                      backend=backend, **ZERO)
+    for m in METRICS:
+        assert np.all(res["metrics"][m] == 0.0), m
+        assert res["summary"][m]["p95"] == res["summary"][m]["max"] == 0.0
+    assert np.array_equal(res["G_true"], np.tile(res["G_model"], (50, 1)))
+    assert np.array_equal(res["tip_world_true"], np.tile(res["tip_world_model"], (50, 1)))
+    G_ref = ref.gravity_torque(Q_MID, arm_c.p, gravity_closed_form(alpha0, beta0))
+    np.testing.assert_allclose(res["G_model"], G_ref, rtol=1e-10)
+    np.testing.assert_allclose(res["G_model"], arm_c.gravity_torque(
+        Q_MID, arm_c.gravity_vector(alpha0, beta0)), rtol=1e-12)
+    x, z = ref.tool_point(Q_MID, arm_c.p)
+    np.testing.assert_allclose(res["tip_world_model"],
+                               rotation_closed_form(alpha0, beta0) @ [x, 0.0, z], rtol=1e-12, atol=1e-15)
+    # the nominal roll really is applied: the roll-free model differs
+    flat = monte_carlo(arm_c, Q_MID, n=5, pitch_deg=10.0, n_boot=0, backend=backend, **ZERO)
+    assert not np.allclose(flat["G_model"], res["G_model"])
+
+
+@pytest.mark.parametrize("roll_deg", [0.0, 20.0, -35.0])
+def test_roll_error_torque_at_nominal_roll(arm_c, ref, roll_deg):
+    """Roll error only, at a nominal roll beta0: the torque metric from ArmModel.gravity_torque at
+    the sampled attitudes, and in closed form (g^S_y does no work, G linear in g^S):
+    ||G_t - G_m|| = g cos(a0) |cos(b0 + d) - cos(b0)| ||G(q; (0, 0, -1))||."""
+    alpha0, beta0 = math.radians(10.0), math.radians(roll_deg)
+    res = monte_carlo(arm_c, Q_MID, n=400, seed=5, n_boot=0, roll_deg=roll_deg, pitch_sd_deg=0.0,
+                      roll_sd_deg=1.0, **MECH_ZERO)
+    dr = res["samples"]["d_roll"]
+    G_t = arm_c.gravity_torque(Q_MID, arm_c.gravity_vector(np.full_like(dr, alpha0), beta0 + dr))
+    G_m = arm_c.gravity_torque(Q_MID, arm_c.gravity_vector(alpha0, beta0))
+    expected = 100 * np.linalg.norm(G_t - G_m, axis=1) / np.linalg.norm(G_t, axis=1)
+    np.testing.assert_allclose(res["metrics"]["torque_pct"], expected, rtol=1e-9)
+    np.testing.assert_allclose(res["G_true"], G_t, rtol=1e-12, atol=1e-12 * np.abs(G_t).max())
+    Gz = ref.gravity_torque(Q_MID, arm_c.p, np.array([0.0, 0.0, -1.0]))
+    # cos(b0 + d) - cos(b0) = -2 sin(b0 + d/2) sin(d/2), without the cancellation
+    num = G0 * math.cos(alpha0) * np.abs(2 * np.sin(beta0 + dr / 2) * np.sin(dr / 2)) * np.linalg.norm(Gz)
+    # (atol: the metric is a difference of torques, rounded to ~1e-16 of ||G||, i.e. 1e-14 %)
+    np.testing.assert_allclose(res["metrics"]["torque_pct"], 100 * num / np.linalg.norm(G_t, axis=1),
+                               rtol=1e-6, atol=1e-12)
+    # first order in d for a nominal roll, second order without one: doubling the error's sd
+    # (same random numbers) doubles resp. quadruples the error
+    wide = monte_carlo(arm_c, Q_MID, n=400, seed=5, n_boot=0, roll_deg=roll_deg, pitch_sd_deg=0.0,
+                       roll_sd_deg=2.0, **MECH_ZERO)
+    ratio = np.median(wide["metrics"]["torque_pct"] / res["metrics"]["torque_pct"])
+    assert ratio == pytest.approx(4.0 if roll_deg == 0.0 else 2.0, rel=0.02)
+
+
+def test_tip_error_at_nominal_roll_independent_of_pitch(arm_c, ref):
+    """Pitch and roll errors at nominal (a0, b0): ||(R_y(-da) R_x(db) - I) R_x(b0) [x, 0, z]||,
+    the same for every nominal pitch, different for another nominal roll; in-plane (world x, z)
+    and about the boom pivot likewise."""
+    x, z = ref.tool_point(Q_MID, arm_c.p)
+    bx, bz = arm_c.params.base
+    beta0 = math.radians(25.0)
+    res = {a: monte_carlo(arm_c, Q_MID, n=300, seed=4, pitch_deg=a, roll_deg=25.0, n_boot=0,
+                          attitude_sd_deg=1.0) for a in (0.0, 12.0, -20.0)}
+    da, db = res[0.0]["samples"]["d_pitch"], res[0.0]["samples"]["d_roll"]
+    D = rotation_closed_form(da, db) - np.eye(3)
+    Rb0 = rotation_closed_form(0.0, beta0)
+    for pivot, (ox, oz) in (("", (0.0, 0.0)), ("pivot_", (bx, bz))):
+        v = D @ (Rb0 @ [x - ox, 0.0, z - oz])
+        for a in res:
+            m = res[a]["metrics"]
+            np.testing.assert_allclose(m[f"tip_{pivot}cm"], 100 * np.linalg.norm(v, axis=1), rtol=1e-8)
+            np.testing.assert_allclose(m[f"tip_{pivot}inplane_cm"],
+                                       100 * np.linalg.norm(v[:, [0, 2]], axis=1), rtol=1e-8)
+    flat = monte_carlo(arm_c, Q_MID, n=300, seed=4, n_boot=0, attitude_sd_deg=1.0)
+    assert not np.allclose(flat["metrics"]["tip_cm"], res[0.0]["metrics"]["tip_cm"], rtol=1e-3)
+
+
+@pytest.mark.parametrize("backend", ["c", "reference"])
+def test_nominal_roll_streamed_and_convergence(arm_c, backend):
+    """The streamed path and p95_convergence pass the nominal roll through."""
+    kwargs = dict(seed=11, backend=backend, roll_deg=-18.0, ci_method="order_statistic")
+    in_memory = monte_carlo(arm_c, Q_MID, n=20_000, **kwargs)
+    streamed = monte_carlo(arm_c, Q_MID, n=20_000, chunk=3_001, **kwargs)
+    assert streamed["config"]["streamed"] and streamed["config"]["roll_deg"] == -18.0
+    for m in METRICS:
+        s, r = streamed["summary"][m], in_memory["summary"][m]
+        assert (s["p95"], s["max"], s["ci"]) == (r["p95"], r["max"], r["ci"]), m
+        assert s["mean"] == pytest.approx(r["mean"], rel=1e-12)
+    assert streamed["G_model"].tobytes() == in_memory["G_model"].tobytes()
+    conv = p95_convergence(arm_c, Q_MID, ns=(500, 20_000), n_boot=0, **kwargs)
+    for m in METRICS:
+        assert conv["summary"][m][1]["p95"] == in_memory["summary"][m]["p95"], m
+    flat = monte_carlo(arm_c, Q_MID, n=20_000, **{**kwargs, "roll_deg": 0.0})
+    assert flat["summary"]["torque_pct"]["p95"] != in_memory["summary"]["torque_pct"]["p95"]
+    assert "roll -18 deg" in format_summary(in_memory)
+
+
+@pytest.mark.parametrize("backend", ["c", "reference"])
+def test_posterior_path_at_nominal_roll(arm_c, backend):
+    """With an identified posterior and no attitude error at a nominal roll:
+    G_true - G_model = Y_G(q, g^S(a0, b0)) (beta_i - beta_hat), computed here independently."""
+    from slopesim import regressor as rg
+    from slopesim.posterior import GravityPosterior
+    beta_hat = arm_c.inertial_parameters(arm_c.p)[1][list(rg.GRAVITY_BASE_INDEX)]
+    post = GravityPosterior(beta_hat, np.diag((0.01 * np.abs(beta_hat) + 1e-3) ** 2), "test")
+    alpha0, beta0 = math.radians(10.0), math.radians(22.0)
+    kw = dict(n=400, seed=7, n_boot=0, roll_deg=22.0, posterior=post)
+    res = monte_carlo(arm_c, Q_MID, attitude_sd_deg=0.0, backend=backend, **kw)
+    beta_i = arm_c.inertial_parameters(res["samples"]["p"])[1][:, list(rg.GRAVITY_BASE_INDEX)]
+    YG = arm_c.gravity_regressor(Q_MID, arm_c.gravity_vector(alpha0, beta0))
+    expect = (100 * np.linalg.norm((beta_i - beta_hat) @ YG.T, axis=1)
+              / np.linalg.norm(beta_i @ YG.T, axis=1))
+    np.testing.assert_allclose(res["metrics"]["torque_pct"], expect, rtol=1e-9, atol=1e-12)
+    assert res["config"]["roll_deg"] == 22.0
+    # with attitude errors: both engines agree, and the streamed run gives the same p95
+    c = monte_carlo(arm_c, Q_MID, backend="c", **kw)
+    r = monte_carlo(arm_c, Q_MID, backend="reference", **kw)
+    assert_engines_agree(r, c)
+    s = monte_carlo(arm_c, Q_MID, backend=backend, chunk=70, **kw)
+    for m in METRICS:
+        assert s["summary"][m]["p95"] == (c if backend == "c" else r)["summary"][m]["p95"], m
+
+
+@pytest.mark.parametrize("roll_deg, message", [
+    (90.0, r"roll_deg: nominal roll must be in \(-90, 90\) deg, got 90"),
+    (-95.0, r"roll_deg: nominal roll must be in \(-90, 90\) deg, got -95"),
+    (np.nan, r"roll_deg: must be finite"),
+    (np.inf, r"roll_deg: must be finite"),
+    ("5", r"roll_deg: expected a real number"),
+    (True, r"roll_deg: expected a real number"),
+])
+def test_bad_nominal_roll(arm_c, roll_deg, message):
+    with pytest.raises(ValueError, match=message):
+        monte_carlo(arm_c, Q_MID, n=10, n_boot=0, roll_deg=roll_deg)

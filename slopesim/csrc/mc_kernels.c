@@ -180,9 +180,10 @@ static void attitude_row(double pitch, double roll, double g, double g_s[3], dou
 }
 
 int slopesim_mc_evaluate(long n, const double q[SLOPESIM_NQ], const double p_model[SLOPESIM_NP],
-                         const double *p, long p_stride, double alpha0, const double *d_pitch,
-                         const double *d_roll, double g, double G_model[3], double world_model[3],
-                         double *G_true, double *world_true, double *X, int32_t *hist) {
+                         const double *p, long p_stride, double alpha0, double roll0,
+                         const double *d_pitch, const double *d_roll, double g, double G_model[3],
+                         double world_model[3], double *G_true, double *world_true, double *X,
+                         int32_t *hist) {
   double g_s[3 * MC_BLOCK], c[MC_BLOCK], s[MC_BLOCK], cb[MC_BLOCK], sb[MC_BLOCK];
   struct mc_model mdl;
   long i0, k;
@@ -192,15 +193,15 @@ int slopesim_mc_evaluate(long n, const double q[SLOPESIM_NQ], const double p_mod
       !world_true || !X)
     return SLOPESIM_E_NULL;
   if (hist) memset(hist, 0, SLOPESIM_MC_NMETRICS * SLOPESIM_F64_BINS * sizeof *hist);
-  attitude_row(alpha0, 0.0, g, g_s, c, s, cb, sb);
+  attitude_row(alpha0, roll0, g, g_s, c, s, cb, sb);
   first = model_row(&mdl, q, p_model, g_s, c[0], s[0], cb[0], sb[0]);
   memcpy(G_model, mdl.G, sizeof mdl.G);
   memcpy(world_model, mdl.world, sizeof mdl.world);
   for (i0 = 0; i0 < n; i0 += MC_BLOCK) {
     const long b = n - i0 < MC_BLOCK ? n - i0 : MC_BLOCK;
-    for (k = 0; k < b; ++k)  /* pitch = alpha0 + d_pitch, as the reference adds them */
-      attitude_row(alpha0 + d_pitch[i0 + k], d_roll[i0 + k], g, g_s + 3 * k, c + k, s + k,
-                   cb + k, sb + k);
+    for (k = 0; k < b; ++k)  /* alpha0 + d_pitch, roll0 + d_roll, as the reference adds them */
+      attitude_row(alpha0 + d_pitch[i0 + k], roll0 + d_roll[i0 + k], g, g_s + 3 * k, c + k,
+                   s + k, cb + k, sb + k);
     set_first(&first, eval_block(&mdl, n, i0, b, p, p_stride, g_s, c, s, cb, sb, G_true,
                                  world_true, X, (uint32_t *)hist, &zero_norm));
   }

@@ -48,9 +48,12 @@ extern "C" {
  *   in  n >= 1, q[3]:          samples, commanded posture [rad]
  *   in  p_model[14]:           nominal parameters
  *   in  p, p_stride:           sample i's parameters at p + i * p_stride (i = 0..n-1)
- *   in  alpha0:                nominal pitch [rad]: the model's attitude is (alpha0, 0)
+ *   in  alpha0, roll0:         nominal pitch and roll [rad]: the model's attitude is
+ *                              (alpha0, roll0)
  *   in  d_pitch[n], d_roll[n]: attitude errors [rad]: sample i's attitude is
- *                              (alpha0 + d_pitch[i], d_roll[i])
+ *                              (alpha0 + d_pitch[i], roll0 + d_roll[i]), each sum formed as
+ *                              the reference forms it (with roll0 = 0 the roll is
+ *                              0.0 + d_roll[i], which is d_roll[i] up to the sign of a zero)
  *   in  g:                     gravity magnitude [m/s^2] (swing 0)
  *   out G_model[3], world_model[3]:    model gravity torque [N m], sensing point in W [m]
  *   out G_true[3 n], world_true[3 n]:  the same per sample
@@ -63,9 +66,10 @@ extern "C" {
  * SLOPESIM_E_ARG for bad arguments, or SLOPESIM_SIM_E_ZERO_NORM if ||G_true|| = 0 for
  * some sample (all samples are still computed). */
 int slopesim_mc_evaluate(long n, const double q[SLOPESIM_NQ], const double p_model[SLOPESIM_NP],
-                         const double *p, long p_stride, double alpha0, const double *d_pitch,
-                         const double *d_roll, double g, double G_model[3], double world_model[3],
-                         double *G_true, double *world_true, double *X, int32_t *hist);
+                         const double *p, long p_stride, double alpha0, double roll0,
+                         const double *d_pitch, const double *d_roll, double g, double G_model[3],
+                         double world_model[3], double *G_true, double *world_true, double *X,
+                         int32_t *hist);
 
 /* For each of the b rows of pos (row r at pos + r * n, values in [0, n)):
  * out0[r] = the k0-th and out1[r] = the k1-th smallest value (0-based ranks,

@@ -418,8 +418,9 @@ fail:
 }
 
 /* mc_evaluate(n, q, p_model, p, p_stride, alpha0, d_pitch, d_roll, g,
- *             G_model, world_model, G_true, world_true, X, hist) -> status
- * hist: None, or an int32 array of MC_NMETRICS * F64_BINS counts (n < 2^31). */
+ *             G_model, world_model, G_true, world_true, X, hist[, roll0]) -> status
+ * hist: None, or an int32 array of MC_NMETRICS * F64_BINS counts (n < 2^31).
+ * roll0: the nominal roll [rad], 0.0 if omitted (last, so that the older calls stand). */
 static PyObject *mc_evaluate(PyObject *self, PyObject *args) {
   static const char fn[] = "slopesim_mc_evaluate";
   static const char *const names[11] = {"q", "p_model", "p", "d_pitch", "d_roll", "G_model",
@@ -427,12 +428,13 @@ static PyObject *mc_evaluate(PyObject *self, PyObject *args) {
   PyObject *n_obj, *stride_obj, *o[11];
   Py_buffer b[11];
   Py_ssize_t need[11];
-  double alpha0, g;
+  double alpha0, g, roll0 = 0.0;
   long n, p_stride;
   int k, held = 0, st;
   (void)self;
-  if (!PyArg_ParseTuple(args, "OOOOOdOOdOOOOOO", &n_obj, &o[0], &o[1], &o[2], &stride_obj,
-                        &alpha0, &o[3], &o[4], &g, &o[5], &o[6], &o[7], &o[8], &o[9], &o[10]))
+  if (!PyArg_ParseTuple(args, "OOOOOdOOdOOOOOO|d", &n_obj, &o[0], &o[1], &o[2], &stride_obj,
+                        &alpha0, &o[3], &o[4], &g, &o[5], &o[6], &o[7], &o[8], &o[9], &o[10],
+                        &roll0))
     return NULL;
   if (as_long(n_obj, 1, &n, fn, "n") || as_long(stride_obj, 0, &p_stride, fn, "p_stride"))
     return NULL;
@@ -462,7 +464,7 @@ static PyObject *mc_evaluate(PyObject *self, PyObject *args) {
     held = k + 1;
   }
   Py_BEGIN_ALLOW_THREADS
-  st = slopesim_mc_evaluate(n, b[0].buf, b[1].buf, b[2].buf, p_stride, alpha0, b[3].buf,
+  st = slopesim_mc_evaluate(n, b[0].buf, b[1].buf, b[2].buf, p_stride, alpha0, roll0, b[3].buf,
                             b[4].buf, g, b[5].buf, b[6].buf, b[7].buf, b[8].buf, b[9].buf,
                             held == 11 ? b[10].buf : NULL);
   Py_END_ALLOW_THREADS
