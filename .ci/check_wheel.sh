@@ -65,15 +65,17 @@ if [ -n "$(ls -A "$WORK/home")" ]; then say "FAILED: something was written under
 say "nothing was written under HOME"
 
 # ------------------------------------------------------------------ the tests, against the installed wheel
-"$WORK/venv/bin/pip" install --quiet pytest hypothesis "sympy==1.14.0"
+# the sweep extra (slopesim sweep: dask[distributed], xarray, zarr), so tests/test_sweep.py runs too
+"$WORK/venv/bin/pip" install --quiet pytest hypothesis "sympy==1.14.0" "$WHEEL[sweep]"
 (cd "$WORK/user" && "$WORK/venv/bin/python" -m pytest -q -p no:cacheprovider "$ROOT/tests")
 
 # and with the lowest versions pyproject.toml admits
 "$PYTHON" -m venv "$WORK/venv-min"
 "$WORK/venv-min/bin/pip" install --quiet --upgrade pip
-"$WORK/venv-min/bin/pip" install --quiet "numpy==1.26.*" "scipy==1.11.*" "casadi==3.8.2" "matplotlib==3.7.*" pytest hypothesis
+"$WORK/venv-min/bin/pip" install --quiet "numpy==1.26.*" "scipy==1.11.*" "casadi==3.8.2" "matplotlib==3.7.*" pytest hypothesis \
+  "dask[distributed]==2024.1.0" "distributed==2024.1.0" "xarray==2024.1.0" "zarr==2.16.1" "fsspec==2023.12.*"
 "$WORK/venv-min/bin/pip" install --quiet --no-deps "$WHEEL"
 "$WORK/venv-min/bin/pip" check > /dev/null
-say "lowest dependency versions: $("$WORK/venv-min/bin/python" -c 'import numpy, scipy, casadi, matplotlib; print("numpy", numpy.__version__, "scipy", scipy.__version__, "casadi", casadi.__version__, "matplotlib", matplotlib.__version__)')"
+say "lowest dependency versions: $("$WORK/venv-min/bin/python" -c 'import numpy, scipy, casadi, matplotlib, dask, distributed, xarray, zarr, fsspec; print("numpy", numpy.__version__, "scipy", scipy.__version__, "casadi", casadi.__version__, "matplotlib", matplotlib.__version__, "dask", dask.__version__, "distributed", distributed.__version__, "xarray", xarray.__version__, "zarr", zarr.__version__, "fsspec", fsspec.__version__)')"
 (cd "$WORK/user" && "$WORK/venv-min/bin/python" -m pytest -q -p no:cacheprovider "$ROOT/tests")
 say "passed"
