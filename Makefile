@@ -242,6 +242,7 @@ bench: $(NATIVE_STAMP)
 	$(CC) $(BENCH_CFLAGS) -DBENCH_CFLAGS='"$(BENCH_CFLAGS)"' $(LIB_INC) bench/c_loop.c bench/handwritten.c \
 	  bench/handwritten_simd.c $(LIB_SRC) $(BENCH_LIBMVEC) -lm -o build/bench/c_loop
 	$(PY) bench/run.py --c-loop build/bench/c_loop --json build/bench/bench.json
+	$(PY) bench/sweep.py --json build/bench/sweep.json
 
 clean:
 	rm -rf build results slopesim/_native*.so slopesim/_native*.pyd

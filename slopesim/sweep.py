@@ -989,6 +989,11 @@ def _run_distributed(plan, todo, workers, scheduler, state, report):
             cluster.close(timeout=10)
 
 
+#: glibc malloc thresholds set in the LocalCluster's worker processes (see _local_cluster) [bytes].
+WORKER_MALLOC_TRIM = 1 << 30
+WORKER_MALLOC_MMAP = 32 << 20
+
+
 def _local_cluster(LocalCluster, n, log_level):
     """A LocalCluster of n single-threaded worker processes; workers ignore SIGINT (a Ctrl-C in the
     terminal reaches the whole process group: the driver alone stops them, cleanly)."""
@@ -996,9 +1001,15 @@ def _local_cluster(LocalCluster, n, log_level):
     import threading
     main = threading.current_thread() is threading.main_thread()
     old = signal.signal(signal.SIGINT, signal.SIG_IGN) if main else None
+    import dask
     try:
-        return LocalCluster(n_workers=n, threads_per_worker=1, processes=True, dashboard_address=":0",
-                            silence_logs=log_level)
+        # dask's default MALLOC_TRIM_THRESHOLD_ = 64 kB makes glibc hand every Monte Carlo's
+        # ~100 MB of per-sample arrays back to the kernel and fault them in again: measured 2.8 s
+        # of system time per worker for 25 s of work; the thresholds below keep them mapped.
+        with dask.config.set({"distributed.nanny.pre-spawn-environ.MALLOC_TRIM_THRESHOLD_": WORKER_MALLOC_TRIM,
+                              "distributed.nanny.pre-spawn-environ.MALLOC_MMAP_THRESHOLD_": WORKER_MALLOC_MMAP}):
+            return LocalCluster(n_workers=n, threads_per_worker=1, processes=True, dashboard_address=":0",
+                                silence_logs=log_level)
     finally:
         if main:
             signal.signal(signal.SIGINT, old)
