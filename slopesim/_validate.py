@@ -19,6 +19,10 @@ __all__ = [
     "integer_at_least",
     "joint_limit_violation",
     "within_joint_limits",
+    "range_text",
+    "number_in_range",
+    "integer_in_range",
+    "cli_number",
 ]
 
 
@@ -271,3 +275,48 @@ def within_joint_limits(name, q, limits, joints=None, *, tol=0.0, hint=""):
         f"{name}: {joint} angle {name}[{', '.join(map(str, bad))}] = {math.degrees(q[bad]):.4f} deg "
         f"is outside its joint limits [{math.degrees(lo):g}, {math.degrees(hi):g}] deg"
         + (f" ({hint})" if hint else ""))
+
+
+def range_text(lo, hi, lo_open=False):
+    """``"[lo, hi]"`` or ``"(lo, hi]"``: how every range check states its range."""
+    return f"{'(' if lo_open else '['}{lo:g}, {hi:g}]"
+
+
+def number_in_range(name, value, lo, hi, *, lo_open=False, unit=""):
+    """A real number in [lo, hi] (``(lo, hi]`` with ``lo_open``) as a float.
+
+    Raises
+    ------
+    ValueError
+        ``"{name}: expected a finite number, got ..."`` for a bool, a non-real or a non-finite
+        value; ``"{name}: must be in [lo, hi] {unit}, got ..."`` outside the range.
+    """
+    if isinstance(value, (bool, np.bool_)) or not isinstance(value, numbers.Real) or not math.isfinite(value):
+        raise ValueError(f"{name}: expected a finite number, got {value!r}")
+    if (value <= lo if lo_open else value < lo) or value > hi:
+        raise ValueError(f"{name}: must be in {range_text(lo, hi, lo_open)}{_unit(unit)}, got {value!r}")
+    return float(value)
+
+
+def integer_in_range(name, value, lo, hi):
+    """An integer (not bool, not 2.0) in [lo, hi] as a Python int; ValueError naming the range."""
+    if isinstance(value, (bool, np.bool_)) or not isinstance(value, numbers.Integral) or not lo <= value <= hi:
+        raise ValueError(f"{name}: must be an integer in [{lo}, {hi}], got {value!r}")
+    return int(value)
+
+
+def cli_number(name, lo, hi, lo_open=False):
+    """An argparse ``type`` reading one number checked as :func:`number_in_range` checks it."""
+    import argparse
+
+    def parse(text):
+        try:
+            v = float(text)
+        except ValueError:
+            raise argparse.ArgumentTypeError(f"{name}: expected a number, got {text!r}") from None
+        try:
+            return number_in_range(name, v, lo, hi, lo_open=lo_open)
+        except ValueError:
+            raise argparse.ArgumentTypeError(f"{name}: must be in {range_text(lo, hi, lo_open)}, got {text!r}") \
+                from None
+    return parse

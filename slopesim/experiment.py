@@ -53,21 +53,32 @@ dynamics of the true parameters at the true attitude (qd, qdd analytic).  Errors
   RMS_j the RMS of joint j's true torque over the whole record;
 * encoder: the logged q is rounded to a multiple of the resolution (2 pi / 2^bits, or given);
 * attitude: the logged pitch and roll = true + Gaussian error of sd ``attitude_sd_deg``, drawn
-  once per segment (``attitude_error='segment'``, default: a mounted IMU's bias, constant over a
-  hold) or independently per sample (``'sample'``).
+  once for the whole record (``attitude_error='dataset'``, default: a mounted IMU's bias and
+  misalignment, common to one log; ``slopesim identify`` assumes the same by default), once per
+  segment (``'segment'``) or independently per sample (``'sample'``).
+
+The record's size is checked before anything is allocated: at most
+:data:`slopesim.measurements.MAX_TOTAL_SAMPLES` samples (what ``slopesim identify`` accepts),
+and a written CSV at most :data:`slopesim.measurements.MAX_CSV_BYTES`.  The CSV starts with
+``#`` comment lines (skipped by the measurement reader) recording the slopesim version, the
+seed, the true-parameter file and its SHA-256, the noise model and the design's files.
 
 Everything is deterministic given ``seed`` (one ``numpy.random.default_rng(seed)`` stream).
 """
 
 import argparse
-import csv
+import hashlib
 import io
+import os
 import json
 import math
 from dataclasses import dataclass, field
 from pathlib import Path
 
 import numpy as np
+
+from . import measurements as _meas
+from ._validate import integer_in_range, number_in_range, range_text
 
 __all__ = [
     "add_parsers", "design_holds", "design_sweep", "HoldDesign", "SweepDesign", "FourierTrajectory",
@@ -81,8 +92,16 @@ DEFAULTS = {
     "holds": 8, "harmonics": 5, "period_s": 20.0, "qd_max_rad_s": 0.3, "qdd_max_rad_s2": 0.5,
     "margin_deg": 5.0, "hold_s": 2.0, "seed": 0, "hold_starts": 4, "max_iter": 200,
     "rate_hz": 100.0, "torque_noise_pct": 1.0, "torque_noise_abs_Nm": 0.0, "encoder_bits": 16,
-    "attitude_sd_deg": 0.1, "attitude_error": "segment", "periods": 1, "gap_s": 1.0,
+    "attitude_sd_deg": 0.1, "attitude_error": "dataset", "periods": 1, "gap_s": 1.0,
 }
+#: How the simulated attitude error is drawn: once for the whole record (an IMU's bias and
+#: misalignment, common to a log), once per segment, or independently per sample.
+ATTITUDE_ERRORS = ("dataset", "segment", "sample")
+#: Duration of a hold [s]: --hold-s, design_holds' hold_s and a design's holds.csv.
+HOLD_S_RANGE = (0.01, 3600.0)
+#: Joint speed and acceleration limits of a design: (0, max].
+QD_MAX_LIMIT = 10.0
+QDD_MAX_LIMIT = 100.0
 #: Largest |pitch|, |roll| accepted [deg].
 MAX_ATTITUDE_DEG = 60.0
 
@@ -91,7 +110,6 @@ MEASUREMENT_COLUMNS = ("t_s", "q1_rad", "q2_rad", "q3_rad", "tau1_Nm", "tau2_Nm"
 DERIVATIVE_COLUMNS = ("qd1_rad_s", "qd2_rad_s", "qd3_rad_s", "qdd1_rad_s2", "qdd2_rad_s2", "qdd3_rad_s2")
 TRAJECTORY_COLUMNS = ("t_s", "q1_rad", "q2_rad", "q3_rad") + DERIVATIVE_COLUMNS
 HOLDS_COLUMNS = ("hold", "q1_deg", "q2_deg", "q3_deg", "hold_s")
-_MAX_CSV_BYTES = 256 << 20
 
 
 # ----------------------------------------------------------------------------- helpers
@@ -101,21 +119,11 @@ def _arm(params):
 
 
 def _positive(name, value, lo=0.0, hi=math.inf, lo_open=True, unit=""):
-    try:
-        v = float(value)
-    except (TypeError, ValueError):
-        raise ValueError(f"{name}: expected a number, got {value!r}") from None
-    ok = (v > lo if lo_open else v >= lo) and v <= hi and math.isfinite(v)
-    if not ok:
-        left = "(" if lo_open else "["
-        raise ValueError(f"{name}: must be in {left}{lo:g}, {hi:g}]{' ' + unit if unit else ''}, got {value!r}")
-    return v
+    return number_in_range(name, value, lo, hi, lo_open=lo_open, unit=unit)
 
 
 def _int(name, value, lo, hi):
-    if isinstance(value, bool) or not isinstance(value, (int, np.integer)) or not lo <= value <= hi:
-        raise ValueError(f"{name}: must be an integer in [{lo}, {hi}], got {value!r}")
-    return int(value)
+    return integer_in_range(name, value, lo, hi)
 
 
 def _per_joint(name, value, lo, hi, unit):
@@ -124,7 +132,7 @@ def _per_joint(name, value, lo, hi, unit):
         arr = np.repeat(arr, 3)
     if arr.shape != (3,) or not np.all(np.isfinite(arr)) or np.any(arr <= lo) or np.any(arr > hi):
         raise ValueError(f"{name}: expected one value or three (boom, stick, tool), each in "
-                         f"({lo:g}, {hi:g}] {unit}, got {value!r}")
+                         f"{range_text(lo, hi, lo_open=True)} {unit}, got {value!r}")
     return arr
 
 
@@ -256,7 +264,7 @@ def design_holds(params=None, n_holds=DEFAULTS["holds"], pitch_deg=0.0, roll_deg
     starts = _int("starts", starts, 1, 100)
     max_iter = _int("max_iter", max_iter, 1, 100_000)
     seed = _int("seed", seed, 0, 2**63 - 1)
-    hold_s = _positive("hold_s", hold_s, 0.0, 3600.0, unit="s")
+    hold_s = _positive("hold_s", hold_s, *HOLD_S_RANGE, lo_open=False, unit="s")
     margin = math.radians(_positive("margin_deg", margin_deg, 0.0, 90.0, lo_open=False, unit="deg"))
     attitudes = _attitudes(pitch_deg, roll_deg)
     lo, hi = _box(arm, margin)
@@ -481,8 +489,8 @@ def design_sweep(params=None, harmonics=DEFAULTS["harmonics"], period_s=DEFAULTS
     arm = _arm(params)
     K = _int("harmonics", harmonics, 2, 20)
     period = _positive("period_s", period_s, 1.0, 600.0, unit="s")
-    qd_max = _per_joint("qd_max", qd_max, 0.0, 10.0, "rad/s")
-    qdd_max = _per_joint("qdd_max", qdd_max, 0.0, 100.0, "rad/s^2")
+    qd_max = _per_joint("qd_max", qd_max, 0.0, QD_MAX_LIMIT, "rad/s")
+    qdd_max = _per_joint("qdd_max", qdd_max, 0.0, QDD_MAX_LIMIT, "rad/s^2")
     seed = _int("seed", seed, 0, 2**63 - 1)
     max_iter = _int("max_iter", max_iter, 1, 100_000)
     rate_hz = _positive("rate_hz", rate_hz, 0.0, 10_000.0, unit="Hz")
@@ -589,6 +597,8 @@ class ExperimentDesign:
     hold_s: float = DEFAULTS["hold_s"]
     attitudes: np.ndarray = None
     source: str = ""
+    files: list = field(default_factory=list)     # [{"file", "sha256"}] read by load_design
+    hold_s_source: str = None                       # where hold_s came from (None: the default or the API)
 
     @property
     def hold_q(self):
@@ -674,7 +684,7 @@ def write_design(out, holds, sweep, params=None, options=None):
         replace_folder,
     )
     arm = _arm(params)
-    outdir = check_result_folder(out)
+    outdir = check_result_folder(out, command="excite")
     t, q, qd, qdd = sweep.sample()
     doc = {
         "format": "slopesim excitation design 1",
@@ -715,85 +725,97 @@ def _csv_text(header, values, int_cols=()):
     return buf.getvalue()
 
 
-def _read_csv(path, name):
-    path = Path(path)
-    try:
-        size = path.stat().st_size
-        if size > _MAX_CSV_BYTES:
-            raise ValueError(f"{name} {path}: larger than {_MAX_CSV_BYTES >> 20} MB")
-        text = path.read_text(encoding="utf-8")
-    except (OSError, UnicodeDecodeError) as exc:
-        raise ValueError(f"{name} {path}: cannot be read ({getattr(exc, 'strerror', None) or exc})") from None
-    rows = list(csv.reader(io.StringIO(text)))
-    rows = [r for r in rows if r and any(c.strip() for c in r)]
-    if not rows:
-        raise ValueError(f"{name} {path}: empty file")
-    header = [c.strip() for c in rows[0]]
-    try:
-        data = np.array([[float(c) for c in r] for r in rows[1:]], dtype=float).reshape(len(rows) - 1, -1)
-    except ValueError:
-        raise ValueError(f"{name} {path}: every row after the header must hold {len(header)} numbers") from None
-    if data.shape[1] != len(header) and len(rows) > 1:
-        raise ValueError(f"{name} {path}: rows have {data.shape[1]} values, the header {len(header)}")
-    if not np.all(np.isfinite(data)):
-        raise ValueError(f"{name} {path}: non-finite value (NaN or inf) in row "
-                         f"{int(np.argwhere(~np.isfinite(data))[0][0]) + 2}")
-    return header, data
+def _sha256(path):
+    h = hashlib.sha256()
+    with open(path, "rb") as fh:
+        for block in iter(lambda: fh.read(1 << 20), b""):
+            h.update(block)
+    return h.hexdigest()
 
 
 def _load_trajectory_csv(path, name="DESIGN"):
-    header, data = _read_csv(path, name)
-    need = ("t_s", "q1_rad", "q2_rad", "q3_rad")
-    missing = [c for c in need if c not in header]
-    if missing:
-        raise ValueError(f"{name} {path}: missing column(s) {', '.join(missing)} "
-                         f"(a trajectory CSV needs {','.join(need)}; optional {','.join(DERIVATIVE_COLUMNS)})")
-    col = {c: data[:, header.index(c)] for c in header}
+    """A user trajectory CSV, read by the measurement files' reader (:func:`slopesim.measurements.read_table`:
+    the same errors naming file, data row, line and column)."""
+    what = f"{name} trajectory file"
+    tab = _meas.read_table(path, what=what, required=TRAJECTORY_COLUMNS[:4], optional=DERIVATIVE_COLUMNS,
+                           groups=(DERIVATIVE_COLUMNS,), min_rows=6,
+                           extra_hint="; a trajectory CSV holds t_s, the angles and optionally all six derivatives")
+    prefix = f"{what} {tab.source}"
+    col = tab.columns
     t = col["t_s"]
-    q = np.column_stack([col[c] for c in need[1:]])
-    if len(t) < 6:
-        raise ValueError(f"{name} {path}: needs at least 6 samples, got {len(t)}")
-    if not np.all(np.diff(t) > 0):
-        raise ValueError(f"{name} {path}: t_s must be strictly increasing (row "
-                         f"{int(np.argmax(np.diff(t) <= 0)) + 3})")
-    if all(c in header for c in DERIVATIVE_COLUMNS):
+    _meas.check_time(t, tab.where, prefix, why="t_s must be strictly increasing in a trajectory")
+    q = np.column_stack([col[c] for c in TRAJECTORY_COLUMNS[1:4]])
+    checks = [(c, q[:, j], _meas.MAX_JOINT_ANGLE, "rad", "degrees instead of radians?")
+              for j, c in enumerate(TRAJECTORY_COLUMNS[1:4])]
+    if DERIVATIVE_COLUMNS[0] in col:
         qd = np.column_stack([col[c] for c in DERIVATIVE_COLUMNS[:3]])
         qdd = np.column_stack([col[c] for c in DERIVATIVE_COLUMNS[3:]])
         how = "columns"
     else:
         from scipy.interpolate import make_interp_spline
         spl = make_interp_spline(t, q, k=5)
-        qd, qdd = spl.derivative(1)(t), spl.derivative(2)(t)
+        with np.errstate(all="ignore"):     # a wild spline is reported by the checks below
+            qd, qdd = spl.derivative(1)(t), spl.derivative(2)(t)
         how = "quintic interpolating spline"
-    return TabulatedTrajectory(t - t[0], q, qd, qdd, source=str(path), derivatives=how)
+    kind = "" if how == "columns" else " (from the quintic spline through the angles)"
+    checks += [(c, qd[:, j], _meas.MAX_RATE, "rad/s", "not a joint rate in rad/s" + kind)
+               for j, c in enumerate(DERIVATIVE_COLUMNS[:3])]
+    checks += [(c, qdd[:, j], _meas.MAX_ACCEL, "rad/s^2", "not a joint acceleration in rad/s^2" + kind)
+               for j, c in enumerate(DERIVATIVE_COLUMNS[3:])]
+    _meas.check_magnitudes(checks, tab.where, prefix)
+    traj = TabulatedTrajectory(t - t[0], q, qd, qdd, source=str(path), derivatives=how)
+    return traj, {"file": tab.source, "sha256": tab.sha256}
+
+
+def _load_holds_csv(hp, name):
+    """(q (N, 3) [rad], hold_s or None) of a design's holds.csv, read by the shared reader."""
+    what = f"{name} holds file"
+    tab = _meas.read_table(hp, what=what, required=HOLDS_COLUMNS[1:4], optional=(HOLDS_COLUMNS[0], "hold_s"),
+                           min_rows=1, extra_hint="; holds.csv is written by slopesim excite")
+    prefix = f"{what} {tab.source}"
+    col = tab.columns
+    _meas.check_magnitudes([(c, col[c], 360.0, "deg", "joint angles in degrees") for c in HOLDS_COLUMNS[1:4]],
+                           tab.where, prefix)
+    q = np.radians(np.column_stack([col[c] for c in HOLDS_COLUMNS[1:4]]))
+    hold_s = None
+    if "hold_s" in col:
+        hs = col["hold_s"]
+        diff = np.flatnonzero(hs != hs[0])
+        if diff.size:
+            k = int(diff[0])
+            raise ValueError(f"{prefix}: column 'hold_s': one duration for all holds expected, got {hs[0]:g} s "
+                             f"({tab.where(0)}) and {hs[k]:g} s ({tab.where(k)})")
+        hold_s = float(hs[0])     # range-checked where it is used (--hold-s may override it)
+    return q, hold_s, {"file": tab.source, "sha256": tab.sha256, "where": f"{prefix}: {tab.where(0)}, column 'hold_s'"}
 
 
 def load_design(path, name="DESIGN"):
     """An :class:`ExperimentDesign` from an ``excite`` folder (holds.csv and/or trajectory.json)
-    or from a trajectory CSV (``t_s,q1_rad,q2_rad,q3_rad`` [+ qd, qdd columns])."""
+    or from a trajectory CSV (``t_s,q1_rad,q2_rad,q3_rad`` [+ all six qd, qdd columns]).
+
+    The CSV files are read by :func:`slopesim.measurements.read_table` (errors name file, data
+    row, line and column); a holds.csv ``hold_s`` must lie in :data:`HOLD_S_RANGE`.  The files
+    read and their SHA-256 are in ``ExperimentDesign.files``.
+    """
     path = Path(path)
     if path.is_dir():
         hp, jp = path / "holds.csv", path / "trajectory.json"
         if not hp.is_file() and not jp.is_file():
             raise ValueError(f"{name} {path}: a design folder needs holds.csv and/or trajectory.json "
                              "(from slopesim excite)")
-        holds, hold_s, sweep, att = None, DEFAULTS["hold_s"], None, None
+        holds, hold_s, hold_from, sweep, att, files = None, DEFAULTS["hold_s"], None, None, None, []
         if hp.is_file():
-            header, data = _read_csv(hp, f"{name}")
-            miss = [c for c in HOLDS_COLUMNS[1:4] if c not in header]
-            if miss or len(data) == 0:
-                raise ValueError(f"{name} {hp}: expected columns {','.join(HOLDS_COLUMNS)} and one row per hold")
-            holds = np.radians(np.column_stack([data[:, header.index(c)] for c in HOLDS_COLUMNS[1:4]]))
-            if "hold_s" in header:
-                hs = np.unique(data[:, header.index("hold_s")])
-                if len(hs) != 1 or not hs[0] > 0:
-                    raise ValueError(f"{name} {hp}: hold_s must be one positive duration for all holds")
-                hold_s = float(hs[0])
+            holds, hs, info = _load_holds_csv(hp, name)
+            files.append(info)
+            if hs is not None:
+                hold_s, hold_from = hs, info.pop("where")
         if jp.is_file():
             try:
-                doc = json.loads(jp.read_text(encoding="utf-8"))
-            except (OSError, UnicodeDecodeError, json.JSONDecodeError) as exc:
+                raw = jp.read_bytes()
+                doc = json.loads(raw.decode("utf-8"))
+            except (OSError, UnicodeDecodeError, json.JSONDecodeError, RecursionError) as exc:
                 raise ValueError(f"{name} {jp}: not readable JSON ({exc})") from None
+            files.append({"file": str(jp), "sha256": hashlib.sha256(raw).hexdigest()})
             if not isinstance(doc, dict) or "sweep" not in doc:
                 raise ValueError(f"{name} {jp}: no 'sweep' entry (not a slopesim excite trajectory.json)")
             sweep = FourierTrajectory.from_dict(doc["sweep"], f"{name} {jp}")
@@ -802,9 +824,14 @@ def load_design(path, name="DESIGN"):
             except (TypeError, KeyError, ValueError):
                 raise ValueError(f"{name} {jp}: attitudes_deg must be a list of {{pitch, roll}}") from None
             att = att.reshape(-1, 2) if len(att) else None
-        return ExperimentDesign(holds=holds, sweep=sweep, hold_s=hold_s, attitudes=att, source=str(path))
+            if att is not None and (not np.all(np.isfinite(att)) or np.any(np.abs(att) > math.radians(MAX_ATTITUDE_DEG))):
+                raise ValueError(f"{name} {jp}: attitudes_deg: every angle must be in [-{MAX_ATTITUDE_DEG:g}, "
+                                 f"{MAX_ATTITUDE_DEG:g}] deg")
+        return ExperimentDesign(holds=holds, sweep=sweep, hold_s=hold_s, attitudes=att, source=str(path),
+                                files=files, hold_s_source=hold_from)
     if path.is_file():
-        return ExperimentDesign(sweep=_load_trajectory_csv(path, name), source=str(path))
+        traj, info = _load_trajectory_csv(path, name)
+        return ExperimentDesign(sweep=traj, source=str(path), files=[info])
     raise ValueError(f"{name} {path}: no such file or folder (an excite folder or a trajectory CSV)")
 
 
@@ -854,39 +881,69 @@ def simulate_measurements(design, true_params, *, pitch_deg=None, roll_deg=None,
     """
     from ._validate import joint_limit_violation
     from .params import LINKS
+    from .results import parameter_file_sha256
     d = _as_design(design)
     arm = _arm(true_params)
     rate_hz = _positive("--rate-hz", rate_hz, 0.0, 100_000.0, unit="Hz")
     periods = _int("--periods", periods, 1, 1000)
-    hold_s = d.hold_s if hold_s is None else _positive("--hold-s", hold_s, 0.0, 3600.0, unit="s")
+    if hold_s is None:
+        hold_s, hold_name = d.hold_s, d.hold_s_source or "hold_s (the design's)"
+        try:
+            hold_s = _positive(hold_name, hold_s, *HOLD_S_RANGE, lo_open=False, unit="s")
+        except ValueError as exc:
+            raise ValueError(f"{exc} (the range of --hold-s; give --hold-s to override the design)") from None
+    else:
+        hold_name = "--hold-s"
+        hold_s = _positive("--hold-s", hold_s, *HOLD_S_RANGE, lo_open=False, unit="s")
     pct = _positive("--torque-noise-pct", torque_noise_pct, 0.0, 100.0, lo_open=False, unit="%")
     abs_sd = _positive("--torque-noise-abs", torque_noise_abs, 0.0, 1e6, lo_open=False, unit="N m")
     att_sd = math.radians(_positive("--attitude-sd-deg", attitude_sd_deg, 0.0, 10.0, lo_open=False, unit="deg"))
     gap_s = _positive("gap_s", gap_s, 0.0, 3600.0, unit="s")
-    if attitude_error not in ("segment", "sample"):
-        raise ValueError(f"--attitude-error: must be 'segment' or 'sample', got {attitude_error!r}")
+    if attitude_error not in ATTITUDE_ERRORS:
+        raise ValueError(f"--attitude-error: must be one of {', '.join(repr(v) for v in ATTITUDE_ERRORS)}, "
+                         f"got {attitude_error!r}")
     seed = _int("--seed", seed, 0, 2**63 - 1)
     res = encoder_resolution(encoder_bits, encoder_resolution_rad)
     if pitch_deg is None and roll_deg is None and d.attitudes is not None:
         attitudes = np.asarray(d.attitudes, dtype=float).reshape(-1, 2)
+        att_name = f"the design's {len(attitudes)} attitudes"
     else:
         attitudes = _attitudes(pitch_deg, roll_deg, "--pitch-deg", "--roll-deg")
+        att_name = f"{len(attitudes)} attitudes (--pitch-deg/--roll-deg)"
     hq = d.hold_q
     if len(hq) == 0 and d.sweep is None:
         raise ValueError(f"design {d.source}: holds no static hold and no sweep")
 
-    # segments: holds at every attitude, then the sweep at every attitude
-    segs = []   # (kind, attitude index, t_local, q, qd, qdd)
+    # the record's size, checked before anything is allocated
     n_hold = int(round(hold_s * rate_hz))
     if len(hq) and n_hold < 1:
-        raise ValueError(f"--hold-s: {hold_s:g} s at {rate_hz:g} Hz is no sample; must be >= 1/rate")
+        raise ValueError(f"{hold_name}: {hold_s:g} s at --rate-hz {rate_hz:g} Hz is no sample; must be >= 1/rate")
+    n_att = len(attitudes)
+    terms = []
+    n_sweep = 0
+    if len(hq):
+        terms.append(f"{len(hq)} holds x {hold_name} {hold_s:g} s x --rate-hz {rate_hz:g} Hz")
+    if d.sweep is not None:
+        if isinstance(d.sweep, FourierTrajectory):
+            n_sweep = int(round(periods * d.sweep.period * rate_hz)) + 1
+            terms.append(f"sweep {d.sweep.period:g} s x --periods {periods} x --rate-hz {rate_hz:g} Hz")
+        else:
+            n_sweep = len(d.sweep.t) * periods
+            terms.append(f"trajectory {len(d.sweep.t)} samples x --periods {periods}")
+    total = n_att * (len(hq) * n_hold + n_sweep)
+    if total > _meas.MAX_TOTAL_SAMPLES:
+        raise ValueError(f"simulated record too long: {total} samples, more than {_meas.MAX_TOTAL_SAMPLES} (the most "
+                         f"slopesim identify accepts): ({' + '.join(terms)}) x {att_name}; lower one of them")
+
+    # segments: holds at every attitude, then the sweep at every attitude
+    segs = []   # (kind, attitude index, t_local, q, qd, qdd)
     for m in range(len(attitudes)):
         for qh in hq:
             tl = np.arange(n_hold) / rate_hz
             segs.append(("hold", m, tl, np.tile(qh, (n_hold, 1)), np.zeros((n_hold, 3)), np.zeros((n_hold, 3))))
     if d.sweep is not None:
         if isinstance(d.sweep, FourierTrajectory):
-            tl = np.arange(int(round(periods * d.sweep.period * rate_hz)) + 1) / rate_hz
+            tl = np.arange(n_sweep) / rate_hz
             q, qd, qdd = d.sweep.evaluate(tl)
         else:
             sw = d.sweep
@@ -931,7 +988,9 @@ def simulate_measurements(design, true_params, *, pitch_deg=None, roll_deg=None,
     rms = np.sqrt(np.mean(tau_true ** 2, axis=0))
     tau_sd = np.sqrt((pct / 100.0 * rms) ** 2 + abs_sd ** 2)
     tau = tau_true + rng.standard_normal(tau_true.shape) * tau_sd
-    if attitude_error == "segment":
+    if attitude_error == "dataset":
+        err = np.broadcast_to(rng.standard_normal((1, 2)) * att_sd, (len(t), 2))
+    elif attitude_error == "segment":
         bias = rng.standard_normal((len(segs), 2)) * att_sd
         err = bias[segment]
     else:
@@ -943,7 +1002,8 @@ def simulate_measurements(design, true_params, *, pitch_deg=None, roll_deg=None,
         "tau_Nm": tau, "tau_true_Nm": tau_true, "pitch_rad": pitch, "roll_rad": roll,
         "pitch_true_rad": pitch_true, "roll_true_rad": roll_true, "segment": segment, "is_hold": is_hold,
         "config": {
-            "true_parameters": arm.params.source, "design": d.source, "seed": seed, "rate_hz": rate_hz,
+            "true_parameters": arm.params.source, "true_parameters_sha256": parameter_file_sha256(arm.params),
+            "design": d.source, "design_files": list(d.files), "seed": seed, "rate_hz": rate_hz,
             "hold_s": hold_s, "periods": periods, "gap_s": gap_s,
             "encoder_resolution_rad": res, "torque_noise_pct": pct, "torque_noise_abs_Nm": abs_sd,
             "torque_rms_Nm": rms.tolist(), "torque_noise_sd_Nm": tau_sd.tolist(),
@@ -957,10 +1017,47 @@ def simulate_measurements(design, true_params, *, pitch_deg=None, roll_deg=None,
     }
 
 
+def _same_file(a, b):
+    try:
+        if os.path.exists(a) and os.path.exists(b):
+            return os.path.samefile(a, b)
+    except OSError:
+        pass
+    return Path(a).resolve() == Path(b).resolve()
+
+
+def _comment_text(value):
+    """A value for a ``#`` comment line: one line, printable."""
+    text = str(value)
+    return text if text.isprintable() else repr(text)
+
+
+def _provenance_lines(cfg):
+    from . import __version__
+    noise = (f"torque: Gaussian sd = sqrt(({cfg['torque_noise_pct']:g} % of each joint's RMS torque)^2 + "
+             f"({cfg['torque_noise_abs_Nm']:g} N m)^2) = {', '.join(f'{v:.6g}' for v in cfg['torque_noise_sd_Nm'])} "
+             f"N m; encoder resolution {cfg['encoder_resolution_rad']:.6g} rad; attitude error sd "
+             f"{cfg['attitude_sd_deg']:g} deg per {cfg['attitude_error']}")
+    lines = [f"written by slopesim simulate-measurements (slopesim {__version__})",
+             f"seed: {cfg['seed']}",
+             f"true parameters: {_comment_text(cfg['true_parameters'])} (sha256 {cfg['true_parameters_sha256']})",
+             f"noise model: {noise}",
+             f"design: {_comment_text(cfg['design'] or '<in memory>')}"]
+    lines += [f"design file: {_comment_text(f['file'])} (sha256 {f['sha256']})" for f in cfg.get("design_files", [])]
+    lines.append(f"rate {cfg['rate_hz']:g} Hz, hold {cfg['hold_s']:g} s, {cfg['periods']} period(s), attitudes "
+                 f"(pitch, roll) [deg]: " + "; ".join(f"{p:g} {r:g}" for p, r in cfg["attitudes_deg"]))
+    return "".join(f"# {ln}\n" for ln in lines)
+
+
 def write_measurements_csv(path, data, with_derivatives=False, name="--out"):
     """Write the measurements (:func:`simulate_measurements`) as one CSV, atomically:
+    ``#`` provenance comment lines, then the header
     ``t_s,q1_rad,q2_rad,q3_rad,tau1_Nm,tau2_Nm,tau3_Nm,pitch_rad,roll_rad``, then the exact
-    ``qd``/``qdd`` columns if ``with_derivatives``, then ``segment``."""
+    ``qd``/``qdd`` columns if ``with_derivatives``, then ``segment``.
+
+    Refuses a ``path`` that is one of the inputs (the true-parameter file, a design file) and a
+    file larger than :data:`slopesim.measurements.MAX_CSV_BYTES` (what identify reads).
+    """
     from .results import atomic_write_text
     path = Path(path)
     if not str(path).strip() or path.is_dir():
@@ -968,23 +1065,44 @@ def write_measurements_csv(path, data, with_derivatives=False, name="--out"):
                          + (" (a folder)" if path.is_dir() else ""))
     if not path.parent.is_dir():
         raise ValueError(f"{name}: folder {path.parent} does not exist")
+    cfg = data["config"]
+    inputs = [("the true-parameter file (--true)", cfg.get("true_parameters"))]
+    inputs += [("the design file", f["file"]) for f in cfg.get("design_files", [])]
+    if cfg.get("design"):
+        inputs.append(("the design (DESIGN)", cfg["design"]))
+    for what, inp in inputs:
+        if inp and Path(inp).is_file() and _same_file(path, inp):
+            raise ValueError(f"{name}: {path} is {what} {inp}; it would overwrite an input: choose another --out")
     cols = [data["t_s"][:, None], data["q_rad"], data["tau_Nm"], data["pitch_rad"][:, None], data["roll_rad"][:, None]]
     header = list(MEASUREMENT_COLUMNS)
     if with_derivatives:
         cols += [data["qd_rad_s"], data["qdd_rad_s2"]]
         header += list(DERIVATIVE_COLUMNS)
-    cols.append(data["segment"][:, None].astype(float))
     header.append("segment")
+    n = len(data["t_s"])
+    cols.append(data["segment"][:, None].astype(float))
+    head = np.hstack([c[:1000] for c in cols])
+    estimate = len(_csv_text(header, head, int_cols={len(header) - 1})) * n / max(len(head), 1)
+    if estimate > 1.1 * _meas.MAX_CSV_BYTES:       # refused before formatting it all
+        raise ValueError(f"{name}: {n} samples with {len(header)} columns make a CSV of about {estimate:.3g} bytes, "
+                         f"more than the {_meas.MAX_CSV_BYTES} slopesim identify reads from one file; lower "
+                         "--rate-hz, --periods or --hold-s, use fewer attitudes, or drop --with-derivatives")
     values = np.hstack(cols)
+    text = _provenance_lines(cfg) + _csv_text(header, values, int_cols={len(header) - 1})
+    del values
+    if len(text) > _meas.MAX_CSV_BYTES:
+        raise ValueError(f"{name}: the CSV would be {len(text)} bytes, more than the {_meas.MAX_CSV_BYTES} slopesim "
+                         "identify reads from one file; lower --rate-hz, --periods or --hold-s, use fewer attitudes, "
+                         "or drop --with-derivatives")
     try:
-        atomic_write_text(path, _csv_text(header, values, int_cols={len(header) - 1}))
+        atomic_write_text(path, text)
     except OSError as exc:
         raise ValueError(f"{name}: cannot write {path} ({exc.strerror or exc})") from None
     return path
 
 
 # ----------------------------------------------------------------------------- CLI
-def _list_of(name, lo=None, hi=None):
+def _list_of(name, lo=None, hi=None, lo_open=False):
     def parse(text):
         try:
             vals = [float(v) for v in text.split(",") if v.strip() != ""]
@@ -992,8 +1110,9 @@ def _list_of(name, lo=None, hi=None):
             raise argparse.ArgumentTypeError(f"{name}: expected comma-separated numbers, got {text!r}")
         if not vals or not all(math.isfinite(v) for v in vals):
             raise argparse.ArgumentTypeError(f"{name}: expected finite comma-separated numbers, got {text!r}")
-        if lo is not None and not all(lo <= v <= hi for v in vals):
-            raise argparse.ArgumentTypeError(f"{name}: every value must be in [{lo:g}, {hi:g}], got {text!r}")
+        if lo is not None and not all((lo < v if lo_open else lo <= v) and v <= hi for v in vals):
+            raise argparse.ArgumentTypeError(f"{name}: every value must be in {range_text(lo, hi, lo_open)}, "
+                                             f"got {text!r}")
         return vals
     return parse
 
@@ -1064,10 +1183,10 @@ def add_parsers(sub):
                     help=f"Fourier harmonics per joint, in [2, 20] (default {DEFAULTS['harmonics']})")
     ex.add_argument("--period", type=_finite("--period", 1.0, 600.0), default=DEFAULTS["period_s"], metavar="S",
                     help=f"sweep period [s], in [1, 600] (default {DEFAULTS['period_s']:g})")
-    ex.add_argument("--qd-max", type=_list_of("--qd-max", 1e-6, 10.0), default=[DEFAULTS["qd_max_rad_s"]],
+    ex.add_argument("--qd-max", type=_list_of("--qd-max", 0.0, QD_MAX_LIMIT, lo_open=True), default=[DEFAULTS["qd_max_rad_s"]],
                     metavar="V[,V,V]", help=f"joint speed limit [rad/s], one or per joint (default "
                                             f"{DEFAULTS['qd_max_rad_s']:g}: slow)")
-    ex.add_argument("--qdd-max", type=_list_of("--qdd-max", 1e-6, 100.0), default=[DEFAULTS["qdd_max_rad_s2"]],
+    ex.add_argument("--qdd-max", type=_list_of("--qdd-max", 0.0, QDD_MAX_LIMIT, lo_open=True), default=[DEFAULTS["qdd_max_rad_s2"]],
                     metavar="A[,A,A]", help=f"joint acceleration limit [rad/s^2], one or per joint (default "
                                             f"{DEFAULTS['qdd_max_rad_s2']:g})")
     ex.add_argument("--pitch-deg", type=_list_of("--pitch-deg", -MAX_ATTITUDE_DEG, MAX_ATTITUDE_DEG), default=[0.0],
@@ -1076,7 +1195,7 @@ def add_parsers(sub):
                     metavar="LIST", help="roll angle(s) [deg], one or one per pitch (default 0)")
     ex.add_argument("--margin-deg", type=_finite("--margin-deg", 0.0, 45.0), default=DEFAULTS["margin_deg"],
                     help=f"stay this far inside the joint limits [deg] (default {DEFAULTS['margin_deg']:g})")
-    ex.add_argument("--hold-s", type=_finite("--hold-s", 0.01, 3600.0), default=DEFAULTS["hold_s"], metavar="S",
+    ex.add_argument("--hold-s", type=_finite("--hold-s", *HOLD_S_RANGE), default=DEFAULTS["hold_s"], metavar="S",
                     help=f"duration of each hold [s] (default {DEFAULTS['hold_s']:g})")
     ex.add_argument("--max-iter", type=_integer("--max-iter", 1, 100000), default=DEFAULTS["max_iter"],
                     help=f"optimiser iterations (default {DEFAULTS['max_iter']})")
@@ -1107,11 +1226,12 @@ def add_parsers(sub):
     sm.add_argument("--attitude-sd-deg", type=_finite("--attitude-sd-deg", 0.0, 10.0),
                     default=DEFAULTS["attitude_sd_deg"], metavar="DEG",
                     help="sd of the logged pitch/roll error [deg] (default 0.1)")
-    sm.add_argument("--attitude-error", choices=("segment", "sample"), default=DEFAULTS["attitude_error"],
-                    help="attitude error drawn once per segment (IMU bias, default) or per sample")
+    sm.add_argument("--attitude-error", choices=ATTITUDE_ERRORS, default=DEFAULTS["attitude_error"],
+                    help="attitude error drawn once for the whole record (an IMU's bias, default; what identify "
+                         "assumes by default), once per segment, or per sample")
     sm.add_argument("--rate-hz", type=_finite("--rate-hz", 1.0, 100000.0), default=DEFAULTS["rate_hz"],
                     help="sample rate [Hz] of holds and of a designed sweep (default 100)")
-    sm.add_argument("--hold-s", type=_finite("--hold-s", 0.01, 3600.0), default=None, metavar="S",
+    sm.add_argument("--hold-s", type=_finite("--hold-s", *HOLD_S_RANGE), default=None, metavar="S",
                     help="duration of each hold [s] (default: the design's holds.csv, else 2)")
     sm.add_argument("--periods", type=_integer("--periods", 1, 1000), default=DEFAULTS["periods"],
                     help="periods of the sweep per attitude (default 1)")

@@ -25,9 +25,10 @@ Method
    null space in reduced echelon form, in SI).
 4. Covariance ``H^-1 = (A^T A + P)^-1`` with ``A`` the weighted regressor and ``P`` the prior
    precision (0 without a prior), plus the attitude error: the logged pitch and roll carry
-   an error that is constant over each segment (an IMU bias, sd ``attitude_sd_deg``,
-   default :data:`DEFAULT_ATTITUDE_SD_DEG`; ``attitude_bias_per='dataset'`` for one bias
-   per file).  A bias delta_s moves segment s's torques by J_s delta_s, J_s = dG/d(pitch,
+   an error that is constant over each file (an IMU's bias and misalignment, common to one
+   log; sd ``attitude_sd_deg``, default :data:`DEFAULT_ATTITUDE_SD_DEG`;
+   ``attitude_bias_per='segment'`` for one bias per segment).  It is carried with a prior
+   too, also when the prior is what makes a rank-deficient problem solvable.  A bias delta_s moves segment s's torques by J_s delta_s, J_s = dG/d(pitch,
    roll) = Y_G(q; dg^S/d(pitch, roll)) beta_G; being correlated over the segment it does
    not average out like the torque noise, and the sandwich term
    ``H^-1 (sum_s sd^2 u_s u_s^T) H^-1``, ``u_s = sum_{i in s} A_i^T W J_i``, is added.
@@ -70,6 +71,7 @@ from pathlib import Path
 import numpy as np
 
 from . import measurements as _meas
+from ._validate import cli_number, number_in_range
 from .params import LINKS, ArmParams, load_params
 from .regressor import BASE_EXPRESSIONS, BASE_NAMES, BASE_UNITS, GRAVITY_BASE_INDEX, GRAVITY_BASE_NAMES
 
@@ -78,7 +80,10 @@ __all__ = [
     "params_toml", "unexcited_combinations", "add_parsers",
     "DEFAULT_PRIOR_REL_STD", "DEFAULT_HOLDOUT_EVERY", "DEFAULT_OUTLIER_SIGMA", "DEFAULT_RANK_TOL",
     "MAX_ITERATIONS", "CONSISTENCY_MARGIN", "DEFAULT_ATTITUDE_SD_DEG", "ATTITUDE_BIAS_GROUPS",
+    "DEFAULT_ATTITUDE_BIAS_PER", "MAX_TOTAL_SAMPLES",
 ]
+#: Most samples of all files of one identification together (the regressor takes 216 bytes a sample).
+MAX_TOTAL_SAMPLES = _meas.MAX_TOTAL_SAMPLES
 
 #: Prior std of each base parameter relative to its prior value.
 DEFAULT_PRIOR_REL_STD = 0.2
@@ -94,9 +99,12 @@ MAX_ITERATIONS = 50
 CONSISTENCY_MARGIN = 1e-6
 #: Worst outliers listed.
 N_WORST_OUTLIERS = 10
-#: Standard deviation of the logged attitude's error (a bias per segment) [deg].
+#: Standard deviation of the logged attitude's error (a bias per file by default) [deg].
 DEFAULT_ATTITUDE_SD_DEG = 0.1
-ATTITUDE_BIAS_GROUPS = ("segment", "dataset")
+ATTITUDE_BIAS_GROUPS = ("dataset", "segment")
+#: What shares one attitude bias by default: the whole file (an IMU's bias and misalignment are
+#: common to one log; ``simulate-measurements`` draws one per record by default too).
+DEFAULT_ATTITUDE_BIAS_PER = "dataset"
 _YYR_NAMES = tuple(n for n in BASE_NAMES if n.startswith("YYR"))
 
 
@@ -257,21 +265,30 @@ def _as_params(value, what):
 
 
 def _check_number(name, value, lo, hi, lo_open=False):
-    if isinstance(value, bool) or not isinstance(value, (int, float, np.floating, np.integer)) \
-            or not math.isfinite(value):
-        raise ValueError(f"{name}: expected a finite number, got {value!r}")
-    if (value <= lo if lo_open else value < lo) or value > hi:
-        raise ValueError(f"{name}: must be in {'(' if lo_open else '['}{lo:g}, {hi:g}], got {value!r}")
-    return float(value)
+    return number_in_range(name, value, lo, hi, lo_open=lo_open)
 
 
 def _load_all(datasets, allow_extra_columns):
+    """The Measurements of every dataset; a file given twice (same SHA-256) and more than
+    :data:`MAX_TOTAL_SAMPLES` samples in all are refused."""
     if isinstance(datasets, (str, Path, _meas.Measurements)):
         datasets = [datasets]
-    out = []
+    out, seen, total = [], {}, 0
     for d in datasets:
-        out.append(d if isinstance(d, _meas.Measurements)
-                   else _meas.load_measurements(d, allow_extra_columns=allow_extra_columns))
+        m = d if isinstance(d, _meas.Measurements) else _meas.load_measurements(
+            d, allow_extra_columns=allow_extra_columns)
+        if m.sha256 is not None:
+            if m.sha256 in seen:
+                raise ValueError(f"datasets: {m.source} and {seen[m.sha256]} hold the same data (sha256 "
+                                 f"{m.sha256[:16]}…): a file given twice counts its samples twice and narrows every "
+                                 "interval by sqrt(2); give each file once")
+            seen[m.sha256] = m.source
+        total += m.n
+        if total > MAX_TOTAL_SAMPLES:
+            raise ValueError(f"datasets: more than {MAX_TOTAL_SAMPLES} samples in all (reached at {m.source}, "
+                             f"{total} so far): the most one identification takes; decimate the logs or identify "
+                             "from fewer files")
+        out.append(m)
     if not out:
         raise ValueError("datasets: no measurement file given")
     return out
@@ -313,6 +330,8 @@ def _holdout_roles(segments, usable, holdout, holdout_segments):
             roles[i] = "holdout"
         if pick:
             notes.append(f"{rule} held out ({len(pick)} of {len(idx)}: {', '.join(str(i + 1) for i in pick)})")
+        elif holdout == 0:
+            notes.append(f"no {kind} segment held out (holdout 0)")
         else:
             notes.append(f"too few {kind} segments ({len(idx)}) for a hold-out by {rule}")
     return roles, "; ".join(notes) if notes else "no segments"
@@ -320,25 +339,44 @@ def _holdout_roles(segments, usable, holdout, holdout_segments):
 
 # ----------------------------------------------------------------------------- regression
 
+#: Samples per block when the regressor is built and reduced (bounds the temporaries).
+_BLOCK = 65536
+
+
+def _blocks(segs):
+    """(segment index, segment, slice within it, rows in the stack) in blocks of at most _BLOCK samples."""
+    off = 0
+    for i, s in segs:
+        for a in range(0, s.n, _BLOCK):
+            b = min(a + _BLOCK, s.n)
+            yield i, s, slice(a, b), slice(off + a, off + b)
+        off += s.n
+
+
 def _stack(arm, segs, kind):
-    """Stacked regressor (n, 3, p), torques (n, 3), segment index (n,)."""
+    """Stacked regressor (n, 3, p), torques (n, 3), segment index (n,), built block by block into
+    arrays allocated once (no concatenated copies of the segments' arrays)."""
     p = len(BASE_NAMES) if kind == "full" else len(GRAVITY_BASE_NAMES)
-    cat = {k: np.concatenate([getattr(s, k) for _, s in segs]) for k in
-           ("q", "qd", "qdd", "tau", "pitch", "roll", "swing")}
-    seg_index = np.concatenate([np.full(s.n, i) for i, s in segs])
-    static = np.concatenate([np.full(s.n, s.kind == "static") for _, s in segs])
-    n = cat["q"].shape[0]
-    g_s = arm.gravity_vector(cat["pitch"], cat["roll"], cat["swing"])
+    n = sum(s.n for _, s in segs)
     Y = np.zeros((n, 3, p))
+    tau = np.empty((n, 3))
+    seg_index = np.empty(n, dtype=np.int64)
     gcols = list(GRAVITY_BASE_INDEX) if kind == "full" else list(range(p))
-    if static.any():
-        Y[np.ix_(static, range(3), gcols)] = arm.gravity_regressor(cat["q"][static], g_s[static])
-    moving = ~static
-    if moving.any():
-        if kind != "full":
-            raise AssertionError("moving samples in a static identification")
-        Y[moving] = arm.base_regressor(cat["q"][moving], cat["qd"][moving], cat["qdd"][moving], g_s[moving])
-    return Y, cat["tau"], seg_index
+    for i, s, sl, rows in _blocks(segs):
+        g_s = np.asarray(arm.gravity_vector(s.pitch[sl], s.roll[sl], s.swing[sl])).reshape(-1, 3)
+        if s.kind == "static":
+            YG = np.asarray(arm.gravity_regressor(s.q[sl], g_s)).reshape(-1, 3, len(gcols))
+            if kind == "full":
+                Y[rows, :, gcols] = YG
+            else:
+                Y[rows] = YG
+        else:
+            if kind != "full":
+                raise AssertionError("moving samples in a static identification")
+            Y[rows] = np.asarray(arm.base_regressor(s.q[sl], s.qd[sl], s.qdd[sl], g_s)).reshape(-1, 3, p)
+        tau[rows] = s.tau[sl]
+        seg_index[rows] = i
+    return Y, tau, seg_index
 
 
 def _rref(M, tol=1e-10):
@@ -399,6 +437,23 @@ def _prior_std(names, prior_beta_all, rel):
     return s
 
 
+def _r_factor(Yj, tj):
+    """The (p+1, p+1) triangular factor of [Yj, tj] by blocks (tall-skinny QR): only R is kept."""
+    p = Yj.shape[1]
+    parts = []
+    for a in range(0, Yj.shape[0], _BLOCK):
+        M = np.empty((min(_BLOCK, Yj.shape[0] - a), p + 1))
+        M[:, :p] = Yj[a:a + _BLOCK]
+        M[:, p] = tj[a:a + _BLOCK]
+        parts.append(np.linalg.qr(M, mode="r"))
+        if len(parts) >= 64:
+            parts = [np.linalg.qr(np.vstack(parts), mode="r")]
+    R = np.linalg.qr(np.vstack(parts), mode="r")
+    if R.shape[0] < p + 1:
+        R = np.vstack([R, np.zeros((p + 1 - R.shape[0], p + 1))])
+    return R
+
+
 def _wls(Y, tau, prior_mean, prior_std, max_iterations=MAX_ITERATIONS):
     """Iterated per-joint weighted LS (see the module docstring). Returns a dict.
 
@@ -411,9 +466,9 @@ def _wls(Y, tau, prior_mean, prior_std, max_iterations=MAX_ITERATIONS):
     dof_joint = n - p / 3.0
     Rs, cs = [], []
     for j in range(3):
-        Qj, Rj = np.linalg.qr(Y[:, j, :])
-        Rs.append(Rj)
-        cs.append(Qj.T @ tau[:, j])
+        R = _r_factor(Y[:, j, :], tau[:, j])     # R of [Y_j, tau_j]: R_j and Q_j^T tau_j, no Q kept
+        Rs.append(R[:p, :p])
+        cs.append(R[:p, p])
     Rs, cs = np.array(Rs), np.array(cs)          # (3, p, p), (3, p)
     sigma = np.ones(3)
     floor = 1e-13 * np.maximum(np.sqrt(np.mean(tau ** 2, axis=0)), 1e-3)
@@ -447,42 +502,62 @@ def _wls(Y, tau, prior_mean, prior_std, max_iterations=MAX_ITERATIONS):
     with np.errstate(divide="ignore", invalid="ignore"):
         cov_s = (Vta.T / sa ** 2) @ Vta
     cov = cov_s * D[:, None] * D[None, :]
-    return {"beta": beta, "residual": r, "sigma": sigma, "cov": cov, "s": s, "Vt": Vt, "D": D,
+    return {"beta": beta, "residual": r, "sigma": sigma, "cov": cov, "s": s, "Vt": Vt, "D": D, "sa": sa, "Vta": Vta,
             "cond": float(s[0] / s[-1]) if s[-1] > 0 else float("inf"),
             "cond_prior": float(sa[0] / sa[-1]) if prior_mean is not None else None, "iterations": it + 1}
 
 
-def _attitude_covariance(arm, segs, kind, beta, sol, groups, sd, Y):
-    """Covariance of beta from an attitude bias shared by each group of samples (module docstring, 4)."""
-    cat = {k: np.concatenate([getattr(s, k) for _, s in segs]) for k in ("q", "pitch", "roll", "swing")}
+def _attitude_covariance(arm, segs, kind, beta, sol, group_of, sd, Y, rank):
+    """Covariance of beta from an attitude bias shared by each group of samples (module docstring, 4).
+
+    ``group_of[i]``: the group (bias) of segment i.  Built block by block: u_g = sum over the
+    group's samples of A_i^T W J_i, never a per-sample array of the whole stack.
+    """
     h = 1e-6
     beta_g = beta[list(GRAVITY_BASE_INDEX)] if kind == "full" else beta
-    J = np.empty((cat["q"].shape[0], 3, 2))
-    for a, (dp, dr) in enumerate(((h, 0.0), (0.0, h))):
-        dg = (arm.gravity_vector(cat["pitch"] + dp, cat["roll"] + dr, cat["swing"])
-              - arm.gravity_vector(cat["pitch"] - dp, cat["roll"] - dr, cat["swing"])) / (2 * h)
-        J[:, :, a] = arm.gravity_regressor(cat["q"], dg) @ beta_g     # Y_G linear in g^S
     w = 1.0 / sol["sigma"] ** 2
-    per_sample = np.einsum("nip,ni,nia->npa", Y, np.broadcast_to(w, J.shape[:2]), J)   # A_i^T W J_i
-    labels, inverse = np.unique(groups, return_inverse=True)
-    u = np.zeros((labels.size,) + per_sample.shape[1:])
-    np.add.at(u, inverse, per_sample)
-    M = sd * sd * np.einsum("gpa,gqa->pq", u, u)
-    return sol["cov"] @ M @ sol["cov"]
+    keys = sorted(set(group_of[i] for i, _ in segs))
+    slot = {k: g for g, k in enumerate(keys)}
+    u = np.zeros((len(keys), Y.shape[2], 2))
+    for i, s, sl, rows in _blocks(segs):
+        J = np.empty((sl.stop - sl.start, 3, 2))
+        for a, (dp, dr) in enumerate(((h, 0.0), (0.0, h))):
+            dg = (np.asarray(arm.gravity_vector(s.pitch[sl] + dp, s.roll[sl] + dr, s.swing[sl])).reshape(-1, 3)
+                  - np.asarray(arm.gravity_vector(s.pitch[sl] - dp, s.roll[sl] - dr, s.swing[sl])).reshape(-1, 3)) \
+                / (2 * h)
+            J[:, :, a] = np.asarray(arm.gravity_regressor(s.q[sl], dg)).reshape(-1, 3, len(beta_g)) @ beta_g
+        u[slot[group_of[i]]] += np.einsum("nip,i,nia->pa", Y[rows], w, J)     # sum of A_i^T W J_i
+    # In the column-scaled basis u_s = D u, and the shift of beta_s by the biases is
+    # cov_s u_s = Va diag(1/sa^2) Va^T u_s (Va, sa: the SVD of the scaled data + prior rows).
+    # u_s lies in the row space of the data rows (their first ``rank`` right singular vectors):
+    # it is projected on it, and directions with sa^2 below eps sa_max^2 (set by a prior far
+    # weaker than the data) are left out: there the data fix nothing and the bias moves
+    # nothing, and what rounding leaves would be amplified by 1/sa^2.  B B^T keeps it PSD.
+    D = sol["D"]
+    U = (u * D[None, :, None]).transpose(1, 0, 2).reshape(len(D), -1)
+    Vr = sol["Vt"][:rank]
+    U = Vr.T @ (Vr @ U)
+    sa, Va = sol["sa"], sol["Vta"].T
+    keep = sa ** 2 > np.finfo(float).eps * sa[0] ** 2
+    B = D[:, None] * (Va[:, keep] @ ((Va[:, keep].T @ U) / sa[keep, None] ** 2))
+    return sd * sd * (B @ B.T)
 
 
 # ----------------------------------------------------------------------------- consistency
 
 def _link_values(full, m, L):
-    """mx, mz, jyy and c, cn, I (I only where the YYR are given) from base parameters and masses."""
+    """c, cn, I (I only where the YYR are given) from base parameters and masses (the CoMs by
+    :func:`slopesim.posterior.link_com`, the one inverse of the regrouping)."""
+    from .posterior import link_com
+    m = np.asarray(m, dtype=float)
     M = (m[1] + m[2], m[2], 0.0)
+    cs, cns = link_com([full[f"MXR{k + 1}"] for k in range(3)], [full[f"MZR{k + 1}"] for k in range(3)], m, L)
     out = []
     for k in range(3):
-        mx = full[f"MXR{k + 1}"] - L[k] * M[k]
-        mz = full[f"MZR{k + 1}"]
-        c, cn = mx / m[k], mz / m[k]
+        c, cn = float(cs[k]), float(cns[k])
         I = None
         if f"YYR{k + 1}" in full:
+            mx, mz = c * m[k], cn * m[k]
             jyy = full[f"YYR{k + 1}"] - L[k] ** 2 * M[k]
             I = jyy - (mx * mx + mz * mz) / m[k]
         out.append((c, cn, I))
@@ -510,8 +585,98 @@ def _violations(full, m, L, inertia, margin=0.0):
     return bad
 
 
+def _mass_interval(full, k, S, L, inertia_k, margin):
+    """[lo, hi] of link k's mass for which its com, com_normal and inertia are feasible (relative
+    margin ``margin``), given the mass S beyond it; (inf, -inf) if none."""
+    from .params import MAX_VALUE, MIN_PIVOT_INERTIA_FRACTION, MIN_VALUE
+    Lk = L[k]
+    mx = full[f"MXR{k + 1}"] - Lk * S
+    mz = abs(full[f"MZR{k + 1}"])
+    empty = (math.inf, -math.inf)
+    if mx <= 0:
+        return empty
+    lo, hi = MIN_VALUE["kg"], MAX_VALUE["kg"]
+    lo = max(lo, mx / ((1 - margin) * Lk), mz / ((1 - margin) * Lk))      # com <= (1-mg) L, |cn| <= (1-mg) L
+    if margin > 0:
+        hi = min(hi, mx / (margin * Lk))                                   # com >= mg L
+    f = max(margin, MIN_PIVOT_INERTIA_FRACTION * (1 + 1e-6))
+    a2 = mx * mx + mz * mz
+    if inertia_k is None:                                  # I = jyy - a2/m, jyy = YYR - L^2 S
+        jyy = full[f"YYR{k + 1}"] - Lk * Lk * S
+        if jyy <= 0:
+            return empty
+        hi = min(hi, jyy / (f * Lk * Lk))                                  # pivot inertia >= f m L^2
+        if margin > 0:                                     # I >= mg m L^2: mg L^2 m^2 - jyy m + a2 <= 0
+            disc = jyy * jyy - 4 * margin * Lk * Lk * a2
+            if disc < 0:
+                return empty
+            r = math.sqrt(disc)
+            lo = max(lo, 2 * a2 / (jyy + r))
+            hi = min(hi, (jyy + r) / (2 * margin * Lk * Lk))
+        else:
+            lo = max(lo, a2 / jyy * (1 + 1e-12))
+        if jyy > MAX_VALUE["kg m^2"]:
+            hi = min(hi, a2 / (jyy - MAX_VALUE["kg m^2"]))
+    else:                                                  # I given: I + a2/m >= f m L^2, I >= mg m L^2
+        I = inertia_k
+        hi = min(hi, (I + math.sqrt(I * I + 4 * f * Lk * Lk * a2)) / (2 * f * Lk * Lk))
+        if margin > 0:
+            hi = min(hi, I / (margin * Lk * Lk))
+    return (lo, hi) if lo <= hi else empty
+
+
+def _feasible_starts(full, m0, L, inertia, margin):
+    """Feasible masses built from the tool to the boom (each link's interval given the masses beyond
+    it): one as close to m0 as each interval allows, one with the smallest masses (which leaves the
+    proximal links the most room).  Returns a list of mass vectors (possibly empty)."""
+    out = []
+    for pick in ("closest", "smallest"):
+        m = np.zeros(3)
+        S = 0.0
+        ok = True
+        for k in (2, 1, 0):
+            lo, hi = _mass_interval(full, k, S, L, inertia[k], margin)
+            if not lo <= hi:
+                ok = False
+                break
+            width = math.log(hi / lo)
+            lo_in, hi_in = lo * math.exp(min(1e-3, width / 4)), hi * math.exp(-min(1e-3, width / 4))
+            m[k] = min(max(m0[k], lo_in), hi_in) if pick == "closest" else lo_in
+            S += m[k]
+        if ok:
+            out.append(m)
+    return out
+
+
+def _infeasibility(full, L, inertia, margin=0.0):
+    """Why no masses work: the first link (from the tool) whose mass interval is empty when every
+    link beyond it takes its smallest feasible mass; None if that chain is feasible."""
+    S = 0.0
+    for k in (2, 1, 0):
+        lo, hi = _mass_interval(full, k, S, L, inertia[k], margin)
+        n = k + 1
+        if not lo <= hi:
+            beyond = f" with at least {S:.4g} kg beyond it (the smallest masses the links beyond allow)" if k < 2 else ""
+            if full[f"MXR{n}"] - L[k] * S <= 0:
+                return (f"the {LINKS[k]}'s first moment MXR{n} = {full[f'MXR{n}']:.4g} kg m is at most L{n} times the "
+                        f"mass beyond it{beyond}: its CoM would be behind its pivot")
+            if inertia[k] is None and full[f"YYR{n}"] - L[k] ** 2 * S <= 0:
+                return (f"the {LINKS[k]}'s YYR{n} = {full[f'YYR{n}']:.4g} kg m^2 leaves no inertia for the link "
+                        f"itself{beyond}")
+            return (f"no {LINKS[k]} mass gives a CoM within the link and a positive inertia about it"
+                    f"{beyond} (MXR{n} = {full[f'MXR{n}']:.4g} kg m, MZR{n} = {full[f'MZR{n}']:.4g} kg m"
+                    + (f", YYR{n} = {full[f'YYR{n}']:.4g} kg m^2" if inertia[k] is None else "") + ")")
+        S += lo
+    return None
+
+
 def _adjust_masses(full, m0, L, inertia):
-    """Masses closest to m0 (least squares in log m) with a feasible set, or None."""
+    """Masses closest to m0 (least squares in log m) with a feasible set, or None.
+
+    A feasible start is built link by link from the tool (:func:`_feasible_starts`), then SLSQP
+    minimises the distance to m0 under the constraints; the closest feasible point found wins.
+    """
+    import warnings
     from scipy.optimize import minimize
     u0 = np.log(np.asarray(m0, dtype=float))
     mg = CONSISTENCY_MARGIN
@@ -527,34 +692,27 @@ def _adjust_masses(full, m0, L, inertia):
         return np.array(g)
 
     bounds = [(math.log(1e-3) + 1e-9, math.log(1e6) - 1e-9)] * 3
-    starts = [u0]
-    # a constructive start from the tool: a mass large enough for each link's own first moment
-    m = np.array(m0, dtype=float)
-    for k in (2, 1, 0):
-        need = [abs(full[f"MZR{k + 1}"]) / L[k] * 1.5]
-        c, cn, I = _link_values(full, m, L)[k]
-        need.append((c * m[k]) / (0.5 * L[k]) if c > 0 else m[k])
-        m[k] = min(max(m[k], *need), 1e5)
-    starts.append(np.log(m))
-    best = None
-    for start in starts:
-        for method in ("SLSQP", "trust-constr"):
+    feasible = [m for m in _feasible_starts(full, m0, L, inertia, 2 * mg) if not _violations(full, m, L, inertia, mg)]
+    candidates = list(feasible)
+    for start in [u0] + [np.log(m) for m in feasible]:
+        with warnings.catch_warnings(), np.errstate(all="ignore"):
+            warnings.simplefilter("ignore")
             try:
                 res = minimize(lambda u: float(np.sum((u - u0) ** 2)), start, jac=lambda u: 2 * (u - u0),
-                               method=method, bounds=bounds, constraints=[{"type": "ineq", "fun": cons}],
+                               method="SLSQP", bounds=bounds, constraints=[{"type": "ineq", "fun": cons}],
                                options={"maxiter": 500})
             except (ValueError, ArithmeticError):
                 continue
+        if np.all(np.isfinite(res.x)):
             m = np.exp(res.x)
             if not _violations(full, m, L, inertia, margin=mg):
-                if best is None or np.sum((res.x - u0) ** 2) < np.sum((np.log(best) - u0) ** 2):
-                    best = m
-        if best is not None:
-            break
-    return best
+                candidates.append(m)
+    if not candidates:
+        return None
+    return min(candidates, key=lambda m: float(np.sum((np.log(m) - u0) ** 2)))
 
 
-def consistent_parameters(values, names, geometry, masses, inertias=None):
+def consistent_parameters(values, names, geometry, masses, inertias=None, prior_given=False):
     """A physically consistent ArmParams reproducing the given base parameters.
 
     Parameters
@@ -568,6 +726,8 @@ def consistent_parameters(values, names, geometry, masses, inertias=None):
         Masses to use [kg] (adjusted only if they give an infeasible set).
     inertias : array (3,), optional
         Inertias about the CoM [kg m^2], required when the YYR are not among ``names``.
+    prior_given : bool
+        The masses came from a prior (the error then does not suggest giving one).
 
     Returns
     -------
@@ -600,9 +760,15 @@ def consistent_parameters(values, names, geometry, masses, inertias=None):
                 hard.append(f"YYR{k + 1} = {full[f'YYR{k + 1}']:.4g} kg m^2 <= 0")
         found = None if hard else _adjust_masses(full, m, L, inertia)
         if found is None:
-            detail = "; ".join(hard) if hard else "; ".join(bad)
+            why = None if hard else _infeasibility(full, L, inertia)
+            detail = "; ".join(hard) if hard else (
+                f"{why}; with the masses {', '.join(f'{v:.4g}' for v in m)} kg: {'; '.join(bad)}" if why
+                else "; ".join(bad))
+            hint = ("the prior pulls the estimate toward its own base parameters: a prior closer to the machine, "
+                    "a larger --prior-rel-std, or more or better-excited data may help" if prior_given
+                    else "more or better-excited data, or a prior (--prior), may help")
             raise ValueError(f"the identified base parameters admit no physically consistent parameter set "
-                             f"({detail}); more or better-excited data, or a prior (--prior), may help")
+                             f"({detail}); {hint}")
         note = (f"the masses {', '.join(f'{v:.6g}' for v in m)} kg gave an infeasible set ({'; '.join(bad)}); "
                 f"adjusted to the closest feasible masses {', '.join(f'{v:.6g}' for v in found)} kg")
         m, adjusted = found, True
@@ -652,7 +818,7 @@ def identify(datasets, prior=None, params=None, *, prior_rel_std=DEFAULT_PRIOR_R
              holdout=None, holdout_segments=None, cutoff_hz=None, trim_s=None,
              gap_factor=_meas.DEFAULT_GAP_FACTOR, static_rate=_meas.DEFAULT_STATIC_RATE,
              outlier_sigma=DEFAULT_OUTLIER_SIGMA, rank_tol=DEFAULT_RANK_TOL, allow_extra_columns=False,
-             attitude_sd_deg=DEFAULT_ATTITUDE_SD_DEG, attitude_bias_per="segment"):
+             attitude_sd_deg=DEFAULT_ATTITUDE_SD_DEG, attitude_bias_per=DEFAULT_ATTITUDE_BIAS_PER):
     """Identify the base parameters from measured torques.
 
     Parameters
@@ -683,11 +849,14 @@ def identify(datasets, prior=None, params=None, *, prior_rel_std=DEFAULT_PRIOR_R
     allow_extra_columns : bool
         Ignore unknown CSV columns.
     attitude_sd_deg : float
-        Standard deviation [deg] of the logged pitch and roll's error, a bias per segment
-        (or per file, ``attitude_bias_per='dataset'``), added to the covariance (module
-        docstring, step 4); 0 for an exactly known attitude.
-    attitude_bias_per : {'segment', 'dataset'}
-        What shares one attitude bias.
+        Standard deviation [deg] of the logged pitch and roll's error, a bias per file
+        (default) or per segment (``attitude_bias_per='segment'``), added to the covariance
+        (module docstring, step 4); 0 for an exactly known attitude.
+    attitude_bias_per : {'dataset', 'segment'}
+        What shares one attitude bias (default :data:`DEFAULT_ATTITUDE_BIAS_PER`).
+
+    A file given twice (same SHA-256) and more than :data:`MAX_TOTAL_SAMPLES` samples in all
+    are refused; holding out every usable segment too.
 
     Returns
     -------
@@ -723,11 +892,12 @@ def identify(datasets, prior=None, params=None, *, prior_rel_std=DEFAULT_PRIOR_R
     arm = ArmModel(geometry)
 
     meas = _load_all(datasets, allow_extra_columns)
-    segments, files = [], []
-    for m in meas:
+    segments, files, seg_file = [], [], []
+    for k, m in enumerate(meas):
         segs = _meas.prepare_segments(m, cutoff_hz=cutoff_hz, gap_factor=gap_factor, static_rate=static_rate,
                                       trim_s=trim_s)
         segments += segs
+        seg_file += [k] * len(segs)
         files.append({"path": m.source, "sha256": m.sha256, "rows": int(m.n), "segments": len(segs)})
     roles = ["skipped" if not s.usable else "fit" for s in segments]
     if static_only:
@@ -742,6 +912,10 @@ def identify(datasets, prior=None, params=None, *, prior_rel_std=DEFAULT_PRIOR_R
         roles[i] = r
     fit_idx = [i for i, r in enumerate(roles) if r == "fit"]
     hold_idx = [i for i, r in enumerate(roles) if r == "holdout"]
+    if not fit_idx:
+        raise ValueError(f"holdout_segments (--holdout-segments): every usable segment "
+                         f"({', '.join(str(i + 1) for i in hold_idx)}) is held out, none is left to fit; "
+                         "hold out fewer segments")
     kind = "full" if any(segments[i].kind == "moving" for i in fit_idx) else "static"
     if kind == "static" and any(segments[i].kind == "moving" for i in hold_idx):
         for i in hold_idx:
@@ -754,7 +928,6 @@ def identify(datasets, prior=None, params=None, *, prior_rel_std=DEFAULT_PRIOR_R
     p = len(names)
 
     Y, tau, seg_of = _stack(arm, [(i, segments[i]) for i in fit_idx], kind)
-    files_index = {f["path"]: k for k, f in enumerate(files)}
     n = tau.shape[0]
     if n < p + 1:
         raise ValueError(f"datasets: too few samples to identify {p} parameters: {n} fitted samples, need at "
@@ -782,11 +955,10 @@ def identify(datasets, prior=None, params=None, *, prior_rel_std=DEFAULT_PRIOR_R
                   "motions that move these links, or give a prior (--prior)")
     beta = sol["beta"]
     cov = sol["cov"]
-    if attitude_sd_deg > 0 and rank == p:
-        groups = seg_of if attitude_bias_per == "segment" else np.array(
-            [files_index[segments[int(i)].source] for i in seg_of])
+    if attitude_sd_deg > 0 and (rank == p or prior is not None):
+        group_of = {i: (i if attitude_bias_per == "segment" else seg_file[i]) for i in fit_idx}
         cov = cov + _attitude_covariance(arm, [(i, segments[i]) for i in fit_idx], kind, beta, sol,
-                                         groups, math.radians(attitude_sd_deg), Y)
+                                         group_of, math.radians(attitude_sd_deg), Y, rank)
     std = np.sqrt(np.diag(cov))
     dof = 3 * n - p
     tq = float(stats.t.ppf(0.975, dof))
@@ -828,7 +1000,8 @@ def identify(datasets, prior=None, params=None, *, prior_rel_std=DEFAULT_PRIOR_R
     # physically consistent set
     unident = tuple(_YYR_NAMES) if kind == "static" else ()
     inertias = None if kind == "full" else tuple(mass_from.inertia)
-    prm, adjusted, cnote = consistent_parameters(beta, names, geometry, mass_from.mass, inertias)
+    prm, adjusted, cnote = consistent_parameters(beta, names, geometry, mass_from.mass, inertias,
+                                                 prior_given=prior is not None)
     src = mass_from.source or "the E20 set"
     which = "prior" if mass_from is prior else ("--params" if mass_from is geom_given else "default E20 set")
     note = f"masses from the {which} ({src})"
@@ -1012,7 +1185,7 @@ def write_identification(res, out, *, plots=True, name="--out"):
     from . import __version__
     from .results import (atomic_write_bytes, atomic_write_json, atomic_write_text, check_result_folder,
                           provenance, replace_folder)
-    outdir = check_result_folder(out, name)
+    outdir = check_result_folder(out, name, command="identify")
     js = res.to_json()
     prov = provenance(res.geometry, None,
                       {"command": "identify", "files": res.files, "options": res.options,
@@ -1060,19 +1233,7 @@ def _roundtrip(text):
 
 # ----------------------------------------------------------------------------- CLI
 
-def _num(name, lo, hi, lo_open=False):
-    import argparse
-
-    def parse(text):
-        try:
-            v = float(text)
-        except ValueError:
-            raise argparse.ArgumentTypeError(f"{name}: expected a number, got {text!r}")
-        if not math.isfinite(v) or (v <= lo if lo_open else v < lo) or v > hi:
-            raise argparse.ArgumentTypeError(f"{name}: must be in {'(' if lo_open else '['}{lo:g}, {hi:g}], "
-                                             f"got {text!r}")
-        return v
-    return parse
+_num = cli_number
 
 
 def _segment_list(text):
@@ -1152,10 +1313,12 @@ def add_parsers(sub):
                                        f"{DEFAULT_RANK_TOL:g})")
     p.add_argument("--attitude-sd-deg", type=_num("--attitude-sd-deg", 0.0, 10.0), metavar="DEG",
                    default=DEFAULT_ATTITUDE_SD_DEG,
-                   help="sd of the logged pitch/roll error, a bias per segment, carried into the intervals "
+                   help="sd of the logged pitch/roll error, a bias per file (--attitude-bias-per), carried into "
+                        "the intervals "
                         f"(default {DEFAULT_ATTITUDE_SD_DEG:g}; 0: attitude known exactly)")
-    p.add_argument("--attitude-bias-per", choices=ATTITUDE_BIAS_GROUPS, default="segment",
-                   help="what shares one attitude bias: each segment (default) or each file")
+    p.add_argument("--attitude-bias-per", choices=ATTITUDE_BIAS_GROUPS, default=DEFAULT_ATTITUDE_BIAS_PER,
+                   help="what shares one attitude bias: each file (default: an IMU's bias is common to a log) or "
+                        "each segment (re-mounted or re-levelled between segments)")
     p.add_argument("--ignore-extra-columns", action="store_true", help="ignore unknown CSV columns")
     p.add_argument("--no-plots", action="store_true", help="skip the PNG plots")
     p.set_defaults(run=_run)

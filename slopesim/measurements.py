@@ -45,9 +45,13 @@ Errors
 Every problem in a file is a ``ValueError`` naming the file and, where it applies, the
 data row (1-based, counting data rows only; the physical line number is given too) and
 the column: missing, unknown or duplicate columns, a non-numeric or empty cell, NaN or
-inf, an angle out of range, time not increasing within a segment, too few rows, an
+inf, an angle out of range (|q| <= 2 pi, |pitch|, |roll| <= pi/2: radians), a magnitude no
+arm shows (|tau| <= :data:`MAX_TORQUE_NM` = 1e8 N m, |qd| <= :data:`MAX_RATE` = 1e3 rad/s,
+|qdd| <= :data:`MAX_ACCEL` = 1e5 rad/s^2, |t| <= :data:`MAX_TIME_S` = 1e10 s), time not
+increasing within a segment by at least :data:`MIN_TIME_STEP_S` = 1e-6 s, too few rows, an
 empty file, a file that is not CSV text, or one larger than :data:`MAX_CSV_BYTES`
-(read bounded).
+(read bounded).  The low-level reader (:func:`read_table`) is shared with the trajectory
+and holds files of :mod:`slopesim.experiment`.
 """
 
 import csv
@@ -55,15 +59,15 @@ import hashlib
 import io
 import math
 from dataclasses import dataclass, field
-from pathlib import Path
 
 import numpy as np
 
 __all__ = [
     "REQUIRED_COLUMNS", "RATE_COLUMNS", "ACCEL_COLUMNS", "OPTIONAL_COLUMNS", "SEGMENT_COLUMN",
     "MAX_CSV_BYTES", "DEFAULT_CUTOFF_HZ", "FILTER_ORDER", "DEFAULT_GAP_FACTOR", "DEFAULT_STATIC_RATE",
-    "MIN_ROWS", "Measurements", "Segment", "load_measurements", "measurements_from_arrays",
-    "prepare_segments", "split_segments", "min_filter_samples", "lowpass",
+    "MIN_ROWS", "MAX_TORQUE_NM", "MAX_RATE", "MAX_ACCEL", "MAX_TIME_S", "MIN_TIME_STEP_S", "MAX_TOTAL_SAMPLES",
+    "Measurements", "Segment", "Table", "load_measurements", "measurements_from_arrays", "read_table", "read_text",
+    "check_time", "check_magnitudes", "prepare_segments", "split_segments", "min_filter_samples", "lowpass",
 ]
 
 Q_COLUMNS = ("q1_rad", "q2_rad", "q3_rad")
@@ -92,6 +96,17 @@ MIN_MOVING_SAMPLES = 10
 #: |q| [rad] and |pitch|, |roll| [rad] beyond these are not angles in radians.
 MAX_JOINT_ANGLE = 2 * math.pi
 MAX_ATTITUDE = math.pi / 2
+#: Largest |tau| [N m], |qd| [rad/s], |qdd| [rad/s^2] accepted: beyond these a value is not a
+#: measurement of an arm (a unit or column mix-up), and its squares would overflow the fit.
+MAX_TORQUE_NM = 1e8
+MAX_RATE = 1e3
+MAX_ACCEL = 1e5
+#: Largest |t| [s] (Unix time stamps fit) and smallest time step within a segment [s].
+MAX_TIME_S = 1e10
+MIN_TIME_STEP_S = 1e-6
+#: Most samples one identification (all files together) or one simulated record holds: the
+#: stacked regressor alone takes 216 bytes per sample (about 1 GB at this cap).
+MAX_TOTAL_SAMPLES = 5_000_000
 
 
 @dataclass
@@ -219,6 +234,254 @@ def _where(m, i):
 
 # ----------------------------------------------------------------------------- reading
 
+@dataclass
+class Table:
+    """A CSV table read by :func:`read_table`: numeric columns as float arrays.
+
+    Attributes: ``source`` (path), ``sha256`` (of the file's bytes), ``header`` (column names
+    in file order), ``columns`` (name -> ndarray (n,) of float, or of str for text columns),
+    ``data_rows`` (1-based data row of each row), ``lines`` (physical line of each row).
+    """
+
+    source: str
+    sha256: str
+    header: list
+    columns: dict
+    data_rows: np.ndarray
+    lines: np.ndarray
+
+    @property
+    def n(self):
+        return int(self.data_rows.shape[0])
+
+    def where(self, i):
+        """'data row r (line l)' of row index ``i``."""
+        return f"data row {int(self.data_rows[i])} (line {int(self.lines[i])})"
+
+
+def read_text(path, what, max_bytes=MAX_CSV_BYTES):
+    """The text and SHA-256 of a CSV file, read bounded; ValueError ``"{what} {path}: ..."``."""
+    name = str(path)
+    try:
+        with open(path, "rb") as fh:
+            raw = fh.read(max_bytes + 1)
+    except OSError as exc:
+        raise ValueError(f"{what} {name}: cannot be read ({exc.strerror or exc})") from None
+    if len(raw) > max_bytes:
+        raise ValueError(f"{what} {name}: larger than {max_bytes} bytes (the limit for one {what}); split it "
+                         f"into several files")
+    sha = hashlib.sha256(raw).hexdigest()
+    if not raw.strip():
+        raise ValueError(f"{what} {name}: empty file (expected a CSV header line and data rows)")
+    if b"\x00" in raw:
+        raise ValueError(f"{what} {name}: not a CSV text file (it holds NUL bytes)")
+    try:
+        text = raw.decode("utf-8-sig")
+    except UnicodeDecodeError as exc:
+        raise ValueError(f"{what} {name}: not a CSV text file (not UTF-8: {exc.reason} at byte {exc.start})") from None
+    return text, sha
+
+
+def read_table(path, *, what, required, optional=(), groups=(), text_columns=(), allow_extra_columns=False,
+               extra_hint="", min_rows=MIN_ROWS, max_bytes=MAX_CSV_BYTES):
+    """Read a CSV table (one header line, one row per record) with every error naming the file,
+    the data row (and physical line) and the column.
+
+    Shared by the measurement files and the trajectory / holds files of
+    :mod:`slopesim.experiment` (one reader, one set of errors).  Blank lines and lines starting
+    with ``#`` are skipped (comments: provenance written by ``simulate-measurements``).
+
+    Parameters
+    ----------
+    path : path-like
+    what : str
+        What the file is, starting every message (e.g. ``"measurement file"``).
+    required, optional : sequence of str
+        Column names; any order in the file.  Unknown columns are an error unless
+        ``allow_extra_columns`` (``extra_hint`` is appended to that error); duplicates always are.
+    groups : sequence of tuple of str
+        Column groups that must be given all together or not at all.
+    text_columns : sequence of str
+        Columns kept as (stripped) strings; every other column must hold finite numbers.
+    min_rows : int
+        Fewest data rows.
+
+    Returns
+    -------
+    Table
+    """
+    text, sha = read_text(path, what, max_bytes)
+    return _parse_table(text, str(path), sha, what=what, required=tuple(required), optional=tuple(optional),
+                        groups=tuple(groups), text_columns=tuple(text_columns),
+                        allow_extra_columns=allow_extra_columns, extra_hint=extra_hint, min_rows=min_rows)
+
+
+#: Data rows converted to numbers at a time (bounds the memory held as Python strings).
+_CHUNK_ROWS = 20000
+
+
+def _physical_lines(text):
+    """The lines of ``text`` with comment lines (``#`` first) blanked: csv never parses them, and
+    its line numbers stay the physical ones."""
+    for line in io.StringIO(text, newline=""):
+        yield "\n" if line.lstrip().startswith("#") else line
+
+
+def _parse_table(text, name, sha, *, what, required, optional, groups, text_columns, allow_extra_columns,
+                 extra_hint, min_rows):
+    reader = csv.reader(_physical_lines(text), strict=True)
+    header, header_line, index, width = None, 0, None, 0
+    numeric = []                       # (column name, position) of the columns read as numbers
+    texts = []
+    chunks, labels = {}, {}
+    lines, buf, buf_lines = [], [], []
+    n_rows = 0
+
+    def flush():
+        if not buf:
+            return
+        cols = list(zip(*buf))
+        ln = np.asarray(buf_lines, dtype=np.int64)
+        first = n_rows - len(buf) + 1
+        for col, pos in numeric:
+            chunks.setdefault(col, []).append(_numeric(cols[pos], col, name, ln, first, what))
+        for col, pos in texts:
+            labels.setdefault(col, []).extend(v.strip() for v in cols[pos])
+        lines.append(ln)
+        buf.clear()
+        buf_lines.clear()
+
+    try:
+        for row in reader:
+            if not row or (len(row) == 1 and not row[0].strip()) or row[0].lstrip().startswith("#"):
+                continue
+            if header is None:
+                header, header_line = [c.strip() for c in row], reader.line_num
+                index = _check_header(header, header_line, name, what, required, optional, groups,
+                                      allow_extra_columns, extra_hint)
+                width = len(header)
+                known = set(required) | set(optional)
+                numeric = [(c, i) for c, i in index.items() if c in known and c not in text_columns]
+                texts = [(c, i) for c, i in index.items() if c in text_columns]
+                continue
+            n_rows += 1
+            if len(row) != width:
+                raise ValueError(f"{what} {name}: data row {n_rows} (line {reader.line_num}): "
+                                 f"{len(row)} fields, the header (line {header_line}) has {width}")
+            buf.append(row)
+            buf_lines.append(reader.line_num)
+            if len(buf) >= _CHUNK_ROWS:
+                flush()
+    except csv.Error as exc:
+        raise ValueError(f"{what} {name}: line {reader.line_num}: not valid CSV ({exc})") from None
+    if header is None:
+        raise ValueError(f"{what} {name}: empty file (only blank or comment lines; expected a CSV header line "
+                         f"{','.join(required)})")
+    if n_rows < min_rows:
+        raise ValueError(f"{what} {name}: too few samples: {n_rows} data row(s), need at least {min_rows}")
+    flush()
+    columns = {c: np.concatenate(v) for c, v in chunks.items()}
+    columns.update({c: np.array(v, dtype=object) for c, v in labels.items()})
+    return Table(source=name, sha256=sha, header=header, columns=columns, data_rows=np.arange(1, n_rows + 1),
+                 lines=np.concatenate(lines) if lines else np.zeros(0, dtype=np.int64))
+
+
+def _check_header(header, line, name, what, required, optional, groups, allow_extra_columns, extra_hint):
+    where = f"{what} {name}: header (line {line})"
+    if all(_is_number(c) for c in header if c):
+        raise ValueError(f"{where} is not a header but numbers ({','.join(header)[:80]}); the first line must "
+                         f"name the columns: {','.join(required)}")
+    index = {}
+    for k, col in enumerate(header):
+        if not col:
+            raise ValueError(f"{where}: column {k + 1} has an empty name")
+        if col in index:
+            raise ValueError(f"{where}: duplicate column {col!r} (columns {index[col] + 1} and {k + 1})")
+        index[col] = k
+    missing = [c for c in required if c not in index]
+    if missing:
+        raise ValueError(f"{where}: missing column(s) {', '.join(missing)} (required: {','.join(required)})")
+    unknown = [c for c in header if c not in required and c not in optional]
+    if unknown and not allow_extra_columns:
+        raise ValueError(f"{where}: unknown column(s) {', '.join(repr(c) for c in unknown)} (known: "
+                         f"{','.join(required + optional)}{extra_hint})")
+    for group in groups:
+        present = [c for c in group if c in index]
+        if present and len(present) != len(group):
+            raise ValueError(f"{where}: columns {', '.join(group)} must be given all {_COUNT.get(len(group), len(group))} or none "
+                             f"(missing {', '.join(c for c in group if c not in index)})")
+    return index
+
+
+_COUNT = {2: "two", 3: "three", 6: "six"}
+
+
+def _is_number(text):
+    try:
+        float(text)
+        return True
+    except ValueError:
+        return False
+
+
+def _numeric(values, col, name, lines, first_row=1, what="measurement file"):
+    """Strings -> finite floats; ValueError naming the data row (``first_row`` + index) and line."""
+    try:
+        arr = np.array(values, dtype=float)
+    except ValueError:
+        for k, v in enumerate(values):
+            try:
+                float(v)
+            except ValueError:
+                shown = "an empty cell" if not v.strip() else f"{v.strip()[:40]!r}, not a number"
+                raise ValueError(f"{what} {name}: data row {first_row + k} (line {lines[k]}), column "
+                                 f"{col!r}: {shown}") from None
+        raise
+    bad = np.flatnonzero(~np.isfinite(arr))
+    if bad.size:
+        k = int(bad[0])
+        raise ValueError(f"{what} {name}: data row {first_row + k} (line {lines[k]}), column {col!r}: "
+                         f"{values[k].strip()!r} is not finite (NaN and inf are not measurements)")
+    return arr
+
+
+def check_magnitudes(checks, where, prefix):
+    """Each (column, array, limit, unit, hint) must satisfy |array| <= limit; ValueError
+    ``"{prefix}: {where(k)}, column 'c': v unit is outside [-lim, lim] unit (hint)"`` for the first
+    row k that does not."""
+    for col, arr, lim, unit, hint in checks:
+        arr = np.asarray(arr)
+        if arr.size == 0:
+            continue
+        bad = np.flatnonzero(np.abs(arr) > lim)
+        if bad.size:
+            k = int(bad[0])
+            raise ValueError(f"{prefix}: {where(k)}, column {col!r}: {float(arr[k]):g} {unit} is outside [-{lim:.4g}, {lim:.4g}] {unit}" + (f" ({hint})" if hint else ""))
+
+
+def check_time(t, where, prefix, same=None, why="time must increase within a segment; a change of the "
+                                               "'segment' column starts a new one"):
+    """Time must increase within a run of rows (``same[k]``: rows k and k+1 are in one run; all one
+    run if None) by at least :data:`MIN_TIME_STEP_S`, and stay within |t| <= :data:`MAX_TIME_S`.
+    Returns the steps ``diff(t)``."""
+    check_magnitudes([("t_s", t, MAX_TIME_S, "s", "not a time in seconds")], where, prefix)
+    dt = np.diff(t)
+    if same is None:
+        same = np.ones(dt.shape, dtype=bool)
+    bad = np.flatnonzero(same & ~(dt > 0))
+    if bad.size:
+        k = int(bad[0]) + 1
+        raise ValueError(f"{prefix}: {where(k)}, column 't_s': time {t[k]:.9g} s is not after the previous "
+                         f"row's {t[k - 1]:.9g} s ({why})")
+    bad = np.flatnonzero(same & (dt < MIN_TIME_STEP_S))
+    if bad.size:
+        k = int(bad[0]) + 1
+        raise ValueError(f"{prefix}: {where(k)}, column 't_s': time step {dt[k - 1]:.3g} s from the previous row "
+                         f"is below {MIN_TIME_STEP_S:g} s (not a sample time in seconds: sampling above "
+                         f"{1 / MIN_TIME_STEP_S:g} Hz)")
+    return dt
+
+
 def load_measurements(path, *, allow_extra_columns=False, max_bytes=MAX_CSV_BYTES):
     """Read and validate one measurement CSV file.
 
@@ -241,166 +504,47 @@ def load_measurements(path, *, allow_extra_columns=False, max_bytes=MAX_CSV_BYTE
     ValueError
         Naming the file, the data row (and line) and the column of the problem.
     """
-    path = Path(path)
-    name = str(path)
-    try:
-        with open(path, "rb") as fh:
-            raw = fh.read(max_bytes + 1)
-    except OSError as exc:
-        raise ValueError(f"measurement file {name}: cannot be read ({exc.strerror or exc})") from None
-    if len(raw) > max_bytes:
-        raise ValueError(f"measurement file {name}: larger than {max_bytes} bytes (the limit for one "
-                         f"measurement file); split it into several files")
-    sha = hashlib.sha256(raw).hexdigest()
-    if not raw.strip():
-        raise ValueError(f"measurement file {name}: empty file (expected a CSV header line "
-                         f"{','.join(REQUIRED_COLUMNS)} and data rows)")
-    if b"\x00" in raw:
-        raise ValueError(f"measurement file {name}: not a CSV text file (it holds NUL bytes)")
-    try:
-        text = raw.decode("utf-8-sig")
-    except UnicodeDecodeError as exc:
-        raise ValueError(f"measurement file {name}: not a CSV text file (not UTF-8: {exc.reason} "
-                         f"at byte {exc.start})") from None
-    del raw
-    return _parse(text, name, sha, allow_extra_columns)
+    tab = read_table(path, what="measurement file", required=REQUIRED_COLUMNS, optional=OPTIONAL_COLUMNS,
+                     groups=(RATE_COLUMNS, ACCEL_COLUMNS), text_columns=(SEGMENT_COLUMN,),
+                     allow_extra_columns=allow_extra_columns, extra_hint="; --ignore-extra-columns to ignore them",
+                     max_bytes=max_bytes)
+    data = tab.columns
+    t = data.pop("t_s")
 
-
-#: Data rows converted to numbers at a time (bounds the memory held as Python strings).
-_CHUNK_ROWS = 20000
-
-
-def _parse(text, name, sha, allow_extra_columns):
-    reader = csv.reader(io.StringIO(text, newline=""), strict=True)
-    header, header_line, index, width = None, 0, None, 0
-    numeric = []                       # (column name, position) of the columns read as numbers
-    chunks = {}
-    labels, lines, buf, buf_lines = [], [], [], []
-    n_rows = 0
-
-    def flush():
-        if not buf:
-            return
-        cols = list(zip(*buf))
-        ln = np.asarray(buf_lines, dtype=np.int64)
-        first = n_rows - len(buf) + 1
-        for col, pos in numeric:
-            chunks.setdefault(col, []).append(_numeric(cols[pos], col, name, ln, first))
-        if SEGMENT_COLUMN in index:
-            labels.extend(v.strip() for v in cols[index[SEGMENT_COLUMN]])
-        lines.append(ln)
-        buf.clear()
-        buf_lines.clear()
-
-    try:
-        for row in reader:
-            if not row or (len(row) == 1 and not row[0].strip()) or row[0].lstrip().startswith("#"):
-                continue
-            if header is None:
-                header, header_line = [c.strip() for c in row], reader.line_num
-                index = _check_header(header, header_line, name, allow_extra_columns)
-                width = len(header)
-                numeric = [(c, i) for c, i in index.items() if c in REQUIRED_COLUMNS or
-                           (c in OPTIONAL_COLUMNS and c != SEGMENT_COLUMN)]
-                continue
-            n_rows += 1
-            if len(row) != width:
-                raise ValueError(f"measurement file {name}: data row {n_rows} (line {reader.line_num}): "
-                                 f"{len(row)} fields, the header (line {header_line}) has {width}")
-            buf.append(row)
-            buf_lines.append(reader.line_num)
-            if len(buf) >= _CHUNK_ROWS:
-                flush()
-    except csv.Error as exc:
-        raise ValueError(f"measurement file {name}: line {reader.line_num}: not valid CSV ({exc})") from None
-    if header is None:
-        raise ValueError(f"measurement file {name}: empty file (only blank or comment lines; expected a "
-                         f"CSV header line {','.join(REQUIRED_COLUMNS)})")
-    if n_rows < MIN_ROWS:
-        raise ValueError(f"measurement file {name}: too few samples: {n_rows} data row(s), need at "
-                         f"least {MIN_ROWS}")
-    flush()
-    data = {c: np.concatenate(v) for c, v in chunks.items()}
-    t = data["t_s"]
+    def stack(cols):
+        out = np.empty((t.shape[0], 3))
+        for j, c in enumerate(cols):
+            out[:, j] = data.pop(c)          # one float64 copy, the column freed
+        return out
     m = Measurements(
-        source=name, t=t, q=np.column_stack([data[c] for c in Q_COLUMNS]),
-        tau=np.column_stack([data[c] for c in TAU_COLUMNS]), pitch=data["pitch_rad"], roll=data["roll_rad"],
-        swing=data.get(SWING_COLUMN, np.zeros_like(t)),
-        qd=np.column_stack([data[c] for c in RATE_COLUMNS]) if RATE_COLUMNS[0] in data else None,
-        qdd=np.column_stack([data[c] for c in ACCEL_COLUMNS]) if ACCEL_COLUMNS[0] in data else None,
-        segment=np.array(labels, dtype=object) if SEGMENT_COLUMN in index else None,
-        data_rows=np.arange(1, n_rows + 1), lines=np.concatenate(lines), sha256=sha)
-    _check_ranges(m, f"measurement file {name}")
+        source=tab.source, t=t, q=stack(Q_COLUMNS), tau=stack(TAU_COLUMNS), pitch=data.pop("pitch_rad"),
+        roll=data.pop("roll_rad"), swing=data.pop(SWING_COLUMN, None),
+        qd=stack(RATE_COLUMNS) if RATE_COLUMNS[0] in data else None,
+        qdd=stack(ACCEL_COLUMNS) if ACCEL_COLUMNS[0] in data else None,
+        segment=data.pop(SEGMENT_COLUMN, None), data_rows=tab.data_rows, lines=tab.lines, sha256=tab.sha256)
+    if m.swing is None:
+        m.swing = np.zeros_like(t)
+    _check_ranges(m, f"measurement file {tab.source}")
     return m
 
 
-def _check_header(header, line, name, allow_extra_columns):
-    where = f"measurement file {name}: header (line {line})"
-    if all(_is_number(c) for c in header if c):
-        raise ValueError(f"{where} is not a header but numbers ({','.join(header)[:80]}); the first line must "
-                         f"name the columns: {','.join(REQUIRED_COLUMNS)}")
-    index = {}
-    for k, col in enumerate(header):
-        if not col:
-            raise ValueError(f"{where}: column {k + 1} has an empty name")
-        if col in index:
-            raise ValueError(f"{where}: duplicate column {col!r} (columns {index[col] + 1} and {k + 1})")
-        index[col] = k
-    missing = [c for c in REQUIRED_COLUMNS if c not in index]
-    if missing:
-        raise ValueError(f"{where}: missing column(s) {', '.join(missing)} (required: "
-                         f"{','.join(REQUIRED_COLUMNS)})")
-    unknown = [c for c in header if c not in REQUIRED_COLUMNS and c not in OPTIONAL_COLUMNS]
-    if unknown and not allow_extra_columns:
-        raise ValueError(f"{where}: unknown column(s) {', '.join(repr(c) for c in unknown)} (known: "
-                         f"{','.join(REQUIRED_COLUMNS + OPTIONAL_COLUMNS)}; --ignore-extra-columns to ignore them)")
-    for group in (RATE_COLUMNS, ACCEL_COLUMNS):
-        present = [c for c in group if c in index]
-        if present and len(present) != 3:
-            raise ValueError(f"{where}: columns {', '.join(group)} must be given all three or none "
-                             f"(missing {', '.join(c for c in group if c not in index)})")
-    return index
-
-
-def _is_number(text):
-    try:
-        float(text)
-        return True
-    except ValueError:
-        return False
-
-
-def _numeric(values, col, name, lines, first_row=1):
-    """Strings -> finite floats; ValueError naming the data row (``first_row`` + index) and line."""
-    try:
-        arr = np.array(values, dtype=float)
-    except ValueError:
-        for k, v in enumerate(values):
-            try:
-                float(v)
-            except ValueError:
-                what = "an empty cell" if not v.strip() else f"{v.strip()[:40]!r}, not a number"
-                raise ValueError(f"measurement file {name}: data row {first_row + k} (line {lines[k]}), column "
-                                 f"{col!r}: {what}") from None
-        raise
-    bad = np.flatnonzero(~np.isfinite(arr))
-    if bad.size:
-        k = int(bad[0])
-        raise ValueError(f"measurement file {name}: data row {first_row + k} (line {lines[k]}), column {col!r}: "
-                         f"{values[k].strip()!r} is not finite (NaN and inf are not measurements)")
-    return arr
-
-
 def _check_ranges(m, prefix):
-    checks = [(Q_COLUMNS[j], m.q[:, j], MAX_JOINT_ANGLE) for j in range(3)]
-    checks += [("pitch_rad", m.pitch, MAX_ATTITUDE), ("roll_rad", m.roll, MAX_ATTITUDE),
-               (SWING_COLUMN, m.swing, 2 * math.pi)]
-    for col, arr, lim in checks:
-        bad = np.flatnonzero(np.abs(arr) > lim)
-        if bad.size:
-            k = int(bad[0])
-            raise ValueError(f"{prefix}: {_where(m, k)}, column {col!r}: {arr[k]:g} rad is outside "
-                             f"[-{lim:.4g}, {lim:.4g}] rad (degrees instead of radians?)")
+    """Angles in radians, torques, rates, accelerations and times of plausible magnitude."""
+    def where(k):
+        return _where(m, k)
+    hint = "degrees instead of radians?"
+    checks = [(Q_COLUMNS[j], m.q[:, j], MAX_JOINT_ANGLE, "rad", hint) for j in range(3)]
+    checks += [("pitch_rad", m.pitch, MAX_ATTITUDE, "rad", hint), ("roll_rad", m.roll, MAX_ATTITUDE, "rad", hint),
+               (SWING_COLUMN, m.swing, 2 * math.pi, "rad", hint)]
+    checks += [(TAU_COLUMNS[j], m.tau[:, j], MAX_TORQUE_NM, "N m", "not a joint torque in N m")
+               for j in range(3)]
+    if m.qd is not None:
+        checks += [(RATE_COLUMNS[j], m.qd[:, j], MAX_RATE, "rad/s", "not a joint rate in rad/s") for j in range(3)]
+    if m.qdd is not None:
+        checks += [(ACCEL_COLUMNS[j], m.qdd[:, j], MAX_ACCEL, "rad/s^2", "not a joint acceleration in rad/s^2")
+                   for j in range(3)]
+    checks.append(("t_s", m.t, MAX_TIME_S, "s", "not a time in seconds"))
+    check_magnitudes(checks, where, prefix)
 
 
 def measurements_from_arrays(t, q, tau, pitch, roll, *, qd=None, qdd=None, swing=None, segment=None,
@@ -481,13 +625,7 @@ def split_segments(m, gap_factor=DEFAULT_GAP_FACTOR):
     same = np.ones(n - 1, dtype=bool)
     if m.segment is not None:
         same = m.segment[1:] == m.segment[:-1]
-    dt = np.diff(m.t)
-    bad = np.flatnonzero(same & ~(dt > 0))
-    if bad.size:
-        k = int(bad[0]) + 1
-        raise ValueError(f"measurement file {m.source}: {_where(m, k)}, column 't_s': time {m.t[k]:.9g} s is not "
-                         f"after the previous row's {m.t[k - 1]:.9g} s (time must increase within a segment; "
-                         f"a change of the 'segment' column starts a new one)")
+    dt = check_time(m.t, lambda k: _where(m, k), f"measurement file {m.source}", same)
     steps = dt[same]
     breaks = ~same
     if steps.size:
@@ -613,19 +751,19 @@ def _prepare_one(m, number, a, b, cutoff_hz, static_rate, trim_s):
     else:
         rates = None
     if rates is None:
-        return Segment(kind="static", usable=False, max_rate=float("nan"), qd=np.zeros_like(q),
-                       qdd=np.zeros_like(q),
+        return Segment(kind="static", usable=False, max_rate=float("nan"), qd=np.zeros(q.shape),
+                       qdd=np.zeros(q.shape),
                        note="one sample without rates: cannot tell a hold from motion; skipped", **base)
     max_rate = float(np.max(np.abs(rates)))
     if max_rate <= static_rate:
-        z = np.zeros_like(q)
-        return Segment(kind="static", usable=True, max_rate=max_rate, qd=z, qdd=z.copy(),
+        z = np.zeros(q.shape)
+        return Segment(kind="static", usable=True, max_rate=max_rate, qd=z, qdd=np.zeros(q.shape),
                        note=f"static hold (rates <= {static_rate:g} rad/s); gravity only", **base)
     if given_qd is not None and given_qdd is not None:
         return Segment(kind="moving", usable=True, max_rate=max_rate, qd=given_qd, qdd=given_qdd,
                        note="rates and accelerations from the file", **base)
     if n < need:
-        return Segment(kind="moving", usable=False, max_rate=max_rate, qd=np.zeros_like(q), qdd=np.zeros_like(q),
+        return Segment(kind="moving", usable=False, max_rate=max_rate, qd=np.zeros(q.shape), qdd=np.zeros(q.shape),
                        note=f"moving but too short to filter: {n} samples, need >= {need} at {fs:.4g} Hz with "
                             f"a {cutoff:g} Hz cutoff and {trim:g} s trimmed at each end; skipped", **base)
     if given_qd is not None:

@@ -21,13 +21,27 @@ import numpy as np
 from .params import LINKS, PARAM_NAMES, load_params
 from .regressor import GRAVITY_BASE_NAMES
 
-__all__ = ["GravityPosterior", "load_identified", "BASE_PARAMETERS_FILE", "IDENTIFIED_FILE"]
+__all__ = ["GravityPosterior", "load_identified", "link_com", "BASE_PARAMETERS_FILE", "IDENTIFIED_FILE"]
 
 BASE_PARAMETERS_FILE = "base_parameters.json"
 IDENTIFIED_FILE = "identified.toml"
 _IDX = {n: i for i, n in enumerate(PARAM_NAMES)}
 #: Largest base_parameters.json read (a few kB; anything far larger is not one).
 _MAX_BYTES = 16 << 20
+
+
+def link_com(mxr, mzr, mass, length):
+    """The links' CoM (com, com_normal) [m] from their first-moment base parameters and masses.
+
+    The inverse of the regrouping of :mod:`slopesim.regressor`: ``c_k = (MXR_k - L_k M_k) / m_k``
+    and ``cn_k = MZR_k / m_k``, M_k the masses beyond link k.  ``mxr``, ``mzr``: (..., 3) [kg m];
+    ``mass``, ``length``: (3,).  The one place this inversion is written (used by
+    :meth:`GravityPosterior.parameter_vectors` and :func:`slopesim.identification.consistent_parameters`).
+    """
+    mass = np.asarray(mass, dtype=float)
+    length = np.asarray(length, dtype=float)
+    beyond = np.array([mass[1] + mass[2], mass[2], 0.0])
+    return (np.asarray(mxr, dtype=float) - length * beyond) / mass, np.asarray(mzr, dtype=float) / mass
 
 
 @dataclass(frozen=True)
@@ -67,17 +81,30 @@ class GravityPosterior:
         """Runtime parameter vectors (m, NP) with gravity base parameters ``beta_g`` (m, 6).
 
         From the nominal vector ``p``: link k's ``c_k = (MXR_k - L_k M_k) / m_k`` and
-        ``cn_k = MZR_k / m_k`` (M_k the masses beyond link k), everything else unchanged.
+        ``cn_k = MZR_k / m_k`` (M_k the masses beyond link k; :func:`link_com`), everything else
+        unchanged.  A draw with a CoM outside its link (com outside [0, L_k], |com_normal| > L_k)
+        is a ValueError naming the link and the sampled range: the posterior is then too wide
+        for the identified masses.
         """
         p = np.asarray(p, dtype=float)
         beta_g = np.atleast_2d(np.asarray(beta_g, dtype=float))
         out = np.tile(p, (beta_g.shape[0], 1))
-        for k in range(len(LINKS)):
-            m = p[_IDX[f"m{k + 1}"]]
-            distal = sum(p[_IDX[f"m{i + 1}"]] for i in range(k + 1, len(LINKS)))
-            L = p[_IDX[f"L{k + 1}"]]
-            out[:, _IDX[f"c{k + 1}"]] = (beta_g[:, 2 * k] - L * distal) / m
-            out[:, _IDX[f"cn{k + 1}"]] = beta_g[:, 2 * k + 1] / m
+        n = len(LINKS)
+        mass = np.array([p[_IDX[f"m{k + 1}"]] for k in range(n)])
+        length = np.array([p[_IDX[f"L{k + 1}"]] for k in range(n)])
+        c, cn = link_com(beta_g[:, 0::2], beta_g[:, 1::2], mass, length)
+        for k, link in enumerate(LINKS):
+            for what, v, lo, hi in (("CoM distance com", c[:, k], 0.0, length[k]),
+                                    ("normal CoM offset com_normal", cn[:, k], -length[k], length[k])):
+                if not (np.all(v >= lo) and np.all(v <= hi)):
+                    raise ValueError(
+                        f"posterior: {link} {what} sampled from {v.min():.4g} to {v.max():.4g} m, outside its valid "
+                        f"range [{lo:g}, {hi:g}] m in {int(np.sum((v < lo) | (v > hi)))} of {len(v)} draws: the "
+                        f"identified posterior ({self.source or 'base_parameters.json'}) is too wide for the "
+                        f"identified masses ({', '.join(f'{m:.4g}' for m in mass)} kg); identify from more or "
+                        "better-excited data")
+            out[:, _IDX[f"c{k + 1}"]] = c[:, k]
+            out[:, _IDX[f"cn{k + 1}"]] = cn[:, k]
         return out
 
     def describe(self):

@@ -76,12 +76,45 @@ def _jsonable(o):
     raise TypeError(f"not JSON serialisable: {type(o).__name__}")
 
 
-def check_result_folder(path, name="--out"):
+#: Files that mark a folder as one command's output when its provenance.json predates the
+#: ``command`` field (older slopesim versions): only such a folder is replaced by that command.
+LEGACY_SIGNATURES = {
+    "reproduce": ("tables.json",),
+    "identify": ("base_parameters.json", "identified.toml"),
+    "excite": ("trajectory.json", "holds.csv"),
+}
+
+
+def _folder_command(path):
+    """The command that wrote the result folder ``path`` (its provenance's ``command``), the
+    command its files show for an older folder without the field, or None if unknown."""
+    try:
+        with open(path / RESULT_MARKER, "rb") as fh:
+            prov = json.loads(fh.read(16 << 20).decode("utf-8"))
+    except (OSError, UnicodeDecodeError, ValueError, RecursionError):
+        prov = None
+    if isinstance(prov, dict) and isinstance(prov.get("command"), str):
+        return prov["command"]
+    for command, files in LEGACY_SIGNATURES.items():
+        if all((path / f).is_file() for f in files):
+            return command
+    return None
+
+
+def check_result_folder(path, name="--out", command=None):
     """Validate a result folder to be (re)placed: its parent writable, itself absent, empty or
-    a previous slopesim result (holding :data:`RESULT_MARKER`).  Creates nothing.
+    a previous slopesim result (holding :data:`RESULT_MARKER`) of the same ``command``.  Creates
+    nothing.
+
+    ``command`` (e.g. ``"identify"``; every command should give it and record it as
+    ``provenance["command"]``): an existing result folder is replaced only if its provenance was
+    written by the same command.  An older folder whose provenance has no ``command`` is
+    replaced only if it holds that command's files (:data:`LEGACY_SIGNATURES`); anything else,
+    including an unreadable provenance, is refused.  ``command=None`` accepts any result folder
+    (the behaviour before the check; avoid).
 
     Returns the absolute path.  Raises ValueError naming ``name`` otherwise: replacing a folder
-    as a unit must never delete files that are not ours.
+    as a unit must never delete files that are not ours, nor another command's results.
     """
     if path is None or not str(path).strip():
         raise ValueError(f"{name}: expected a folder path, got {str(path)!r}")
@@ -94,6 +127,13 @@ def check_result_folder(path, name="--out"):
         if any(path.iterdir()) and not (path / RESULT_MARKER).is_file():
             raise ValueError(f"{name}: {path} is not empty and holds no {RESULT_MARKER} (not a slopesim "
                              "result folder, so it is not replaced); choose a new or empty folder")
+        if command is not None and any(path.iterdir()):
+            other = _folder_command(path)
+            if other != command:
+                was = (f"the results of 'slopesim {other}'" if other else
+                       "a result folder of an unknown command (its provenance names none)")
+                raise ValueError(f"{name}: {path} holds {was}, which 'slopesim {command}' does not replace; "
+                                 "choose another --out folder")
     parent = path.parent
     try:
         parent.mkdir(parents=True, exist_ok=True)
@@ -179,6 +219,15 @@ def _git_commit():
     return out.stdout.strip() + ("-dirty" if dirty.stdout.strip() else "")
 
 
+def parameter_file_sha256(params):
+    """SHA-256 of the parameter file ``params`` came from (of the shipped E20 text if none)."""
+    src = params.source
+    if src and Path(src).is_file():
+        return hashlib.sha256(Path(src).read_bytes()).hexdigest()
+    from .params import default_params_text
+    return hashlib.sha256(default_params_text().encode()).hexdigest()
+
+
 def provenance(params, seeds, extra=None):
     """Provenance block: versions, git commit, parameter file hash, seeds, machine."""
     import casadi
@@ -189,12 +238,7 @@ def provenance(params, seeds, extra=None):
     from .generated import manifest_hash
 
     src = params.source
-    param_hash = None
-    if src and Path(src).is_file():
-        param_hash = hashlib.sha256(Path(src).read_bytes()).hexdigest()
-    else:
-        from .params import default_params_text
-        param_hash = hashlib.sha256(default_params_text().encode()).hexdigest()
+    param_hash = parameter_file_sha256(params)
     return {
         "slopesim_version": __version__,
         "git_commit": _git_commit(),

@@ -28,6 +28,12 @@ ATT = [0.0, 10.0]                       # design slope pitches [deg]
 SMALL_SWEEP = dict(harmonics=3, max_iter=60, pitch_deg=ATT, seed=3)
 
 
+def csv_rows(path):
+    """The CSV rows of a file, its leading '#' provenance comment lines left out."""
+    with open(path) as fh:
+        return [r for r in csv.reader(fh) if not r[0].startswith("#")]
+
+
 def run_cli(*args):
     return subprocess.run([sys.executable, "-m", "slopesim", *args], capture_output=True, text=True)
 
@@ -288,7 +294,17 @@ def test_torque_noise_statistics(design_dir):
 def test_attitude_error_models(arm):
     mid = arm.params.limits_array.mean(axis=1)
     design = ExperimentDesign(holds=np.tile(mid, (400, 1)), hold_s=0.5)
+    # default: one bias for the whole record (an IMU's bias is common to a log; identify's default too)
     d = simulate_measurements(design, None, rate_hz=10.0, attitude_sd_deg=0.5, pitch_deg=5.0, seed=1)
+    assert d["config"]["attitude_error"] == "dataset"
+    for key in ("pitch", "roll"):
+        err = d[f"{key}_rad"] - d[f"{key}_true_rad"]
+        assert np.all(err == err[0]) and 0 < abs(err[0]) < math.radians(2.5)
+    biases = [simulate_measurements(design, None, rate_hz=10.0, attitude_sd_deg=0.5, seed=s)["pitch_rad"][0]
+              for s in range(200)]
+    assert np.std(biases) == pytest.approx(math.radians(0.5), rel=0.15)
+    d = simulate_measurements(design, None, rate_hz=10.0, attitude_sd_deg=0.5, pitch_deg=5.0, seed=1,
+                              attitude_error="segment")
     err = d["pitch_rad"] - d["pitch_true_rad"]
     seg = d["segment"]
     per_seg = np.array([err[seg == k] for k in range(400)])
@@ -330,17 +346,15 @@ def test_csv_roundtrip_and_user_trajectory(design_dir, tmp_path):
     data = simulate_measurements(design_dir, None, seed=2)
     out = tmp_path / "data.csv"
     write_measurements_csv(out, data, with_derivatives=True)
-    with open(out) as fh:
-        header = next(csv.reader(fh))
+    header = csv_rows(out)[0]
     assert header == list(MEASUREMENT_COLUMNS) + list(DERIVATIVE_COLUMNS) + ["segment"]
-    arr = np.loadtxt(out, delimiter=",", skiprows=1)
+    arr = np.array(csv_rows(out)[1:], dtype=float)
     assert np.array_equal(arr[:, 0], data["t_s"]) and np.array_equal(arr[:, 1:4], data["q_rad"])
     assert np.array_equal(arr[:, 4:7], data["tau_Nm"]) and np.array_equal(arr[:, 9:12], data["qd_rad_s"])
     assert np.array_equal(arr[:, 12:15], data["qdd_rad_s2"])
     assert np.array_equal(arr[:, -1].astype(int), data["segment"])
     write_measurements_csv(out, data)
-    with open(out) as fh:
-        assert next(csv.reader(fh)) == list(MEASUREMENT_COLUMNS) + ["segment"]
+    assert csv_rows(out)[0] == list(MEASUREMENT_COLUMNS) + ["segment"]
     # the design's trajectory.csv as a user trajectory: same sweep torques (its own times, given qd, qdd)
     user = simulate_measurements(design_dir / "trajectory.csv", None, pitch_deg=10.0, **EXACT)
     full = simulate_measurements(design_dir, None, pitch_deg=10.0, **EXACT)
@@ -410,8 +424,7 @@ def test_cli_end_to_end(tmp_path):
     info = json.loads(r.stdout)
     assert info["segments"] == 4 * 2 + 2
     assert info["encoder_resolution_rad"] == pytest.approx(2 * np.pi / 2 ** 14)
-    with open(data) as fh:
-        rows = list(csv.reader(fh))
+    rows = csv_rows(data)
     assert rows[0] == list(MEASUREMENT_COLUMNS) + list(DERIVATIVE_COLUMNS) + ["segment"]
     assert len(rows) - 1 == info["samples"]
     assert {int(r[-1]) for r in rows[1:]} == set(range(10))
@@ -456,3 +469,97 @@ def test_cli_errors(tmp_path, args, match):
     if "notours" in " ".join(args):
         assert (tmp_path / "notours" / "keep.txt").read_text() == "mine"
     assert not (tmp_path / "d.csv").exists()
+
+
+# ----------------------------------------------------------------------------- review fixes (issue 12)
+def _copy_design(design_dir, tmp_path, hold_s):
+    import shutil
+    d = tmp_path / "design"
+    shutil.copytree(design_dir, d)
+    text = (d / "holds.csv").read_text().splitlines()
+    head = text[0].split(",")
+    k = head.index("hold_s")
+    rows = [r.split(",") for r in text[1:]]
+    for r in rows:
+        r[k] = hold_s
+    (d / "holds.csv").write_text("\n".join([text[0]] + [",".join(r) for r in rows]) + "\n")
+    return d
+
+
+@pytest.mark.parametrize("hold_s", ["1e9", "1e-9"])
+def test_hold_s_of_a_design_file_is_range_checked_naming_the_file(design_dir, tmp_path, hold_s):
+    d = _copy_design(design_dir, tmp_path, hold_s)
+    with pytest.raises(ValueError) as err:
+        simulate_measurements(d, None)
+    msg = str(err.value)
+    assert f"holds file {d / 'holds.csv'}: data row 1 (line 2), column 'hold_s'" in msg, msg
+    assert "must be in [0.01, 3600] s" in msg and not msg.startswith("--hold-s"), msg
+    assert simulate_measurements(d, None, hold_s=0.5)["config"]["hold_s"] == 0.5     # --hold-s overrides
+
+
+def test_the_record_size_is_capped_before_allocating(design_dir):
+    with pytest.raises(ValueError, match=r"simulated record too long: \d+ samples, more than 5000000 .*"
+                                         r"5 holds x DESIGN holds file .*holds.csv: data row 1 \(line 2\), column 'hold_s' 2 s x --rate-hz 100000 Hz \+ sweep 20 s x "
+                                         r"--periods 1000 x --rate-hz 100000 Hz\) x the design's 2 attitudes"):
+        simulate_measurements(design_dir, None, rate_hz=100_000.0, periods=1000)
+
+
+def test_out_must_not_be_an_input_and_the_csv_records_its_provenance(design_dir, tmp_path):
+    import hashlib
+    from slopesim.measurements import load_measurements
+    from slopesim.params import default_params_text
+    true = tmp_path / "true.toml"
+    true.write_text(default_params_text())
+    data = simulate_measurements(design_dir, true, seed=4)
+    for target in (true, tmp_path / "." / "true.toml"):
+        with pytest.raises(ValueError, match="is the true-parameter file .* choose another --out"):
+            write_measurements_csv(target, data)
+    assert true.read_text() == default_params_text()
+    traj = tmp_path / "traj.csv"
+    traj.write_bytes((design_dir / "trajectory.csv").read_bytes())
+    user = simulate_measurements(traj, true, **EXACT)
+    with pytest.raises(ValueError, match="is the design file"):
+        write_measurements_csv(traj, user)
+    with pytest.raises(ValueError, match="is the design file"):
+        write_measurements_csv(design_dir / "holds.csv", data)
+    out = write_measurements_csv(tmp_path / "data.csv", data)
+    head = [ln for ln in out.read_text().splitlines() if ln.startswith("#")]
+    text = "\n".join(head)
+    assert "slopesim simulate-measurements" in text and "seed: 4" in text
+    assert f"true parameters: {true} (sha256 {hashlib.sha256(true.read_bytes()).hexdigest()})" in text
+    assert "noise model: torque" in text and "per dataset" in text
+    assert f"design file: {design_dir / 'holds.csv'} (sha256 " in text
+    m = load_measurements(out)                      # the reader skips the comment lines
+    assert m.n == len(data["t_s"]) and m.data_rows[0] == 1 and m.lines[0] == len(head) + 2
+    np.testing.assert_array_equal(m.tau, data["tau_Nm"])
+
+
+@pytest.mark.parametrize("text, pattern", [
+    ("t_s,q1_rad,q2_rad,q3_rad,q1_rad\n", r"duplicate column 'q1_rad' \(columns 2 and 5\)"),
+    ("t_s,q1_rad,q2_rad,q3_rad,qd1_rad_s\n", r"must be given all six or none \(missing qd2_rad_s"),
+    ("t_s,q1_rad,q2_rad,q3_rad\n", None),
+])
+def test_trajectory_csv_is_read_by_the_measurement_reader(tmp_path, text, pattern):
+    import warnings
+    p = tmp_path / "traj.csv"
+    width = text.count(",") + 1
+    rows = [[0.01 * k, 0.1, -0.5, 0.2] + [0.0] * (width - 4) for k in range(10)]
+    if pattern is None:                      # a bad cell and tiny time steps, named by row and column
+        rows[6][2] = "x"
+        pattern = r"trajectory file .*traj.csv: data row 7 \(line 8\), column 'q2_rad': 'x', not a number"
+    p.write_text(text + "".join(",".join(str(v) for v in r) + "\n" for r in rows))
+    with pytest.raises(ValueError, match=pattern):
+        simulate_measurements(p, None)
+    rows = [[1e-300 * k, 0.1 + 0.01 * k, -0.5, 0.2] for k in range(10)]
+    p.write_text("t_s,q1_rad,q2_rad,q3_rad\n" + "".join(",".join(str(v) for v in r) + "\n" for r in rows))
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")
+        with pytest.raises(ValueError, match=r"data row 2 \(line 3\), column 't_s': time step 1e-300 s"):
+            simulate_measurements(p, None)
+
+
+def test_qd_max_states_one_range():
+    with pytest.raises(ValueError, match=r"qd_max: .*each in \(0, 10\] rad/s"):
+        design_sweep(qd_max=0.0)
+    r = run_cli("excite", "--out", "x", "--qd-max", "0")
+    assert r.returncode == 2 and "--qd-max: every value must be in (0, 10]" in r.stderr, r.stderr

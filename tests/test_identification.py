@@ -406,3 +406,110 @@ def test_cli_bad_input_is_one_line_and_exit_2(tmp_path):
     d = synth(n_moving=2, n_static=2, seed=1)
     r = run("identify", str(write_csv(tmp_path / "ok.csv", d)), "--out", str(other))
     assert r.returncode == 2 and (other / "notes.txt").read_text() == "keep"
+
+
+# ----------------------------------------------------------------------------- review fixes (issue 12)
+
+def test_attitude_term_is_kept_when_a_prior_makes_a_rank_deficient_problem_solvable():
+    """One static hold at one slope: rank 3 of 6, solvable only with the prior.  The attitude bias
+    still moves the data-determined combinations, so the std must grow with attitude_sd_deg."""
+    d = synth(n_moving=0, n_static=1, static_samples=200, seed=6, noise=0.01,
+              fixed_posture=[0.3, -0.8, 0.2], fixed_slope=(0.1, 0.0))
+    m = as_measurements(d)
+    stds = [identify(m, prior=load_params(), attitude_sd_deg=a).std for a in (0.0, 0.5, 2.0)]
+    assert np.all(stds[1] >= stds[0]) and np.all(stds[2] >= stds[1])
+    assert np.any(stds[1] > stds[0] * (1 + 1e-5)) and np.any(stds[2] > stds[0] * 1.01), stds
+
+
+def test_masses_are_found_from_a_feasible_start_built_from_the_tool():
+    from slopesim.identification import _feasible_starts, _violations
+    truth = load_params()
+    beta = true_beta()
+    full = dict(zip(BASE_NAMES, beta))
+    for m0 in [(119.285, 0.5, 0.5), (1.0, 1.0, 1.0), (500.0, 0.5, 300.0)]:
+        starts = _feasible_starts(full, m0, truth.length, (None,) * 3, 2e-6)
+        assert starts and all(not _violations(full, m, truth.length, (None,) * 3, 1e-6) for m in starts)
+        prm, adjusted, _ = consistent_parameters(beta, BASE_NAMES, truth, m0)
+        assert adjusted and not _violations(full, np.array(prm.mass), truth.length, (None,) * 3)
+        np.testing.assert_allclose(ArmModel(prm).inertial_parameters()[1], beta, rtol=1e-10, atol=1e-12)
+
+
+def test_no_consistent_set_with_a_prior_explains_why_and_does_not_suggest_a_prior():
+    """What a prior with stick and tool masses of 0.5 kg did to good data (review of issue 12): it
+    pulled YYR3 to 0.19 kg m^2 while the data fix MXR3 = 5.15 kg m, so the tool needs
+    m3 >= MXR3^2 / YYR3 = 140 kg, more than the stick's first moment can carry: no masses work,
+    and the error says why, without suggesting the prior that was given."""
+    prm = load_params()
+    vals = true_beta().copy()
+    vals[BASE_NAMES.index("YYR3")] = 0.19
+    vals[BASE_NAMES.index("MXR3")] = 5.15
+    for given, hint in ((True, "--prior-rel-std"), (False, "(--prior)")):
+        with pytest.raises(ValueError, match="no physically consistent parameter set") as err:
+            consistent_parameters(vals, BASE_NAMES, prm, (119.285, 0.5, 0.5), prior_given=given)
+        msg = str(err.value)
+        assert hint in msg and "stick's first moment MXR2" in msg and "at least 139.6 kg beyond it" in msg, msg
+        assert given is False or "(--prior)" not in msg
+
+
+def test_holding_out_every_segment_is_a_clear_error():
+    d = synth(n_moving=2, n_static=2, seed=15)
+    with pytest.raises(ValueError, match=r"holdout_segments \(--holdout-segments\): every usable segment "
+                                         r"\(1, 2, 3, 4\) is held out"):
+        identify(as_measurements(d), holdout_segments=[1, 2, 3, 4])
+    res = identify(as_measurements(d), holdout=0.0)
+    assert "holdout 0" in res.holdout_note and "too few" not in res.holdout_note
+
+
+def test_the_same_file_twice_and_too_many_samples_are_refused(tmp_path, monkeypatch):
+    import slopesim.identification as si
+    d = synth(n_moving=3, n_static=2, seed=16, noise=0.01)
+    f = write_csv(tmp_path / "a.csv", d)
+    g = tmp_path / "copy.csv"
+    g.write_bytes(f.read_bytes())
+    with pytest.raises(ValueError, match=rf"{g} and {f} hold the same data .*sqrt\(2\)"):
+        identify([str(f), str(g)])
+    monkeypatch.setattr(si, "MAX_TOTAL_SAMPLES", 100)
+    with pytest.raises(ValueError, match=r"more than 100 samples in all"):
+        identify([str(f)])
+
+
+def test_attitude_bias_is_per_dataset_by_default():
+    d1 = synth(n_moving=4, n_static=3, seed=17, noise=0.01)
+    d2 = synth(n_moving=4, n_static=3, seed=18, noise=0.01)
+    ms = [as_measurements(d1, "a"), as_measurements(d2, "b")]
+    res = identify(ms, attitude_sd_deg=0.5)
+    assert res.options["attitude_bias_per"] == "dataset"
+    per_seg = identify(ms, attitude_sd_deg=0.5, attitude_bias_per="segment")
+    # one bias shared by a whole file cannot average out over its segments: wider MZR intervals
+    k = BASE_NAMES.index("MZR1")
+    assert res.std[k] > 1.15 * per_seg.std[k], (res.std[k], per_seg.std[k])   # measured: 1.24 times
+
+
+def test_identify_refuses_to_replace_another_commands_folder(tmp_path):
+    from slopesim.experiment import design_holds, design_sweep, write_design
+    d = synth(n_moving=3, n_static=3, seed=19, noise=0.01)
+    res = identify(as_measurements(d))
+    design = tmp_path / "design"
+    write_design(design, design_holds(n_holds=2, starts=1, max_iter=5), design_sweep(harmonics=2, max_iter=5))
+    before = sorted(p.name for p in design.iterdir())
+    with pytest.raises(ValueError, match=r"holds the results of 'slopesim excite', which 'slopesim identify' "
+                                         r"does not replace; choose another --out"):
+        write_identification(res, design, plots=False)
+    assert sorted(p.name for p in design.iterdir()) == before
+    ident = write_identification(res, tmp_path / "ident", plots=False)
+    with pytest.raises(ValueError, match=r"holds the results of 'slopesim identify', which 'slopesim excite'"):
+        write_design(ident, design_holds(n_holds=2, starts=1, max_iter=5), design_sweep(harmonics=2, max_iter=5))
+    assert (ident / "base_parameters.json").is_file()
+    assert json.loads((ident / "provenance.json").read_text())["command"] == "identify"
+    write_identification(res, ident, plots=False)             # its own folder: replaced
+    # an older identify folder (provenance without "command") is recognised by its files
+    prov = json.loads((ident / "provenance.json").read_text())
+    del prov["command"]
+    (ident / "provenance.json").write_text(json.dumps(prov))
+    write_identification(res, ident, plots=False)
+    odd = tmp_path / "odd"
+    odd.mkdir()
+    (odd / "provenance.json").write_text("{}")
+    (odd / "x.txt").write_text("?")
+    with pytest.raises(ValueError, match="unknown command"):
+        write_identification(res, odd, plots=False)

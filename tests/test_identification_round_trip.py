@@ -2,9 +2,16 @@
 
 The acceptance test of the identification: on the designed experiment (slopesim excite's
 holds and sweep on flat ground and a 10 deg slope), with 1 % torque noise, 16-bit encoders
-and a 0.1 deg attitude bias per segment (simulate_measurements' defaults), each base
-parameter's 95 % interval covers the truth in >= 90 % of 100 seeded trials, and the
-identified parameter set predicts G at held-out postures and slopes within 1 %.
+and a 0.1 deg attitude bias for the whole record (simulate_measurements' defaults, and
+identify's: one bias per dataset), each base parameter's 95 % interval covers the truth in
+>= 90 % of the seeded trials, and the identified parameter set predicts G at held-out
+postures and slopes within 1 %.
+
+Trials: 300.  The intervals are calibrated (measured over 400 trials at these defaults:
+coverage 0.93-0.965 per parameter, standardised-error sd 0.97-1.10), so a 95 % interval
+covers in about 94 % of trials; with 100 trials the 90 % bar is then under 2 binomial standard
+errors away and one of nine parameters falls below it by chance about one run in five
+(seeds 0-99 at these defaults: YYR3 89 %).  With 300 it is about 3 standard errors away.
 """
 
 import numpy as np
@@ -16,7 +23,7 @@ from slopesim.experiment import ExperimentDesign, design_holds, design_sweep, si
 from slopesim.identification import identify
 from slopesim.measurements import measurements_from_arrays
 
-TRIALS = 100
+TRIALS = 300
 
 
 @pytest.fixture(scope="module")
@@ -47,13 +54,20 @@ def test_intervals_cover_the_truth_in_90_percent_of_100_trials(design):
 
 def test_without_the_attitude_term_the_normal_moments_are_overconfident(design):
     """The attitude bias is what the covariance must carry: ignoring it (attitude_sd_deg=0) the
-    MZR intervals miss the truth far more often than 5 %."""
+    MZR intervals miss the truth far more often than 5 %; with it, MZR_k's std is MXR_k times
+    the attitude sd (a pitch bias rotates every (MXR_k, MZR_k))."""
     true = default_params()
     beta = rg.base_parameters(true)
-    k = rg.BASE_NAMES.index("MZR3")
-    miss = sum(not (r.ci95[k, 0] <= beta[k] <= r.ci95[k, 1])
-               for r in (_identify(design, true, s, attitude_sd_deg=0.0) for s in range(30)))
-    assert miss >= 9, miss          # measured: ~20 of 30
+    results = [_identify(design, true, s, attitude_sd_deg=0.0) for s in range(30)]
+    for link in (1, 2, 3):
+        k = rg.BASE_NAMES.index(f"MZR{link}")
+        miss = sum(not (r.ci95[k, 0] <= beta[k] <= r.ci95[k, 1]) for r in results)
+        assert miss >= 18, (link, miss)          # measured: 25, 28, 28 of 30 (5 % would be 1 or 2)
+    res = _identify(design, true, 0)
+    for link in (1, 2, 3):
+        mzr, mxr = rg.BASE_NAMES.index(f"MZR{link}"), rg.BASE_NAMES.index(f"MXR{link}")
+        ratio = res.std[mzr] / (beta[mxr] * np.radians(0.1))
+        assert 1.0 <= ratio < 1.05, (link, ratio)     # measured: 1.017, 1.006, 1.001 (torque noise adds a little)
 
 
 def test_identified_set_predicts_gravity_at_held_out_postures_and_slopes(design, rng):

@@ -249,3 +249,44 @@ def test_cutoff_above_nyquist_is_an_error_when_given():
     assert prepare_segments(m)[0].cutoff_hz == 2.0       # default 2 Hz < 0.4 * 10 Hz
     with pytest.raises(ValueError, match="gap_factor: must be a number > 1"):
         prepare_segments(m, gap_factor=0.5)
+
+
+@pytest.mark.parametrize("col, value, pattern", [
+    ("tau1_Nm", "1e200", r"data row 3 \(line 4\), column 'tau1_Nm': 1e\+200 N m is outside \[-1e\+08, 1e\+08\] N m"),
+    ("tau3_Nm", "-2e8", r"data row 3 \(line 4\), column 'tau3_Nm': -2e\+08 N m is outside"),
+    ("t_s", "1e11", r"data row 3 \(line 4\), column 't_s': 1e\+11 s is outside"),
+])
+def test_magnitudes_no_arm_shows_are_refused(write, col, value, pattern):
+    rows = good_rows()
+    rows[2][HEADER.index(col)] = value
+    with pytest.raises(ValueError, match=pattern):
+        load_measurements(write(csv_text(rows)))
+
+
+def test_rates_accelerations_and_time_steps_are_bounded(write):
+    import warnings
+    header = HEADER + ["qd1_rad_s", "qd2_rad_s", "qd3_rad_s", "qdd1_rad_s2", "qdd2_rad_s2", "qdd3_rad_s2"]
+    rows = [r + [0.0, 0.0, 0.0, 0.0, 0.0, 0.0] for r in good_rows()]
+    rows[1][header.index("qd2_rad_s")] = 2e3
+    with pytest.raises(ValueError, match=r"data row 2 \(line 3\), column 'qd2_rad_s': 2000 rad/s is outside "
+                                         r"\[-1000, 1000\] rad/s"):
+        load_measurements(write(csv_text(rows, header)))
+    rows[1][header.index("qd2_rad_s")] = 0.0
+    rows[4][header.index("qdd3_rad_s2")] = -1e6
+    with pytest.raises(ValueError, match=r"data row 5 \(line 6\), column 'qdd3_rad_s2': -1e\+06 rad/s\^2"):
+        load_measurements(write(csv_text(rows, header)))
+    # steps of 1e-300 s: refused by name, and no RuntimeWarning on the way
+    rows = good_rows(40)
+    for k, r in enumerate(rows):
+        r[0] = k * 1e-300
+        r[1] = 0.1 + 0.01 * k
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")
+        with pytest.raises(ValueError, match=r"data row 2 \(line 3\), column 't_s': time step 1e-300 s .* below 1e-06 s"):
+            split_segments(load_measurements(write(csv_text(rows))))
+
+
+def test_comment_lines_may_hold_any_text(write):
+    text = '# provenance: "a, b" \'c\', d,,\n#"quoted\n' + csv_text(good_rows())
+    m = load_measurements(write(text))
+    assert m.n == 5 and list(m.lines) == [4, 5, 6, 7, 8]

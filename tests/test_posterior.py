@@ -126,3 +126,31 @@ def test_cli_mc_identified(tmp_path):
     res = subprocess.run(run + ["--params", str(folder / "identified.toml")], capture_output=True, text=True)
     assert res.returncode == 2 and "give --params or --identified, not both" in res.stderr
     assert len(res.stderr.strip().splitlines()) == 1
+
+
+def test_a_posterior_too_wide_for_the_masses_is_named(tmp_path):
+    """A wide posterior would sample the tool's CoM far outside the link (review: c3 from -1.9 to
+    2.6 m with L3 = 0.638 m): refused like the priors' com_rel, naming link and ranges."""
+    params, post = load_identified(_write_folder(tmp_path / "id"))
+    big = GravityPosterior(post.mean, np.eye(6) * 100.0, source="wide.json")
+    with pytest.raises(ValueError, match=r"posterior: stick CoM distance com sampled from .* outside its valid "
+                                         r"range \[0, 1.19\] m in \d+ of 200 draws: the identified posterior "
+                                         r"\(wide.json\) is too wide for the identified masses"):
+        big.parameter_vectors(params.vector(), big.sample(np.random.default_rng(1), 200))
+    arm = ArmModel(params)
+    with pytest.raises(ValueError, match="too wide for the identified masses"):
+        monte_carlo(arm, Q, n=500, seed=1, n_boot=0, backend="reference", posterior=big)
+
+
+def test_one_inverse_of_the_regrouping():
+    """link_com is the inverse used by both the posterior and the identified parameter set."""
+    from slopesim.identification import _link_values
+    from slopesim.posterior import link_com
+    prm = default_params().replace(com_normal=(0.1, -0.05, 0.02))
+    beta = dict(zip(rg.BASE_NAMES, rg.base_parameters(prm)))
+    c, cn = link_com([beta[f"MXR{k}"] for k in (1, 2, 3)], [beta[f"MZR{k}"] for k in (1, 2, 3)], prm.mass, prm.length)
+    np.testing.assert_allclose(c, prm.com, rtol=1e-12)
+    np.testing.assert_allclose(cn, prm.com_normal, rtol=1e-12)
+    vals = _link_values(beta, np.array(prm.mass), prm.length)
+    np.testing.assert_array_equal([v[0] for v in vals], c)
+    np.testing.assert_allclose([v[2] for v in vals], prm.inertia, rtol=1e-9)

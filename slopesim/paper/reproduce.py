@@ -396,12 +396,12 @@ def reproduce(out="results", params=None, quick=False, progress=print, paper_val
     except ImportError:
         raise RuntimeError("slopesim reproduce needs matplotlib for the figures "
                            "(a dependency of slopesim: pip install matplotlib)") from None
-    outdir = check_result_folder(out)
+    outdir = check_result_folder(out, command="reproduce")
     t0 = time.perf_counter()
     tables, curves, prm = compute(prm, quick=quick, progress=progress)
     figures = _figures(curves)
     prov = provenance(prm, {"monte_carlo": MC_SEED, "bootstrap": f"default_rng([{MC_SEED}, 1])"},
-                      {"quick": quick, "paper_values": paper_path,
+                      {"command": "reproduce", "quick": quick, "paper_values": paper_path,
                        "compute_seconds": time.perf_counter() - t0})
     tables_json = {"_provenance": prov, **tables}
     md = side_by_side_markdown(tables, paper, paper_path)
