@@ -81,11 +81,11 @@ def test_base_parameter_count_is_the_numerical_rank(rng):
     Y = arm.regressor(q, qd, qdd, g_s).reshape(-1, 12)
     r_full, s = _rank(Y)
     assert r_full == len(rg.BASE_NAMES) == 9
-    assert s[8] / s[0] > 1e-6 and s[9] / s[0] < 1e-13        # a clear gap, not a tolerance artefact
+    assert s[8] / s[0] > 1e-2 and s[9] / s[0] < 1e-14        # a clear gap (measured 0.07 and 5e-17)
     Ys = arm.regressor(q, 0 * qd, 0 * qdd, g_s).reshape(-1, 12)
     r_static, s = _rank(Ys)
     assert r_static == len(rg.GRAVITY_BASE_NAMES) == 6
-    assert s[5] / s[0] > 1e-6 and s[6] / s[0] < 1e-13
+    assert s[5] / s[0] > 1e-2 and s[6] / s[0] < 1e-14        # measured 0.14 and 4e-17
     # the base regressor has full column rank, the null space of Y is the regrouping
     assert _rank(arm.base_regressor(q, qd, qdd, g_s).reshape(-1, 9))[0] == 9
     assert _rank(arm.gravity_regressor(q, g_s).reshape(-1, 6))[0] == 6
