@@ -25,14 +25,15 @@ WHEEL="$(ls "$WORK"/dist/slopesim-*.whl)"
 say "built $(basename "$WHEEL") and $(basename "$(ls "$WORK"/dist/slopesim-*.tar.gz)") without warnings"
 
 # ------------------------------------------------------------------ what the wheel holds
-"$PYTHON" - "$WHEEL" <<'PY'
-import fnmatch, sys, zipfile
+"$PYTHON" - "$WHEEL" "$ROOT/generated/manifest.json" <<'PY'
+import fnmatch, json, sys, zipfile
 names = zipfile.ZipFile(sys.argv[1]).namelist()
+n_functions = len(json.load(open(sys.argv[2]))["functions"])   # one .casadi file per generated function
 want = ["slopesim/_native.*", "slopesim/_generated/manifest.json",
         *(f"slopesim/_generated/{f}" for f in ("slopesim_arm.c", "slopesim_arm.h", "slopesim_functions.c",
                                                "slopesim_functions.h", "slopesim_layout.h",
                                                "slopesim_vkernels.h")),
-        *(f"slopesim/csrc/api/{f}" for f in ("slopesim.h", "slopesim_api.c", "ss_core.h", "ss_simd.h",
+        *(f"slopesim/csrc/api/{f}" for f in ("slopesim.h", "slopesim_api.c", "slopesim_rls.c", "ss_core.h", "ss_simd.h",
                                              "ss_vmath.h", "ss_simd_sse2.c", "ss_simd_avx2.c",
                                              "ss_simd_avx512.c")),
         "slopesim/paper/paper_values.json", "slopesim/data/e20.toml"]
@@ -41,7 +42,7 @@ n_casadi = len(fnmatch.filter(names, "slopesim/_generated/casadi/*.casadi"))
 # the C library's hand-written core ships (slopesim/csrc/api); the extension's own C does not
 stray = [n for n in names if n.startswith(("slopesim/csrc", "tests/", "derive/", "generated/"))
          and not n.startswith("slopesim/csrc/api/")]
-assert not missing and n_casadi == 12 and not stray, (missing, n_casadi, stray)
+assert not missing and n_casadi == n_functions and not stray, (missing, n_casadi, n_functions, stray)
 print(f"check-wheel: the wheel holds the native module, {n_casadi} .casadi Functions, the C library "
       "(sources and headers), the manifest, the parameters and the paper values")
 PY
