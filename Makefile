@@ -246,3 +246,110 @@ bench: $(NATIVE_STAMP)
 
 clean:
 	rm -rf build results slopesim/_native*.so slopesim/_native*.pyd
+
+# ================================================================ embedded-test (issue 15, groundwork)
+# The C library and examples/baremetal/embedded_test.c cross-compiled for bare-metal Cortex-M and
+# run under QEMU with semihosting: Cortex-M7 in double (mps2-an500), Cortex-M4F with
+# PRECISION=float (mps2-an386).  Needs arm-none-eabi-gcc, libnewlib-arm-none-eabi and
+# qemu-system-arm (Debian packages).  Everything goes to build/embedded/<target>/ (not build/lib).
+# Per target: the run's output (run.txt, with QEMU -icount shift=0 instruction counts per call --
+# instructions, not cycles), its comparison with the host build (compare.txt), code size per
+# public function (sizes.txt), -fstack-usage (stack.txt) and the undefined symbols of the library
+# objects (undefined.txt: the double helpers and double libm calls a float build still needs).
+# examples/baremetal/include/tgmath.h replaces GCC's <tgmath.h>, which does not compile with
+# newlib (see that file).  Details and numbers: examples/baremetal/README.md.
+EMB_CC      ?= arm-none-eabi-gcc
+EMB_AR      ?= arm-none-eabi-ar
+EMB_NM      ?= arm-none-eabi-nm
+EMB_SIZE    ?= arm-none-eabi-size
+EMB_QEMU    ?= qemu-system-arm
+EMB_TIMEOUT ?= 120
+EMB_DIR     := build/embedded
+EMB_EX      := examples/baremetal
+EMB_CFLAGS  := $(CSTRICT) -O2 -mthumb -ffunction-sections -fdata-sections -fstack-usage \
+               -I$(EMB_EX)/include $(LIB_INC) -I$(EMB_EX) -Itests/c
+EMB_LDFLAGS := -nostartfiles --specs=nano.specs --specs=nosys.specs -L$(EMB_EX) -Wl,--gc-sections
+EMB_FLAGS_cortex-m7  := -mcpu=cortex-m7 -mfpu=fpv5-d16 -mfloat-abi=hard
+EMB_FLAGS_cortex-m4f := -mcpu=cortex-m4 -mfpu=fpv4-sp-d16 -mfloat-abi=hard -DSLOPESIM_REAL=float \
+                        -Dcasadi_real=float $(CSTRICT_FLOAT)
+EMB_MACHINE_cortex-m7  := mps2-an500
+EMB_MACHINE_cortex-m4f := mps2-an386
+# the comparison with the host (examples/baremetal/compare.c): the largest-entry relative error per
+# output (IK times |sin q2|) must be within these bounds; the ulp differences are reported.
+# M7 double and M4F float against the host double build; M4F also against the host float build.
+EMB_CMP_cortex-m7  := 1e-15
+EMB_CMP_cortex-m4f := 2e-5
+EMB_PUBLIC  := gravity_torque all_terms forward_dynamics gravity_update inverse_kinematics
+EMB_DOUBLE_SYMS := '^(__aeabi_(d[a-z0-9]+|[a-z0-9]*2d)|sin|cos|tan|atan2|atan|asin|acos|sqrt|fabs|round|fmax|fmin|floor|ceil|exp|log|pow|hypot|fmod)$$'
+
+.PHONY: embedded-test embedded-host
+embedded-host:
+	@mkdir -p $(EMB_DIR)/host
+	$(CC) $(CSTRICT) -O2 $(LIB_INC) -Itests/c $(EMB_EX)/embedded_test.c $(LIB_SRC) -lm -o $(EMB_DIR)/host/embedded_test
+	$(CC) $(CSTRICT) $(CSTRICT_FLOAT) -O2 -DSLOPESIM_REAL=float -Dcasadi_real=float $(LIB_INC) -Itests/c \
+	  $(EMB_EX)/embedded_test.c $(LIB_SRC) -lm -o $(EMB_DIR)/host/embedded_test_float
+	$(CC) -std=c99 -Wall -Wextra -Werror -O2 $(EMB_EX)/compare.c -lm -o $(EMB_DIR)/host/compare
+	$(EMB_DIR)/host/embedded_test > $(EMB_DIR)/host/embedded_test.txt
+	$(EMB_DIR)/host/embedded_test_float > $(EMB_DIR)/host/embedded_test_float.txt
+	@tail -1 $(EMB_DIR)/host/embedded_test.txt; tail -1 $(EMB_DIR)/host/embedded_test_float.txt
+
+# $(call EMB_TARGET,target): build, run and measure one target (a shell fragment)
+define EMB_TARGET
+	@command -v $(EMB_CC) > /dev/null && command -v $(EMB_QEMU) > /dev/null || { \
+	  echo "embedded-test: FAILED: needs $(EMB_CC) and $(EMB_QEMU) (apt-get install gcc-arm-none-eabi" \
+	       "libnewlib-arm-none-eabi qemu-system-arm)"; exit 1; }
+	@rm -rf $(EMB_DIR)/$(1) && mkdir -p $(EMB_DIR)/$(1)/obj
+	@set -e; for src in $(LIB_SRC) $(EMB_EX)/startup.c $(EMB_EX)/semihost.c $(EMB_EX)/embedded_test.c; do \
+	  echo "  $(EMB_CC) [$(1)] $$src"; \
+	  $(EMB_CC) $(EMB_CFLAGS) $(EMB_FLAGS_$(1)) -DSLOPESIM_BAREMETAL -c $$src -o $(EMB_DIR)/$(1)/obj/$$(basename $$src .c).o; \
+	done
+	$(EMB_AR) rcs $(EMB_DIR)/$(1)/libslopesim.a $(patsubst %.c,$(EMB_DIR)/$(1)/obj/%.o,$(notdir $(LIB_SRC)))
+	$(EMB_CC) $(EMB_FLAGS_$(1)) -mthumb $(EMB_LDFLAGS) -T $(EMB_MACHINE_$(1)).ld \
+	  $(addprefix $(EMB_DIR)/$(1)/obj/,startup.o semihost.o embedded_test.o) $(EMB_DIR)/$(1)/libslopesim.a -lm \
+	  -Wl,-Map=$(EMB_DIR)/$(1)/embedded_test.map -o $(EMB_DIR)/$(1)/embedded_test.elf
+	@# code size: each public function linked alone (PROBE 1..5) minus the empty program (PROBE 0)
+	@set -e; for n in 0 1 2 3 4 5; do \
+	  $(EMB_CC) $(EMB_CFLAGS) $(EMB_FLAGS_$(1)) -DPROBE=$$n $(EMB_LDFLAGS) -T $(EMB_MACHINE_$(1)).ld \
+	    $(EMB_EX)/size_probe.c $(addprefix $(EMB_DIR)/$(1)/obj/,startup.o semihost.o) $(EMB_DIR)/$(1)/libslopesim.a -lm \
+	    -o $(EMB_DIR)/$(1)/probe_$$n.elf; \
+	done; rm -f size_probe.su; \
+	base=$$($(EMB_SIZE) -A $(EMB_DIR)/$(1)/probe_0.elf | awk '$$1==".text"{print $$2}'); \
+	{ echo "# $(1): code (.text incl. rodata) of one public function linked alone with --gc-sections,"; \
+	  echo "# minus the empty program ($$base B): library + libm + compiler helpers it pulls in;"; \
+	  echo "# of that, the library's own symbols (slopesim_*) and the rest (libm, helpers, memcpy)"; \
+	  printf '%-28s %8s %8s %8s\n' function total library other; \
+	  n=1; for f in $(EMB_PUBLIC); do \
+	    t=$$($(EMB_SIZE) -A $(EMB_DIR)/$(1)/probe_$$n.elf | awk '$$1==".text"{print $$2}'); \
+	    l=$$($(EMB_NM) -S -t d $(EMB_DIR)/$(1)/probe_$$n.elf | awk '$$4 ~ /^slopesim_/ {s += $$2} END {print s + 0}'); \
+	    printf '%-28s %6d B %6d B %6d B\n' slopesim_$$f $$((t - base)) $$l $$((t - base - l)); n=$$((n + 1)); done; \
+	  echo "# own size of each symbol of the library (arm-none-eabi-nm --size-sort -S), largest last"; \
+	  $(EMB_NM) --size-sort -S -t d $(EMB_DIR)/$(1)/libslopesim.a | awk 'NF==4 && $$3 ~ /^[TtRr]$$/ {printf "%-44s %6d B %s\n", $$4, $$2, $$3}'; \
+	  echo "# the whole test image"; $(EMB_SIZE) $(EMB_DIR)/$(1)/embedded_test.elf; \
+	} > $(EMB_DIR)/$(1)/sizes.txt
+	@{ echo "# $(1): -fstack-usage of the library (bytes, per function's own frame; add the callees')"; \
+	  cat $(EMB_DIR)/$(1)/obj/*.su | grep -v -e startup.c -e semihost.c -e embedded_test.c | sort -t'	' -k2 -n -r; \
+	} > $(EMB_DIR)/$(1)/stack.txt
+	@{ echo "# $(1): undefined symbols of the library objects (arm-none-eabi-nm -u)"; \
+	  for o in $(patsubst %.c,$(EMB_DIR)/$(1)/obj/%.o,$(notdir $(LIB_SRC))); do \
+	    echo "$$(basename $$o): $$($(EMB_NM) -u $$o | awk '{print $$2}' | tr '\n' ' ')"; done; \
+	  echo "# of those, double-precision helpers and double libm functions:"; \
+	  for o in $(patsubst %.c,$(EMB_DIR)/$(1)/obj/%.o,$(notdir $(LIB_SRC))); do \
+	    echo "$$(basename $$o): $$($(EMB_NM) -u $$o | awk '{print $$2}' | grep -E $(EMB_DOUBLE_SYMS) | tr '\n' ' ')"; done; \
+	} > $(EMB_DIR)/$(1)/undefined.txt
+	@echo "embedded-test: running $(1) on $(EMB_QEMU) -M $(EMB_MACHINE_$(1)) -icount shift=0"
+	@timeout $(EMB_TIMEOUT) $(EMB_QEMU) -M $(EMB_MACHINE_$(1)) -nographic -monitor none -serial none \
+	  -semihosting-config enable=on,target=native -icount shift=0 \
+	  -kernel $(EMB_DIR)/$(1)/embedded_test.elf > $(EMB_DIR)/$(1)/run.txt 2>&1; rc=$$?; \
+	  grep -v '^R ' $(EMB_DIR)/$(1)/run.txt; \
+	  if [ $$rc -ne 0 ] || ! grep -q '^PASS' $(EMB_DIR)/$(1)/run.txt; then \
+	    echo "embedded-test: FAILED: $(1) exited with $$rc (124: timeout)"; exit 1; fi
+	@cd $(EMB_DIR) && { host/compare host/embedded_test.txt $(1)/run.txt $(EMB_CMP_$(1)) > $(1)/compare.txt; rc=$$?; \
+	  sed "s|^|  |" $(1)/compare.txt; [ $$rc -eq 0 ] || { echo "embedded-test: FAILED: $(1) against the host"; exit 1; }; }
+endef
+
+embedded-test: embedded-host
+	$(call EMB_TARGET,cortex-m7)
+	$(call EMB_TARGET,cortex-m4f)
+	@cd $(EMB_DIR) && host/compare host/embedded_test_float.txt cortex-m4f/run.txt 2e-5 \
+	  | tee cortex-m4f/compare-host-float.txt | sed 's|^|  (M4F float vs host float) |'
+	@echo "embedded-test: both targets ran under QEMU and agree with the host (build/embedded/)"
