@@ -74,7 +74,8 @@ say "nothing was written under HOME"
 "$PYTHON" -m venv "$WORK/venv-min"
 "$WORK/venv-min/bin/pip" install --quiet --upgrade pip
 "$WORK/venv-min/bin/pip" install --quiet "numpy==1.26.*" "scipy==1.11.*" "casadi==3.8.2" "matplotlib==3.7.*" pytest hypothesis \
-  "dask[distributed]==2024.1.0" "distributed==2024.1.0" "xarray==2024.1.0" "zarr==2.16.1" "fsspec==2023.12.*"
+  "dask[distributed]==2024.1.0" "distributed==2024.1.0" "xarray==2024.1.0" "zarr==2.16.1" "fsspec==2023.12.*" \
+  "numcodecs==0.15.*"   # zarr 2.x imports numcodecs.blosc.cbuffer_sizes, which numcodecs 0.16 removed
 "$WORK/venv-min/bin/pip" install --quiet --no-deps "$WHEEL"
 "$WORK/venv-min/bin/pip" check > /dev/null
 say "lowest dependency versions: $("$WORK/venv-min/bin/python" -c 'import numpy, scipy, casadi, matplotlib, dask, distributed, xarray, zarr, fsspec; print("numpy", numpy.__version__, "scipy", scipy.__version__, "casadi", casadi.__version__, "matplotlib", matplotlib.__version__, "dask", dask.__version__, "distributed", distributed.__version__, "xarray", xarray.__version__, "zarr", zarr.__version__, "fsspec", fsspec.__version__)')"
