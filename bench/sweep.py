@@ -14,7 +14,7 @@ Method
   hits both alike; each round gives one 2-worker / 1-worker ratio measured side by side.  The
   table gives medians over rounds (>= 3).
 - Throughput is cells (and samples) per second of the sweep's own compute time
-  (``summary["seconds"]`` of ``run_sweep``; the wall time around the call, including cluster
+  (``summary["compute_seconds"]`` of ``run_sweep``, from the first task submitted; the wall time around the call, including cluster
   start-up, is reported too).
 - Memory per worker: the peak resident set (Linux ``VmHWM``) of every worker process, sampled
   every 0.2 s from the run's process tree; with 1 worker the run's own process is the worker.

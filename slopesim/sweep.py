@@ -82,7 +82,7 @@ import numpy as np
 
 __all__ = ["SweepConfig", "load_config", "parse_config", "run_sweep", "open_sweep", "cell_values",
            "cell_seed", "add_parsers", "MAX_CELLS", "MAX_WORKER_MEMORY", "STORE_NAME", "DONE_FOLDER",
-           "VARIABLES"]
+           "FIGURES_FOLDER", "MAX_CHUNKS", "AUTO_CHUNKS", "VARIABLES"]
 
 #: Largest number of cells without ``--force`` (the output is ~100 bytes per cell; at 1e5 samples
 #: a cell costs ~30 ms of one core).
@@ -92,6 +92,16 @@ MAX_WORKER_MEMORY = 1 << 30
 #: The Zarr store inside ``--out`` and the folder of the per-chunk completion markers.
 STORE_NAME = "sweep.zarr"
 DONE_FOLDER = "sweep-done"
+#: The folder ``slopesim sweep-plot`` writes into a sweep folder (allowed there; removed by --restart).
+FIGURES_FOLDER = "figures"
+#: Largest number of chunks (tasks) of one sweep; without a [chunks] table the chunks are sized so
+#: that a sweep has at most AUTO_CHUNKS of them.
+MAX_CHUNKS = 200_000
+AUTO_CHUNKS = 10_000
+#: Largest --workers, as a multiple of os.cpu_count().
+MAX_WORKERS_PER_CPU = 4
+#: Deadline for connecting to a --scheduler (the handshake included) [s].
+CONNECT_TIMEOUT_S = 10.0
 _RECORD = "provenance.json"        # the sweep's record: written once the store's layout exists
 _FORMAT = 1
 _MAX_CONFIG_BYTES = 1 << 20
@@ -128,8 +138,10 @@ VARIABLES = {
                                       "of this posture reaches the threshold (NaN: not reached by 45 deg)"),
     "mc_seed": (_CELL5, "1", "Monte Carlo seed of the cell: SeedSequence([seed, flat cell index])"
                              ".generate_state(1, uint64)[0]"),
+    "chunk_done": (("boom", "stick"), "1", "1: the chunk holding this (boom, stick) is completely written "
+                                           "(written last); 0: not computed yet"),
 }
-_COMPUTED = [v for v in VARIABLES if v != "mc_seed"]   # written by the tasks (mc_seed at creation)
+_COMPUTED = [v for v in VARIABLES if v != "chunk_done"]   # written by the tasks, then chunk_done
 #: Peak memory per Monte Carlo sample held in memory [bytes] (measured: 258 at n = 1e6 and 2e6).
 _MC_BYTES_PER_SAMPLE = 300
 #: A chunk's result arrays and their copy for writing, per cell [bytes] (11 float64 + 3 x 3 joints).
@@ -211,6 +223,7 @@ class SweepConfig:
                                            else _posterior_sha256(self.posterior))},
             "trigger": {"threshold": self.threshold},
             "chunks": {"boom": self.chunk_boom, "stick": self.chunk_stick},
+            "software": _software(),
             "format": _FORMAT,
         }
 
@@ -221,6 +234,16 @@ class SweepConfig:
                           parameter_source=self.params.source)
         d["source"] = self.source
         return d
+
+
+def _software():
+    """The slopesim version and the native build's derive hash (the values depend on both)."""
+    from . import __version__
+    try:
+        from .native import DERIVE_SHA256
+    except ImportError:   # pragma: no cover - the native module is part of every install
+        DERIVE_SHA256 = None
+    return {"slopesim_version": __version__, "derive_sha256": DERIVE_SHA256}
 
 
 def parameters_sha256(params):
@@ -374,7 +397,18 @@ def parse_config(data, source="<dict>", base_dir=None, text="", force=False):
     ch = data.get("chunks", {})
     cb = _integer(source, "chunks.boom", ch.get("boom", 1), 1)
     cs = _integer(source, "chunks.stick", ch.get("stick", 1), 1)
-    cb, cs = min(cb, len(axes["boom_deg"])), min(cs, len(axes["stick_deg"]))
+    nb, ns = len(axes["boom_deg"]), len(axes["stick_deg"])
+    cb, cs = min(cb, nb), min(cs, ns)
+    if not ch:          # no [chunks]: 1 x 1 unless that makes more than AUTO_CHUNKS tasks
+        while -(-nb // cb) * -(-ns // cs) > AUTO_CHUNKS:
+            if (cs >= ns) or (cb < nb and -(-nb // cb) >= -(-ns // cs)):
+                cb = min(2 * cb, nb)
+            else:
+                cs = min(2 * cs, ns)
+    elif -(-nb // cb) * -(-ns // cs) > MAX_CHUNKS:
+        raise _err(source, f"chunks: {-(-nb // cb) * -(-ns // cs):,} chunks ({cb} x {cs} boom x stick cells "
+                           f"each) exceed the limit of {MAX_CHUNKS:,}; give larger chunks.boom / chunks.stick "
+                           "(or leave [chunks] out to size them automatically)")
 
     cfg = SweepConfig(**axes, n=n, seed=seed, attitude_sd_deg=att, threshold=threshold, chunk_boom=cb,
                       chunk_stick=cs, params=params, posterior=posterior, params_file=params_file,
@@ -496,15 +530,41 @@ def cell_values(arm, q, pitch_deg, roll_deg, n, seed, *, attitude_sd_deg=0.25, p
 
 
 # ====================================================================== the store
-def _fs(out):
-    """(filesystem, root path, is_local) of ``out``, a local path or any fsspec URL."""
+def _fs(out, name="--out"):
+    """(filesystem, root path, is_local) of ``out``, a local path or any fsspec URL.
+
+    ValueError naming ``name`` for an unknown protocol or a protocol whose driver is not installed.
+    """
     import fsspec
     from fsspec.implementations.local import LocalFileSystem
     text = os.fspath(out)
     if "://" not in text:
         text = str(Path(text).expanduser().resolve())
-    fs, root = fsspec.core.url_to_fs(text)
+    fs, root = url_to_fs(text, name)
     return fs, root.rstrip("/"), isinstance(fs, LocalFileSystem)
+
+
+#: fsspec protocol -> the package that provides it (for the error message).
+_FSSPEC_DRIVERS = {"s3": "s3fs", "s3a": "s3fs", "gs": "gcsfs", "gcs": "gcsfs", "az": "adlfs", "abfs": "adlfs",
+                   "abfss": "adlfs", "http": "aiohttp", "https": "aiohttp", "sftp": "paramiko",
+                   "ssh": "paramiko", "hdfs": "pyarrow", "webhdfs": "requests"}
+
+
+def url_to_fs(text, name="--out"):
+    """``fsspec.core.url_to_fs(text)`` with one-line errors naming ``name`` (and the package to
+    install when the protocol's driver is missing)."""
+    import fsspec
+    proto = text.split("://", 1)[0] if "://" in text else "file"
+    try:
+        return fsspec.core.url_to_fs(text)
+    except ImportError as exc:
+        pkg = _FSSPEC_DRIVERS.get(proto.lower())
+        hint = f"pip install {pkg}" if pkg else "install the fsspec driver of that protocol"
+        raise ValueError(f"{name}: {text}: the {proto}:// file system needs a package that is not "
+                         f"installed ({hint}; {exc})") from None
+    except ValueError as exc:
+        raise ValueError(f"{name}: {text}: not a usable fsspec URL ({exc}); give a local folder or a URL "
+                         "such as file:///path, s3://bucket/path, gs://bucket/path") from None
 
 
 def _store_url(out):
@@ -583,14 +643,6 @@ def _short(v, limit=60):
     return text if len(text) <= limit else text[:limit] + "..."
 
 
-def _seed_array(cfg):
-    shape = cfg.shape
-    flat = np.empty(math.prod(shape), dtype=np.uint64)
-    for i in range(flat.size):
-        flat[i] = np.random.SeedSequence([cfg.seed, i]).generate_state(1, np.uint64)[0]
-    return flat.reshape(shape)
-
-
 def _attrs(cfg, created):
     from . import __version__
     from .results import _git_commit
@@ -621,13 +673,28 @@ def _attrs(cfg, created):
         "mc_seed_rule": "int(numpy.random.SeedSequence([seed, flat_cell_index]).generate_state(1, "
                         "numpy.uint64)[0]), flat_cell_index the C-order index over "
                         "(boom, stick, tool, pitch, roll)",
-        "reproduce_cell": "slopesim mc --q B,S,T --pitch P --roll R --n N --seed MC_SEED "
-                          "[--params FILE | --identified DIR] [--attitude-sd-deg SD]",
+        "reproduce_cell": _reproduce_cell(cfg),
         "config_json": json.dumps(cfg.as_dict()),
+        "config_sha256": _config_hash(cfg.identity()),
+        "chunk_done_rule": "chunk_done[boom, stick] = 1 once every variable of the chunk holding that "
+                           "(boom, stick) is written (written last); 0: not computed (NaN values there "
+                           "mean not computed, not 'not reached')",
         "config_toml": cfg.text,
         "created_utc": created,
     }
     return attrs
+
+
+def _reproduce_cell(cfg):
+    """The ``slopesim mc`` command that reproduces one cell (B, S, T, P, R, MC_SEED from the cell)."""
+    cmd = f"slopesim mc --q B,S,T --pitch P --roll R --n {cfg.n} --seed MC_SEED"
+    if cfg.attitude_sd_deg != 0.25:
+        cmd += f" --attitude-sd-deg {cfg.attitude_sd_deg:g}"
+    if cfg.identified:
+        cmd += f" --identified {cfg.identified}"
+    elif cfg.params_file:
+        cmd += f" --params {cfg.params_file}"
+    return cmd
 
 
 def _template(cfg, created):
@@ -649,8 +716,11 @@ def _template(cfg, created):
         shape = tuple(sizes[d] for d in dims)
         ch = tuple(chunks[d] for d in dims)
         attrs = {"units": units, "long_name": long_name}
-        if name == "mc_seed":
-            data = _seed_array(cfg)
+        if name == "chunk_done":
+            data = da.zeros(shape, chunks=ch, dtype=np.uint8)
+            encoding[name] = {"chunks": ch}
+        elif name == "mc_seed":
+            data = da.zeros(shape, chunks=ch, dtype=np.uint64)
             encoding[name] = {"chunks": ch}
         else:
             data = da.full(shape, np.nan, chunks=ch, dtype=np.float64)
@@ -659,18 +729,35 @@ def _template(cfg, created):
     return xr.Dataset(data_vars, coords=coords, attrs=_attrs(cfg, created)), encoding
 
 
-def _prepare(cfg, out, force):
-    """Create or reopen the store.  Returns (fs, root, local, config_hash, done chunks)."""
+def _remove(fs, root, entries, names):
+    for e in names:
+        if e in entries:
+            if fs.isdir(f"{root}/{e}"):
+                fs.rm(f"{root}/{e}", recursive=True)
+            else:
+                fs.rm(f"{root}/{e}")
+
+
+def _prepare(cfg, out, restart=False):
+    """Create, verify or recreate the store.  Returns (fs, root, local, config_hash, done chunks,
+    info) -- ``info``: ``{"recreated": reason or None, "stale": chunks marked done whose data were
+    missing}``.
+
+    ``restart`` discards whatever sweep ``out`` holds (its store, markers, record and figures)
+    first, then starts over.
+    """
     fs, root, local = _fs(out)
     identity = cfg.identity()
     chash = _config_hash(identity)
     record_path = f"{root}/{_RECORD}"
     ours = {STORE_NAME, DONE_FOLDER, _RECORD}
+    info = {"recreated": None, "stale": 0}
     if fs.exists(root):
         if not fs.isdir(root):
             raise ValueError(f"--out: {out} exists and is not a folder")
         entries = {p.rstrip("/").rsplit("/", 1)[-1] for p in fs.ls(root, detail=False)}
-        foreign = {e for e in entries if e not in ours and not e.startswith(".")}
+        foreign = {e for e in entries if e not in ours and not e.startswith(".")
+                   and not (e == FIGURES_FOLDER and fs.isdir(f"{root}/{e}"))}
         record = None
         if _RECORD in entries:
             try:
@@ -688,21 +775,28 @@ def _prepare(cfg, out, force):
                 raise ValueError(f"--out: {out} holds other files besides a sweep "
                                  f"({', '.join(sorted(foreign)[:3])}); choose a new or empty folder")
             old = record["sweep"].get("identity", {})
-            if old == identity and not force:
-                return fs, root, local, chash, _done_chunks(fs, root, chash)
-            if not force:
+            if old == identity and not restart:
+                done, stale = _verify_store(fs, root, out, cfg, chash)
+                if done is not None:
+                    info["stale"] = stale
+                    return fs, root, local, chash, done, info
+                info["recreated"] = stale     # the store is gone or unreadable: computed again
+            elif not restart:
+                was, now = (old.get("software") or {}), identity["software"]
+                if was != now:
+                    raise ValueError(
+                        f"--out: {out} holds a sweep computed by slopesim {was.get('slopesim_version', '<unknown>')} "
+                        f"(derive {str(was.get('derive_sha256'))[:12]}), this is slopesim {now['slopesim_version']} "
+                        f"(derive {str(now['derive_sha256'])[:12]}): its values may differ; use --restart to "
+                        "start over (it discards the existing result), or another --out")
                 diff = _differences(old, identity)
                 raise ValueError(f"--out: {out} holds a sweep of a different configuration ("
                                  f"{'; '.join(diff[:4])}{'; ...' if len(diff) > 4 else ''}); rerun with "
                                  "the same configuration to resume it, choose another --out, or "
-                                 "--force to start over")
-        # start over: remove our own entries only (a store without a record was cut short)
-        for e in (_RECORD, DONE_FOLDER, STORE_NAME):
-            if e in entries:
-                if e == _RECORD:
-                    fs.rm(f"{root}/{e}")
-                else:
-                    fs.rm(f"{root}/{e}", recursive=True)
+                                 "--restart to discard it and start over")
+        # start over: remove our own entries only (a store without a record was cut short); the
+        # record first, so that a removal cut short leaves a folder that is started over again
+        _remove(fs, root, entries, (_RECORD, DONE_FOLDER, STORE_NAME) + ((FIGURES_FOLDER,) if restart else ()))
     else:
         fs.makedirs(root, exist_ok=True)
     fs.makedirs(f"{root}/{DONE_FOLDER}", exist_ok=True)
@@ -716,11 +810,74 @@ def _prepare(cfg, out, force):
                    **_zarr_kwargs())
     from .results import provenance
     seeds = {"seed": cfg.seed, "mc_seed": "SeedSequence([seed, flat_cell_index]).generate_state(1, uint64)[0]"}
-    rec = provenance(cfg.params, seeds, extra={"sweep": {"format": _FORMAT, "identity": identity,
+    rec = provenance(cfg.params, seeds, extra={"command": "sweep",
+                                               "sweep": {"format": _FORMAT, "identity": identity,
                                                          "config": cfg.as_dict(), "config_sha256": chash,
                                                          "store": STORE_NAME, "created_utc": created}})
     _put(fs, local, record_path, (json.dumps(rec, indent=2, default=str) + "\n").encode())
-    return fs, root, local, chash, set()
+    return fs, root, local, chash, set(), info
+
+
+def _chunk_key(dims, sep, ib, js):
+    return sep.join(str(ib if d == "boom" else js if d == "stick" else 0) for d in dims)
+
+
+def _verify_store(fs, root, out, cfg, chash):
+    """Chunks of an existing store that are really there: (done, stale count), or (None, reason)
+    when the store must be created again (gone, unreadable, another layout or configuration).
+
+    A chunk counts as done when its marker says so, ``chunk_done`` is 1 there and every
+    variable's Zarr chunk file exists (one listing per variable); a chunk marked done without its
+    data loses its marker (and its ``chunk_done``) and is computed again.
+    """
+    store = f"{root}/{STORE_NAME}"
+    if not fs.exists(store):
+        return None, "the store is missing"
+    try:
+        attrs = json.loads(fs.cat_file(f"{store}/.zattrs"))
+        if attrs.get("config_sha256") != chash:
+            return None, "the store belongs to another configuration"
+        ds = open_sweep(out)
+        sizes = dict(zip(_DIMS, cfg.shape))
+        if any(ds.sizes.get(d) != n for d, n in sizes.items()) or set(ds.data_vars) != set(VARIABLES):
+            return None, "the store's layout differs"
+        for d in _DIMS:
+            if not np.array_equal(ds[d].values, np.array(getattr(cfg, f"{d}_deg"), dtype=float)):
+                return None, f"the store's {d} coordinate differs"
+        flags = np.asarray(ds["chunk_done"].values)
+        listing, seps = {}, {}
+        for v in VARIABLES:
+            meta = json.loads(fs.cat_file(f"{store}/{v}/.zarray"))
+            seps[v] = meta.get("dimension_separator") or "."
+            base = f"{store}/{v}/"
+            listing[v] = {p[len(base):] if p.startswith(base) else p.rsplit("/", 1)[-1]
+                          for p in fs.find(f"{store}/{v}")}
+    except Exception as exc:   # noqa: BLE001 - any failure to read the store: start it over
+        return None, f"the store is unreadable ({type(exc).__name__}: {exc})"
+    marked = _done_chunks(fs, root, chash)
+    done, stale = set(), []
+    for ib, js in marked:
+        b0, s0 = ib * cfg.chunk_boom, js * cfg.chunk_stick
+        ok = (b0 < flags.shape[0] and s0 < flags.shape[1] and flags[b0, s0] == 1
+              and all(_chunk_key(VARIABLES[v][0], seps[v], ib, js) in listing[v] for v in VARIABLES))
+        (done.add if ok else stale.append)((ib, js))
+    for ib, js in stale:   # forget them: computed again (chunk_done first: a reader sees "not computed")
+        key = _chunk_key(VARIABLES["chunk_done"][0], seps["chunk_done"], ib, js)
+        if key in listing["chunk_done"]:
+            fs.rm(f"{store}/chunk_done/{key}")
+        try:
+            fs.rm(f"{root}/{DONE_FOLDER}/{_marker_name(ib, js)}")
+        except FileNotFoundError:
+            pass
+    return done, len(stale)
+
+
+def _store_config_hash(fs, root):
+    """The configuration hash in the store's attributes (None if unreadable)."""
+    try:
+        return json.loads(fs.cat_file(f"{root}/{STORE_NAME}/.zattrs")).get("config_sha256")
+    except Exception:   # noqa: BLE001 - gone, replaced, cut short
+        return None
 
 
 # ====================================================================== the tasks
@@ -754,7 +911,8 @@ def _arm_for(params):
 
 
 def _compute_chunk(plan, ib, js):
-    """Compute chunk (ib, js), write its Zarr chunks, then its marker.  Returns its cell count."""
+    """Compute chunk (ib, js), write its Zarr chunks, then its ``chunk_done`` block, then its marker.
+    Returns its cell count (0 when the store no longer belongs to this sweep: nothing written)."""
     import warnings
 
     import xarray as xr
@@ -766,7 +924,8 @@ def _compute_chunk(plan, ib, js):
     b1, s1 = min(b0 + plan.chunk_boom, shape[0]), min(s0 + plan.chunk_stick, shape[1])
     cs = (b1 - b0, s1 - s0, *shape[2:])
     out = {name: np.full(tuple(cs[_DIMS.index(d)] if d != "joint" else 3 for d in dims), np.nan)
-           for name, (dims, _, _) in VARIABLES.items() if name != "mc_seed"}
+           for name, (dims, _, _) in VARIABLES.items() if name not in ("mc_seed", "chunk_done")}
+    out["mc_seed"] = np.zeros(cs, dtype=np.uint64)
     for i in range(cs[0]):
         for j in range(cs[1]):
             for k in range(cs[2]):
@@ -775,7 +934,9 @@ def _compute_chunk(plan, ib, js):
                 for m in range(cs[3]):
                     for r in range(cs[4]):
                         index = np.ravel_multi_index((b0 + i, s0 + j, k, m, r), shape)
-                        v = cell_values(arm, q, pitch[m], roll[r], plan.n, cell_seed(plan.seed, index),
+                        seed = cell_seed(plan.seed, index)
+                        out["mc_seed"][i, j, k, m, r] = seed
+                        v = cell_values(arm, q, pitch[m], roll[r], plan.n, seed,
                                         attitude_sd_deg=plan.attitude_sd_deg, posterior=plan.posterior,
                                         threshold=plan.threshold, trigger=trig)
                         cell = (i, j, k, m, r)
@@ -786,11 +947,20 @@ def _compute_chunk(plan, ib, js):
                 out["gravity_flat_Nm"][i, j, k] = v["gravity_flat_Nm"]
                 out["trigger_deg"][i, j, k] = trig
     block = xr.Dataset({name: (VARIABLES[name][0], arr) for name, arr in out.items()})
+    fs, root, local = _fs(plan.out)
+    region = {"boom": slice(b0, b1), "stick": slice(s0, s1)}
+    # a task still running after its sweep was stopped and started over (--restart, another
+    # configuration) must not write into the new store
+    if _store_config_hash(fs, root) != plan.config_hash:
+        return 0
     with warnings.catch_warnings():
         warnings.simplefilter("ignore")
-        block.to_zarr(_store_url(plan.out), mode="r+", region={"boom": slice(b0, b1), "stick": slice(s0, s1)},
+        block.to_zarr(_store_url(plan.out), mode="r+", region=region, write_empty_chunks=True,
                       **_zarr_kwargs())
-    fs, root, local = _fs(plan.out)
+        if _store_config_hash(fs, root) != plan.config_hash:
+            return 0
+        flag = xr.Dataset({"chunk_done": (("boom", "stick"), np.ones(cs[:2], dtype=np.uint8))})
+        flag.to_zarr(_store_url(plan.out), mode="r+", region=region, write_empty_chunks=True, **_zarr_kwargs())
     cells = math.prod(cs)
     marker = {"chunk": [ib, js], "boom": [b0, b1], "stick": [s0, s1], "cells": cells,
               "config_sha256": plan.config_hash, "seconds": round(time.perf_counter() - t0, 3),
@@ -837,7 +1007,7 @@ class _Progress:
               file=sys.stderr, flush=True)
 
 
-def run_sweep(config, out, workers=None, scheduler=None, force=False, progress=None):
+def run_sweep(config, out, workers=None, scheduler=None, force=False, progress=None, restart=False):
     """Run (or resume) a sweep into ``out`` (a folder or fsspec URL); returns a summary dict.
 
     Parameters
@@ -855,8 +1025,11 @@ def run_sweep(config, out, workers=None, scheduler=None, force=False, progress=N
         Address of a running Dask scheduler (``tcp://HOST:PORT``); its workers need slopesim
         installed (same version).  Exclusive with ``workers``.
     force : bool
-        Lift the cell-count and memory limits, and start over in an ``out`` that holds a sweep of
-        another configuration.
+        Lift the cell-count and memory limits (a sweep of the same configuration is still resumed).
+    restart : bool
+        Discard the sweep ``out`` holds (store, markers, record, figures) -- first, before the new
+        one exists -- and start over; needed when ``out`` holds a sweep of another configuration
+        or slopesim version.
     progress : callable, optional
         ``progress(done, total, info)`` after every finished chunk (and once at the start):
         ``done``/``total`` count chunks (reused ones included); ``info`` a dict with ``reused``,
@@ -876,7 +1049,8 @@ def run_sweep(config, out, workers=None, scheduler=None, force=False, progress=N
     ------
     ValueError
         A bad configuration or argument, an ``out`` that is not a sweep folder or holds a sweep of
-        another configuration (without ``force``), an unreachable scheduler.
+        another configuration or version (without ``restart``), an unreachable scheduler (nothing
+        is created then).
     RuntimeError
         A task failed (its chunk and the chunks not yet finished are not marked done).
     KeyboardInterrupt
@@ -892,6 +1066,10 @@ def run_sweep(config, out, workers=None, scheduler=None, force=False, progress=N
         if isinstance(workers, bool) or not isinstance(workers, (int, np.integer)) or workers < 1:
             raise ValueError(f"--workers: expected an integer >= 1, got {workers!r}")
         workers = int(workers)
+        top = MAX_WORKERS_PER_CPU * (os.cpu_count() or 1)
+        if workers > top:
+            raise ValueError(f"--workers: must be in [1, {top}] ({MAX_WORKERS_PER_CPU} x the {os.cpu_count() or 1} "
+                             f"cores of this machine), got {workers}; use --scheduler for a cluster")
     if scheduler is not None and (not isinstance(scheduler, str) or "://" not in scheduler):
         raise ValueError(f"--scheduler: expected an address such as tcp://HOST:PORT, got {scheduler!r}")
     if progress is not None and not callable(progress):
@@ -901,14 +1079,22 @@ def run_sweep(config, out, workers=None, scheduler=None, force=False, progress=N
     if "://" not in out_text:
         out_text = str(Path(out_text).expanduser().resolve())
 
-    fs, root, local, chash, done = _prepare(cfg, out_text, force)
+    client = None
+    if scheduler is not None:      # connect (and check the workers) before creating anything
+        client = _connect(scheduler)
+    try:
+        fs, root, local, chash, done, info = _prepare(cfg, out_text, restart)
+    except BaseException:
+        if client is not None:
+            _close_quietly(client)
+        raise
     nbc, nsc = cfg.chunk_grid
     todo = [(ib, js) for ib in range(nbc) for js in range(nsc) if (ib, js) not in done]
     total, reused = nbc * nsc, nbc * nsc - len(todo)
     plan = _Plan(out=out_text, axes=tuple(getattr(cfg, k) for k in _GRID_KEYS), chunk_boom=cfg.chunk_boom,
                  chunk_stick=cfg.chunk_stick, n=cfg.n, seed=cfg.seed, attitude_sd_deg=cfg.attitude_sd_deg,
                  threshold=cfg.threshold, params=cfg.params, posterior=cfg.posterior, config_hash=chash)
-    state = {"reused": reused, "computed": 0, "cells_done": 0}
+    state = {"reused": reused, "computed": 0, "cells_done": 0, "skipped": 0}
 
     def report():
         if progress is not None:
@@ -919,16 +1105,25 @@ def run_sweep(config, out, workers=None, scheduler=None, force=False, progress=N
         "scheduler" if scheduler is not None else "local-cluster")
     n_workers = 1
     state["t_compute"] = time.perf_counter()
-    report()
-    if todo and mode == "in-process":
-        for ib, js in todo:
-            state["cells_done"] += _compute_chunk(plan, ib, js)
-            state["computed"] += 1
-            report()
-    elif todo:
-        n_workers = _run_distributed(plan, todo, workers, scheduler, state, report)
-    elif mode != "in-process":
-        n_workers = workers or (os.cpu_count() or 1) if scheduler is None else 0
+    try:
+        report()
+        if todo and mode == "in-process":
+            for ib, js in todo:
+                cells = _compute_chunk(plan, ib, js)
+                if cells == 0:
+                    raise RuntimeError(f"sweep: the store in {out_text} was replaced by another sweep "
+                                       "while this one ran; nothing more is written")
+                state["cells_done"] += cells
+                state["computed"] += 1
+                report()
+        elif todo:
+            n_workers = _run_distributed(plan, todo, workers, client, state, report)
+        elif mode != "in-process":
+            n_workers = (workers or (os.cpu_count() or 1) if scheduler is None
+                         else len(client.scheduler_info().get("workers", {})))
+    finally:
+        if client is not None:
+            _close_quietly(client)
     t_end = time.perf_counter()
     compute_s = t_end - state["t_compute"]
     cells_done = state.pop("cells_done")
@@ -938,55 +1133,138 @@ def run_sweep(config, out, workers=None, scheduler=None, force=False, progress=N
             "cells_per_s": cells_done / compute_s if cells_done and compute_s > 0 else 0.0,
             "samples_per_s": cells_done * cfg.n / compute_s if cells_done and compute_s > 0 else 0.0,
             "startup_seconds": state["t_compute"] - t_start, "workers": n_workers, "mode": mode,
-            "store": _store_url(out_text)}
+            "store": _store_url(out_text), "chunks_stale": info["stale"],
+            "store_recreated": info["recreated"]}
 
 
-def _run_distributed(plan, todo, workers, scheduler, state, report):
-    import logging
-
+def _distributed():
     try:
-        from distributed import Client, LocalCluster, as_completed
+        import distributed
     except ImportError:   # pragma: no cover - the 'sweep' extra brings it
         raise ValueError("--workers/--scheduler: dask.distributed is not installed "
                          "(pip install 'slopesim[sweep]'); --workers 1 runs without it") from None
-    cluster = client = None
-    futures = []
-    try:
-        if scheduler is not None:
-            try:
-                client = Client(scheduler, timeout="20s")
-            except (OSError, TimeoutError) as exc:
-                raise ValueError(f"--scheduler: cannot connect to {scheduler} ({exc})") from None
-            _check_workers(client, scheduler)
-        else:
-            n = workers or os.cpu_count() or 1
-            cluster = _local_cluster(LocalCluster, n, logging.ERROR)
-            client = Client(cluster)
-            client.run(_worker_info)
-        n_workers = len(client.scheduler_info().get("workers", {})) or (workers or 0)
-        state["t_compute"] = time.perf_counter()      # throughput: from the cluster being ready
-        futures = [client.submit(_compute_chunk, plan, ib, js, key=f"slopesim-sweep-{plan.config_hash[:12]}-"
-                                 f"{ib}-{js}-{time.time_ns()}", pure=False, retries=0)
-                   for ib, js in todo]
-        for fut in as_completed(futures):
-            try:
-                cells = fut.result()
-            except Exception as exc:
-                raise RuntimeError(f"sweep: a chunk failed on a worker: {type(exc).__name__}: {exc}") from None
-            state["cells_done"] += cells
-            state["computed"] += 1
-            report()
-        return n_workers
-    finally:
-        if client is not None and futures:
-            try:
-                client.cancel(futures)
-            except Exception:   # noqa: BLE001 - best effort while stopping
-                pass
-        if client is not None:
+    return distributed
+
+
+class _quiet_logs:
+    """Silence the loggers of distributed, tornado and asyncio (a lost scheduler or a cancelled
+    task logs pages of tracebacks above the one-line error); restored on exit."""
+
+    _PREFIXES = ("distributed", "tornado", "asyncio")
+
+    def __enter__(self):
+        import logging
+        names = [n for n in list(logging.root.manager.loggerDict) if n.split(".")[0] in self._PREFIXES]
+        self._old = {}
+        for n in set(names) | set(self._PREFIXES):
+            lg = logging.getLogger(n)
+            self._old[n] = (lg.level, lg.disabled)
+            lg.setLevel(logging.CRITICAL + 1)
+        return self
+
+    def __exit__(self, *exc):
+        import logging
+        for n, (level, disabled) in self._old.items():
+            lg = logging.getLogger(n)
+            lg.setLevel(level)
+            lg.disabled = disabled
+        return False
+
+
+def _close_quietly(client):
+    with _quiet_logs():
+        try:
             client.close(timeout=10)
-        if cluster is not None:
-            cluster.close(timeout=10)
+        except Exception:   # noqa: BLE001 - best effort while stopping
+            pass
+
+
+def _connect(scheduler, timeout=None):
+    """A Client of the scheduler at ``scheduler`` whose workers run this slopesim, within a hard
+    deadline (``Client(timeout=...)`` does not bound the handshake with a peer that accepts the
+    connection but does not speak Dask): ValueError naming --scheduler otherwise."""
+    import threading
+
+    import dask
+    distributed = _distributed()
+    timeout = CONNECT_TIMEOUT_S if timeout is None else timeout
+    box = {"abandoned": False}
+
+    def connect():
+        try:
+            with _quiet_logs():
+                client = distributed.Client(scheduler, timeout=f"{timeout}s", set_as_default=False)
+        except BaseException as exc:   # noqa: BLE001 - reported by the caller
+            box["error"] = exc
+            return
+        if box["abandoned"]:
+            _close_quietly(client)
+        else:
+            box["client"] = client
+
+    with dask.config.set({"distributed.comm.timeouts.connect": f"{timeout}s"}):
+        th = threading.Thread(target=connect, name="slopesim-sweep-connect", daemon=True)
+        th.start()
+        th.join(timeout + 2)
+    if th.is_alive() or ("client" not in box and "error" not in box):
+        box["abandoned"] = True
+        raise ValueError(f"--scheduler: no Dask scheduler answered at {scheduler} within {timeout + 2:g} s "
+                         "(is it a 'dask scheduler' address, tcp://HOST:PORT?)")
+    if "error" in box:
+        exc = box["error"]
+        raise ValueError(f"--scheduler: cannot connect to {scheduler} ({type(exc).__name__}: {exc})") from None
+    client = box["client"]
+    try:
+        _check_workers(client, scheduler)
+    except BaseException:
+        _close_quietly(client)
+        raise
+    return client
+
+
+def _run_distributed(plan, todo, workers, client, state, report):
+    import logging
+    distributed = _distributed()
+    cluster = None
+    own_client = client is None
+    futures = []
+    with _quiet_logs():
+        try:
+            if own_client:
+                n = min(workers or os.cpu_count() or 1, len(todo))   # no idle workers
+                cluster = _local_cluster(distributed.LocalCluster, n, logging.ERROR)
+                client = distributed.Client(cluster)
+                client.run(_worker_info)
+            n_workers = len(client.scheduler_info().get("workers", {})) or (workers or 0)
+            state["t_compute"] = time.perf_counter()      # throughput: from the cluster being ready
+            futures = [client.submit(_compute_chunk, plan, ib, js, key=f"slopesim-sweep-{plan.config_hash[:12]}-"
+                                     f"{ib}-{js}-{time.time_ns()}", pure=False, retries=0)
+                       for ib, js in todo]
+            for fut in distributed.as_completed(futures, loop=client.loop):
+                try:
+                    cells = fut.result()
+                except Exception as exc:
+                    raise RuntimeError(f"sweep: a chunk failed on a worker: {type(exc).__name__}: {exc}") from None
+                if cells == 0:
+                    raise RuntimeError(f"sweep: the store in {plan.out} was replaced by another sweep while this "
+                                       "one ran; nothing more is written")
+                state["cells_done"] += cells
+                state["computed"] += 1
+                report()
+            return n_workers
+        finally:
+            if client is not None and futures:
+                try:
+                    client.cancel(futures)
+                except Exception:   # noqa: BLE001 - best effort while stopping
+                    pass
+            if own_client and client is not None:
+                _close_quietly(client)
+            if cluster is not None:
+                try:
+                    cluster.close(timeout=10)
+                except Exception:   # noqa: BLE001
+                    pass
 
 
 #: glibc malloc thresholds set in the LocalCluster's worker processes (see _local_cluster) [bytes].
@@ -1041,7 +1319,7 @@ def _cli(args):
     progress = _Progress("sweep")
     try:
         summary = run_sweep(cfg, args.sweep_out, workers=args.workers, scheduler=args.scheduler,
-                            force=args.force, progress=progress)
+                            force=args.force, progress=progress, restart=args.restart)
     except KeyboardInterrupt as exc:
         try:
             fs, root, _ = _fs(args.sweep_out)
@@ -1049,8 +1327,10 @@ def _cli(args):
         except Exception:   # noqa: BLE001 - the message only
             kept = "?"
         what = "terminated" if type(exc).__name__ == "_Terminated" else "interrupted"
+        again = " ".join(a for a in ("--force" if args.force else "",) if a)
         print(f"slopesim: {what}; {kept} of {cfg.chunks} chunks are done and kept in {args.sweep_out} "
-              "(rerun the same command to compute the rest)", file=sys.stderr, flush=True)
+              f"(rerun the same command{' (with ' + again + ')' if again else ''} without --restart to "
+              "compute the rest)", file=sys.stderr, flush=True)
         raise SystemExit(143 if what == "terminated" else 130) from None
     print(f"sweep: {summary['chunks_computed']} chunks computed, {summary['chunks_reused']} reused, "
           f"{summary['cells']:,} cells in {summary['seconds']:.1f} s -> {summary['store']}",
@@ -1084,5 +1364,8 @@ def add_parsers(sub):
                        help="an existing Dask scheduler, tcp://HOST:PORT (workers need slopesim installed)")
     sw.add_argument("--force", action="store_true",
                     help=f"run beyond the limits ({MAX_CELLS:,} cells, {MAX_WORKER_MEMORY >> 30} GiB per "
-                         "worker) and start over in a DIR that holds a sweep of another configuration")
+                         "worker); a sweep of the same configuration in DIR is still resumed")
+    sw.add_argument("--restart", action="store_true",
+                    help="discard the sweep DIR holds (first: its store, markers and figures are deleted "
+                         "before the new sweep exists) and start over; needed for another configuration")
     sw.set_defaults(run=_cli)

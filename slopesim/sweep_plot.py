@@ -74,6 +74,12 @@ def open_result(path, _names=_API_NAMES):
     text = str(path)
     if "://" in text:
         store = text.rstrip("/") + "/sweep.zarr"
+        try:
+            from .sweep import url_to_fs
+        except ImportError:   # pragma: no cover - sweep.py ships with this module
+            url_to_fs = None
+        if url_to_fs is not None:
+            url_to_fs(store, _names["dir"])    # ValueError naming DIR: unknown protocol, missing driver
     else:
         folder = Path(path)
         if not folder.exists():
@@ -91,6 +97,9 @@ def open_result(path, _names=_API_NAMES):
         chunks = None        # no dask: plain lazily indexed arrays
     try:
         return xr.open_zarr(store, chunks=chunks)
+    except ImportError as exc:
+        raise ValueError(f"{_names['dir']}: {store}: a package this store needs is not installed "
+                         f"({exc})") from None
     except (OSError, KeyError, ValueError, TypeError) as exc:   # zarr's errors derive from these
         raise ValueError(f"{_names['dir']}: {store} is not a readable Zarr store of a sweep "
                          f"({type(exc).__name__}: {exc})") from None
@@ -380,7 +389,9 @@ def sweep_figures(ds, tool_deg=None, roll_deg=None, variables=None, params=None,
     attrs = dict(ds.attrs)
     # only what is drawn, read once (a Zarr store has one chunk per boom x stick block: reading it
     # slice by slice would read every chunk once per figure)
-    ds = ds[variables].sel(tool=tools, pitch=pitches, roll=rolls).load()
+    sub = ds[variables]
+    sel = {"tool": tools, **({"pitch": pitches, "roll": rolls} if "pitch" in sub.dims else {})}
+    ds = sub.sel(sel).load()      # (posture-only variables alone have no pitch, roll)
     att, post = _columns(ds, variables)
     limits = {col: _limits(ds, col, tools, pitches, rolls) for col in att + post}
     say = note or (lambda msg: None)
@@ -432,7 +443,7 @@ def plot_sweep(ds_or_dir, out=None, tool_deg=None, roll_deg=None, variables=None
     note : callable(str), optional
         Receives notes (missing cells, where the postures' parameters came from).
     """
-    from .results import atomic_write_bytes
+    from .results import atomic_write_json, check_result_folder, replace_folder
     if isinstance(ds_or_dir, (str, Path)):
         ds = open_result(ds_or_dir, _names)
         if out is None:
@@ -447,19 +458,40 @@ def plot_sweep(ds_or_dir, out=None, tool_deg=None, roll_deg=None, variables=None
         import matplotlib  # noqa: F401
     except ImportError:
         raise RuntimeError("sweep maps need matplotlib (a dependency of slopesim: pip install matplotlib)") from None
+    out_path = Path(out).expanduser().resolve()
+    legacy = (out_path.is_dir() and not (out_path / "provenance.json").exists() and any(out_path.iterdir())
+              and all(f.is_file() and f.suffix == ".png" for f in out_path.iterdir()))
+    # a figures folder of an older sweep-plot (PNG files only, no provenance) is replaced too
+    out = out_path if legacy else check_result_folder(out, _names["out"], command="sweep-plot")
     figs = sweep_figures(ds, tool_deg, roll_deg, variables, params, postures, note, _names)
-    out = Path(out)
-    if out.exists() and not out.is_dir():
-        raise ValueError(f"{_names['out']}: {out} exists and is not a folder")
-    out.mkdir(parents=True, exist_ok=True)
-    import io
-    paths = []
-    for name, fig in figs:
-        buf = io.BytesIO()
-        fig.savefig(buf, format="png", dpi=110)
-        atomic_write_bytes(out / name, buf.getvalue())
-        paths.append(out / name)
-    return paths
+    names = [name for name, _ in figs]
+
+    def write(folder):
+        for name, fig in figs:
+            fig.savefig(folder / name, format="png", dpi=110)
+        atomic_write_json(folder / "provenance.json", _provenance(ds, ds_or_dir, names, tool_deg, roll_deg,
+                                                                  variables, postures))
+
+    replace_folder(out, write)      # the folder as a unit: figures of an earlier run do not linger
+    return [out / name for name in names]
+
+
+def _provenance(ds, source, names, tool_deg, roll_deg, variables, postures):
+    from datetime import datetime, timezone
+
+    from . import __version__
+    attrs = dict(ds.attrs)
+    return {"command": "sweep-plot", "slopesim_version": __version__,
+            "created_utc": datetime.now(timezone.utc).isoformat(timespec="seconds"),
+            "sweep": str(source) if isinstance(source, (str, Path)) else "<Dataset>",
+            "sweep_config_sha256": attrs.get("config_sha256"), "sweep_created_utc": attrs.get("created_utc"),
+            "sweep_slopesim_version": attrs.get("slopesim_version"),
+            "options": {"tool_deg": None if tool_deg is None else [float(t) for t in tool_deg],
+                        "roll_deg": None if roll_deg is None else [float(r) for r in roll_deg],
+                        "variables": list(variables) if variables is not None else list(DEFAULT_VARIABLES),
+                        "postures": postures if isinstance(postures, bool) else
+                        {k: [float(x) for x in v] for k, v in dict(postures).items()}},
+            "figures": names}
 
 
 # ----------------------------------------------------------------------------- command line

@@ -25,7 +25,7 @@ pytest.importorskip("zarr")
 
 from slopesim import ArmModel  # noqa: E402
 from slopesim import sweep  # noqa: E402
-from slopesim.cli import build_parser, main  # noqa: E402
+from slopesim.cli import main  # noqa: E402
 
 SMALL = """\
 [grid]
@@ -60,12 +60,6 @@ def _assert_identical(a, b):
             assert np.array_equal(x, y), v
 
 
-def _cli_has_roll():
-    mc = next(a for a in build_parser()._subparsers._group_actions[0].choices.items() if a[0] == "mc")[1]
-    return any("--roll" in a.option_strings for a in mc._actions) and \
-        any("--q" in a.option_strings for a in mc._actions)
-
-
 @pytest.fixture(scope="module")
 def small(tmp_path_factory):
     """The small sweep, run once in this process (--workers 1): (config path, dataset, summary)."""
@@ -90,7 +84,9 @@ def test_dataset_layout_opens_with_plain_xarray(small):
     # plain xarray + zarr, as a reader without slopesim would
     ds = xr.open_zarr(summary["store"])
     assert dict(ds.sizes) == {"boom": 3, "stick": 2, "tool": 1, "pitch": 2, "roll": 2, "joint": 3}
-    assert set(ds.data_vars) == set(sweep.VARIABLES) == {*VARS5, *VARS6, *VARS4}
+    assert set(ds.data_vars) == set(sweep.VARIABLES) == {*VARS5, *VARS6, *VARS4, "chunk_done"}
+    assert ds.chunk_done.dims == ("boom", "stick") and ds.chunk_done.dtype == np.uint8
+    assert (ds.chunk_done.values == 1).all()
     for v in VARS5:
         assert ds[v].dims == ("boom", "stick", "tool", "pitch", "roll")
     for v in VARS6:
@@ -165,8 +161,6 @@ def test_cells_equal_slopesim_mc(small, idx, capsys):
     """`slopesim mc --q B,S,T --pitch P --roll R --n N --seed S` reproduces the cell."""
     _, ds, _ = small
     b, s, t, p, r = (float(ds[d].values[i]) for d, i in zip(("boom", "stick", "tool", "pitch", "roll"), idx))
-    if not _cli_has_roll():
-        pytest.skip("slopesim mc has no --q/--roll yet")
     seed = int(ds.mc_seed.values[idx])
     capsys.readouterr()
     assert main(["mc", "--q", f"{b!r},{s!r},{t!r}", "--pitch", repr(p), "--roll", repr(r), "--n", "500",
@@ -348,10 +342,14 @@ def test_a_different_config_into_the_same_folder(small, tmp_path, capsys):
     assert main(["sweep", str(other), "--out", str(out), "--workers", "1"]) == 2
     err = capsys.readouterr().err.strip().splitlines()
     assert len(err) == 1 and err[0].startswith("slopesim: error: --out: ") and "grid.pitch_deg" in err[0]
-    # --force starts over (into a copy, so the module's sweep stays)
+    assert "--restart" in err[0]
+    # --force does not start over (it only lifts the limits); --restart does (into a copy, so the
+    # module's sweep stays)
     forced = tmp_path / "forced"
     sweep.run_sweep(cfg, forced, workers=1)
-    res = sweep.run_sweep(other, forced, workers=1, force=True)
+    with pytest.raises(ValueError, match=r"different configuration .*--restart"):
+        sweep.run_sweep(other, forced, workers=1, force=True)
+    res = sweep.run_sweep(other, forced, workers=1, restart=True)
     assert res["chunks_computed"] == 6 and sweep.open_sweep(forced).pitch.values.tolist() == [0, 5]
     # a folder that is not a sweep's is never used
     (tmp_path / "foreign").mkdir()
@@ -463,3 +461,142 @@ def test_fsspec_url_output(small, tmp_path):
     _assert_identical(ds, sweep.open_sweep(url).load())
     assert res["chunks_computed"] == 6
     assert sweep.run_sweep(cfg, url, workers=1)["chunks_reused"] == 6
+
+
+TINY = SMALL.replace("n = 500", "n = 200")
+
+
+@pytest.fixture(scope="module")
+def tiny_reference(tmp_path_factory):
+    folder = tmp_path_factory.mktemp("sweep-tiny")
+    cfg = _write(folder, TINY)
+    sweep.run_sweep(cfg, folder / "ref", workers=1)
+    return cfg, sweep.open_sweep(folder / "ref").load()
+
+
+def test_resume_checks_the_store_not_only_the_markers(tiny_reference, tmp_path):
+    """A chunk file deleted: exactly that chunk is computed again; the store deleted: all of them;
+    the result equals the uninterrupted run's bit for bit."""
+    cfg, ref = tiny_reference
+    out = tmp_path / "o"
+    sweep.run_sweep(cfg, out, workers=1)
+    (out / "sweep.zarr" / "tip_p95_cm" / "1.0.0.0.0").unlink()
+    res = sweep.run_sweep(cfg, out, workers=1)
+    assert (res["chunks_computed"], res["chunks_reused"], res["chunks_stale"]) == (1, 5, 1)
+    _assert_identical(ref, sweep.open_sweep(out).load())
+    # a posture-only variable's chunk (trigger_deg, possibly all NaN: it is written all the same)
+    (out / "sweep.zarr" / "trigger_deg" / "2.1.0.0").unlink()
+    assert sweep.run_sweep(cfg, out, workers=1)["chunks_computed"] == 1
+    _assert_identical(ref, sweep.open_sweep(out).load())
+    # the whole store
+    import shutil
+    shutil.rmtree(out / "sweep.zarr")
+    res = sweep.run_sweep(cfg, out, workers=1)
+    assert res["chunks_computed"] == 6 and res["store_recreated"] == "the store is missing"
+    _assert_identical(ref, sweep.open_sweep(out).load())
+    # a store of another configuration under the same record: recreated
+    assert sweep.run_sweep(cfg, out, workers=1)["chunks_reused"] == 6
+
+
+def test_chunk_done_tells_not_computed_from_nan(tiny_reference, tmp_path):
+    cfg, _ = tiny_reference
+    out = tmp_path / "stopped"
+
+    def stop_after_two(done, total, info):
+        if info["computed"] == 2:
+            raise KeyboardInterrupt
+
+    with pytest.raises(KeyboardInterrupt):
+        sweep.run_sweep(cfg, out, workers=1, progress=stop_after_two)
+    ds = xr.open_zarr(out / "sweep.zarr")
+    assert int(ds.chunk_done.values.sum()) == 2
+    done = ds.chunk_done.values.astype(bool)
+    assert np.isfinite(ds.tip_p95_cm.values[done]).all() and np.isnan(ds.tip_p95_cm.values[~done]).all()
+
+
+def test_force_resumes_and_restart_discards(tiny_reference, tmp_path, capsys):
+    cfg, ref = tiny_reference
+    out = tmp_path / "o"
+    sweep.run_sweep(cfg, out, workers=1)
+    assert sweep.run_sweep(cfg, out, workers=1, force=True)["chunks_reused"] == 6
+    assert main(["sweep", str(cfg), "--out", str(out), "--workers", "1", "--force"]) == 0
+    assert json.loads(capsys.readouterr().out)["chunks_reused"] == 6
+    assert main(["sweep", str(cfg), "--out", str(out), "--workers", "1", "--restart"]) == 0
+    assert json.loads(capsys.readouterr().out)["chunks_computed"] == 6
+    _assert_identical(ref, sweep.open_sweep(out).load())
+
+
+def test_provenance_names_the_command(tiny_reference, tmp_path):
+    cfg, _ = tiny_reference
+    sweep.run_sweep(cfg, tmp_path / "o", workers=1)
+    prov = json.loads((tmp_path / "o" / "provenance.json").read_text())
+    assert prov["command"] == "sweep" and prov["sweep"]["identity"]["software"]["slopesim_version"]
+
+
+def test_another_slopesim_version_is_an_error_naming_both(tiny_reference, tmp_path, monkeypatch):
+    cfg, _ = tiny_reference
+    out = tmp_path / "o"
+    sweep.run_sweep(cfg, out, workers=1)
+    from slopesim import __version__
+    monkeypatch.setattr(sweep, "_software", lambda: {"slopesim_version": "9.9.9", "derive_sha256": "ab" * 32})
+    with pytest.raises(ValueError, match=rf"slopesim {__version__} .*this is slopesim 9\.9\.9 .*--restart"):
+        sweep.run_sweep(cfg, out, workers=1)
+    assert sweep.run_sweep(cfg, out, workers=1, restart=True)["chunks_computed"] == 6
+
+
+def test_a_task_of_a_replaced_store_writes_nothing(tiny_reference, tmp_path):
+    cfg, _ = tiny_reference
+    c = sweep.load_config(cfg)
+    out = tmp_path / "o"
+    sweep._prepare(c, str(out))
+    plan = sweep._Plan(out=str(out), axes=tuple(getattr(c, k) for k in sweep._GRID_KEYS), chunk_boom=1,
+                       chunk_stick=1, n=c.n, seed=c.seed, attitude_sd_deg=c.attitude_sd_deg,
+                       threshold=c.threshold, params=c.params, posterior=None, config_hash="0" * 64)
+    assert sweep._compute_chunk(plan, 0, 0) == 0
+    assert not list((out / sweep.DONE_FOLDER).iterdir())
+    assert not (out / "sweep.zarr" / "tip_p95_cm" / "0.0.0.0.0").exists()
+
+
+def test_scheduler_that_does_not_answer(tiny_reference, tmp_path, monkeypatch):
+    """A TCP peer that accepts and says nothing: an error naming --scheduler within the deadline,
+    and no output folder."""
+    cfg, _ = tiny_reference
+    monkeypatch.setattr(sweep, "CONNECT_TIMEOUT_S", 1.5)
+    srv = socket.socket()
+    srv.bind(("127.0.0.1", 0))
+    srv.listen(5)
+    try:
+        t0 = time.monotonic()
+        with pytest.raises(ValueError, match=r"^--scheduler: "):
+            sweep.run_sweep(cfg, tmp_path / "o", scheduler=f"tcp://127.0.0.1:{srv.getsockname()[1]}")
+        assert time.monotonic() - t0 < 10
+    finally:
+        srv.close()
+    assert not (tmp_path / "o").exists()
+
+
+@pytest.mark.parametrize("url, match", [("s3://bucket/x", r"--out: s3://bucket/x: .*pip install s3fs"),
+                                        ("foo://x", r"--out: foo://x: not a usable fsspec URL")])
+def test_fsspec_url_without_its_driver(tiny_reference, url, match, capsys):
+    cfg, _ = tiny_reference
+    if url.startswith("s3") and __import__("importlib").util.find_spec("s3fs"):
+        pytest.skip("s3fs is installed")
+    with pytest.raises(ValueError, match=match):
+        sweep.run_sweep(cfg, url, workers=1)
+    assert main(["sweep", str(cfg), "--out", url, "--workers", "1"]) == 2
+    err = capsys.readouterr().err.strip().splitlines()
+    assert len(err) == 1 and "--out: " in err[0]
+
+
+def test_workers_and_chunk_count_are_capped(tiny_reference, tmp_path):
+    cfg, _ = tiny_reference
+    top = sweep.MAX_WORKERS_PER_CPU * (os.cpu_count() or 1)
+    with pytest.raises(ValueError, match=rf"--workers: must be in \[1, {top}\]"):
+        sweep.run_sweep(cfg, tmp_path / "o", workers=top + 1)
+    assert not (tmp_path / "o").exists()
+    wide = ("[grid]\nboom_deg={start=-20, stop=60, num=501}\nstick_deg={start=-100, stop=50, num=501}\n"
+            "tool_deg=[10]\npitch_deg=[0]\nroll_deg=[0]\n[monte_carlo]\nn=10\nseed=1\n")
+    auto = sweep.load_config(_write(tmp_path, wide, "auto.toml"))
+    assert auto.chunks <= sweep.AUTO_CHUNKS and auto.chunk_boom * auto.chunk_stick > 1
+    with pytest.raises(ValueError, match=r"chunks: 251,001 chunks .* exceed the limit of 200,000"):
+        sweep.load_config(_write(tmp_path, wide + "[chunks]\nboom=1\nstick=1\n", "many.toml"))

@@ -300,3 +300,47 @@ def test_bench_sweep_config_is_valid(tmp_path):
         path.write_text(bench.config_text(grid, n))
         cfg = sweep.load_config(path)
         assert cfg.cells == bench._grid_size(grid) and cfg.n == n
+
+
+# ----------------------------------------------------------------------------- a real sweep
+def test_figures_folder_is_replaced_as_a_unit(sweep_dir, tmp_path):
+    out = tmp_path / "figs"
+    sweep_plot.plot_sweep(sweep_dir, out, postures=False)
+    prov = __import__("json").loads((out / "provenance.json").read_text())
+    assert prov["command"] == "sweep-plot" and "trigger_deg.png" in prov["figures"]
+    # a narrower second run: the PNGs of the first do not linger
+    paths = sweep_plot.plot_sweep(sweep_dir, out, postures=False, variables=["trigger_deg"])
+    assert sorted(p.name for p in out.iterdir()) == ["provenance.json", "trigger_deg.png"]
+    assert [p.name for p in paths] == ["trigger_deg.png"]
+    # another command's folder, or a folder of someone else's files, is never replaced
+    (tmp_path / "mine").mkdir()
+    (tmp_path / "mine" / "notes.txt").write_text("mine")
+    with pytest.raises(ValueError, match="not a slopesim result folder"):
+        sweep_plot.plot_sweep(sweep_dir, tmp_path / "mine", postures=False)
+
+
+def test_url_without_its_driver_names_dir():
+    with pytest.raises(ValueError, match=r"^ds_or_dir: foo://x/sweep.zarr: not a usable fsspec URL"):
+        sweep_plot.plot_sweep("foo://x", "unused", postures=False)
+
+
+def test_plot_a_real_sweep_then_resume_it(tmp_path, capsys):
+    """`slopesim sweep` (tiny) -> `slopesim sweep-plot DIR` (DIR/figures) -> `slopesim sweep` again:
+    the sweep resumes in its own folder (the figures folder is allowed there)."""
+    pytest.importorskip("dask")
+    pytest.importorskip("distributed")
+    sweep = pytest.importorskip("slopesim.sweep")
+    cfg = tmp_path / "s.toml"
+    cfg.write_text("[grid]\nboom_deg = [0, 35]\nstick_deg = [-50, -20]\ntool_deg = [10]\npitch_deg = [0, 10]\n"
+                   "roll_deg = [0]\n[monte_carlo]\nn = 100\nseed = 3\n")
+    out = tmp_path / "run"
+    assert main(["sweep", str(cfg), "--out", str(out), "--workers", "1"]) == 0
+    capsys.readouterr()
+    assert main(["sweep-plot", str(out), "--no-postures"]) == 0
+    capsys.readouterr()
+    names = sorted(p.name for p in (out / "figures").iterdir())
+    assert names == ["maps_pitch0_roll0.png", "maps_pitch10_roll0.png", "provenance.json", "trigger_deg.png"]
+    assert main(["sweep", str(cfg), "--out", str(out), "--workers", "1"]) == 0
+    summary = __import__("json").loads(capsys.readouterr().out)
+    assert summary["chunks_reused"] == 4 and summary["chunks_computed"] == 0
+    assert main(["sweep-plot", str(out), "--no-postures"]) == 0    # and plotted again
