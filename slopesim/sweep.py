@@ -697,6 +697,17 @@ def _reproduce_cell(cfg):
     return cmd
 
 
+def _write_chunk_done(out, region, value):
+    """Set chunk_done over a (boom, stick) region of the store to ``value`` (0 or 1)."""
+    import xarray as xr
+    shape = tuple(r.stop - r.start for r in (region["boom"], region["stick"]))
+    import warnings
+    flag = xr.Dataset({"chunk_done": (("boom", "stick"), np.full(shape, value, dtype=np.uint8))})
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore")       # zarr 3's notes on format 2
+        flag.to_zarr(_store_url(out), mode="r+", region=region, write_empty_chunks=True, **_zarr_kwargs())
+
+
 def _template(cfg, created):
     """The lazy Dataset that lays out the store: coordinates, attributes, chunking; mc_seed eager."""
     import dask.array as da
@@ -808,6 +819,9 @@ def _prepare(cfg, out, restart=False):
         warnings.simplefilter("ignore")       # zarr 3's notes on format 2 / consolidated metadata
         ds.to_zarr(_store_url(out), mode="w", compute=False, encoding=encoding, consolidated=True,
                    **_zarr_kwargs())
+        # chunk_done has no fill value (xarray would decode an integer _FillValue to floats), and
+        # zarr 2 reads an unwritten block of such an array as uninitialised memory: write its zeros
+        _write_chunk_done(out, {"boom": slice(0, cfg.shape[0]), "stick": slice(0, cfg.shape[1])}, 0)
     from .results import provenance
     seeds = {"seed": cfg.seed, "mc_seed": "SeedSequence([seed, flat_cell_index]).generate_state(1, uint64)[0]"}
     rec = provenance(cfg.params, seeds, extra={"command": "sweep",
@@ -862,9 +876,9 @@ def _verify_store(fs, root, out, cfg, chash):
               and all(_chunk_key(VARIABLES[v][0], seps[v], ib, js) in listing[v] for v in VARIABLES))
         (done.add if ok else stale.append)((ib, js))
     for ib, js in stale:   # forget them: computed again (chunk_done first: a reader sees "not computed")
-        key = _chunk_key(VARIABLES["chunk_done"][0], seps["chunk_done"], ib, js)
-        if key in listing["chunk_done"]:
-            fs.rm(f"{store}/chunk_done/{key}")
+        b0, s0 = ib * cfg.chunk_boom, js * cfg.chunk_stick
+        _write_chunk_done(out, {"boom": slice(b0, min(b0 + cfg.chunk_boom, cfg.shape[0])),
+                                "stick": slice(s0, min(s0 + cfg.chunk_stick, cfg.shape[1]))}, 0)
         try:
             fs.rm(f"{root}/{DONE_FOLDER}/{_marker_name(ib, js)}")
         except FileNotFoundError:
@@ -959,8 +973,7 @@ def _compute_chunk(plan, ib, js):
                       **_zarr_kwargs())
         if _store_config_hash(fs, root) != plan.config_hash:
             return 0
-        flag = xr.Dataset({"chunk_done": (("boom", "stick"), np.ones(cs[:2], dtype=np.uint8))})
-        flag.to_zarr(_store_url(plan.out), mode="r+", region=region, write_empty_chunks=True, **_zarr_kwargs())
+        _write_chunk_done(plan.out, {"boom": region["boom"], "stick": region["stick"]}, 1)
     cells = math.prod(cs)
     marker = {"chunk": [ib, js], "boom": [b0, b1], "stick": [s0, s1], "cells": cells,
               "config_sha256": plan.config_hash, "seconds": round(time.perf_counter() - t0, 3),
