@@ -27,6 +27,7 @@ __all__ = [
     "load_params",
     "params_from_toml",
     "default_params_text",
+    "read_toml",
 ]
 
 LINKS = ("boom", "stick", "tool")
@@ -254,6 +255,27 @@ def default_params():
                             source=f"slopesim/data/{DEFAULT_PARAMS_FILE}")
 
 
+def read_toml(path, what, max_bytes=MAX_FILE_BYTES):
+    """(parsed dict, text) of a TOML file read bounded; every failure a ValueError ``"{what} {path}: ..."``."""
+    try:
+        with open(path, "rb") as fh:
+            raw = fh.read(max_bytes + 1)
+    except OSError as exc:
+        raise ValueError(f"{what} {path}: cannot be read ({exc.strerror or exc})") from None
+    if len(raw) > max_bytes:
+        raise ValueError(f"{what} {path}: larger than {max_bytes} bytes, not a {what}")
+    try:
+        text = raw.decode("utf-8")
+    except UnicodeDecodeError as exc:
+        raise ValueError(f"{what} {path}: not UTF-8 text ({exc.reason} at byte {exc.start})") from None
+    try:
+        return tomllib.loads(text), text
+    except tomllib.TOMLDecodeError as exc:
+        raise ValueError(f"{what} {path}: not valid TOML ({exc})") from None
+    except RecursionError:
+        raise ValueError(f"{what} {path}: not valid TOML (nested too deeply)") from None
+
+
 def load_params(path=None):
     """Load and validate a parameter file; ``None`` gives :func:`default_params`.
 
@@ -269,23 +291,7 @@ def load_params(path=None):
         raise ValueError(f"params: expected an ArmParams, a parameter file path or None, "
                          f"got {type(path).__name__} {path!r}")
     path = Path(path)
-    try:
-        with open(path, "rb") as fh:
-            raw = fh.read(MAX_FILE_BYTES + 1)
-    except OSError as exc:
-        raise ValueError(f"parameter file {path}: cannot be read ({exc.strerror or exc})") from None
-    if len(raw) > MAX_FILE_BYTES:
-        raise ValueError(f"parameter file {path}: larger than {MAX_FILE_BYTES} bytes, not a parameter file")
-    try:
-        text = raw.decode("utf-8")
-    except UnicodeDecodeError as exc:
-        raise ValueError(f"parameter file {path}: not UTF-8 text ({exc.reason} at byte {exc.start})") from None
-    try:
-        data = tomllib.loads(text)
-    except tomllib.TOMLDecodeError as exc:
-        raise ValueError(f"parameter file {path}: not valid TOML ({exc})") from None
-    except RecursionError:
-        raise ValueError(f"parameter file {path}: not valid TOML (nested too deeply)") from None
+    data, _ = read_toml(path, "parameter file")
     try:
         return params_from_toml(data, source=str(path))
     except ValueError as exc:

@@ -73,12 +73,13 @@ import math
 import os
 import sys
 import time
-import tomllib
 from dataclasses import dataclass
 from datetime import datetime, timezone
 from pathlib import Path
 
 import numpy as np
+
+from ._validate import integer_at_least, number_in_range
 
 __all__ = ["SweepConfig", "load_config", "parse_config", "run_sweep", "open_sweep", "cell_values",
            "cell_seed", "add_parsers", "MAX_CELLS", "MAX_WORKER_MEMORY", "STORE_NAME", "DONE_FOLDER",
@@ -313,21 +314,19 @@ def _grid_values(source, key, value, limits):
 
 
 def _integer(source, name, value, lo):
-    if isinstance(value, bool) or not isinstance(value, int):
-        raise _err(source, f"{name}: expected an integer >= {lo}, got {value!r}")
-    if value < lo:
-        raise _err(source, f"{name}: must be an integer >= {lo}, got {value}")
-    return value
+    """:func:`slopesim._validate.integer_at_least`, the message prefixed with the config's source."""
+    try:
+        return integer_at_least(name, value, lo)
+    except ValueError as exc:
+        raise _err(source, str(exc)) from None
 
 
 def _real(source, name, value, lo, hi, lo_open=False):
-    if not _is_number(value) or not math.isfinite(value):
-        raise _err(source, f"{name}: expected a finite number, got {value!r}")
-    value = float(value)
-    if not ((lo < value) if lo_open else (lo <= value)) or not value <= hi:
-        rng = f"{'(' if lo_open else '['}{lo:g}, {hi:g}]"
-        raise _err(source, f"{name}: must be in {rng}, got {value:g}")
-    return value
+    """:func:`slopesim._validate.number_in_range`, the message prefixed with the config's source."""
+    try:
+        return number_in_range(name, value, lo, hi, lo_open=lo_open)
+    except ValueError as exc:
+        raise _err(source, str(exc)) from None
 
 
 def parse_config(data, source="<dict>", base_dir=None, text="", force=False):
@@ -446,21 +445,9 @@ def load_config(path, force=False):
     """
     if not isinstance(path, (str, os.PathLike)):
         raise ValueError(f"config: expected a path to a TOML file, got {type(path).__name__}")
+    from .params import read_toml
     path = Path(path)
-    try:
-        with open(path, "rb") as fh:
-            raw = fh.read(_MAX_CONFIG_BYTES + 1)
-    except OSError as exc:
-        raise ValueError(f"sweep config {path}: cannot be read ({exc.strerror or exc})") from None
-    if len(raw) > _MAX_CONFIG_BYTES:
-        raise ValueError(f"sweep config {path}: larger than {_MAX_CONFIG_BYTES} bytes, not a sweep config")
-    try:
-        text = raw.decode("utf-8")
-        data = tomllib.loads(text)
-    except UnicodeDecodeError as exc:
-        raise ValueError(f"sweep config {path}: not UTF-8 text ({exc.reason})") from None
-    except (tomllib.TOMLDecodeError, RecursionError) as exc:
-        raise ValueError(f"sweep config {path}: not valid TOML ({exc})") from None
+    data, text = read_toml(path, "sweep config", _MAX_CONFIG_BYTES)
     return parse_config(data, source=f"sweep config {path}", base_dir=path.resolve().parent, text=text,
                         force=force)
 
@@ -1351,19 +1338,9 @@ def _cli(args):
     print(json.dumps(summary, allow_nan=False))
 
 
-def _workers_arg(text):
-    import argparse
-    try:
-        v = int(text)
-    except ValueError:
-        raise argparse.ArgumentTypeError(f"--workers: expected an integer >= 1, got {text!r}") from None
-    if v < 1:
-        raise argparse.ArgumentTypeError(f"--workers: must be an integer >= 1, got {text!r}")
-    return v
-
-
 def add_parsers(sub):
     """Register this module's subcommands on the ``slopesim`` parser."""
+    from .cli import _integer
     sw = sub.add_parser("sweep", help="workspace sweep of gravity, Monte Carlo and trigger maps on Dask",
                         description="Evaluate every (boom, stick, tool, pitch, roll) cell of CONFIG's grid "
                                     "on Dask into OUT/sweep.zarr (xarray + Zarr); resumable.")
@@ -1371,7 +1348,7 @@ def add_parsers(sub):
     sw.add_argument("--out", required=True, dest="sweep_out", metavar="DIR",
                     help="output folder or fsspec URL (DIR/sweep.zarr); rerun the same command to resume")
     where = sw.add_mutually_exclusive_group()
-    where.add_argument("--workers", type=_workers_arg, metavar="N",
+    where.add_argument("--workers", type=_integer("--workers", 1), metavar="N",
                        help="local worker processes (default: one per core); 1: in this process, no cluster")
     where.add_argument("--scheduler", metavar="ADDRESS",
                        help="an existing Dask scheduler, tcp://HOST:PORT (workers need slopesim installed)")
