@@ -77,28 +77,18 @@ def test_reference_vectors_are_deterministic(tmp_path, exported):
 
 
 
-def test_c_api_unit_tests(tmp_path, c_library):
+@pytest.mark.parametrize("name", ["test_api", "test_rls"])
+def test_c_unit_tests(tmp_path, c_library, name):
+    """tests/c/test_api.c (the public API against the reference vectors) and tests/c/test_rls.c
+    (the online gravity identification, slopesim_rls.c), double build."""
     cc, includes, objects = c_library
-    exe = tmp_path / "test_api"
-    cmd = [*cc, *CSTRICT, "-O1", *includes, "-I", str(C_DIR), str(C_DIR / "test_api.c"), *objects,
+    exe = tmp_path / name
+    cmd = [*cc, *CSTRICT, "-O1", *includes, "-I", str(C_DIR), str(C_DIR / f"{name}.c"), *objects,
            "-lm", "-o", str(exe)]
     build = subprocess.run(cmd, capture_output=True, text=True)
-    assert build.returncode == 0, f"compiling tests/c/test_api.c failed:\n{build.stderr}"
+    assert build.returncode == 0, f"compiling tests/c/{name}.c failed:\n{build.stderr}"
     run = subprocess.run([str(exe)], capture_output=True, text=True, timeout=120)
-    assert run.returncode == 0, f"tests/c/test_api.c failed:\n{run.stdout}\n{run.stderr}"
-    assert " 0 failed" in run.stdout.splitlines()[-1]
-
-
-def test_c_rls_unit_tests(tmp_path, c_library):
-    """tests/c/test_rls.c: the online gravity identification (slopesim_rls.c), double build."""
-    cc, includes, objects = c_library
-    exe = tmp_path / "test_rls"
-    cmd = [*cc, *CSTRICT, "-O1", *includes, "-I", str(C_DIR), str(C_DIR / "test_rls.c"), *objects,
-           "-lm", "-o", str(exe)]
-    build = subprocess.run(cmd, capture_output=True, text=True)
-    assert build.returncode == 0, f"compiling tests/c/test_rls.c failed:\n{build.stderr}"
-    run = subprocess.run([str(exe)], capture_output=True, text=True, timeout=120)
-    assert run.returncode == 0, f"tests/c/test_rls.c failed:\n{run.stdout}\n{run.stderr}"
+    assert run.returncode == 0, f"tests/c/{name}.c failed:\n{run.stdout}\n{run.stderr}"
     assert " 0 failed" in run.stdout.splitlines()[-1]
 
 
