@@ -1232,7 +1232,10 @@ def _run_distributed(plan, todo, workers, client, state, report):
         try:
             if own_client:
                 n = min(workers or os.cpu_count() or 1, len(todo))   # no idle workers
-                cluster = _local_cluster(distributed.LocalCluster, n, logging.ERROR)
+                # CRITICAL in the workers too: on a Ctrl-C a worker can outlive the scheduler
+                # by a heartbeat and log a page of tracebacks (a chunk's own failure still
+                # reaches the driver through its future)
+                cluster = _local_cluster(distributed.LocalCluster, n, logging.CRITICAL)
                 client = distributed.Client(cluster)
                 client.run(_worker_info)
             n_workers = len(client.scheduler_info().get("workers", {})) or (workers or 0)
