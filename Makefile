@@ -101,54 +101,102 @@ c-check: $(STAMP)
 	@echo "c-check: strict flags: $(CSTRICT) (float: + $(CSTRICT_FLOAT))"
 
 # ---------------------------------------------------------------- C library
-# Only a C compiler and make: no Python.  CC/CFLAGS override for cross builds;
-# PRECISION=float builds casadi_real = slopesim_real = float.
-PRECISION ?= double
+# Only a C compiler and make: no Python.  TARGET chooses the machine:
+#   host        (default) CC, static + shared library: build/lib/, PRECISION=float build/lib-float/
+#   cortex-m7   arm-none-eabi-gcc, FPU with double (fpv5-d16): build/lib-cortex-m7/ (double)
+#   cortex-m4f  arm-none-eabi-gcc, single-precision FPU (fpv4-sp-d16): build/lib-cortex-m4f/ (float)
+#   baremetal   any other bare-metal core: CROSS_CC and TARGET_FLAGS (its -mcpu/-mfpu/...) given by
+#               the user: build/lib-baremetal/
+# Bare-metal targets build only a static archive (no -fPIC, no .so) with -fstack-usage (.su files
+# beside the objects).  PRECISION=double|float overrides a target's default precision (the folder
+# then gets a -float / -double suffix); CFLAGS (default -O2) adds to the target's flags.  Every build
+# has -ffunction-sections -fdata-sections, so a firmware linked with --gc-sections keeps only the
+# functions it calls (docs/EMBEDDING.md: the size table).
+TARGET   ?= host
+CROSS_CC ?= arm-none-eabi-gcc
+CROSS_AR ?= arm-none-eabi-ar
+CPU_FLAGS_cortex-m7  := -mcpu=cortex-m7 -mfpu=fpv5-d16 -mfloat-abi=hard -mthumb
+CPU_FLAGS_cortex-m4f := -mcpu=cortex-m4 -mfpu=fpv4-sp-d16 -mfloat-abi=hard -mthumb
+PRECISION_cortex-m7  := double
+PRECISION_cortex-m4f := float
+ifeq ($(TARGET),host)
+  TARGET_PRECISION := double
+  TARGET_FLAGS     :=
+  LIB_CC           := $(CC)
+  LIB_AR           := $(or $(AR),ar)
+else ifneq ($(CPU_FLAGS_$(TARGET)),)
+  TARGET_PRECISION := $(PRECISION_$(TARGET))
+  TARGET_FLAGS     := $(CPU_FLAGS_$(TARGET))
+else ifeq ($(TARGET),baremetal)
+  TARGET_PRECISION := double
+  ifeq ($(strip $(TARGET_FLAGS)),)
+    $(error TARGET=baremetal needs TARGET_FLAGS, e.g. TARGET_FLAGS="-mcpu=cortex-m33 -mfpu=fpv5-sp-d16 -mfloat-abi=hard -mthumb")
+  endif
+else
+  $(error TARGET must be host, cortex-m7, cortex-m4f or baremetal, got '$(TARGET)')
+endif
+ifneq ($(TARGET),host)
+  LIB_CC := $(CROSS_CC)
+  LIB_AR := $(CROSS_AR)
+endif
+PRECISION ?= $(TARGET_PRECISION)
 ifeq ($(PRECISION),float)
-  REALDEF := -DSLOPESIM_REAL=float -Dcasadi_real=float $(CSTRICT_FLOAT)
-  LIBDIR  := build/lib-float
-  EXDIR   := build/examples-float
+  REALDEF := -DSLOPESIM_REAL=float -Dcasadi_real=float
+  REALWARN := $(CSTRICT_FLOAT)
 else ifeq ($(PRECISION),double)
   REALDEF :=
-  LIBDIR  := build/lib
-  EXDIR   := build/examples
+  REALWARN :=
 else
   $(error PRECISION must be double or float, got '$(PRECISION)')
 endif
+ifeq ($(TARGET),host)
+  LIBDIR     := build/lib$(if $(filter float,$(PRECISION)),-float)
+  EXDIR      := build/examples$(if $(filter float,$(PRECISION)),-float)
+  PIC        := -fPIC
+  LIB_OUTPUT := $(LIBDIR)/libslopesim.a $(LIBDIR)/libslopesim.so
+else
+  LIBDIR     := build/lib-$(TARGET)$(if $(filter-out $(TARGET_PRECISION),$(PRECISION)),-$(PRECISION))
+  EXDIR      := build/examples-$(TARGET)
+  PIC        := -fstack-usage
+  LIB_OUTPUT := $(LIBDIR)/libslopesim.a
+endif
 CFLAGS   ?= -O2
-AR       ?= ar
 LIB_OBJ  := $(patsubst %.c,$(LIBDIR)/obj/%.o,$(notdir $(LIB_SRC)))
-LIB_CFLAGS := $(CSTRICT) $(CFLAGS) $(REALDEF) -fPIC $(LIB_INC)
+LIB_CFLAGS := $(CSTRICT) $(TARGET_FLAGS) $(CFLAGS) $(REALDEF) $(REALWARN) -ffunction-sections -fdata-sections $(PIC) $(LIB_INC)
 vpath %.c slopesim/csrc/api generated
 
-lib: $(LIBDIR)/libslopesim.a $(LIBDIR)/libslopesim.so
+lib: $(LIB_OUTPUT)
 	@cp $(LIB_HDR) $(LIBDIR)/
-	@echo "lib: $(LIBDIR)/libslopesim.a, $(LIBDIR)/libslopesim.so and headers ($(PRECISION))"
+	@echo "lib: $(LIB_OUTPUT) and headers (TARGET=$(TARGET), $(PRECISION))"
 
 # Rebuild the objects when the compiler or flags change, not only the sources.
 LIB_FLAGS_STAMP := $(LIBDIR)/obj/.flags
 $(LIB_FLAGS_STAMP): FORCE
 	@mkdir -p $(dir $@)
-	@echo '$(CC) $(LIB_CFLAGS)' | cmp -s - $@ || echo '$(CC) $(LIB_CFLAGS)' > $@
+	@echo '$(LIB_CC) $(LIB_CFLAGS)' | cmp -s - $@ || echo '$(LIB_CC) $(LIB_CFLAGS)' > $@
 
 $(LIBDIR)/obj/%.o: %.c $(LIB_HDR) $(LIB_FLAGS_STAMP)
 	@mkdir -p $(dir $@)
-	$(CC) $(LIB_CFLAGS) -c $< -o $@
+	@command -v $(LIB_CC) > /dev/null || { echo "lib: $(LIB_CC) not found (TARGET=$(TARGET)$(if $(filter-out host,$(TARGET)),; Debian: apt-get install gcc-arm-none-eabi libnewlib-arm-none-eabi))"; exit 1; }
+	$(LIB_CC) $(LIB_CFLAGS) -c $< -o $@
 
 # (a fresh archive: `ar r` into an old one would keep members of sources since removed)
 $(LIBDIR)/libslopesim.a: $(LIB_OBJ)
 	@rm -f $@
-	$(AR) rcs $@ $^
+	$(LIB_AR) rcs $@ $^
 
 $(LIBDIR)/libslopesim.so: $(LIB_OBJ)
-	$(CC) -shared $(CFLAGS) -o $@ $^ -lm
+	$(LIB_CC) -shared $(CFLAGS) -o $@ $^ -lm
 
 # ---------------------------------------------------------------- C examples
 EXAMPLES := $(EXDIR)/ctc_controller $(EXDIR)/online_gravity_id
 
 examples: $(EXAMPLES)
 
+# (host programs; in a float build their double literals convert implicitly, as user code's
+# would, so the library's -Wdouble-promotion -Wfloat-conversion are not applied to them)
 $(EXDIR)/%: examples/c/%.c lib
+	@[ "$(TARGET)" = host ] || { echo "examples: host programs (printf, clock); TARGET=$(TARGET) has make embedded-test"; exit 1; }
 	@mkdir -p $(dir $@)
 	$(CC) $(CSTRICT) $(CFLAGS) $(REALDEF) -I$(LIBDIR) $< $(LIBDIR)/libslopesim.a -lm -o $@
 
@@ -247,40 +295,45 @@ bench: $(NATIVE_STAMP)
 clean:
 	rm -rf build results slopesim/_native*.so slopesim/_native*.pyd
 
-# ================================================================ embedded-test (issue 15, groundwork)
-# The C library and examples/baremetal/embedded_test.c cross-compiled for bare-metal Cortex-M and
-# run under QEMU with semihosting: Cortex-M7 in double (mps2-an500), Cortex-M4F with
-# PRECISION=float (mps2-an386).  Needs arm-none-eabi-gcc, libnewlib-arm-none-eabi and
-# qemu-system-arm (Debian packages).  Everything goes to build/embedded/<target>/ (not build/lib).
-# Per target: the run's output (run.txt, with QEMU -icount shift=0 instruction counts per call --
-# instructions, not cycles), its comparison with the host build (compare.txt), code size per
-# public function (sizes.txt), -fstack-usage (stack.txt) and the undefined symbols of the library
-# objects (undefined.txt: the double helpers and double libm calls a float build still needs).
-# examples/baremetal/include/tgmath.h replaces GCC's <tgmath.h>, which does not compile with
-# newlib (see that file).  Details and numbers: examples/baremetal/README.md.
-EMB_CC      ?= arm-none-eabi-gcc
-EMB_AR      ?= arm-none-eabi-ar
+# ================================================================ embedded-test
+# The library cross-built as `make lib TARGET=cortex-m7` (double) and `TARGET=cortex-m4f` (float) and
+# tested bare-metal under QEMU with semihosting: Cortex-M7 on mps2-an500, Cortex-M4F on mps2-an386
+# (startup code, linker scripts and the harness in examples/baremetal/).  Needs arm-none-eabi-gcc,
+# libnewlib-arm-none-eabi and qemu-system-arm (Debian packages; .ci/run installs them).  Per target,
+# in build/embedded/<target>/:
+#   - the host C tests, run on the target (newlib + librdimon: printf/exit through semihosting):
+#     M7 test_api.c (reference vectors, error contract, identities), fuzz_api.c and test_rls.c;
+#     M4F fuzz_api.c, test_rls.c and float_accuracy.c (against the library compiled a second time
+#     in double, soft-float, in the same image);
+#   - embedded_test.c (no C library but libm): results as bit patterns, compared with the host
+#     build (compare.txt), instructions per call from QEMU's instruction counter (-icount shift=0:
+#     instructions, NOT cycles) and the stack each call touches (painted);
+#   - sizes.txt (code per public function linked alone), stack.txt (-fstack-usage), undefined.txt
+#     (nm -u of the library objects).  A float target fails if an object references a double
+#     helper or a double libm function.
+EMB_QEMU    ?= qemu-system-arm
 EMB_NM      ?= arm-none-eabi-nm
 EMB_SIZE    ?= arm-none-eabi-size
-EMB_QEMU    ?= qemu-system-arm
-EMB_TIMEOUT ?= 120
+EMB_TIMEOUT ?= 300
 EMB_DIR     := build/embedded
 EMB_EX      := examples/baremetal
-EMB_CFLAGS  := $(CSTRICT) -O2 -mthumb -ffunction-sections -fdata-sections -fstack-usage \
-               -I$(EMB_EX)/include $(LIB_INC) -I$(EMB_EX) -Itests/c
-EMB_LDFLAGS := -nostartfiles --specs=nano.specs --specs=nosys.specs -L$(EMB_EX) -Wl,--gc-sections
-EMB_FLAGS_cortex-m7  := -mcpu=cortex-m7 -mfpu=fpv5-d16 -mfloat-abi=hard
-EMB_FLAGS_cortex-m4f := -mcpu=cortex-m4 -mfpu=fpv4-sp-d16 -mfloat-abi=hard -DSLOPESIM_REAL=float \
-                        -Dcasadi_real=float $(CSTRICT_FLOAT)
+EMB_TESTS_cortex-m7  := test_api fuzz_api:20000 test_rls
+EMB_TESTS_cortex-m4f := fuzz_api:20000 test_rls float_accuracy:10000
 EMB_MACHINE_cortex-m7  := mps2-an500
 EMB_MACHINE_cortex-m4f := mps2-an386
-# the comparison with the host (examples/baremetal/compare.c): the largest-entry relative error per
-# output (IK times |sin q2|) must be within these bounds; the ulp differences are reported.
-# M7 double and M4F float against the host double build; M4F also against the host float build.
+# the comparison with the host (examples/baremetal/compare.c): largest-entry relative error per
+# output (IK times |sin q2|) within these bounds, M7 double and M4F float against the host double build
 EMB_CMP_cortex-m7  := 1e-15
 EMB_CMP_cortex-m4f := 2e-5
 EMB_PUBLIC  := gravity_torque all_terms forward_dynamics gravity_update inverse_kinematics
 EMB_DOUBLE_SYMS := '^(__aeabi_(d[a-z0-9]+|[a-z0-9]*2d)|sin|cos|tan|atan2|atan|asin|acos|sqrt|fabs|round|fmax|fmin|floor|ceil|exp|log|pow|hypot|fmod)$$'
+EMB_QEMU_RUN = timeout $(EMB_TIMEOUT) $(EMB_QEMU) -M $(EMB_MACHINE_$(1)) -nographic -monitor none -serial none \
+               -semihosting-config enable=on,target=native
+
+# compiler and linker flags of the test programs of target $(1)
+EMB_CFLAGS  = $(CSTRICT) -O2 $(CPU_FLAGS_$(1)) $(if $(filter float,$(PRECISION_$(1))),-DSLOPESIM_REAL=float -Dcasadi_real=float) \
+              -ffunction-sections -fdata-sections -Ibuild/lib-$(1) -Itests/c -I$(EMB_EX)
+EMB_LDFLAGS = $(CPU_FLAGS_$(1)) -nostartfiles -L$(EMB_EX) -T $(EMB_MACHINE_$(1)).ld -Wl,--gc-sections
 
 .PHONY: embedded-test embedded-host
 embedded-host:
@@ -295,24 +348,38 @@ embedded-host:
 
 # $(call EMB_TARGET,target): build, run and measure one target (a shell fragment)
 define EMB_TARGET
-	@command -v $(EMB_CC) > /dev/null && command -v $(EMB_QEMU) > /dev/null || { \
-	  echo "embedded-test: FAILED: needs $(EMB_CC) and $(EMB_QEMU) (apt-get install gcc-arm-none-eabi" \
+	@command -v $(CROSS_CC) > /dev/null && command -v $(EMB_QEMU) > /dev/null || { \
+	  echo "embedded-test: FAILED: needs $(CROSS_CC) and $(EMB_QEMU) (apt-get install gcc-arm-none-eabi" \
 	       "libnewlib-arm-none-eabi qemu-system-arm)"; exit 1; }
+	@$(MAKE) --no-print-directory lib TARGET=$(1)
 	@rm -rf $(EMB_DIR)/$(1) && mkdir -p $(EMB_DIR)/$(1)/obj
-	@set -e; for src in $(LIB_SRC) $(EMB_EX)/startup.c $(EMB_EX)/semihost.c $(EMB_EX)/embedded_test.c; do \
-	  echo "  $(EMB_CC) [$(1)] $$src"; \
-	  $(EMB_CC) $(EMB_CFLAGS) $(EMB_FLAGS_$(1)) -DSLOPESIM_BAREMETAL -c $$src -o $(EMB_DIR)/$(1)/obj/$$(basename $$src .c).o; \
+	@set -e; for src in startup semihost; do \
+	  $(CROSS_CC) $(call EMB_CFLAGS,$(1)) -c $(EMB_EX)/$$src.c -o $(EMB_DIR)/$(1)/obj/$$src.o; done
+	@# the host C tests on the target (the harness passes one argument: the size of a run)
+	@set -e; for t in $(EMB_TESTS_$(1)); do name=$${t%%:*}; arg=$${t#*:}; [ "$$arg" != "$$t" ] || arg=; \
+	  echo "  $(CROSS_CC) [$(1)] tests/c/$$name.c $${arg:+(argument $$arg)}"; \
+	  $(CROSS_CC) $(call EMB_CFLAGS,$(1)) -Wno-missing-prototypes -Dmain=test_main -c tests/c/$$name.c -o $(EMB_DIR)/$(1)/obj/$$name.o; \
+	  $(CROSS_CC) $(call EMB_CFLAGS,$(1)) $${arg:+-DTEST_ARG=\"$$arg\"} -c $(EMB_EX)/hosted_main.c -o $(EMB_DIR)/$(1)/obj/hosted_main_$$name.o; \
+	  $(CROSS_CC) $(call EMB_LDFLAGS,$(1)) $(addprefix $(EMB_DIR)/$(1)/obj/,startup.o semihost.o) $(EMB_DIR)/$(1)/obj/hosted_main_$$name.o \
+	    $(EMB_DIR)/$(1)/obj/$$name.o build/lib-$(1)/libslopesim.a -Wl,--start-group -lc -lrdimon -lm -Wl,--end-group \
+	    -o $(EMB_DIR)/$(1)/$$name.elf; \
+	  echo "embedded-test: running $$name on $(EMB_QEMU) -M $(EMB_MACHINE_$(1))"; \
+	  rc=0; $(call EMB_QEMU_RUN,$(1)) -kernel $(EMB_DIR)/$(1)/$$name.elf > $(EMB_DIR)/$(1)/$$name.txt 2>&1 || rc=$$?; \
+	  tail -1 $(EMB_DIR)/$(1)/$$name.txt | sed 's|^|  |'; \
+	  if [ $$rc -ne 0 ]; then cat $(EMB_DIR)/$(1)/$$name.txt | tail -40; \
+	    echo "embedded-test: FAILED: $$name on $(1) exited with $$rc (124: timeout)"; exit 1; fi; \
 	done
-	$(EMB_AR) rcs $(EMB_DIR)/$(1)/libslopesim.a $(patsubst %.c,$(EMB_DIR)/$(1)/obj/%.o,$(notdir $(LIB_SRC)))
-	$(EMB_CC) $(EMB_FLAGS_$(1)) -mthumb $(EMB_LDFLAGS) -T $(EMB_MACHINE_$(1)).ld \
-	  $(addprefix $(EMB_DIR)/$(1)/obj/,startup.o semihost.o embedded_test.o) $(EMB_DIR)/$(1)/libslopesim.a -lm \
+	@# embedded_test.c: no C library (semihost.c), libm only
+	$(CROSS_CC) $(call EMB_CFLAGS,$(1)) -DSLOPESIM_BAREMETAL -c $(EMB_EX)/embedded_test.c -o $(EMB_DIR)/$(1)/obj/embedded_test.o
+	$(CROSS_CC) $(call EMB_LDFLAGS,$(1)) --specs=nano.specs --specs=nosys.specs \
+	  $(addprefix $(EMB_DIR)/$(1)/obj/,startup.o semihost.o embedded_test.o) build/lib-$(1)/libslopesim.a -lm \
 	  -Wl,-Map=$(EMB_DIR)/$(1)/embedded_test.map -o $(EMB_DIR)/$(1)/embedded_test.elf
 	@# code size: each public function linked alone (PROBE 1..5) minus the empty program (PROBE 0)
 	@set -e; for n in 0 1 2 3 4 5; do \
-	  $(EMB_CC) $(EMB_CFLAGS) $(EMB_FLAGS_$(1)) -DPROBE=$$n $(EMB_LDFLAGS) -T $(EMB_MACHINE_$(1)).ld \
-	    $(EMB_EX)/size_probe.c $(addprefix $(EMB_DIR)/$(1)/obj/,startup.o semihost.o) $(EMB_DIR)/$(1)/libslopesim.a -lm \
-	    -o $(EMB_DIR)/$(1)/probe_$$n.elf; \
-	done; rm -f size_probe.su; \
+	  $(CROSS_CC) $(call EMB_CFLAGS,$(1)) -DPROBE=$$n -c $(EMB_EX)/size_probe.c -o $(EMB_DIR)/$(1)/obj/probe_$$n.o; \
+	  $(CROSS_CC) $(call EMB_LDFLAGS,$(1)) --specs=nano.specs --specs=nosys.specs $(addprefix $(EMB_DIR)/$(1)/obj/,startup.o semihost.o) \
+	    $(EMB_DIR)/$(1)/obj/probe_$$n.o build/lib-$(1)/libslopesim.a -lm -o $(EMB_DIR)/$(1)/probe_$$n.elf; \
+	done; \
 	base=$$($(EMB_SIZE) -A $(EMB_DIR)/$(1)/probe_0.elf | awk '$$1==".text"{print $$2}'); \
 	{ echo "# $(1): code (.text incl. rodata) of one public function linked alone with --gc-sections,"; \
 	  echo "# minus the empty program ($$base B): library + libm + compiler helpers it pulls in;"; \
@@ -323,23 +390,26 @@ define EMB_TARGET
 	    l=$$($(EMB_NM) -S -t d $(EMB_DIR)/$(1)/probe_$$n.elf | awk '$$4 ~ /^slopesim_/ {s += $$2} END {print s + 0}'); \
 	    printf '%-28s %6d B %6d B %6d B\n' slopesim_$$f $$((t - base)) $$l $$((t - base - l)); n=$$((n + 1)); done; \
 	  echo "# own size of each symbol of the library (arm-none-eabi-nm --size-sort -S), largest last"; \
-	  $(EMB_NM) --size-sort -S -t d $(EMB_DIR)/$(1)/libslopesim.a | awk 'NF==4 && $$3 ~ /^[TtRr]$$/ {printf "%-44s %6d B %s\n", $$4, $$2, $$3}'; \
+	  $(EMB_NM) --size-sort -S -t d build/lib-$(1)/libslopesim.a | awk 'NF==4 && $$3 ~ /^[TtRr]$$/ {printf "%-44s %6d B %s\n", $$4, $$2, $$3}'; \
 	  echo "# the whole test image"; $(EMB_SIZE) $(EMB_DIR)/$(1)/embedded_test.elf; \
 	} > $(EMB_DIR)/$(1)/sizes.txt
 	@{ echo "# $(1): -fstack-usage of the library (bytes, per function's own frame; add the callees')"; \
-	  cat $(EMB_DIR)/$(1)/obj/*.su | grep -v -e startup.c -e semihost.c -e embedded_test.c | sort -t'	' -k2 -n -r; \
+	  cat build/lib-$(1)/obj/*.su | sort -t'	' -k2 -n -r; \
 	} > $(EMB_DIR)/$(1)/stack.txt
 	@{ echo "# $(1): undefined symbols of the library objects (arm-none-eabi-nm -u)"; \
-	  for o in $(patsubst %.c,$(EMB_DIR)/$(1)/obj/%.o,$(notdir $(LIB_SRC))); do \
+	  for o in build/lib-$(1)/obj/*.o; do \
 	    echo "$$(basename $$o): $$($(EMB_NM) -u $$o | awk '{print $$2}' | tr '\n' ' ')"; done; \
 	  echo "# of those, double-precision helpers and double libm functions:"; \
-	  for o in $(patsubst %.c,$(EMB_DIR)/$(1)/obj/%.o,$(notdir $(LIB_SRC))); do \
+	  for o in build/lib-$(1)/obj/*.o; do \
 	    echo "$$(basename $$o): $$($(EMB_NM) -u $$o | awk '{print $$2}' | grep -E $(EMB_DOUBLE_SYMS) | tr '\n' ' ')"; done; \
 	} > $(EMB_DIR)/$(1)/undefined.txt
-	@echo "embedded-test: running $(1) on $(EMB_QEMU) -M $(EMB_MACHINE_$(1)) -icount shift=0"
-	@timeout $(EMB_TIMEOUT) $(EMB_QEMU) -M $(EMB_MACHINE_$(1)) -nographic -monitor none -serial none \
-	  -semihosting-config enable=on,target=native -icount shift=0 \
-	  -kernel $(EMB_DIR)/$(1)/embedded_test.elf > $(EMB_DIR)/$(1)/run.txt 2>&1; rc=$$?; \
+	@if [ "$(PRECISION_$(1))" = float ]; then \
+	  d=$$(for o in build/lib-$(1)/obj/*.o; do $(EMB_NM) -u $$o | awk '{print $$2}' | grep -E $(EMB_DOUBLE_SYMS) | sed "s|^|$$(basename $$o):|"; done); \
+	  if [ -n "$$d" ]; then echo "embedded-test: FAILED: the float library references double symbols: $$d"; exit 1; fi; \
+	  echo "embedded-test: $(1): the float library objects reference no double helper or double libm function"; fi
+	@echo "embedded-test: running embedded_test on $(EMB_QEMU) -M $(EMB_MACHINE_$(1)) -icount shift=0"
+	@rc=0; $(call EMB_QEMU_RUN,$(1)) -icount shift=0 -kernel $(EMB_DIR)/$(1)/embedded_test.elf \
+	  > $(EMB_DIR)/$(1)/run.txt 2>&1 || rc=$$?; \
 	  grep -v '^R ' $(EMB_DIR)/$(1)/run.txt; \
 	  if [ $$rc -ne 0 ] || ! grep -q '^PASS' $(EMB_DIR)/$(1)/run.txt; then \
 	    echo "embedded-test: FAILED: $(1) exited with $$rc (124: timeout)"; exit 1; fi

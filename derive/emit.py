@@ -462,13 +462,26 @@ def _strip_null_tests(c_src):
 
 
 _MATH_INCLUDE = "#include <math.h>\n"
-_TYPE_GENERIC_MATH = """/* sin/cos of the build's precision: sinf/cosf in a float build (C99 <tgmath.h>) */
-#if defined(_MSC_VER)
-#include <math.h>
+_PRECISION_MATH = """/* sin/cos in the build's precision: sinf/cosf when casadi_real is float (`make lib
+ * PRECISION=float`), so a float build calls no double libm function.  Chosen by the
+ * preprocessor, not by <tgmath.h>: GCC's <tgmath.h> needs the long double complex functions
+ * (csinl, ...), which newlib (arm-none-eabi) does not declare. */
+#define SLOPESIM_ARM_PRECISION_float 1
+#define SLOPESIM_ARM_PRECISION_double 2
+#define SLOPESIM_ARM_CAT_(a, b) a##b
+#define SLOPESIM_ARM_CAT(a, b) SLOPESIM_ARM_CAT_(a, b)
+#if SLOPESIM_ARM_CAT(SLOPESIM_ARM_PRECISION_, casadi_real) == 1
+#define slopesim_arm_sin sinf
+#define slopesim_arm_cos cosf
+#elif SLOPESIM_ARM_CAT(SLOPESIM_ARM_PRECISION_, casadi_real) == 2
+#define slopesim_arm_sin sin
+#define slopesim_arm_cos cos
 #else
-#include <tgmath.h>
+#error "slopesim: casadi_real (SLOPESIM_REAL) must be float or double"
 #endif
+
 """
+_MATH_CALL = re.compile(r"(?<![\w.])(sin|cos)\(")
 _SQ_DEF = "casadi_real casadi_sq(casadi_real x) { return x*x;}"
 _LITERAL = re.compile(r"(?<![\w.])(\d+\.\d*(?:e[+-]?\d+)?)(?![\w.])")
 _KERNEL_LINE = re.compile(r"^  a\d+=.*;$", re.M)
@@ -479,12 +492,16 @@ def _strict_c(c_src, header_name):
 
     It includes its own header (every exported function then has a prototype), its
     helper ``casadi_sq`` becomes static, the math calls take the build's precision
-    (``<tgmath.h>``) and the kernels' literals are cast to ``casadi_real``, so a float
-    build computes in float without a silent promotion to double.
+    (``slopesim_arm_sin``/``_cos``: ``sinf``/``cosf`` in a float build) and the kernels'
+    literals are cast to ``casadi_real``, so a float build computes in float without a
+    silent promotion to double.
     """
     if c_src.count(_MATH_INCLUDE) != 1 or c_src.count(_SQ_DEF) != 1:
         raise RuntimeError("CasADi output changed: expected one '#include <math.h>' and one casadi_sq")
-    out = c_src.replace(_MATH_INCLUDE, _TYPE_GENERIC_MATH, 1)
+    int_marker = "#ifndef casadi_int\n"
+    if c_src.count(int_marker) != 1:
+        raise RuntimeError("CasADi output changed: expected one '#ifndef casadi_int'")
+    out = c_src.replace(int_marker, _PRECISION_MATH + int_marker, 1)
     out = out.replace(_SQ_DEF, "static " + _SQ_DEF)
     marker = "/* Symbol visibility in DLLs */"
     if out.count(marker) != 1:
@@ -493,7 +510,11 @@ def _strict_c(c_src, header_name):
                               " * static copy of this file and skips them */\n"
                               "#ifndef SLOPESIM_ARM_STATIC_COPY\n"
                               f'#include "{header_name}"\n#endif\n\n' + marker)
-    return _KERNEL_LINE.sub(lambda m: _LITERAL.sub(r"((casadi_real)\1)", m[0]), out)
+    out = _KERNEL_LINE.sub(lambda m: _MATH_CALL.sub(r"slopesim_arm_\1(", _LITERAL.sub(r"((casadi_real)\1)", m[0])),
+                           out)
+    if re.search(r"(?<![\w.])(sin|cos|tan|atan2|sqrt|exp|log|pow|fabs)\(", out.split("/* Add prefix", 1)[1]):
+        raise RuntimeError("CasADi output changed: a math call outside the kernel lines")
+    return out
 
 
 def _dedupe_declarations(h_src):

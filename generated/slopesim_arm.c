@@ -7,12 +7,7 @@
   #define CASADI_PREFIX(ID) slopesim_arm__ ## ID
 #endif
 
-/* sin/cos of the build's precision: sinf/cosf in a float build (C99 <tgmath.h>) */
-#if defined(_MSC_VER)
 #include <math.h>
-#else
-#include <tgmath.h>
-#endif
 
 /* One precision knob for the whole library: SLOPESIM_REAL (slopesim.h) sets
  * casadi_real here too, so the two files cannot disagree. */
@@ -21,6 +16,24 @@
 #endif
 #ifndef casadi_real
 #define casadi_real double
+#endif
+
+/* sin/cos in the build's precision: sinf/cosf when casadi_real is float (`make lib
+ * PRECISION=float`), so a float build calls no double libm function.  Chosen by the
+ * preprocessor, not by <tgmath.h>: GCC's <tgmath.h> needs the long double complex functions
+ * (csinl, ...), which newlib (arm-none-eabi) does not declare. */
+#define SLOPESIM_ARM_PRECISION_float 1
+#define SLOPESIM_ARM_PRECISION_double 2
+#define SLOPESIM_ARM_CAT_(a, b) a##b
+#define SLOPESIM_ARM_CAT(a, b) SLOPESIM_ARM_CAT_(a, b)
+#if SLOPESIM_ARM_CAT(SLOPESIM_ARM_PRECISION_, casadi_real) == 1
+#define slopesim_arm_sin sinf
+#define slopesim_arm_cos cosf
+#elif SLOPESIM_ARM_CAT(SLOPESIM_ARM_PRECISION_, casadi_real) == 2
+#define slopesim_arm_sin sin
+#define slopesim_arm_cos cos
+#else
+#error "slopesim: casadi_real (SLOPESIM_REAL) must be float or double"
 #endif
 
 #ifndef casadi_int
@@ -117,10 +130,10 @@ static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a03=(a03*a04);
   a00=(a00+a03);
   a03=arg[0][0];
-  a05=sin(a03);
+  a05=slopesim_arm_sin(a03);
   a06=arg[2][0];
   a07=(a05*a06);
-  a08=cos(a03);
+  a08=slopesim_arm_cos(a03);
   a09=arg[2][2];
   a10=(a08*a09);
   a07=(a07-a10);
@@ -139,9 +152,9 @@ static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a07=(a07+a08);
   a08=arg[0][1];
   a03=(a03+a08);
-  a08=sin(a03);
+  a08=slopesim_arm_sin(a03);
   a05=(a08*a06);
-  a04=cos(a03);
+  a04=slopesim_arm_cos(a03);
   a10=(a04*a09);
   a05=(a05-a10);
   a07=(a07*a05);
@@ -156,9 +169,9 @@ static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a05=(a05*a02);
   a04=arg[0][2];
   a03=(a03+a04);
-  a04=sin(a03);
+  a04=slopesim_arm_sin(a03);
   a08=(a04*a06);
-  a03=cos(a03);
+  a03=slopesim_arm_cos(a03);
   a01=(a03*a09);
   a08=(a08-a01);
   a05=(a05*a08);
@@ -274,13 +287,13 @@ static int casadi_f1(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a05=(a05*a06);
   a00=(a00+a05);
   a05=arg[0][0];
-  a06=cos(a05);
+  a06=slopesim_arm_cos(a05);
   a04=arg[0][1];
   a04=(a05+a04);
-  a07=cos(a04);
+  a07=slopesim_arm_cos(a04);
   a08=(a06*a07);
-  a05=sin(a05);
-  a09=sin(a04);
+  a05=slopesim_arm_sin(a05);
+  a09=slopesim_arm_sin(a04);
   a10=(a05*a09);
   a08=(a08+a10);
   a08=(a08*a01);
@@ -300,9 +313,9 @@ static int casadi_f1(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a08=(a08-a14);
   a14=arg[0][2];
   a04=(a04+a14);
-  a14=cos(a04);
+  a14=slopesim_arm_cos(a04);
   a16=(a06*a14);
-  a04=sin(a04);
+  a04=slopesim_arm_sin(a04);
   a17=(a05*a04);
   a16=(a16+a17);
   a16=(a16*a01);
@@ -447,11 +460,11 @@ static int casadi_f2(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a04=arg[0][0];
   a05=arg[0][1];
   a05=(a04+a05);
-  a06=sin(a05);
-  a07=cos(a04);
+  a06=slopesim_arm_sin(a05);
+  a07=slopesim_arm_cos(a04);
   a08=(a06*a07);
-  a09=cos(a05);
-  a04=sin(a04);
+  a09=slopesim_arm_cos(a05);
+  a04=slopesim_arm_sin(a04);
   a10=(a09*a04);
   a08=(a08-a10);
   a10=arg[2][7];
@@ -473,9 +486,9 @@ static int casadi_f2(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a13=(a13+a14);
   a14=arg[0][2];
   a05=(a05+a14);
-  a14=cos(a05);
+  a14=slopesim_arm_cos(a05);
   a16=(a09*a14);
-  a05=sin(a05);
+  a05=slopesim_arm_sin(a05);
   a17=(a06*a05);
   a16=(a16+a17);
   a16=(a16*a12);
@@ -622,13 +635,13 @@ static int casadi_f3(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a06=arg[0][0];
   a07=arg[0][1];
   a07=(a06+a07);
-  a08=cos(a07);
+  a08=slopesim_arm_cos(a07);
   a09=arg[0][2];
   a09=(a07+a09);
-  a10=cos(a09);
+  a10=slopesim_arm_cos(a09);
   a11=(a08*a10);
-  a07=sin(a07);
-  a09=sin(a09);
+  a07=slopesim_arm_sin(a07);
+  a09=slopesim_arm_sin(a09);
   a12=(a07*a09);
   a11=(a11+a12);
   a12=(a05*a11);
@@ -646,9 +659,9 @@ static int casadi_f3(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a17=(a16*a17);
   a18=arg[2][15];
   a18=(a17*a18);
-  a19=cos(a06);
+  a19=slopesim_arm_cos(a06);
   a20=(a19*a08);
-  a06=sin(a06);
+  a06=slopesim_arm_sin(a06);
   a21=(a06*a07);
   a20=(a20+a21);
   a21=(a18*a20);
@@ -850,13 +863,13 @@ static int casadi_f4(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a12=(a09+a11);
   a13=(a01*a12);
   a14=arg[0][0];
-  a15=cos(a14);
+  a15=slopesim_arm_cos(a14);
   a16=arg[0][1];
   a16=(a14+a16);
-  a17=cos(a16);
+  a17=slopesim_arm_cos(a16);
   a18=(a15*a17);
-  a14=sin(a14);
-  a19=sin(a16);
+  a14=slopesim_arm_sin(a14);
+  a19=slopesim_arm_sin(a16);
   a20=(a14*a19);
   a18=(a18+a20);
   a20=(a13*a18);
@@ -873,9 +886,9 @@ static int casadi_f4(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a27=(a01*a26);
   a28=arg[0][2];
   a16=(a16+a28);
-  a28=cos(a16);
+  a28=slopesim_arm_cos(a16);
   a29=(a15*a28);
-  a16=sin(a16);
+  a16=slopesim_arm_sin(a16);
   a30=(a14*a16);
   a29=(a29+a30);
   a30=(a27*a29);
@@ -1109,11 +1122,11 @@ static int casadi_f5(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a10=arg[0][0];
   a11=arg[0][1];
   a11=(a10+a11);
-  a12=sin(a11);
-  a13=cos(a10);
+  a12=slopesim_arm_sin(a11);
+  a13=slopesim_arm_cos(a10);
   a14=(a12*a13);
-  a15=cos(a11);
-  a10=sin(a10);
+  a15=slopesim_arm_cos(a11);
+  a10=slopesim_arm_sin(a10);
   a16=(a15*a10);
   a14=(a14-a16);
   a16=(a09*a14);
@@ -1138,9 +1151,9 @@ static int casadi_f5(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a27=(a04*a26);
   a28=arg[0][2];
   a11=(a11+a28);
-  a28=cos(a11);
+  a28=slopesim_arm_cos(a11);
   a29=(a15*a28);
-  a11=sin(a11);
+  a11=slopesim_arm_sin(a11);
   a30=(a12*a11);
   a29=(a29+a30);
   a30=(a27*a29);
@@ -1390,10 +1403,10 @@ static int casadi_f6(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
   casadi_real a12, a13, a14, a15, a16, a17, a18;
   a00=arg[0][0];
-  a01=cos(a00);
+  a01=slopesim_arm_cos(a00);
   a02=arg[1][3];
   a03=(a01*a02);
-  a04=sin(a00);
+  a04=slopesim_arm_sin(a00);
   a05=arg[1][14];
   a06=(a04*a05);
   a03=(a03-a06);
@@ -1412,10 +1425,10 @@ static int casadi_f6(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a01=(a01*a08);
   a09=arg[0][1];
   a00=(a00+a09);
-  a09=cos(a00);
+  a09=slopesim_arm_cos(a00);
   a10=arg[1][4];
   a11=(a09*a10);
-  a12=sin(a00);
+  a12=slopesim_arm_sin(a00);
   a13=arg[1][15];
   a14=(a12*a13);
   a11=(a11-a14);
@@ -1432,10 +1445,10 @@ static int casadi_f6(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   res[0][5]=a04;
   a04=arg[0][2];
   a00=(a00+a04);
-  a04=cos(a00);
+  a04=slopesim_arm_cos(a00);
   a15=arg[1][5];
   a16=(a04*a15);
-  a00=sin(a00);
+  a00=slopesim_arm_sin(a00);
   a17=arg[1][16];
   a18=(a00*a17);
   a16=(a16-a18);
@@ -1577,26 +1590,26 @@ static int casadi_f7(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a1=(a0+a1);
   a2=arg[0][2];
   a2=(a1+a2);
-  a3=cos(a2);
+  a3=slopesim_arm_cos(a2);
   a4=arg[1][8];
   a3=(a3*a4);
-  a5=cos(a1);
+  a5=slopesim_arm_cos(a1);
   a6=arg[1][7];
   a5=(a5*a6);
   a5=(a3+a5);
-  a7=cos(a0);
+  a7=slopesim_arm_cos(a0);
   a8=arg[1][6];
   a7=(a7*a8);
   a7=(a5+a7);
   a9=arg[1][12];
   a9=(a7+a9);
   res[0][0]=a9;
-  a9=sin(a2);
+  a9=slopesim_arm_sin(a2);
   a4=(a4*a9);
-  a1=sin(a1);
+  a1=slopesim_arm_sin(a1);
   a6=(a6*a1);
   a6=(a4+a6);
-  a0=sin(a0);
+  a0=slopesim_arm_sin(a0);
   a8=(a8*a0);
   a8=(a6+a8);
   a0=arg[1][13];
@@ -1766,13 +1779,13 @@ static int casadi_f8(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a04=(a04*a02);
   a21=(a21+a04);
   a04=arg[0][0];
-  a02=cos(a04);
+  a02=slopesim_arm_cos(a04);
   a16=arg[0][1];
   a16=(a04+a16);
-  a26=cos(a16);
+  a26=slopesim_arm_cos(a16);
   a27=(a02*a26);
-  a04=sin(a04);
-  a28=sin(a16);
+  a04=slopesim_arm_sin(a04);
+  a28=slopesim_arm_sin(a16);
   a29=(a04*a28);
   a27=(a27+a29);
   a29=(a24*a07);
@@ -1790,9 +1803,9 @@ static int casadi_f8(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a21=(a21+a27);
   a27=arg[0][2];
   a16=(a16+a27);
-  a27=cos(a16);
+  a27=slopesim_arm_cos(a16);
   a31=(a02*a27);
-  a16=sin(a16);
+  a16=slopesim_arm_sin(a16);
   a30=(a04*a16);
   a31=(a31+a30);
   a30=(a29*a05);
@@ -1965,7 +1978,7 @@ static int casadi_f9(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
   casadi_real a12, a13, a14, a15, a16;
   a00=arg[0][0];
-  a01=sin(a00);
+  a01=slopesim_arm_sin(a00);
   a02=arg[1][14];
   a03=arg[1][0];
   a02=(a02*a03);
@@ -1984,14 +1997,14 @@ static int casadi_f9(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a10=(a08*a06);
   a05=(a05-a10);
   a01=(a01*a05);
-  a05=cos(a00);
+  a05=slopesim_arm_cos(a00);
   a08=(a08*a04);
   a02=(a02*a06);
   a08=(a08+a02);
   a05=(a05*a08);
   a08=arg[0][1];
   a00=(a00+a08);
-  a08=cos(a00);
+  a08=slopesim_arm_cos(a00);
   a02=arg[1][7];
   a02=(a02*a09);
   a10=arg[1][4];
@@ -2006,7 +2019,7 @@ static int casadi_f9(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a05=(a05+a08);
   a08=arg[0][2];
   a08=(a00+a08);
-  a10=cos(a08);
+  a10=slopesim_arm_cos(a08);
   a12=(a06*a09);
   a13=arg[1][16];
   a14=(a12*a13);
@@ -2017,13 +2030,13 @@ static int casadi_f9(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a10=(a10*a14);
   a05=(a05+a10);
   a01=(a01-a05);
-  a00=sin(a00);
+  a00=slopesim_arm_sin(a00);
   a11=(a11*a04);
   a02=(a02*a06);
   a11=(a11-a02);
   a00=(a00*a11);
   a01=(a01+a00);
-  a08=sin(a08);
+  a08=slopesim_arm_sin(a08);
   a13=(a13*a04);
   a13=(a13*a09);
   a12=(a12*a15);
@@ -2129,12 +2142,12 @@ CASADI_SYMBOL_EXPORT int slopesim_cg_potential_energy_work_bytes(casadi_int *sz_
 static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) { (void)arg; (void)res; (void)iw; (void)w; (void)mem;
   casadi_real a0, a1, a2, a3, a4, a5, a6;
   a0=arg[1][0];
-  a1=cos(a0);
+  a1=slopesim_arm_cos(a0);
   a2=arg[0][2];
   a3=arg[2][0];
   a2=(a2*a3);
   a4=(a1*a2);
-  a0=sin(a0);
+  a0=slopesim_arm_sin(a0);
   a5=arg[0][5];
   a5=(a5*a3);
   a6=(a0*a5);
@@ -2231,17 +2244,17 @@ CASADI_SYMBOL_EXPORT int slopesim_cg_gravity_swing_from_rotation_work_bytes(casa
 static int casadi_f11(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) { (void)arg; (void)res; (void)iw; (void)w; (void)mem;
   casadi_real a0, a1, a2, a3, a4, a5, a6, a7;
   a0=arg[2][0];
-  a1=cos(a0);
+  a1=slopesim_arm_cos(a0);
   a2=arg[3][0];
   a3=arg[0][0];
-  a4=sin(a3);
+  a4=slopesim_arm_sin(a3);
   a4=(a2*a4);
   a5=(a1*a4);
-  a0=sin(a0);
-  a3=cos(a3);
+  a0=slopesim_arm_sin(a0);
+  a3=slopesim_arm_cos(a3);
   a2=(a2*a3);
   a3=arg[1][0];
-  a6=sin(a3);
+  a6=slopesim_arm_sin(a3);
   a6=(a2*a6);
   a7=(a0*a6);
   a5=(a5+a7);
@@ -2251,7 +2264,7 @@ static int casadi_f11(const casadi_real** arg, casadi_real** res, casadi_int* iw
   a1=(a1*a6);
   a4=(a4-a1);
   res[0][1]=a4;
-  a3=cos(a3);
+  a3=slopesim_arm_cos(a3);
   a2=(a2*a3);
   a2=(-a2);
   res[0][2]=a2;
@@ -2345,10 +2358,10 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res[0][1]=a00;
   res[0][2]=a00;
   a01=arg[0][0];
-  a02=sin(a01);
+  a02=slopesim_arm_sin(a01);
   a03=arg[4][0];
   a04=(a02*a03);
-  a05=cos(a01);
+  a05=slopesim_arm_cos(a01);
   a06=arg[4][2];
   a07=(a05*a06);
   a04=(a04-a07);
@@ -2380,9 +2393,9 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   a10=casadi_sq(a07);
   a11=arg[0][1];
   a01=(a01+a11);
-  a11=sin(a01);
+  a11=slopesim_arm_sin(a01);
   a12=(a11*a05);
-  a13=cos(a01);
+  a13=slopesim_arm_cos(a01);
   a14=(a13*a02);
   a12=(a12-a14);
   a12=(a08*a12);
@@ -2456,9 +2469,9 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res[0][26]=a00;
   a00=arg[0][2];
   a01=(a01+a00);
-  a00=sin(a01);
+  a00=slopesim_arm_sin(a01);
   a14=(a00*a05);
-  a01=cos(a01);
+  a01=slopesim_arm_cos(a01);
   a22=(a01*a02);
   a14=(a14-a22);
   a14=(a08*a14);
@@ -2646,10 +2659,10 @@ static int casadi_f13(const casadi_real** arg, casadi_real** res, casadi_int* iw
   casadi_real a12, a13, a14, a15, a16, a17, a18, a19, a20, a21, a22, a23;
   casadi_real a24, a25, a26;
   a00=arg[0][0];
-  a01=sin(a00);
+  a01=slopesim_arm_sin(a00);
   a02=arg[4][0];
   a03=(a01*a02);
-  a04=cos(a00);
+  a04=slopesim_arm_cos(a00);
   a05=arg[4][2];
   a06=(a04*a05);
   a03=(a03-a06);
@@ -2670,9 +2683,9 @@ static int casadi_f13(const casadi_real** arg, casadi_real** res, casadi_int* iw
   a07=arg[3][6];
   a08=arg[0][1];
   a00=(a00+a08);
-  a08=sin(a00);
+  a08=slopesim_arm_sin(a00);
   a09=(a08*a04);
-  a10=cos(a00);
+  a10=slopesim_arm_cos(a00);
   a11=(a10*a01);
   a09=(a09-a11);
   a09=(a07*a09);
@@ -2726,9 +2739,9 @@ static int casadi_f13(const casadi_real** arg, casadi_real** res, casadi_int* iw
   a03=arg[3][7];
   a16=arg[0][2];
   a00=(a00+a16);
-  a16=sin(a00);
+  a16=slopesim_arm_sin(a00);
   a19=(a16*a10);
-  a00=cos(a00);
+  a00=slopesim_arm_cos(a00);
   a09=(a00*a08);
   a19=(a19-a09);
   a19=(a03*a19);
@@ -2914,10 +2927,10 @@ CASADI_SYMBOL_EXPORT int slopesim_cg_base_regressor_work_bytes(casadi_int *sz_ar
 static int casadi_f14(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) { (void)arg; (void)res; (void)iw; (void)w; (void)mem;
   casadi_real a0, a1, a2, a3, a4, a5, a6, a7;
   a0=arg[0][0];
-  a1=sin(a0);
+  a1=slopesim_arm_sin(a0);
   a2=arg[1][0];
   a3=(a1*a2);
-  a4=cos(a0);
+  a4=slopesim_arm_cos(a0);
   a5=arg[1][2];
   a6=(a4*a5);
   a3=(a3-a6);
@@ -2933,9 +2946,9 @@ static int casadi_f14(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res[0][5]=a3;
   a4=arg[0][1];
   a0=(a0+a4);
-  a4=sin(a0);
+  a4=slopesim_arm_sin(a0);
   a1=(a4*a2);
-  a6=cos(a0);
+  a6=slopesim_arm_cos(a0);
   a7=(a6*a5);
   a1=(a1-a7);
   res[0][6]=a1;
@@ -2949,9 +2962,9 @@ static int casadi_f14(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res[0][11]=a3;
   a3=arg[0][2];
   a0=(a0+a3);
-  a3=sin(a0);
+  a3=slopesim_arm_sin(a0);
   a6=(a3*a2);
-  a0=cos(a0);
+  a0=slopesim_arm_cos(a0);
   a4=(a0*a5);
   a6=(a6-a4);
   res[0][12]=a6;
@@ -3061,13 +3074,13 @@ static int casadi_f15(const casadi_real** arg, casadi_real** res, casadi_int* iw
   a02=(a02+a06);
   a06=(a05*a02);
   a07=arg[0][0];
-  a08=cos(a07);
+  a08=slopesim_arm_cos(a07);
   a09=arg[0][1];
   a09=(a07+a09);
-  a10=cos(a09);
+  a10=slopesim_arm_cos(a09);
   a11=(a08*a10);
-  a07=sin(a07);
-  a12=sin(a09);
+  a07=slopesim_arm_sin(a07);
+  a12=slopesim_arm_sin(a09);
   a13=(a07*a12);
   a11=(a11+a13);
   a11=(a06*a11);
@@ -3093,9 +3106,9 @@ static int casadi_f15(const casadi_real** arg, casadi_real** res, casadi_int* iw
   a05=(a05*a03);
   a06=arg[0][2];
   a09=(a09+a06);
-  a06=cos(a09);
+  a06=slopesim_arm_cos(a09);
   a11=(a08*a06);
-  a09=sin(a09);
+  a09=slopesim_arm_sin(a09);
   a14=(a07*a09);
   a11=(a11+a14);
   a11=(a05*a11);

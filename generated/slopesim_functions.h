@@ -4,7 +4,7 @@
 #define SLOPESIM_FUNCTIONS_H
 
 /* sha256 of the derive/ sources this code was generated from. */
-#define SLOPESIM_DERIVE_SHA256 "a76bdf305755a02ebcaa05a082755c342039205367dd6e4e7fa9eeb11228f458"
+#define SLOPESIM_DERIVE_SHA256 "6f72ac0743b19ce2b36b59f2fa24b08e1c9c8997d1b942570282367e1aa9d5b1"
 
 /* Generalised gravity torque G(q; g^S). The gravity-only update: recompute g_s, call this.
  *   in  q[3]: joint angles (boom, stick, tool), relative [rad]

@@ -40,6 +40,8 @@
 
 /* ---- the public names of slopesim/csrc/api/slopesim.h ---- */
 #define slopesim_real dbl_slopesim_real
+#define slopesim_rls_real dbl_slopesim_rls_real
+#undef SLOPESIM_RLS_REAL
 #define slopesim_status dbl_slopesim_status
 #define slopesim_ik_branch dbl_slopesim_ik_branch
 #define SLOPESIM_OK DBL_SLOPESIM_OK

@@ -36,8 +36,8 @@
  * folded posture is ill-conditioned (dq ~ dx / |sin q2|: a float error of 3e-4 at q2 = 5e-4 rad
  * that no implementation could avoid), so its error is judged after multiplying by |sin q2| of
  * the double result (raw printed too); and there the float IK may find the target, rounded to
- * float, just out of reach (E_UNREACHABLE: the reach test's tolerance is 1e-12 in either
- * precision), which is accepted and counted for 1 - |cos q2| <= 1e-5 only.
+ * float, just out of reach (E_UNREACHABLE: the reach test's tolerance is 1e-12 in double and
+ * 64 FLT_EPSILON in float), which is accepted and counted for 1 - |cos q2| <= 1e-5 only.
  *
  * Bounds (table `bounds`): per output and column, about 2.5x (2.5-3x) the maximum measured with
  * gcc 12 on x86-64 at -O2 (all still hold with -O3 -march=native -ffp-contract=fast).
@@ -104,8 +104,8 @@ static const struct { const char *fn, *out; double e20, rand, wide; } bounds[] =
   {"energy_regressor",               "Y_V",      1.1e-6,  1.4e-6,  6.2e-6},    /* 4.0e-7 / 5.3e-7 / 2.5e-6 */
   {"inertial_parameters",            "pi",       7.7e-8,  6.6e-7,  2.5e-7},    /* 3.1e-8 / 2.6e-7 / 9.6e-8 */
   {"inertial_parameters",            "beta",     1.8e-7,  6.1e-7,  3.1e-7},    /* 7.1e-8 / 2.4e-7 / 1.2e-7 */
-  {"inverse_kinematics (up)",        "q",        4e-5,    3.1e-5,  1.1e-5},    /* 1.1e-5 / 1.1e-5 / 1.7e-6, x |sin q2| */
-  {"inverse_kinematics (down)",      "q",        7e-5,    2.2e-5,  1.1e-5},    /* 1.0e-5 / 8.5e-6 / 4.3e-6, x |sin q2| */
+  {"inverse_kinematics (up)",        "q",        7e-5,    2.5e-5,  1.1e-5},    /* 2.9e-5 / 9.7e-6 / 1.8e-6, x |sin q2| */
+  {"inverse_kinematics (down)",      "q",        6e-5,    2.5e-5,  1.3e-5},    /* 2.4e-5 / 9.7e-6 / 5.2e-6, x |sin q2| */
 };
 #define N_BOUNDS ((int)(sizeof bounds / sizeof bounds[0]))
 
@@ -267,8 +267,8 @@ static void record(stat *s, double err, double scaled, long k) {
 static long ik_unreachable;
 static double ik_unreachable_max_q2;
 
-/* The float IK's reach test has the fixed tolerance |cos q2| <= 1 + 1e-12 of the double code, so
- * near the stretched (q2 = 0) or folded posture a target rounded to float can land just outside
+/* The float IK's reach test is |cos q2| <= 1 + 64 FLT_EPSILON (computed in float), so near the
+ * stretched (q2 = 0) or folded posture a target rounded to float could land just outside
  * the annulus: E_UNREACHABLE is accepted there, 1 - |cos q2| <= 1e-5 (|q2| < 4.5e-3 rad). */
 #define IK_NEAR_SINGULAR(q2) (1.0 - fabs(cos(q2)) <= 1e-5)
 

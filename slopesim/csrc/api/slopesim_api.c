@@ -3,6 +3,8 @@
  * update and the closed-form inverse kinematics.  The per-function entry points
  * are generated (slopesim_functions.c) over ss_core.h; the online gravity
  * identification is slopesim_rls.c. */
+#include <float.h>
+
 #include "ss_core.h"
 
 typedef char slopesim_real_matches_casadi_real[(sizeof(slopesim_real) == sizeof(casadi_real)) ? 1 : -1];
@@ -117,14 +119,23 @@ int slopesim_gravity_update(const slopesim_real q[SLOPESIM_NQ], const slopesim_r
 
 /* --------------------------------------------------------- inverse kinematics */
 /* Wrap an angle into (-pi, pi], as slopesim/ik.py does (atan2 of its sin and cos). */
-static double ss_wrap(double a) {
-  return (double)(slopesim_real)atan2(sin(a), cos(a));
+static slopesim_real ss_wrap(slopesim_real a) {
+  return ss_atan2(ss_sin(a), ss_cos(a));
 }
+
+/* How far beyond reach (in cos q2) a target is still taken as on the boundary: 1e-12 in
+ * double (as slopesim/ik.py), 64 units of roundoff in float (the rounding of c2 itself). */
+#if SS_REAL_IS_FLOAT
+#define SS_IK_REACH_TOL (64 * FLT_EPSILON)
+#else
+#define SS_IK_REACH_TOL 1e-12
+#endif
 
 int slopesim_inverse_kinematics(const slopesim_real x_tool[2], slopesim_real phi_tool,
                                 const slopesim_real p[SLOPESIM_NP], int branch,
                                 slopesim_real q[SLOPESIM_NQ]) {
-  double L1, L2, L3, wx, wz, r2, c2, s2, q1, q2, q3;
+  const slopesim_real one = 1, two = 2;
+  slopesim_real L1, L2, L3, wx, wz, r2, c2, s2, q1, q2, q3;
   int st;
   if (!q) return SLOPESIM_E_NULL;
   if (!x_tool || !p) {
@@ -138,30 +149,29 @@ int slopesim_inverse_kinematics(const slopesim_real x_tool[2], slopesim_real phi
     ss_nan(q, SLOPESIM_NQ);
     return st;
   }
-  /* in double whatever slopesim_real is: explicit conversions (no -Wdouble-promotion) */
-  L1 = (double)p[SLOPESIM_P_L1];
-  L2 = (double)p[SLOPESIM_P_L2];
-  L3 = (double)p[SLOPESIM_P_L3];
+  /* in slopesim_real throughout: a float build makes no double operation or call */
+  L1 = p[SLOPESIM_P_L1];
+  L2 = p[SLOPESIM_P_L2];
+  L3 = p[SLOPESIM_P_L3];
   /* tool pivot (wrist) relative to the boom pivot */
-  wx = (double)x_tool[0] - L3 * cos((double)phi_tool) - (double)p[SLOPESIM_P_BX];
-  wz = (double)x_tool[1] - L3 * sin((double)phi_tool) - (double)p[SLOPESIM_P_BZ];
+  wx = x_tool[0] - L3 * ss_cos(phi_tool) - p[SLOPESIM_P_BX];
+  wz = x_tool[1] - L3 * ss_sin(phi_tool) - p[SLOPESIM_P_BZ];
   r2 = wx * wx + wz * wz;
-  c2 = (r2 - L1 * L1 - L2 * L2) / (2.0 * L1 * L2);
-  if (!(fabs(c2) <= 1.0 + 1e-12)) { /* also catches NaN from overflow */
+  c2 = (r2 - L1 * L1 - L2 * L2) / (two * L1 * L2);
+  if (!(ss_fabs(c2) <= one + SS_IK_REACH_TOL)) { /* also catches NaN from overflow */
     ss_nan(q, SLOPESIM_NQ);
     return SLOPESIM_E_UNREACHABLE;
   }
-  if (c2 > 1.0) c2 = 1.0;
-  if (c2 < -1.0) c2 = -1.0;
-  s2 = sqrt(1.0 - c2 * c2);
+  if (c2 > one) c2 = one;
+  if (c2 < -one) c2 = -one;
+  s2 = ss_sqrt(one - c2 * c2);
   if (branch == SLOPESIM_BRANCH_UP) s2 = -s2;
-  q2 = atan2(s2, c2);
-  /* rounded to slopesim_real before the wrap, as the one-precision reference does */
-  q1 = ss_wrap((double)(slopesim_real)(atan2(wz, wx) - atan2(L2 * s2, L1 + L2 * c2)));
-  q3 = ss_wrap((double)(slopesim_real)((double)phi_tool - q1 - q2));
-  q[0] = (slopesim_real)q1;
-  q[1] = (slopesim_real)q2;
-  q[2] = (slopesim_real)q3;
+  q2 = ss_atan2(s2, c2);
+  q1 = ss_wrap(ss_atan2(wz, wx) - ss_atan2(L2 * s2, L1 + L2 * c2));
+  q3 = ss_wrap(phi_tool - q1 - q2);
+  q[0] = q1;
+  q[1] = q2;
+  q[2] = q3;
   if (!ss_finite(q, SLOPESIM_NQ)) {
     ss_nan(q, SLOPESIM_NQ);
     return SLOPESIM_E_RESULT;

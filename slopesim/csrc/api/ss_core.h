@@ -29,6 +29,31 @@
 #error "slopesim: the NaN/inf checks need IEEE semantics; do not build with -ffast-math or -ffinite-math-only"
 #endif
 
+/* libm in the build's precision, for the hand-written arithmetic (inverse kinematics):
+ * sinf/cosf/atan2f/sqrtf/fabsf when slopesim_real is float, so a float build calls no double
+ * function (an FPU without double, e.g. Cortex-M4F, would emulate it in software). */
+#define SS_PRECISION_float 1
+#define SS_PRECISION_double 2
+#define SS_CAT_(a, b) a##b
+#define SS_CAT(a, b) SS_CAT_(a, b)
+#if SS_CAT(SS_PRECISION_, SLOPESIM_REAL) == 1
+#define ss_sin sinf
+#define ss_cos cosf
+#define ss_atan2 atan2f
+#define ss_sqrt sqrtf
+#define ss_fabs fabsf
+#define SS_REAL_IS_FLOAT 1
+#elif SS_CAT(SS_PRECISION_, SLOPESIM_REAL) == 2
+#define ss_sin sin
+#define ss_cos cos
+#define ss_atan2 atan2
+#define ss_sqrt sqrt
+#define ss_fabs fabs
+#define SS_REAL_IS_FLOAT 0
+#else
+#error "slopesim: SLOPESIM_REAL must be float or double"
+#endif
+
 #if defined(__GNUC__) || defined(__clang__)
 #define SS_INLINE static inline __attribute__((always_inline))
 #else
