@@ -186,7 +186,8 @@ STATE_TOL = 1e-12      # of max |y|, paper settings
 LOOSE_STATE_TOL = 1e-11  # of max |y|, other (looser) integrator settings
 ERROR_TOL = 1e-12      # absolute, rad and m
 METRIC_RTOL = 1e-11
-METRIC_ATOL = 1e-12    # deg / cm: floor for noise-level metrics (nominal scenario)
+METRIC_ATOL = 1e-10    # deg / cm: floor for noise-level metrics = ERROR_TOL in cm (and above 1e-12 rad in deg): a
+                       # metric cannot be held tighter than the per-sample errors it is computed from
 STEP_T_TOL = 1e-6      # s
 
 
