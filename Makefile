@@ -325,7 +325,9 @@ EMB_MACHINE_cortex-m4f := mps2-an386
 # output (IK times |sin q2|) within these bounds, M7 double and M4F float against the host double build
 EMB_CMP_cortex-m7  := 1e-15
 EMB_CMP_cortex-m4f := 2e-5
-EMB_PUBLIC  := gravity_torque all_terms forward_dynamics gravity_update inverse_kinematics
+# the functions of the size table, in size_probe.c's order (PROBE 1..8; gravity_rls: init + update + predict)
+EMB_PUBLIC  := gravity_torque all_terms forward_dynamics gravity_update inverse_kinematics all_terms_batch \
+               gravity_rls regressor
 EMB_DOUBLE_SYMS := '^(__aeabi_(d[a-z0-9]+|[a-z0-9]*2d)|sin|cos|tan|atan2|atan|asin|acos|sqrt|fabs|round|fmax|fmin|floor|ceil|exp|log|pow|hypot|fmod)$$'
 EMB_QEMU_RUN = timeout $(EMB_TIMEOUT) $(EMB_QEMU) -M $(EMB_MACHINE_$(1)) -nographic -monitor none -serial none \
                -semihosting-config enable=on,target=native
@@ -374,8 +376,8 @@ define EMB_TARGET
 	$(CROSS_CC) $(call EMB_LDFLAGS,$(1)) --specs=nano.specs --specs=nosys.specs \
 	  $(addprefix $(EMB_DIR)/$(1)/obj/,startup.o semihost.o embedded_test.o) build/lib-$(1)/libslopesim.a -lm \
 	  -Wl,-Map=$(EMB_DIR)/$(1)/embedded_test.map -o $(EMB_DIR)/$(1)/embedded_test.elf
-	@# code size: each public function linked alone (PROBE 1..5) minus the empty program (PROBE 0)
-	@set -e; for n in 0 1 2 3 4 5; do \
+	@# code size: each public function linked alone (PROBE 1..8) minus the empty program (PROBE 0)
+	@set -e; for n in 0 1 2 3 4 5 6 7 8; do \
 	  $(CROSS_CC) $(call EMB_CFLAGS,$(1)) -DPROBE=$$n -c $(EMB_EX)/size_probe.c -o $(EMB_DIR)/$(1)/obj/probe_$$n.o; \
 	  $(CROSS_CC) $(call EMB_LDFLAGS,$(1)) --specs=nano.specs --specs=nosys.specs $(addprefix $(EMB_DIR)/$(1)/obj/,startup.o semihost.o) \
 	    $(EMB_DIR)/$(1)/obj/probe_$$n.o build/lib-$(1)/libslopesim.a -lm -o $(EMB_DIR)/$(1)/probe_$$n.elf; \
@@ -384,11 +386,11 @@ define EMB_TARGET
 	{ echo "# $(1): code (.text incl. rodata) of one public function linked alone with --gc-sections,"; \
 	  echo "# minus the empty program ($$base B): library + libm + compiler helpers it pulls in;"; \
 	  echo "# of that, the library's own symbols (slopesim_*) and the rest (libm, helpers, memcpy)"; \
-	  printf '%-28s %8s %8s %8s\n' function total library other; \
+	  printf '%-34s %8s %8s %8s\n' function total library other; \
 	  n=1; for f in $(EMB_PUBLIC); do \
 	    t=$$($(EMB_SIZE) -A $(EMB_DIR)/$(1)/probe_$$n.elf | awk '$$1==".text"{print $$2}'); \
 	    l=$$($(EMB_NM) -S -t d $(EMB_DIR)/$(1)/probe_$$n.elf | awk '$$4 ~ /^slopesim_/ {s += $$2} END {print s + 0}'); \
-	    printf '%-28s %6d B %6d B %6d B\n' slopesim_$$f $$((t - base)) $$l $$((t - base - l)); n=$$((n + 1)); done; \
+	    printf '%-34s %6d B %6d B %6d B\n' slopesim_$$f $$((t - base)) $$l $$((t - base - l)); n=$$((n + 1)); done; \
 	  echo "# own size of each symbol of the library (arm-none-eabi-nm --size-sort -S), largest last"; \
 	  $(EMB_NM) --size-sort -S -t d build/lib-$(1)/libslopesim.a | awk 'NF==4 && $$3 ~ /^[TtRr]$$/ {printf "%-44s %6d B %s\n", $$4, $$2, $$3}'; \
 	  echo "# the whole test image"; $(EMB_SIZE) $(EMB_DIR)/$(1)/embedded_test.elf; \

@@ -188,6 +188,12 @@ static uint32_t elapsed(uint32_t t0, uint32_t t1) { return (t0 - t1) & 0xFFFFFFu
 static volatile slopesim_real sink;
 static slopesim_real bq[NQ], bqd[NQ], btau[NQ], bp[NP], bgs[3], bG[NQ], bD[9], bh[NQ], bqdd[NQ], bxt[2], bqi[NQ];
 static slopesim_real bphi;
+/* batches of NB samples (the reference state repeated) and one RLS state */
+#define NBATCH 8
+static slopesim_real Bq[NQ * NBATCH], Bqd[NQ * NBATCH], Btau[NQ * NBATCH], Bp[NP * NBATCH], Bgs[3 * NBATCH];
+static slopesim_real BG[NQ * NBATCH], BD[9 * NBATCH], Bh[NQ * NBATCH], Bqdd[NQ * NBATCH];
+static struct slopesim_gravity_rls rls;
+static slopesim_real rls_beta0[SLOPESIM_NBASE_G], rls_P0[SLOPESIM_NBASE_G], rls_sd[NQ], rls_G[NQ], rls_Gsd[NQ];
 
 static __attribute__((noinline)) void nop_call(void) { __asm volatile("" ::: "memory"); }
 static __attribute__((noinline)) void G_call(void) { (void)slopesim_gravity_torque(bq, bp, bgs, bG); }
@@ -199,6 +205,19 @@ static __attribute__((noinline)) void update_call(void) {
 }
 static __attribute__((noinline)) void ik_call(void) {
   (void)slopesim_inverse_kinematics(bxt, bphi, bp, SLOPESIM_BRANCH_UP, bqi);
+}
+static __attribute__((noinline)) void G_batch_call(void) {
+  (void)slopesim_gravity_torque_batch(NBATCH, Bq, NQ, Bp, NP, Bgs, 3, BG);
+}
+static __attribute__((noinline)) void all_terms_batch_call(void) {
+  (void)slopesim_all_terms_batch(NBATCH, Bq, NQ, Bqd, NQ, Bp, NP, Bgs, 3, BD, Bh, BG);
+}
+static __attribute__((noinline)) void fd_batch_call(void) {
+  (void)slopesim_forward_dynamics_batch(NBATCH, Bq, NQ, Bqd, NQ, Btau, NQ, Bp, NP, Bgs, 3, Bqdd);
+}
+static __attribute__((noinline)) void rls_update_call(void) { (void)slopesim_gravity_rls_update(&rls, bq, bgs, btau, rls_sd); }
+static __attribute__((noinline)) void rls_predict_call(void) {
+  (void)slopesim_gravity_rls_predict(&rls, bq, bgs, rls_G, rls_Gsd);
 }
 
 static void bench_line(const char *name, uint32_t ticks, uint32_t empty, uint32_t cal) {
@@ -249,6 +268,15 @@ static void bench(void) {
   load(bq, ref_in_q, 3); load(bqd, ref_in_qd, 3); load(btau, ref_in_tau, 3); load(bp, ref_in_p, NP);
   load(bgs, ref_in_g_s, 3); load(bxt, ref_tool_kinematics_x_tool, 2);
   bphi = (slopesim_real)ref_tool_kinematics_phi_tool[0];
+  for (i = 0; i < NBATCH; ++i) {
+    load(Bq + NQ * i, ref_in_q, 3); load(Bqd + NQ * i, ref_in_qd, 3); load(Btau + NQ * i, ref_in_tau, 3);
+    load(Bp + NP * i, ref_in_p, NP); load(Bgs + 3 * i, ref_in_g_s, 3);
+  }
+  for (i = 0; i < SLOPESIM_NBASE_G; ++i) rls_beta0[i] = 0, rls_P0[i] = (slopesim_real)1e4;
+  for (i = 0; i < NQ; ++i) rls_sd[i] = 50;
+  if (slopesim_gravity_rls_init(&rls, rls_beta0, rls_P0, (slopesim_real)0.999) != SLOPESIM_OK) {
+    put_s("FAIL: slopesim_gravity_rls_init"); flush(); ++failures; return;
+  }
 
   t0 = SYST_CVR;
   for (i = 0; i < NREP; ++i) __asm volatile("" ::: "memory");
@@ -263,6 +291,14 @@ static void bench(void) {
   BENCH("forward_dynamics", slopesim_forward_dynamics(bq, bqd, btau, bp, bgs, bqdd));
   BENCH("gravity_update", slopesim_gravity_update(bq, bp, (slopesim_real)0.1, (slopesim_real)0.05, (slopesim_real)0.3, (slopesim_real)9.81, bG, bgs));
   BENCH("inverse_kinematics", slopesim_inverse_kinematics(bxt, bphi, bp, SLOPESIM_BRANCH_UP, bqi));
+  /* batches: instructions per call of NBATCH samples (the per-sample cost is a tenth of the line /
+   * NBATCH); the RLS: one 3-torque hold per update (the state evolves over the repetitions) */
+  BENCH("gravity_torque_batch_8", slopesim_gravity_torque_batch(NBATCH, Bq, NQ, Bp, NP, Bgs, 3, BG));
+  BENCH("all_terms_batch_8", slopesim_all_terms_batch(NBATCH, Bq, NQ, Bqd, NQ, Bp, NP, Bgs, 3, BD, Bh, BG));
+  BENCH("forward_dynamics_batch_8",
+        slopesim_forward_dynamics_batch(NBATCH, Bq, NQ, Bqd, NQ, Btau, NQ, Bp, NP, Bgs, 3, Bqdd));
+  BENCH("gravity_rls_update", slopesim_gravity_rls_update(&rls, bq, bgs, btau, rls_sd));
+  BENCH("gravity_rls_predict", slopesim_gravity_rls_predict(&rls, bq, bgs, rls_G, rls_Gsd));
   sink = bG[0] + bqdd[0] + bqi[0] + bh[0] + bD[0];
   SYST_CSR = 0;
 
@@ -274,6 +310,11 @@ static void bench(void) {
     stack_line("forward_dynamics", measure(fd_call), base);
     stack_line("gravity_update", measure(update_call), base);
     stack_line("inverse_kinematics", measure(ik_call), base);
+    stack_line("gravity_torque_batch", measure(G_batch_call), base);
+    stack_line("all_terms_batch", measure(all_terms_batch_call), base);
+    stack_line("forward_dynamics_batch", measure(fd_batch_call), base);
+    stack_line("gravity_rls_update", measure(rls_update_call), base);
+    stack_line("gravity_rls_predict", measure(rls_predict_call), base);
   }
 }
 #endif
