@@ -4,7 +4,7 @@
 #define SLOPESIM_FUNCTIONS_H
 
 /* sha256 of the derive/ sources this code was generated from. */
-#define SLOPESIM_DERIVE_SHA256 "6f72ac0743b19ce2b36b59f2fa24b08e1c9c8997d1b942570282367e1aa9d5b1"
+#define SLOPESIM_DERIVE_SHA256 "3f54f013f1ddf70bdfdda21d56a890a239c567311caf4b9634e95ef3c155d909"
 
 /* Generalised gravity torque G(q; g^S). The gravity-only update: recompute g_s, call this.
  *   in  q[3]: joint angles (boom, stick, tool), relative [rad]
