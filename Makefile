@@ -238,14 +238,24 @@ c-test: examples
 	$(CC) $(CSTRICT) -O2 -DSLOPESIM_REAL=float -Dcasadi_real=float -Ibuild/lib-float -Itests/c \
 	  tests/c/float_accuracy.c build/lib-float/libslopesim.a -lm -o $(C_TEST_DIR)/float_accuracy
 	$(C_TEST_DIR)/float_accuracy
-	$(CC) $(CSTRICT) -O2 -DSLOPESIM_REAL=float -Dcasadi_real=float -Ibuild/lib-float -Itests/c \
+	$(CC) $(CSTRICT) $(CSTRICT_FLOAT) -O2 -DSLOPESIM_REAL=float -Dcasadi_real=float -Ibuild/lib-float -Itests/c \
 	  tests/c/test_rls.c build/lib-float/libslopesim.a -lm -o $(C_TEST_DIR)/test_rls_float
 	$(C_TEST_DIR)/test_rls_float | tail -1
+	@# the float RLS state under the sanitizers, and float kernels with a double RLS state
+	$(CC) $(CSTRICT) $(CSTRICT_FLOAT) $(SAN_FLAGS) -DSLOPESIM_REAL=float -Dcasadi_real=float $(C_TEST_INC) \
+	  tests/c/test_rls.c $(LIB_SRC) -lm -o $(C_TEST_DIR)/test_rls_float_san
+	$(C_TEST_DIR)/test_rls_float_san | tail -1
+	$(CC) $(CSTRICT) $(CSTRICT_FLOAT) -O2 -DSLOPESIM_REAL=float -Dcasadi_real=float -DSLOPESIM_RLS_REAL=double \
+	  $(C_TEST_INC) tests/c/test_rls.c $(LIB_SRC) -lm -o $(C_TEST_DIR)/test_rls_float_dstate
+	$(C_TEST_DIR)/test_rls_float_dstate | tail -1
+	@# a float build calls no double function (the bare-metal check of every object: make embedded-test)
+	@u=$$(nm -u build/lib-float/obj/*.o | awk 'NF == 2 {print $$2}' | grep -E '^(sin|cos|tan|atan2|sqrt|fabs|exp|log|pow)$$' | sort -u); \
+	  [ -z "$$u" ] || { echo "c-test: FAILED: the float library calls double libm functions: $$u"; exit 1; }
 	@command -v valgrind > /dev/null || { \
 	  echo "c-test: FAILED: valgrind not found (install it, e.g. apt-get install valgrind)"; exit 1; }
 	$(VALGRIND) $(C_TEST_DIR)/test_api > /dev/null
 	$(VALGRIND) $(EXDIR)/ctc_controller --quick > /dev/null
-	$(VALGRIND) $(C_TEST_DIR)/test_rls > /dev/null
+	$(VALGRIND) $(C_TEST_DIR)/test_rls 10000 > /dev/null
 	$(VALGRIND) $(EXDIR)/online_gravity_id --quick > /dev/null
 	@if [ -n "$(CLANG)" ]; then \
 	  $(CLANG) $(CSTRICT) -O2 $(C_TEST_INC) tests/c/test_api.c $(LIB_SRC) -lm -o $(C_TEST_DIR)/test_api_clang && \

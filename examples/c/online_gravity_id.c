@@ -24,9 +24,10 @@
  *   2 on a bad command line.
  *
  * COPYING IT INTO A CONTROLLER
- *   struct slopesim_gravity_rls is the whole state (360 bytes on x86-64, yours: no allocation,
- *   no globals); call slopesim_gravity_rls_update once per settled static hold and
- *   slopesim_gravity_rls_predict for the identified G.  The rest is test harness.
+ *   struct slopesim_gravity_rls is the whole state (x86-64: 360 bytes with a double state, 184
+ *   with a float one, slopesim_rls_real; yours: no allocation, no globals); call
+ *   slopesim_gravity_rls_update once per settled static hold and slopesim_gravity_rls_predict for
+ *   the identified G.  The rest is test harness (double: the simulated arm and sensor).
  */
 #include <math.h>
 #include <stdint.h>
@@ -86,11 +87,12 @@ static void gravity_base_parameters(const slopesim_real p[SLOPESIM_NP], double b
   for (i = 0; i < NB; ++i) beta_G[i] = (double)beta[idx[i]];
 }
 
-static double rel_err(const double *b, const double *t) {
+/* the estimate (slopesim_rls_real: the state's precision) against the truth (double, the harness's) */
+static double rel_err(const slopesim_rls_real *b, const double *t) {
   double e = 0, s = 0;
   int i;
   for (i = 0; i < NB; ++i) {
-    e = fmax(e, fabs(b[i] - t[i]));
+    e = fmax(e, fabs((double)b[i] - t[i]));
     s = fmax(s, fabs(t[i]));
   }
   return e / s;
@@ -129,11 +131,11 @@ int main(int argc, char **argv) {
 
   printf("online gravity identification (RLS) on a 15 deg / 5 deg slope: %ld static holds at %d postures,\n"
          "torque noise sd %.0f, %.0f, %.0f N m, lambda %.3f; prior: the nominal model (straight links, no payload)\n\n",
-         n_holds, 8, sd[0], sd[1], sd[2], rls.lambda);
+         n_holds, 8, sd[0], sd[1], sd[2], (double)rls.lambda);
   printf("%7s %12s", "holds", "rel. error");
   for (i = 0; i < NB; ++i) printf(" %9s", NAMES[i]);
   printf("\n%7s %12.3g", "prior", rel_err(rls.beta, b_true));
-  for (i = 0; i < NB; ++i) printf(" %9.3f", rls.beta[i]);
+  for (i = 0; i < NB; ++i) printf(" %9.3f", (double)rls.beta[i]);
   printf("\n");
   for (k = 1; k <= n_holds; ++k) {
     const double *post = POSTURES[(k - 1) % 8];
@@ -149,7 +151,7 @@ int main(int argc, char **argv) {
     if (k == next_report || k == n_holds) {
       long lead;
       printf("%7ld %12.3g", k, rel_err(rls.beta, b_true));
-      for (i = 0; i < NB; ++i) printf(" %9.3f", rls.beta[i]);
+      for (i = 0; i < NB; ++i) printf(" %9.3f", (double)rls.beta[i]);
       printf("\n");
       lead = next_report; /* 1, 2, 5, 10, 20, 50, ... */
       while (lead >= 10) lead /= 10;
@@ -159,7 +161,7 @@ int main(int argc, char **argv) {
   printf("%7s %12s", "true", "");
   for (i = 0; i < NB; ++i) printf(" %9.3f", b_true[i]);
   printf("\n%7s %12s", "sd", "");
-  for (i = 0; i < NB; ++i) printf(" %9.3f", sqrt(rls.P[i * NB + i]));
+  for (i = 0; i < NB; ++i) printf(" %9.3f", sqrt((double)rls.P[i * NB + i]));
   printf("\n");
 
   /* the gravity torque at a posture never held, at another swing angle */

@@ -362,11 +362,14 @@ static int vectors(stat lim[API_N_FN][2][API_MAX_OUT], stat wide[API_N_FN][2][AP
   return ok;
 }
 
-/* 3. the online gravity identification (slopesim_rls.c: its state is double in either build, its
- * inputs and the regressor are float here): RLS_N noisy holds on a slope, the float estimate against
- * the double build's on the unrounded inputs, relative to the largest |beta|. */
+/* 3. the online gravity identification (slopesim_rls.c: its state is slopesim_rls_real, float here
+ * unless -DSLOPESIM_RLS_REAL=double; its inputs and the regressor are float): RLS_N noisy holds on a
+ * slope, the float estimate against the double build's on the unrounded inputs, relative to the
+ * largest |beta|. */
 #define RLS_N 3000
-#define RLS_BOUND 2e-7 /* measured (gcc 12, x86-64, -O2): 4.5e-8 (lambda 1), 4.4e-8 (lambda 0.99) */
+/* measured (gcc 12, x86-64, -O2): float state 4.3e-7 (lambda 1), 2.5e-7 (lambda 0.99); double state
+ * 4.5e-8, 4.4e-8 */
+#define RLS_BOUND (sizeof(slopesim_rls_real) == sizeof(double) ? 2e-7 : 1.2e-6)
 static int rls_accuracy(double worst[2]) {
   static double q[RLS_N * 3], gs[RLS_N * 3], tau[RLS_N * 3];
   static const double sd[3] = {40.0, 20.0, 4.0}, lambdas[2] = {1.0, 0.99};

@@ -1,29 +1,61 @@
 /* test_rls.c -- unit tests of the online gravity identification (slopesim_gravity_rls_*,
- * slopesim/csrc/api/slopesim_rls.c).
+ * slopesim/csrc/api/slopesim_rls.c), in the three precisions of the library:
  *
- *   make c-test   (double: plain -O2, ASan+UBSan, valgrind, clang; float: against build/lib-float)
+ *   double      (default)                                  double kernels, double RLS state
+ *   float       -DSLOPESIM_REAL=float -Dcasadi_real=float  float kernels, float state (no double)
+ *   float + double state   ... -DSLOPESIM_RLS_REAL=double   float kernels, double state
+ *
+ *   make c-test   (double: plain -O2, ASan+UBSan, valgrind, clang; both float builds)
  *   cc -std=c99 -Islopesim/csrc/api -Igenerated -Itests/c tests/c/test_rls.c [library .c files] -lm
+ *   test_rls [N]: N holds in the long run against batch least squares (default 100000; >= 10)
  *
  * Simulated static holds: postures uniform within the joint limits, on a slope (pitch 12 deg,
  * roll -7 deg, swings spread), the "measured" torques tau = slopesim_gravity_torque(q, p, g_s)
  * (the model's own G, not the regressor the filter uses) plus seeded Gaussian noise (splitmix64,
  * Box-Muller).  The truth: beta_G of slopesim_inertial_parameters(p) at MXR_k, MZR_k, for a
  * parameter set with bent links (cn != 0).  Errors are norm-wise: max_i |b_i - t_i| / max_i |t_i|.
+ * The references (truth, batch least squares) are computed here in double in every build, from
+ * the same rounded inputs the library gets.
  *
- *  - convergence without noise: lambda = 1 (prior P0 = 1e6 (kg m)^2: its pull is ~1e-12) and
- *    lambda = 0.98 (the prior is forgotten) to REL_NOISEFREE (1e-9; float: 1e-6);
+ * Tolerances depend on the build (TOL(double, float + double state, float)), each a few times
+ * the value measured with gcc 12 and clang 14 on x86-64 (-O2, and -O1 with ASan+UBSan; the same
+ * bits) and arm-none-eabi-gcc 12 on Cortex-M4F and M7 (QEMU); the double build keeps the old ones.
+ * A float state's P is right to about FLT_EPSILON cond(P): it needs a prior that is not diffuse
+ * against one hold, kappa1 = P0 lambda_max(Y_G' W^2 Y_G) <= ~1e5, and cond(P) <= ~1e6
+ * (slopesim.h).  So its runs of the tests that start from a diffuse prior use a P0 within that
+ * (P0_FOR below); diffuse_prior, poor_excitation and no_excitation measure what happens beyond.
+ *
+ *  - convergence without noise: lambda = 1 (prior P0 = 1e6 (kg m)^2, float state 1e2: its pull
+ *    is ~1e-12 / 1e-8) and lambda = 0.98 (the prior is forgotten) to REL_NOISEFREE (1e-9; float
+ *    kernels 1e-6; float state 1e-5: it stops improving at ~3e-6);
  *  - the same estimate as weighted batch least squares with the exponentially discounted prior
- *    (normal equations solved here), lambda = 1 and 0.95 (trace cap lifted), to 1e-9;
+ *    (normal equations solved here), lambda = 1 and 0.95 (trace cap lifted), 300 holds, to 1e-9
+ *    (float state 1e-6), and lambda = 1 over 10 ... 1e5 noisy holds (P0 1e4, sd 40, 20, 4 N m):
+ *    beta against the LS solution, relative and in units of its standard deviation (float state
+ *    at 1e5: 0.09), P against (information)^-1;
  *  - with noise (sd 40, 20, 4 N m): every parameter within 4 sqrt(P_ii) of the truth (P is the
  *    covariance for lambda = 1), and G predicted at new postures within 4 G_sd + 1e-6 |G|;
+ *  - the noise scale: sd and P0 scaled by 2^+-30 give bitwise the same beta and P scaled by
+ *    exactly 2^+-60 (the update is scale-invariant), by 1e+-3 the same to rounding;
  *  - forgetting tracks a step in the payload (m3 + 150 kg at update 3000): lambda = 0.99 settles
- *    to 1e-9 within 2500 holds, lambda = 1 stays off by more than 10 %;
+ *    to REL_NOISEFREE within 2500 holds, lambda = 1 stays off by more than 10 %;
+ *  - a diffuse prior (P0 = 1e2 ... 1e6, unit sd: kappa1 = 4.6e4 ... 4.6e8), 20 x the first 30
+ *    holds: refused updates, accepted P that are not positive definite, P against
+ *    (information)^-1 (float state: 4e-4, 1.5e-2, 8e-2; 0, 12, 600 of 600 refused, none stored
+ *    not PD: slopesim_rls.c's pivot margin);
+ *  - poor excitation (5000 holds within +-3, 0.1, 0.01 deg of one posture, lambda 0.99, noise):
+ *    trace(P) reaches the cap, cond(P) grows to 1e9; G at the held posture within 4 G_sd; then
+ *    2000 varied holds converge again;
  *  - no excitation (one posture held 20000 times, lambda = 0.9): trace(P) stays <= trace_max,
  *    P stays PD, beta finite, the held posture's torque is identified, and new postures then
  *    converge again; without the cap P grows as 0.9^-n until an update breaks down numerically
- *    (trace(P) ~ 1e13 after ~200 holds: refused with E_RESULT, the stored P still PD);
- *  - after EVERY accepted update: P exactly symmetric, positive definite (a Cholesky here),
- *    trace(P) <= trace_max (1 + 1e-12), n_updates counted;
+ *    (trace(P) ~ 1e13 after ~200 holds in double: refused with E_RESULT, the stored P still PD);
+ *    a float state refuses the held posture's updates from the ~5th on (cond(P) > 1e7), and
+ *    without the cap breaks down within a few holds;
+ *  - after EVERY accepted update (outside diffuse_prior and poor_excitation's float runs): P
+ *    exactly symmetric, positive definite (a Cholesky here, in double), trace(P) <= trace_max
+ *    (1 + 1e-12; float state 1 + 8 FLT_EPSILON), n_updates counted; every refused update
+ *    returns E_RESULT and leaves the state bitwise unchanged;
  *  - the error contract of init, update and predict: E_NULL, E_NONFINITE (every element of every
  *    input, and a corrupt state), E_ARG (lambda, P0, noise_sd, trace_max), E_RESULT (overflow);
  *    update and predict leave the state unchanged (bitwise) on every error, init invalidates it,
@@ -46,12 +78,25 @@
 #define PI 3.14159265358979323846
 #define DEG (PI / 180.0)
 #define IS_DOUBLE (sizeof(slopesim_real) == sizeof(double))
-/* noise-free convergence: the double build to 1e-9; the float build is limited by its G and Y_G
- * (rounding of ~1e-7 of each torque; measured 4e-9) */
-#define REL_NOISEFREE (IS_DOUBLE ? 1e-9 : 1e-6)
+#define RLS_DOUBLE (sizeof(slopesim_rls_real) == sizeof(double))
+/* the build, the index into the tolerance tables: 0 double, 1 float + double state, 2 float state */
+#define BUILD (RLS_DOUBLE ? (IS_DOUBLE ? 0 : 1) : 2)
+#define TOL(d, fd, f) (BUILD == 0 ? (d) : BUILD == 1 ? (fd) : (f))
+/* a prior variance for a test that wants a diffuse one: a float state needs kappa1 <= ~1e5 */
+#define P0_FOR(p_double, p_float) (RLS_DOUBLE ? (p_double) : (p_float))
+/* noise-free convergence: the double build to 1e-9; the float kernels limit the others (rounding of
+ * ~1e-7 of each torque; measured 4e-9 with a double state); a float state stops improving once
+ * K e falls below half an ulp of beta (measured 2.8e-6, lambda 1) */
+#define REL_NOISEFREE TOL(1e-9, 1e-6, 1e-5)
+/* trace(P) <= trace_max (1 + this): the trace is summed in the state's precision */
+#define TRACE_TOL TOL(1e-12, 1e-12, 8 * (double)FLT_EPSILON)
+/* the largest finite input, the smallest subnormal one */
+#define REAL_MAX ((slopesim_real)(IS_DOUBLE ? DBL_MAX : (double)FLT_MAX))
+#define REAL_TRUE_MIN ((slopesim_real)(IS_DOUBLE ? 4.9406564584124654e-324 : 1.40129846e-45))
 
 static int n_checks, n_failed;
 static const char *test_name = "";
+static long n_long = 100000; /* holds of test_batch_long (argv[1]) */
 
 #if defined(__GNUC__)
 static void check_report(int ok, int line, const char *fmt, ...) __attribute__((format(printf, 3, 4)));
@@ -79,10 +124,11 @@ static double gauss(void) {
   return sqrt(-2.0 * log(u)) * cos(2.0 * PI * v);
 }
 
-/* E20 with bent links: cn = (0.12, -0.04, 0.05) m */
-static const slopesim_real P_TRUE[SLOPESIM_NP] = {119.285, 51.29, 15.0, 0.729, 0.476, 0.319, 1.62, 1.19,
-                                                  0.638, 26.09, 6.05, 0.51, 0.746, 0.551, 0.12, -0.04,
-                                                  0.05};
+/* E20 with bent links: cn = (0.12, -0.04, 0.05) m (rounded to float in a float build) */
+#define R(x) ((slopesim_real)(x))
+static const slopesim_real P_TRUE[SLOPESIM_NP] = {R(119.285), R(51.29), R(15.0),  R(0.729), R(0.476), R(0.319),
+                                                  R(1.62),    R(1.19),  R(0.638), R(26.09), R(6.05),  R(0.51),
+                                                  R(0.746),   R(0.551), R(0.12),  R(-0.04), R(0.05)};
 static const double SD[3] = {40.0, 20.0, 4.0}; /* torque noise [N m] */
 
 static void true_beta(const slopesim_real *p, double beta_G[NB]) {
@@ -96,17 +142,23 @@ static void true_beta(const slopesim_real *p, double beta_G[NB]) {
   for (i = 0; i < NB; ++i) beta_G[i] = (double)beta[idx[i]];
 }
 
-/* a posture within the joint limits and the gravity of a slope (swing spread over +-90 deg) */
-static void draw_hold(slopesim_real q[3], slopesim_real g_s[3]) {
+/* a posture within the joint limits and the gravity of a slope (swing spread over +-90 deg);
+ * spread >= 0: within +-spread deg of HELD_Q instead, at a swing within +-spread deg of 0 */
+static const double HELD_Q[3] = {20 * DEG, -40 * DEG, -30 * DEG};
+static void draw_hold_near(slopesim_real q[3], slopesim_real g_s[3], double spread) {
   static const double lo[3] = {-20, -100, -120}, hi[3] = {60, 50, 60};
+  double swing;
   int j;
-  for (j = 0; j < 3; ++j) q[j] = (slopesim_real)(uni(lo[j], hi[j]) * DEG);
+  for (j = 0; j < 3; ++j)
+    q[j] = (slopesim_real)(spread < 0 ? uni(lo[j], hi[j]) * DEG : HELD_Q[j] + uni(-spread, spread) * DEG);
+  swing = spread < 0 ? uni(-PI / 2, PI / 2) : uni(-spread, spread) * DEG;
   if (slopesim_gravity_swing_from_pitch_roll((slopesim_real)(12 * DEG), (slopesim_real)(-7 * DEG),
-                                             (slopesim_real)uni(-PI / 2, PI / 2), (slopesim_real)9.81, g_s)) {
+                                             (slopesim_real)swing, (slopesim_real)9.81, g_s)) {
     printf("FATAL: g_s failed\n");
     exit(1);
   }
 }
+static void draw_hold(slopesim_real q[3], slopesim_real g_s[3]) { draw_hold_near(q, g_s, -1); }
 
 /* the measured torques of a hold: the model's G plus noise of sd * noise */
 static void measure(const slopesim_real *p, const slopesim_real q[3], const slopesim_real g_s[3], double noise,
@@ -120,6 +172,12 @@ static void measure(const slopesim_real *p, const slopesim_real q[3], const slop
   for (j = 0; j < 3; ++j) tau[j] = (slopesim_real)((double)G[j] + noise * SD[j] * gauss());
 }
 
+/* ------------------------------------------------------------------ the state, read in double */
+static void to_double(const slopesim_rls_real *x, double *y, int n) {
+  int i;
+  for (i = 0; i < n; ++i) y[i] = (double)x[i];
+}
+
 static double rel_err(const double *b, const double *t, int n) {
   double e = 0, s = 0;
   int i;
@@ -127,11 +185,19 @@ static double rel_err(const double *b, const double *t, int n) {
     s = fmax(s, fabs(t[i]));
     if (!(fabs(b[i] - t[i]) <= e)) e = fabs(b[i] - t[i]);
   }
-  return e != e ? INFINITY : e / s;
+  return e != e ? HUGE_VAL : e / s;
 }
 
-/* 1 if A (n x n, column-major) is symmetric positive definite: bitwise symmetric, Cholesky */
-static int spd(const double *A, int n) {
+/* the estimate's error against t[NB] */
+static double beta_err(const struct slopesim_gravity_rls *r, const double *t) {
+  double b[NB];
+  to_double(r->beta, b, NB);
+  return rel_err(b, t, NB);
+}
+
+/* 1 if A (n x n, column-major) is symmetric positive definite: bitwise symmetric, Cholesky (in
+ * double: exact for a float P up to the last bits of its smallest eigenvalues) */
+static int spd_d(const double *A, int n) {
   double L[NB * NB];
   int i, j, k;
   for (i = 0; i < n; ++i)
@@ -150,12 +216,23 @@ static int spd(const double *A, int n) {
   }
   return 1;
 }
+static int spd(const slopesim_rls_real *P) {
+  double A[NB * NB];
+  to_double(P, A, NB * NB);
+  return spd_d(A, NB);
+}
 
-static double trace(const double *P) {
+static double trace(const slopesim_rls_real *P) {
   double t = 0;
   int i;
-  for (i = 0; i < NB; ++i) t += P[i * NB + i];
+  for (i = 0; i < NB; ++i) t += (double)P[i * NB + i];
   return t;
+}
+
+static int same_state(const struct slopesim_gravity_rls *a, const struct slopesim_gravity_rls *b) {
+  return !memcmp(a->beta, b->beta, sizeof a->beta) && !memcmp(a->P, b->P, sizeof a->P) &&
+         !memcmp(&a->lambda, &b->lambda, sizeof a->lambda) && !memcmp(&a->trace_max, &b->trace_max, sizeof a->trace_max) &&
+         a->n_updates == b->n_updates;
 }
 
 static long n_bad_state;
@@ -164,10 +241,37 @@ static void update_ok(struct slopesim_gravity_rls *r, const slopesim_real *q, co
                       const slopesim_real *tau, const slopesim_real *sd) {
   long n0 = r->n_updates;
   int st = slopesim_gravity_rls_update(r, q, gs, tau, sd);
-  int ok = st == SLOPESIM_OK && r->n_updates == n0 + 1 && spd(r->P, NB) && trace(r->P) <= r->trace_max * (1 + 1e-12);
+  int ok = st == SLOPESIM_OK && r->n_updates == n0 + 1 && spd(r->P) &&
+           trace(r->P) <= (double)r->trace_max * (1 + TRACE_TOL);
   if (!ok && ++n_bad_state <= 5)
     CHECK(0, "update %ld: status %d (%s), P SPD %d, trace %.6g of %.6g", n0, st, slopesim_status_string(st),
-          spd(r->P, NB), trace(r->P), r->trace_max);
+          spd(r->P), trace(r->P), (double)r->trace_max);
+  ++n_checks;
+}
+
+/* an update that may be refused (beyond a float state's range): the contract either way;
+ * counts the refusals and the accepted P that are not positive definite */
+struct tally { long refused, not_pd; };
+static void update_any(struct slopesim_gravity_rls *r, const slopesim_real *q, const slopesim_real *gs,
+                       const slopesim_real *tau, const slopesim_real *sd, struct tally *t) {
+  struct slopesim_gravity_rls copy = *r;
+  int st = slopesim_gravity_rls_update(r, q, gs, tau, sd), ok;
+  if (st == SLOPESIM_OK) {
+    double A[NB * NB];
+    int i, j, sym = 1;
+    to_double(r->P, A, NB * NB);
+    for (i = 0; i < NB; ++i)
+      for (j = 0; j < i; ++j) sym &= A[j * NB + i] == A[i * NB + j];
+    if (!spd_d(A, NB)) ++t->not_pd;
+    ok = sym && r->n_updates == copy.n_updates + 1 && trace(r->P) <= (double)r->trace_max * (1 + TRACE_TOL);
+  } else {
+    ++t->refused;
+    ok = st == SLOPESIM_E_RESULT && same_state(r, &copy);
+  }
+  if (!ok && ++n_bad_state <= 5)
+    CHECK(0, "update %ld: status %d (%s), trace %.6g of %.6g, state %s", copy.n_updates, st,
+          slopesim_status_string(st), trace(r->P), (double)r->trace_max,
+          same_state(r, &copy) ? "unchanged" : "changed");
   ++n_checks;
 }
 
@@ -191,59 +295,7 @@ static void run_holds(struct slopesim_gravity_rls *r, const slopesim_real *p, lo
   }
 }
 
-/* ------------------------------------------------------------------ tests */
-static void test_init(void) {
-  struct slopesim_gravity_rls r;
-  slopesim_real b0[NB] = {1, 2, 3, 4, 5, 6}, P0[NB] = {1, 2, 3, 4, 5, 6};
-  int i, j;
-  CHECK(slopesim_gravity_rls_init(&r, b0, P0, (slopesim_real)0.99) == SLOPESIM_OK, "init");
-  for (i = 0; i < NB; ++i) {
-    CHECK(r.beta[i] == (double)b0[i], "beta0[%d]", i);
-    for (j = 0; j < NB; ++j) CHECK(r.P[j * NB + i] == (i == j ? (double)P0[i] : 0.0), "P0 (%d, %d)", i, j);
-  }
-  CHECK(r.lambda == (double)(slopesim_real)0.99 && r.trace_max == 21.0 && r.n_updates == 0, "lambda, trace_max, n");
-  CHECK(slopesim_gravity_rls_init(&r, NULL, P0, 1) == SLOPESIM_OK, "init, beta0 NULL");
-  for (i = 0; i < NB; ++i) CHECK(r.beta[i] == 0.0, "beta0 NULL: zeros");
-}
-
-static void test_noise_free(void) {
-  static const double lambdas[2] = {1.0, 0.98};
-  double bt[NB];
-  int l;
-  true_beta(P_TRUE, bt);
-  SDR[0] = SDR[1] = SDR[2] = 1;
-  for (l = 0; l < 2; ++l) {
-    struct slopesim_gravity_rls r;
-    double e;
-    init_ok(&r, 1e6, lambdas[l]);
-    run_holds(&r, P_TRUE, 2000, 0.0);
-    e = rel_err(r.beta, bt, NB);
-    printf("  noise-free, lambda %.2f: relative error after 2000 holds %.3g (bound %g)\n", lambdas[l], e,
-           REL_NOISEFREE);
-    CHECK(e <= REL_NOISEFREE, "lambda %g: error %.3g", lambdas[l], e);
-    /* and the prediction at new postures */
-    {
-      int k;
-      double ep = 0;
-      for (k = 0; k < 100; ++k) {
-        slopesim_real q[3], gs[3], G[3], Gp[3], Gsd[3];
-        int j;
-        double s = 0, d = 0;
-        draw_hold(q, gs);
-        measure(P_TRUE, q, gs, 0.0, G);
-        CHECK(slopesim_gravity_rls_predict(&r, q, gs, Gp, Gsd) == SLOPESIM_OK, "predict");
-        for (j = 0; j < 3; ++j) {
-          s = fmax(s, fabs((double)G[j]));
-          d = fmax(d, fabs((double)Gp[j] - (double)G[j]));
-          CHECK(Gsd[j] >= 0, "G_sd >= 0");
-        }
-        ep = fmax(ep, d / s);
-      }
-      CHECK(ep <= 10 * REL_NOISEFREE, "prediction error %.3g", ep);
-    }
-  }
-}
-
+/* ------------------------------------------------------------------ batch least squares, in double */
 /* x with A x = b, A symmetric positive definite (n = NB), by Cholesky */
 static void solve_spd(const double *A, const double *b, double *x) {
   double L[NB * NB], y[NB];
@@ -270,58 +322,195 @@ static void solve_spd(const double *A, const double *b, double *x) {
   }
 }
 
-/* RLS == the weighted least-squares solution with the discounted prior:
- * beta_n = (lam^n P0^-1 + sum_k lam^(n-k) Y_k' W Y_k)^-1 (lam^n P0^-1 beta0 + sum_k lam^(n-k) Y_k' W tau_k) */
-static void test_batch_equivalence(void) {
-  static const double lambdas[2] = {1.0, 0.95};
+/* the normal equations of weighted least squares with the exponentially discounted prior:
+ * A = lam^n P0^-1 + sum_k lam^(n-k) Y_k' W Y_k, rhs = lam^n P0^-1 beta0 + sum_k lam^(n-k) Y_k' W tau_k */
+struct batch { double A[NB * NB], rhs[NB]; };
+static void batch_init(struct batch *l, const slopesim_real *b0, const slopesim_real *P0) {
+  int i;
+  memset(l, 0, sizeof *l);
+  for (i = 0; i < NB; ++i) {
+    l->A[i * NB + i] = 1.0 / (double)P0[i];
+    l->rhs[i] = (b0 ? (double)b0[i] : 0.0) / (double)P0[i];
+  }
+}
+/* one hold, weights 1 / sd^2 (sd NULL: 1), discount lam (the state's lambda) */
+static void batch_add(struct batch *l, const slopesim_real *q, const slopesim_real *gs, const slopesim_real *tau,
+                      const double *sd, double lam) {
+  slopesim_real Y[3 * NB];
+  int i, j, m;
+  CHECK(slopesim_gravity_regressor(q, gs, Y) == SLOPESIM_OK, "Y_G");
+  for (i = 0; i < NB * NB; ++i) l->A[i] *= lam;
+  for (i = 0; i < NB; ++i) l->rhs[i] *= lam;
+  for (m = 0; m < 3; ++m) {
+    const double w = sd ? 1.0 / (sd[m] * sd[m]) : 1.0;
+    for (i = 0; i < NB; ++i) {
+      l->rhs[i] += w * (double)Y[i * 3 + m] * (double)tau[m];
+      for (j = 0; j < NB; ++j) l->A[j * NB + i] += w * (double)Y[i * 3 + m] * (double)Y[j * 3 + m];
+    }
+  }
+}
+/* the state against the batch solution: beta relative (out[0]) and in units of the solution's
+ * standard deviation (out[1]), P against A^-1 relative to its largest entry (out[2]) */
+static void batch_compare(const struct slopesim_gravity_rls *r, const struct batch *l, double x[NB], double out[3]) {
+  double Pinv[NB * NB], b[NB], e = 0, s = 0, z = 0;
+  int i, j;
+  solve_spd(l->A, l->rhs, x);
+  for (j = 0; j < NB; ++j) {
+    double ej[NB] = {0, 0, 0, 0, 0, 0};
+    ej[j] = 1;
+    solve_spd(l->A, ej, Pinv + j * NB);
+  }
+  to_double(r->beta, b, NB);
+  for (i = 0; i < NB; ++i) z = fmax(z, fabs(b[i] - x[i]) / sqrt(Pinv[i * NB + i]));
+  for (i = 0; i < NB * NB; ++i) {
+    e = fmax(e, fabs((double)r->P[i] - Pinv[i]));
+    s = fmax(s, fabs(Pinv[i]));
+  }
+  out[0] = rel_err(b, x, NB);
+  out[1] = z;
+  out[2] = e / s;
+}
+
+/* ------------------------------------------------------------------ tests */
+static void test_init(void) {
+  struct slopesim_gravity_rls r;
+  slopesim_real b0[NB] = {1, 2, 3, 4, 5, 6}, P0[NB] = {1, 2, 3, 4, 5, 6};
+  int i, j;
+  CHECK(slopesim_gravity_rls_init(&r, b0, P0, (slopesim_real)0.99) == SLOPESIM_OK, "init");
+  for (i = 0; i < NB; ++i) {
+    CHECK(r.beta[i] == (slopesim_rls_real)b0[i], "beta0[%d]", i);
+    for (j = 0; j < NB; ++j)
+      CHECK(r.P[j * NB + i] == (i == j ? (slopesim_rls_real)P0[i] : (slopesim_rls_real)0), "P0 (%d, %d)", i, j);
+  }
+  CHECK(r.lambda == (slopesim_rls_real)(slopesim_real)0.99 && (double)r.trace_max == 21.0 && r.n_updates == 0,
+        "lambda, trace_max, n");
+  CHECK(slopesim_gravity_rls_init(&r, NULL, P0, 1) == SLOPESIM_OK, "init, beta0 NULL");
+  for (i = 0; i < NB; ++i) CHECK(r.beta[i] == (slopesim_rls_real)0, "beta0 NULL: zeros");
+  CHECK(sizeof r.beta[0] == sizeof(slopesim_rls_real) && sizeof r.lambda == sizeof(slopesim_rls_real), "field types");
+}
+
+static void test_noise_free(void) {
+  static const double lambdas[2] = {1.0, 0.98};
+  const double p0 = P0_FOR(1e6, 1e2);
+  double bt[NB];
   int l;
-  if (!IS_DOUBLE) return; /* a property of the algorithm: checked in double */
+  true_beta(P_TRUE, bt);
+  SDR[0] = SDR[1] = SDR[2] = 1;
   for (l = 0; l < 2; ++l) {
     struct slopesim_gravity_rls r;
-    slopesim_real b0[NB] = {50, -3, 20, 1, 4, 0.5}, P0[NB] = {1e3, 1e2, 1e3, 1e2, 1e2, 10};
-    double A[NB * NB], rhs[NB], x[NB], lam = lambdas[l];
-    int k, i, j, m;
-    CHECK(slopesim_gravity_rls_init(&r, b0, P0, (slopesim_real)lam) == SLOPESIM_OK, "init");
-    r.trace_max = 1e300; /* plain exponential forgetting */
-    memset(A, 0, sizeof A);
-    for (i = 0; i < NB; ++i) {
-      A[i * NB + i] = 1.0 / (double)P0[i];
-      rhs[i] = (double)b0[i] / (double)P0[i];
+    double e;
+    init_ok(&r, p0, lambdas[l]);
+    run_holds(&r, P_TRUE, 2000, 0.0);
+    e = beta_err(&r, bt);
+    printf("  noise-free, lambda %.2f: relative error after 2000 holds %.3g (bound %g)\n", lambdas[l], e,
+           REL_NOISEFREE);
+    CHECK(e <= REL_NOISEFREE, "lambda %g: error %.3g", lambdas[l], e);
+    /* and the prediction at new postures */
+    {
+      int k;
+      double ep = 0;
+      for (k = 0; k < 100; ++k) {
+        slopesim_real q[3], gs[3], G[3], Gp[3], Gsd[3];
+        int j;
+        double s = 0, d = 0;
+        draw_hold(q, gs);
+        measure(P_TRUE, q, gs, 0.0, G);
+        CHECK(slopesim_gravity_rls_predict(&r, q, gs, Gp, Gsd) == SLOPESIM_OK, "predict");
+        for (j = 0; j < 3; ++j) {
+          s = fmax(s, fabs((double)G[j]));
+          d = fmax(d, fabs((double)Gp[j] - (double)G[j]));
+          CHECK(Gsd[j] >= 0, "G_sd >= 0");
+        }
+        ep = fmax(ep, d / s);
+      }
+      printf("  ... prediction at 100 new postures: relative error %.3g (bound %g)\n", ep, 10 * REL_NOISEFREE);
+      CHECK(ep <= 10 * REL_NOISEFREE, "prediction error %.3g", ep);
     }
+  }
+}
+
+/* RLS == the weighted least-squares solution with the discounted prior:
+ * beta_n = (lam^n P0^-1 + sum_k lam^(n-k) Y_k' W Y_k)^-1 (lam^n P0^-1 beta0 + sum_k lam^(n-k) Y_k' W tau_k)
+ * (kappa1 ~ 6e3: within a float state's range) */
+static void test_batch_equivalence(void) {
+  static const double lambdas[2] = {1.0, 0.95};
+  /* float state measured: 2.9e-7, 9.7e-8 (beta), 2.9e-6 (P) */
+  const double tol_beta = TOL(1e-9, 1e-9, 1e-6), tol_P = TOL(1e-8, 1e-8, 1e-5);
+  int l;
+  for (l = 0; l < 2; ++l) {
+    struct slopesim_gravity_rls r;
+    struct batch ls;
+    slopesim_real b0[NB] = {50, -3, 20, 1, 4, 0.5}, P0[NB] = {1e3, 1e2, 1e3, 1e2, 1e2, 10};
+    double x[NB], cmp[3];
+    int k, i;
+    CHECK(slopesim_gravity_rls_init(&r, b0, P0, (slopesim_real)lambdas[l]) == SLOPESIM_OK, "init");
+    r.trace_max = (slopesim_rls_real)(RLS_DOUBLE ? 1e300 : 1e38); /* plain exponential forgetting */
+    batch_init(&ls, b0, P0);
     for (i = 0; i < 3; ++i) SDR[i] = (slopesim_real)SD[i];
     for (k = 0; k < 300; ++k) {
-      slopesim_real q[3], gs[3], tau[3], Y[3 * NB];
+      slopesim_real q[3], gs[3], tau[3];
       draw_hold(q, gs);
       measure(P_TRUE, q, gs, 1.0, tau);
       update_ok(&r, q, gs, tau, SDR);
-      CHECK(slopesim_gravity_regressor(q, gs, Y) == SLOPESIM_OK, "Y_G");
-      for (i = 0; i < NB * NB; ++i) A[i] *= lam;
-      for (i = 0; i < NB; ++i) rhs[i] *= lam;
-      for (m = 0; m < 3; ++m) {
-        const double w = 1.0 / (SD[m] * SD[m]);
-        for (i = 0; i < NB; ++i) {
-          rhs[i] += w * Y[i * 3 + m] * tau[m];
-          for (j = 0; j < NB; ++j) A[j * NB + i] += w * Y[i * 3 + m] * Y[j * 3 + m];
-        }
-      }
+      batch_add(&ls, q, gs, tau, SD, (double)r.lambda); /* lambda as the state holds it (float: rounded) */
     }
-    solve_spd(A, rhs, x);
-    printf("  batch least squares, lambda %.2f: RLS - LS %.3g relative\n", lam, rel_err(r.beta, x, NB));
-    CHECK(rel_err(r.beta, x, NB) <= 1e-9, "lambda %g: RLS differs from batch LS by %.3g", lam, rel_err(r.beta, x, NB));
-    if (lam == 1.0) { /* and P is the inverse of the information matrix */
-      double e = 0, s = 0;
-      for (j = 0; j < NB; ++j) {
-        double col[NB], ej[NB] = {0, 0, 0, 0, 0, 0};
-        ej[j] = 1;
-        solve_spd(A, ej, col);
-        for (i = 0; i < NB; ++i) {
-          e = fmax(e, fabs(col[i] - r.P[j * NB + i]));
-          s = fmax(s, fabs(col[i]));
-        }
-      }
-      CHECK(e <= 1e-8 * s, "P = (information)^-1: %.3g relative", e / s);
-    }
+    batch_compare(&r, &ls, x, cmp);
+    printf("  batch least squares, lambda %.2f: RLS - LS %.3g relative (%.3g sd), P %.3g relative\n", lambdas[l],
+           cmp[0], cmp[1], cmp[2]);
+    CHECK(cmp[0] <= tol_beta, "lambda %g: RLS differs from batch LS by %.3g", lambdas[l], cmp[0]);
+    if (lambdas[l] == 1.0) /* and P is the inverse of the information matrix */
+      CHECK(cmp[2] <= tol_P, "P = (information)^-1: %.3g relative", cmp[2]);
   }
+}
+
+/* lambda = 1 over many noisy holds (P0 1e4, sd 40, 20, 4 N m: kappa1 ~ 6e4): does the estimate keep
+ * improving as P shrinks ~1/N?  lambda = 1 never forgets the rounding either: in a float state it
+ * accumulates, while the statistical error falls as 1/sqrt(N).  Measured (float state): RLS - LS
+ * 0.0002, 0.003, 0.09, 0.35, 0.40 sd_LS at 1e3, 1e4, 1e5, 1e6, 3e6 holds, P off by 1.6e-4, 3.5e-3,
+ * 2.9e-2 from 1e5 on: beyond ~1e6 holds the estimate stops improving (error 2.2e-5 at 1e6, where
+ * LS has 1.2e-5).  `test_rls 3000000` runs the last two checkpoints too. */
+static void test_batch_long(void) {
+  const uint64_t rng_saved = rng; /* the other tests see the same stream as without this one */
+  static const long at[7] = {10, 100, 1000, 10000, 100000, 1000000, 3000000};
+  /* bounds per checkpoint: beta relative, beta in sd_LS, P relative (measured x ~3) */
+  static const double tol[3][3][7] = {
+    {{2e-14, 1e-14, 2e-14, 5e-14, 2e-13, 3e-13, 3e-13},
+     {2e-12, 2e-12, 5e-12, 1e-10, 1e-9, 1e-8, 2e-8},
+     {1e-12, 2e-13, 3e-14, 1e-13, 3e-13, 1e-12, 1.5e-11}},
+    {{2e-14, 1e-14, 2e-14, 2e-13, 3e-13, 3e-12, 5e-12},
+     {2e-12, 2e-12, 2e-11, 3e-10, 2e-9, 1e-7, 3e-7},
+     {1e-12, 2e-13, 3e-14, 2e-13, 5e-13, 2e-12, 1e-11}},
+    {{1.5e-6, 1e-6, 1e-6, 4e-6, 1.5e-5, 3e-5, 2e-5},
+     {1e-3, 3e-4, 1e-3, 1e-2, 0.3, 1.0, 1.2},
+     {1e-4, 1.5e-5, 1.5e-5, 1.5e-5, 5e-4, 1e-2, 0.1}}};
+  struct slopesim_gravity_rls r;
+  struct batch ls;
+  slopesim_real P0[NB];
+  double bt[NB], x[NB], cmp[3];
+  long k = 0;
+  int c, i;
+  true_beta(P_TRUE, bt);
+  for (i = 0; i < NB; ++i) P0[i] = (slopesim_real)1e4;
+  for (i = 0; i < 3; ++i) SDR[i] = (slopesim_real)SD[i];
+  CHECK(slopesim_gravity_rls_init(&r, NULL, P0, 1) == SLOPESIM_OK, "init");
+  batch_init(&ls, NULL, P0);
+  rng = UINT64_C(4242);
+  for (c = 0; c < 7 && at[c] <= n_long; ++c) {
+    for (; k < at[c]; ++k) {
+      slopesim_real q[3], gs[3], tau[3];
+      draw_hold(q, gs);
+      measure(P_TRUE, q, gs, 1.0, tau);
+      update_ok(&r, q, gs, tau, SDR);
+      batch_add(&ls, q, gs, tau, SD, 1.0);
+    }
+    batch_compare(&r, &ls, x, cmp);
+    printf("  lambda 1, %6ld noisy holds: RLS - LS %.3g relative (%.3g sd_LS), P %.3g; error %.3g (LS %.3g)\n",
+           at[c], cmp[0], cmp[1], cmp[2], beta_err(&r, bt), rel_err(x, bt, NB));
+    CHECK(cmp[0] <= tol[BUILD][0][c], "%ld holds: RLS - LS %.3g relative", at[c], cmp[0]);
+    CHECK(cmp[1] <= tol[BUILD][1][c], "%ld holds: RLS - LS %.3g sd_LS", at[c], cmp[1]);
+    CHECK(cmp[2] <= tol[BUILD][2][c], "%ld holds: P against (information)^-1 %.3g relative", at[c], cmp[2]);
+  }
+  rng = rng_saved;
 }
 
 static void test_noise(void) {
@@ -330,12 +519,12 @@ static void test_noise(void) {
   int i, k;
   true_beta(P_TRUE, bt);
   for (i = 0; i < 3; ++i) SDR[i] = (slopesim_real)SD[i];
-  init_ok(&r, 1e6, 1.0);
+  init_ok(&r, P0_FOR(1e6, 1e4), 1.0);
   run_holds(&r, P_TRUE, 3000, 1.0);
   for (i = 0; i < NB; ++i) {
-    double zi = fabs(r.beta[i] - bt[i]) / sqrt(r.P[i * NB + i]);
+    double zi = fabs((double)r.beta[i] - bt[i]) / sqrt((double)r.P[i * NB + i]);
     z = fmax(z, zi);
-    CHECK(zi <= 4.0, "beta[%d] = %.6g, truth %.6g: %.2f sigma", i, r.beta[i], bt[i], zi);
+    CHECK(zi <= 4.0, "beta[%d] = %.6g, truth %.6g: %.2f sigma", i, (double)r.beta[i], bt[i], zi);
   }
   for (k = 0; k < 200; ++k) { /* prediction at new postures, within its own uncertainty */
     slopesim_real q[3], gs[3], G[3], Gp[3], Gsd[3];
@@ -351,8 +540,54 @@ static void test_noise(void) {
     }
   }
   printf("  noise sd (%g, %g, %g) N m, 3000 holds: relative error %.3g, max |error| / sd %.2f (beta), %.2f (G)\n",
-         SD[0], SD[1], SD[2], rel_err(r.beta, bt, NB), z, ep);
-  CHECK(rel_err(r.beta, bt, NB) <= 0.01, "relative error %.3g > 1 %%", rel_err(r.beta, bt, NB));
+         SD[0], SD[1], SD[2], beta_err(&r, bt), z, ep);
+  CHECK(beta_err(&r, bt) <= 0.01, "relative error %.3g > 1 %%", beta_err(&r, bt));
+}
+
+/* noise_sd and P0 scaled by s: H and e scale by 1/s, P by s^2, S, K e and beta not at all.  By a
+ * power of two every operation is exact, so the result is bitwise the same; else the same to
+ * rounding (measured: beta 9e-18 (FMA 3e-16), 2e-12, 2e-8 and P 2e-15, 4e-8, 8e-7 in the three
+ * builds; with float inputs sd and P0 are not scaled exactly).  A float state has range to spare: P ~ 1e-22
+ * ... 1e27 here.  (What does matter is P0 against the information of a hold: diffuse_prior.) */
+static void test_noise_scale(void) {
+  const uint64_t rng_saved = rng; /* the other tests see the same stream as without this one */
+  static const double scale[5] = {1.0, 0x1p-30, 0x1p30, 1e-3, 1e3};
+  struct slopesim_gravity_rls r[5];
+  double worst_b = 0, worst_P = 0;
+  int c, i, k;
+  for (c = 0; c < 5; ++c) {
+    slopesim_real P0[NB], sd[3];
+    for (i = 0; i < NB; ++i) P0[i] = (slopesim_real)(1e4 * scale[c] * scale[c]);
+    for (i = 0; i < 3; ++i) sd[i] = (slopesim_real)(SD[i] * scale[c]);
+    CHECK(slopesim_gravity_rls_init(&r[c], NULL, P0, (slopesim_real)0.99) == SLOPESIM_OK, "init");
+    rng = UINT64_C(31337);
+    for (k = 0; k < 1000; ++k) {
+      slopesim_real q[3], gs[3], tau[3];
+      draw_hold(q, gs);
+      measure(P_TRUE, q, gs, 1.0, tau);
+      update_ok(&r[c], q, gs, tau, sd);
+    }
+  }
+  for (c = 1; c < 5; ++c) {
+    double b0[NB], b[NB], P1[NB * NB], P[NB * NB], s2 = scale[c] * scale[c];
+    to_double(r[0].beta, b0, NB);
+    to_double(r[c].beta, b, NB);
+    to_double(r[0].P, P1, NB * NB);
+    to_double(r[c].P, P, NB * NB);
+    for (i = 0; i < NB * NB; ++i) P[i] /= s2; /* exact for a power of two */
+    if (c <= 2) {
+      CHECK(!memcmp(b, b0, sizeof b) && !memcmp(P, P1, sizeof P), "sd x %g: not bitwise the same", scale[c]);
+    } else {
+      double eb = rel_err(b, b0, NB), eP = rel_err(P, P1, NB * NB);
+      worst_b = fmax(worst_b, eb);
+      worst_P = fmax(worst_P, eP);
+      CHECK(eb <= TOL(1e-15, 1e-11, 1e-7) && eP <= TOL(1e-14, 2e-7, 3e-6),
+            "sd x %g: beta %.3g, P / s^2 %.3g relative", scale[c], eb, eP);
+    }
+  }
+  printf("  noise sd and P0 x 2^-30, 2^30: bitwise the same; x 1e-3, 1e3: beta %.3g, P / s^2 %.3g relative\n", worst_b,
+         worst_P);
+  rng = rng_saved;
 }
 
 static void test_payload_step(void) {
@@ -360,25 +595,25 @@ static void test_payload_step(void) {
   double b1[NB], b2[NB], e_forget, e_no, e_300;
   struct slopesim_gravity_rls rf, rn;
   memcpy(p2, P_TRUE, sizeof p2);
-  p2[SLOPESIM_P_M3] = (slopesim_real)(P_TRUE[SLOPESIM_P_M3] + 150.0);
+  p2[SLOPESIM_P_M3] = (slopesim_real)((double)P_TRUE[SLOPESIM_P_M3] + 150.0);
   true_beta(P_TRUE, b1);
   true_beta(p2, b2);
   SDR[0] = SDR[1] = SDR[2] = 1;
-  init_ok(&rf, 1e6, 0.99);
-  init_ok(&rn, 1e6, 1.0);
+  init_ok(&rf, P0_FOR(1e6, 1e2), 0.99);
+  init_ok(&rn, P0_FOR(1e6, 1e2), 1.0);
   rng = UINT64_C(777);
   run_holds(&rf, P_TRUE, 3000, 0.0);
   rng = UINT64_C(777);
   run_holds(&rn, P_TRUE, 3000, 0.0);
-  CHECK(rel_err(rf.beta, b1, NB) <= REL_NOISEFREE && rel_err(rn.beta, b1, NB) <= REL_NOISEFREE, "before the step");
+  CHECK(beta_err(&rf, b1) <= REL_NOISEFREE && beta_err(&rn, b1) <= REL_NOISEFREE, "before the step");
   rng = UINT64_C(778);
   run_holds(&rf, p2, 300, 0.0);
-  e_300 = rel_err(rf.beta, b2, NB);
+  e_300 = beta_err(&rf, b2);
   run_holds(&rf, p2, 2200, 0.0);
   rng = UINT64_C(778);
   run_holds(&rn, p2, 2500, 0.0);
-  e_forget = rel_err(rf.beta, b2, NB);
-  e_no = rel_err(rn.beta, b2, NB);
+  e_forget = beta_err(&rf, b2);
+  e_no = beta_err(&rn, b2);
   printf("  payload +150 kg: lambda 0.99 error %.3g after 300 holds, %.3g after 2500; lambda 1: %.3g\n", e_300,
          e_forget, e_no);
   CHECK(e_300 <= 0.05, "lambda 0.99, 300 holds after the step: error %.3g", e_300);
@@ -386,10 +621,137 @@ static void test_payload_step(void) {
   CHECK(e_no >= 0.1, "lambda 1 cannot track the step (error %.3g)", e_no);
 }
 
+/* a diffuse prior: kappa1 = P0 lambda_max(Y_G' Y_G) ~ 460 P0 for unit sd.  P's rounding error
+ * after the first holds is ~eps kappa1; a float state measured: 4e-4, 1.5e-2, 8e-2 at kappa1 4.6e4,
+ * 4.6e6, 4.6e8; at 4.6e6 2 % of the first 30 updates refused, at 4.6e8 all (without the pivot
+ * margin of slopesim_rls.c: 13-22 %, and 2-4 accepted P not PD).
+ * (The estimate itself stays within 4e-7 of LS: noise-free holds.) */
+static void test_diffuse_prior(void) {
+  const uint64_t rng_saved = rng; /* the other tests see the same stream as without this one */
+  static const double p0s[3] = {1e2, 1e4, 1e6};
+  /* bounds on P against (information)^-1 after 30 holds, per build and P0 (measured x ~3) */
+  static const double tol_P[3][3] = {{5e-12, 1e-8, 3e-6}, {5e-12, 5e-9, 5e-8}, {3e-3, HUGE_VAL, HUGE_VAL}};
+  int c, trial;
+  SDR[0] = SDR[1] = SDR[2] = 1;
+  for (c = 0; c < 3; ++c) {
+    struct tally t = {0, 0};
+    double worst_P = 0, worst_b = 0;
+    rng = UINT64_C(1001);
+    for (trial = 0; trial < 20; ++trial) {
+      struct slopesim_gravity_rls r;
+      struct batch ls;
+      slopesim_real P0[NB];
+      double x[NB], cmp[3];
+      int k, i;
+      for (i = 0; i < NB; ++i) P0[i] = (slopesim_real)p0s[c];
+      CHECK(slopesim_gravity_rls_init(&r, NULL, P0, 1) == SLOPESIM_OK, "init");
+      batch_init(&ls, NULL, P0);
+      for (k = 0; k < 30; ++k) {
+        slopesim_real q[3], gs[3], tau[3];
+        long n0 = r.n_updates;
+        draw_hold(q, gs);
+        measure(P_TRUE, q, gs, 0.0, tau);
+        update_any(&r, q, gs, tau, SDR, &t);
+        if (r.n_updates > n0) batch_add(&ls, q, gs, tau, NULL, 1.0);
+      }
+      batch_compare(&r, &ls, x, cmp);
+      worst_b = fmax(worst_b, cmp[0]);
+      worst_P = fmax(worst_P, cmp[2]);
+    }
+    printf("  diffuse prior P0 %.0e (kappa1 ~%.1e), 20 x 30 holds: refused %ld, P not PD %ld; RLS - LS %.3g, P %.3g\n",
+           p0s[c], 460 * p0s[c], t.refused, t.not_pd, worst_b, worst_P);
+    if (BUILD < 2 || c == 0)
+      CHECK(t.refused == 0 && t.not_pd == 0, "P0 %g: %ld refused, %ld not PD", p0s[c], t.refused, t.not_pd);
+    CHECK(worst_P <= tol_P[BUILD][c], "P0 %g: P %.3g relative", p0s[c], worst_P);
+  }
+  rng = rng_saved;
+}
+
+/* the 2-norm condition number of a symmetric positive definite A (power iterations on A, A^-1) */
+static double cond_spd(const double *A) {
+  double v[NB], w[NB], l[2] = {0, 0};
+  int pass, it, i, j;
+  for (pass = 0; pass < 2; ++pass) {
+    for (i = 0; i < NB; ++i) v[i] = 1.0 / (i + 1);
+    for (it = 0; it < 200; ++it) {
+      double n = 0;
+      if (pass == 0)
+        for (i = 0; i < NB; ++i)
+          for (w[i] = 0, j = 0; j < NB; ++j) w[i] += A[j * NB + i] * v[j];
+      else
+        solve_spd(A, v, w);
+      for (i = 0; i < NB; ++i) n += w[i] * w[i];
+      l[pass] = n = sqrt(n);
+      for (i = 0; i < NB; ++i) v[i] = w[i] / n;
+    }
+  }
+  return l[0] * l[1];
+}
+
+/* holds within +-spread deg of one posture (and swing): the measured directions shrink, the others
+ * grow by forgetting until the trace cap stops them, so cond(P) grows with the holds.  Measured:
+ * +-3 deg: cond(P) 1.2e5, every build fine (+-1 deg: 1.1e6, a float state refuses 0-2 of 5000);
+ * +-0.1 deg: 1.1e8, a float state refuses 2.4 % of the updates; +-0.01 deg: 1e9 (double), 16 %
+ * refused; none stored not PD (without slopesim_rls.c's pivot margin: 1.4 % and 11 % refused, 2-5
+ * and ~45 not PD).  The double states refuse nothing;
+ * every state converges again on varied holds. */
+static void test_poor_excitation(void) {
+  const uint64_t rng_saved = rng;
+  static const double spreads[3] = {3.0, 0.1, 0.01};
+  double bt[NB];
+  int c, i;
+  true_beta(P_TRUE, bt);
+  for (i = 0; i < 3; ++i) SDR[i] = (slopesim_real)SD[i];
+  for (c = 0; c < 3; ++c) {
+    struct slopesim_gravity_rls r;
+    struct tally t = {0, 0};
+    slopesim_real q[3], gs[3], tau[3], G[3], Gp[3], Gsd[3];
+    double P[NB * NB], tmax = 0, cond, eg = 0;
+    long k;
+    int j;
+    init_ok(&r, 1e4, 0.99);
+    rng = UINT64_C(99);
+    for (k = 0; k < 5000; ++k) {
+      draw_hold_near(q, gs, spreads[c]);
+      measure(P_TRUE, q, gs, 1.0, tau);
+      update_any(&r, q, gs, tau, SDR, &t);
+      tmax = fmax(tmax, trace(r.P));
+    }
+    to_double(r.P, P, NB * NB);
+    cond = spd_d(P, NB) ? cond_spd(P) : HUGE_VAL;
+    draw_hold_near(q, gs, 0.0); /* the held posture itself */
+    measure(P_TRUE, q, gs, 0.0, G);
+    CHECK(slopesim_gravity_rls_predict(&r, q, gs, Gp, Gsd) == SLOPESIM_OK, "predict");
+    for (j = 0; j < 3; ++j) {
+      const double d = fabs((double)Gp[j] - (double)G[j]);
+      eg = fmax(eg, d / (double)Gsd[j]);
+      CHECK(d <= 4 * (double)Gsd[j] + 1e-6 * fabs((double)G[j]), "+-%g deg: G at the held posture off by %.3g, sd %.3g",
+            spreads[c], d, (double)Gsd[j]);
+    }
+    printf("  +-%-4g deg, 5000 holds, lambda 0.99: max trace(P) %.4g (cap %.4g), cond(P) %.2g, G error %.2f sd; "
+           "refused %ld, P not PD %ld",
+           spreads[c], tmax, (double)r.trace_max, cond, eg, t.refused, t.not_pd);
+    if (BUILD < 2 || c == 0)
+      CHECK(t.refused == 0 && t.not_pd == 0, "+-%g deg: %ld refused, %ld not PD", spreads[c], t.refused, t.not_pd);
+    rng = UINT64_C(100);
+    t.refused = t.not_pd = 0;
+    for (k = 0; k < 2000; ++k) { /* excitation again */
+      draw_hold(q, gs);
+      measure(P_TRUE, q, gs, 1.0, tau);
+      update_any(&r, q, gs, tau, SDR, &t);
+    }
+    printf("; then 2000 varied holds: error %.3g (refused %ld, not PD %ld)\n", beta_err(&r, bt), t.refused, t.not_pd);
+    CHECK(beta_err(&r, bt) <= 0.01 && spd(r.P), "+-%g deg, after re-excitation: error %.3g", spreads[c],
+          beta_err(&r, bt));
+  }
+  rng = rng_saved;
+}
+
 static void test_no_excitation(void) {
   struct slopesim_gravity_rls r;
+  struct tally t = {0, 0};
   slopesim_real q[3], gs[3], tau[3], G[3], Gp[3];
-  double bt[NB], tmax = 0;
+  double bt[NB], tmax = 0, eg = 0;
   long k;
   int j, st = SLOPESIM_OK;
   true_beta(P_TRUE, bt);
@@ -398,37 +760,37 @@ static void test_no_excitation(void) {
   draw_hold(q, gs);
   measure(P_TRUE, q, gs, 0.0, tau);
   for (k = 0; k < 20000; ++k) {
-    update_ok(&r, q, gs, tau, SDR);
+    if (RLS_DOUBLE) update_ok(&r, q, gs, tau, SDR);
+    else update_any(&r, q, gs, tau, SDR, &t); /* beyond a float state's range (cond(P) > 1e7) */
     tmax = fmax(tmax, trace(r.P));
   }
-  printf("  one posture held 20000 times, lambda 0.9: max trace(P) %.6g (cap %.6g)\n", tmax, r.trace_max);
-  CHECK(tmax <= r.trace_max * (1 + 1e-12), "trace(P) %.6g above the cap %.6g", tmax, r.trace_max);
+  printf("  one posture held 20000 times, lambda 0.9: max trace(P) %.6g (cap %.6g)", tmax, (double)r.trace_max);
+  if (!RLS_DOUBLE) printf(", refused %ld, P not PD %ld", t.refused, t.not_pd);
+  printf("\n");
+  CHECK(tmax <= (double)r.trace_max * (1 + TRACE_TOL), "trace(P) %.6g above the cap %.6g", tmax, (double)r.trace_max);
   CHECK(slopesim_gravity_rls_predict(&r, q, gs, Gp, NULL) == SLOPESIM_OK, "predict");
   measure(P_TRUE, q, gs, 0.0, G);
   for (j = 0; j < 3; ++j)
     CHECK(fabs((double)Gp[j] - (double)G[j]) <= 1e3 * REL_NOISEFREE * (fabs((double)G[0]) + fabs((double)G[1])),
           "the held posture's torque is identified [%d]: %.9g vs %.9g", j, (double)Gp[j], (double)G[j]);
+  for (j = 0; j < 3; ++j) eg = fmax(eg, fabs((double)Gp[j] - (double)G[j]) / (fabs((double)G[0]) + fabs((double)G[1])));
   run_holds(&r, P_TRUE, 2000, 0.0); /* excitation again */
-  CHECK(rel_err(r.beta, bt, NB) <= REL_NOISEFREE, "after re-excitation: error %.3g", rel_err(r.beta, bt, NB));
+  printf("  ... the held posture's G within %.3g relative, then 2000 varied holds: error %.3g\n", eg, beta_err(&r, bt));
+  CHECK(beta_err(&r, bt) <= REL_NOISEFREE, "after re-excitation: error %.3g", beta_err(&r, bt));
   /* without the cap: P grows as lambda^-n in the unmeasured directions */
   init_ok(&r, 1e4, 0.9);
-  r.trace_max = 1e300;
+  r.trace_max = (slopesim_rls_real)(RLS_DOUBLE ? 1e300 : 1e38);
   for (k = 0; k < 1000; ++k)
     if ((st = slopesim_gravity_rls_update(&r, q, gs, tau, NULL)) != SLOPESIM_OK) break;
   printf("  the same without the cap: trace(P) %.3g after %ld holds, then status %d (%s)\n", trace(r.P), k, st,
          slopesim_status_string(st));
-  /* P grows as 0.9^-n until the update breaks down numerically: refused, P never stored non-PD */
-  CHECK(trace(r.P) > 1e10 && st == SLOPESIM_E_RESULT && spd(r.P, NB), "uncapped forgetting: trace(P) %.3g, status %d",
-        trace(r.P), st);
+  /* P grows as 0.9^-n until the update breaks down numerically: refused, P never stored non-PD (a
+   * float state breaks down within a few holds: measured 4) */
+  CHECK((RLS_DOUBLE ? trace(r.P) > 1e10 : k < 100) && st == SLOPESIM_E_RESULT && spd(r.P),
+        "uncapped forgetting: trace(P) %.3g after %ld holds, status %d", trace(r.P), k, st);
 }
 
 /* ------------------------------------------------------------------ error contract */
-static int same_state(const struct slopesim_gravity_rls *a, const struct slopesim_gravity_rls *b) {
-  return !memcmp(a->beta, b->beta, sizeof a->beta) && !memcmp(a->P, b->P, sizeof a->P) &&
-         !memcmp(&a->lambda, &b->lambda, sizeof a->lambda) && !memcmp(&a->trace_max, &b->trace_max, sizeof a->trace_max) &&
-         a->n_updates == b->n_updates;
-}
-
 static void expect_update(struct slopesim_gravity_rls *r, const slopesim_real *q, const slopesim_real *gs,
                           const slopesim_real *tau, const slopesim_real *sd, int want, const char *what) {
   struct slopesim_gravity_rls copy = *r;
@@ -459,7 +821,7 @@ static void test_error_contract(void) {
   vals[2] = (slopesim_real)-INFINITY;
   draw_hold(q, gs);
   measure(P_TRUE, q, gs, 0.0, tau);
-  init_ok(&r, 1e4, 0.99);
+  init_ok(&r, P0_FOR(1e4, 1e2), 0.99);
   for (i = 0; i < 5; ++i) update_ok(&r, q, gs, tau, sd);
   /* NULL: update */
   expect_update(&r, NULL, gs, tau, sd, SLOPESIM_E_NULL, "q NULL");
@@ -506,18 +868,19 @@ static void test_error_contract(void) {
   /* a corrupt state: non-finite entries, lambda and trace_max out of range */
   for (i = 0; i < NB + NB * NB + 2; ++i) {
     bad = r;
-    if (i < NB) bad.beta[i] = (double)NAN;
-    else if (i < NB + NB * NB) bad.P[i - NB] = (double)INFINITY;
-    else if (i == NB + NB * NB) bad.lambda = (double)NAN;
-    else bad.trace_max = (double)INFINITY;
+    if (i < NB) bad.beta[i] = (slopesim_rls_real)NAN;
+    else if (i < NB + NB * NB) bad.P[i - NB] = (slopesim_rls_real)INFINITY;
+    else if (i == NB + NB * NB) bad.lambda = (slopesim_rls_real)NAN;
+    else bad.trace_max = (slopesim_rls_real)INFINITY;
     expect_update(&bad, q, gs, tau, sd, SLOPESIM_E_NONFINITE, "state non-finite");
     expect_predict(&bad, q, gs, SLOPESIM_E_NONFINITE, "state non-finite");
   }
   {
+    /* (1.0000001 is 1 + 1 ulp in float: still out of range) */
     static const double bad_lambda[] = {0.0, -0.5, 1.0000001, 2.0, -0.0};
     for (i = 0; i < (int)(sizeof bad_lambda / sizeof bad_lambda[0]); ++i) {
       bad = r;
-      bad.lambda = bad_lambda[i];
+      bad.lambda = (slopesim_rls_real)bad_lambda[i];
       expect_update(&bad, q, gs, tau, sd, SLOPESIM_E_ARG, "lambda out of range");
       expect_predict(&bad, q, gs, SLOPESIM_E_ARG, "lambda out of range");
     }
@@ -535,15 +898,20 @@ static void test_error_contract(void) {
     bad.P[1] = bad.P[NB] = 2; /* [[1, 2], [2, 0]]: indefinite */
     expect_update(&bad, q, gs, tau, sd, SLOPESIM_E_RESULT, "indefinite P");
   }
-  /* E_RESULT: overflow of the regressor (g_s near DBL_MAX), of the whitening (a tiny sd) */
-  if (IS_DOUBLE) {
-    slopesim_real gh[3] = {(slopesim_real)DBL_MAX, 0, (slopesim_real)DBL_MAX}, sh[3] = {1e-300, 1, 1};
-    slopesim_real th[3] = {(slopesim_real)DBL_MAX, 0, 0}, qq[3] = {0.7, 0.1, 0.2};
+  /* E_RESULT: overflow of the regressor (g_s near the largest number), of the whitening (a tiny sd):
+   * the latter only in a state no wider than the inputs (a double state takes any float sd) */
+  {
+    slopesim_real gh[3], sh[3] = {(slopesim_real)(IS_DOUBLE ? 1e-300 : 1e-30), 1, 1}, th[3] = {0, 0, 0};
+    slopesim_real qq[3] = {(slopesim_real)0.7, (slopesim_real)0.1, (slopesim_real)0.2};
+    gh[0] = gh[2] = th[0] = REAL_MAX;
+    gh[1] = 0;
     expect_update(&r, qq, gh, tau, sd, SLOPESIM_E_RESULT, "g_s overflow");
     expect_predict(&r, qq, gh, SLOPESIM_E_RESULT, "g_s overflow");
-    expect_update(&r, q, gs, th, sh, SLOPESIM_E_RESULT, "tiny sd, huge tau");
-    sh[0] = (slopesim_real)4.9406564584124654e-324;
-    expect_update(&r, q, gs, tau, sh, SLOPESIM_E_RESULT, "subnormal sd");
+    if (sizeof(slopesim_rls_real) <= sizeof(slopesim_real)) {
+      expect_update(&r, q, gs, th, sh, SLOPESIM_E_RESULT, "tiny sd, huge tau");
+      sh[0] = REAL_TRUE_MIN;
+      expect_update(&r, q, gs, tau, sh, SLOPESIM_E_RESULT, "subnormal sd");
+    }
   }
   /* predict: NULL pointers (G_sd is optional) */
   expect_predict(&r, q, gs, SLOPESIM_OK, "valid");
@@ -585,10 +953,15 @@ static void test_error_contract(void) {
   CHECK(slopesim_gravity_rls_init(&bad, b0, P0, (slopesim_real)1.5) == SLOPESIM_E_ARG, "init lambda 1.5");
   CHECK(slopesim_gravity_rls_init(&bad, b0, P0, -1) == SLOPESIM_E_ARG, "init lambda -1");
   CHECK(slopesim_gravity_rls_init(&bad, b0, P0, 1) == SLOPESIM_OK, "init lambda 1");
-  if (IS_DOUBLE) {
+  {
+    /* six of the largest variances: their sum overflows a state as wide as the inputs */
     slopesim_real big[NB];
-    for (e = 0; e < NB; ++e) big[e] = (slopesim_real)DBL_MAX;
-    CHECK(slopesim_gravity_rls_init(&bad, b0, big, 1) == SLOPESIM_E_ARG, "init trace(P0) overflows");
+    for (e = 0; e < NB; ++e) big[e] = REAL_MAX;
+    if (sizeof(slopesim_rls_real) <= sizeof(slopesim_real))
+      CHECK(slopesim_gravity_rls_init(&bad, b0, big, 1) == SLOPESIM_E_ARG, "init trace(P0) overflows");
+    else
+      CHECK(slopesim_gravity_rls_init(&bad, b0, big, 1) == SLOPESIM_OK && isfinite(bad.trace_max),
+            "init trace(P0) of float variances in a double state");
   }
   /* n_updates saturates */
   bad = r;
@@ -609,8 +982,8 @@ static void test_reentrant(void) {
     measure(P_TRUE, q[k], gs[k], 1.0, ta[k]);
     measure(p2, q[k], gs[k], 1.0, tb[k]);
   }
-  init_ok(&a, 1e4, 0.97);
-  init_ok(&b, 1e5, 1.0);
+  init_ok(&a, P0_FOR(1e4, 1e2), 0.97);
+  init_ok(&b, P0_FOR(1e5, 1e3), 1.0);
   a1 = a;
   b1 = b;
   for (k = 0; k < 40; ++k) {
@@ -626,17 +999,28 @@ static const struct { const char *name; void (*fn)(void); } tests[] = {
   {"init", test_init},
   {"noise_free", test_noise_free},
   {"batch_equivalence", test_batch_equivalence},
+  {"batch_long", test_batch_long},
   {"noise", test_noise},
+  {"noise_scale", test_noise_scale},
   {"payload_step", test_payload_step},
+  {"diffuse_prior", test_diffuse_prior},
+  {"poor_excitation", test_poor_excitation},
   {"no_excitation", test_no_excitation},
   {"error_contract", test_error_contract},
   {"reentrant", test_reentrant},
 };
 
-int main(void) {
+int main(int argc, char **argv) {
+  const char *name = BUILD == 0 ? "double" : BUILD == 1 ? "float, double RLS state"
+                    : IS_DOUBLE   ? "double, float RLS state" : "float";
   size_t t;
   int n_tests_failed = 0;
-  printf("test_rls: %s build\n", IS_DOUBLE ? "double" : "float");
+  if (argc > 1) n_long = atol(argv[1]);
+  if (argc > 2 || n_long < 10) {
+    printf("usage: test_rls [holds of the long run, >= 10; default 100000]\n");
+    return 2;
+  }
+  printf("test_rls: %s build\n", name);
   if (slopesim_real_size() != (int)sizeof(slopesim_real)) {
     printf("FAIL: slopesim_real_size() %d, sizeof(slopesim_real) %d\n", slopesim_real_size(), (int)sizeof(slopesim_real));
     return 1;
@@ -644,6 +1028,7 @@ int main(void) {
   for (t = 0; t < sizeof tests / sizeof tests[0]; ++t) {
     int before = n_failed, checks = n_checks;
     test_name = tests[t].name;
+    n_bad_state = 0;
     tests[t].fn();
     if (n_failed > before) ++n_tests_failed;
     printf("%-4s %-22s %6d checks\n", n_failed > before ? "FAIL" : "ok", tests[t].name, n_checks - checks);

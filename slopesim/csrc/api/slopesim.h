@@ -128,10 +128,23 @@ int slopesim_inverse_kinematics(const slopesim_real x_tool[2], slopesim_real phi
  *
  * The state is a caller-owned struct (no globals, no allocation): functions on
  * different states are reentrant and thread-safe; one state must not be updated
- * from two threads at once.  It is kept in double in every build (also
- * SLOPESIM_REAL=float): P's condition number grows beyond what float carries.
- * Read its fields freely; write them only through slopesim_gravity_rls_init
- * (trace_max may be changed between updates).
+ * from two threads at once.  Read its fields freely; write them only through
+ * slopesim_gravity_rls_init (trace_max may be changed between updates).
+ *
+ * Precision: the state and all the arithmetic are slopesim_rls_real, by default
+ * slopesim_real: double, or float in a PRECISION=float build, which then does no double
+ * operation (an FPU without double, e.g. Cortex-M4F).  -DSLOPESIM_RLS_REAL=double keeps a
+ * double RLS with float kernels (an FPU with double, e.g. Cortex-M7).  Like SLOPESIM_REAL
+ * it changes the struct: build the library and every file including this header with the
+ * same value.  A float state rounds P to ~FLT_EPSILON cond(P): it does as well as double
+ * (its error far below the noise's: 0.09 sd after 1e5 holds at lambda = 1, test_rls.c)
+ * while cond(P) stays below ~1e6, that is (1) a prior not diffuse against one hold:
+ * P0_i lambda_max(Y_G' W^2 Y_G) <= ~1e5 (P0 = 1e4 with sd 40, 20, 4 N m: 6e4; P0 = 1e6
+ * with sd 1 N m: 5e8, every first update refused), and (2) varied holds: within +-0.1 deg
+ * of one posture at the trace cap cond(P) passes 1e8 and ~2 % of the updates are refused
+ * (E_RESULT; the state stays valid and recovers with varied holds; a stored P passes an
+ * LDL' test with pivots above 16 FLT_EPSILON of its diagonal).  With lambda = 1 its rounding
+ * outgrows the statistical error after ~1e6 holds.  Otherwise use a double state.
  *
  * The update (measurement rows whitened by the noise standard deviations sd_i):
  *   lambda_eff = min(1, max(lambda, trace(P) / trace_max))   (the trace cap)
@@ -146,12 +159,17 @@ int slopesim_inverse_kinematics(const slopesim_real x_tool[2], slopesim_real phi
  * directions; the cap keeps trace(P) <= trace_max (default trace(P0)): when the
  * trace reaches it, forgetting pauses (lambda_eff -> 1) until new information
  * shrinks P again.  With lambda = 1 and correct sd, P is the covariance of beta. */
+#ifndef SLOPESIM_RLS_REAL
+#  define SLOPESIM_RLS_REAL SLOPESIM_REAL
+#endif
+typedef SLOPESIM_RLS_REAL slopesim_rls_real;
+
 struct slopesim_gravity_rls {
-  double beta[SLOPESIM_NBASE_G];                   /* estimate beta_G, order above [kg m] */
-  double P[SLOPESIM_NBASE_G * SLOPESIM_NBASE_G];   /* its covariance, 6x6 column-major, symmetric PD [(kg m)^2] */
-  double lambda;                                   /* forgetting factor, 0 < lambda <= 1 */
-  double trace_max;                                /* cap on trace(P) (> 0); init: trace(P0) */
-  long n_updates;                                  /* accepted updates since init (saturates at LONG_MAX) */
+  slopesim_rls_real beta[SLOPESIM_NBASE_G];                 /* estimate beta_G, order above [kg m] */
+  slopesim_rls_real P[SLOPESIM_NBASE_G * SLOPESIM_NBASE_G]; /* its covariance: 6x6, column-major, SPD [(kg m)^2] */
+  slopesim_rls_real lambda;                                 /* forgetting factor, 0 < lambda <= 1 */
+  slopesim_rls_real trace_max;                              /* cap on trace(P) (> 0); init: trace(P0) */
+  long n_updates;                                           /* accepted updates since init (saturates at LONG_MAX) */
 };
 
 /* Start an estimate: beta = beta0 (NULL: zeros), P = diag(P0_diag), forgetting factor

@@ -2,20 +2,46 @@
  * squares from static holds (slopesim.h: struct slopesim_gravity_rls and its three functions;
  * docs/EMBEDDING.md, "Online gravity identification (RLS)").
  *
- * Hand-written.  Everything is computed in double whatever slopesim_real is (the state is
- * double), on the stack, in fixed-size loops: no allocation, no static or global state; the
- * only library call is slopesim_gravity_regressor.  An update either succeeds and writes the
- * whole new state, or fails and writes nothing.
+ * Hand-written.  Everything is computed in slopesim_rls_real, the state's precision (slopesim.h:
+ * slopesim_real unless built with -DSLOPESIM_RLS_REAL=double), on the stack, in fixed-size loops:
+ * no allocation, no static or global state; the only library calls are slopesim_gravity_regressor
+ * and the square root (sqrtf for a float state: a float build does no double arithmetic).  An
+ * update either succeeds and writes the whole new state, or fails and writes nothing.
  */
+#include <float.h>
+
 #include "ss_core.h"
 
 #define NB SLOPESIM_NBASE_G /* 6 parameters */
 #define NM SLOPESIM_NQ      /* 3 torques per hold */
 
-/* the torques of a hold, the noise scale: plain doubles in the caller's precision */
-static double rls_in(slopesim_real x) { return (double)x; }
+/* the square root in the state's precision, chosen by the preprocessor (pasted after expansion:
+ * SLOPESIM_RLS_REAL may be a chain of macros, SLOPESIM_REAL -> casadi_real -> float) */
+#define SS_RLS_PREC_float 1
+#define SS_RLS_PREC_double 2
+#define SS_RLS_CAT_(a, b) a##b
+#define SS_RLS_CAT(a, b) SS_RLS_CAT_(a, b)
+/* RLS_PD_MARGIN: a stored P must pass its LDL' test with every pivot d_j > margin A_jj.  In a
+ * float state a pivot of a few roundoffs is noise: without the margin, ill-conditioned updates
+ * (cond P > 1e7) stored a few P that were not positive definite in exact arithmetic; with
+ * 16 FLT_EPSILON none in test_rls.c's scenarios (they are refused, E_RESULT, instead). */
+#if SS_RLS_CAT(SS_RLS_PREC_, SLOPESIM_RLS_REAL) == 1
+#define rls_sqrt sqrtf
+#define RLS_PD_MARGIN (16 * FLT_EPSILON)
+#elif SS_RLS_CAT(SS_RLS_PREC_, SLOPESIM_RLS_REAL) == 2
+#define rls_sqrt sqrt
+#define RLS_PD_MARGIN 0.0
+#else
+#error "slopesim: SLOPESIM_RLS_REAL must be float or double"
+#endif
 
-static int rls_finite(const double *x, int n) {
+typedef slopesim_rls_real rls_real;
+#define RC(x) ((rls_real)(x)) /* a constant in the state's precision (-Wdouble-promotion) */
+
+/* the torques of a hold, the noise scale: explicit conversions from the caller's precision */
+static rls_real rls_in(slopesim_real x) { return (rls_real)x; }
+
+static int rls_finite(const rls_real *x, int n) {
   int i, ok = 1;
   for (i = 0; i < n; ++i) ok &= isfinite(x[i]) != 0;
   return ok;
@@ -25,31 +51,31 @@ static int rls_finite(const double *x, int n) {
 static int rls_state_status(const struct slopesim_gravity_rls *r) {
   if (!rls_finite(r->beta, NB) || !rls_finite(r->P, NB * NB) || !isfinite(r->lambda) || !isfinite(r->trace_max))
     return SLOPESIM_E_NONFINITE;
-  if (!(r->lambda > 0.0 && r->lambda <= 1.0) || !(r->trace_max > 0.0) || r->n_updates < 0) return SLOPESIM_E_ARG;
+  if (!(r->lambda > RC(0) && r->lambda <= RC(1)) || !(r->trace_max > RC(0)) || r->n_updates < 0) return SLOPESIM_E_ARG;
   return SLOPESIM_OK;
 }
 
 static void rls_invalidate(struct slopesim_gravity_rls *r) {
   int i;
-  for (i = 0; i < NB; ++i) r->beta[i] = (double)NAN;
-  for (i = 0; i < NB * NB; ++i) r->P[i] = (double)NAN;
-  r->lambda = (double)NAN;
-  r->trace_max = (double)NAN;
+  for (i = 0; i < NB; ++i) r->beta[i] = RC(NAN);
+  for (i = 0; i < NB * NB; ++i) r->P[i] = RC(NAN);
+  r->lambda = RC(NAN);
+  r->trace_max = RC(NAN);
   r->n_updates = 0;
 }
 
 /* 1 if the symmetric n x n A (column-major, n <= NB) is positive definite: an LDL' factorisation
  * whose every pivot is positive and finite (no square roots). */
-static int rls_positive_definite(const double *A, int n) {
-  double L[NB * NB], d[NB];
+static int rls_positive_definite(const rls_real *A, int n) {
+  rls_real L[NB * NB], d[NB];
   int i, j, k;
   for (j = 0; j < n; ++j) {
-    double s = A[j * n + j];
+    rls_real s = A[j * n + j];
     for (k = 0; k < j; ++k) s -= L[k * n + j] * L[k * n + j] * d[k];
-    if (!(s > 0.0) || !isfinite(s)) return 0;
+    if (!(s > RC(RLS_PD_MARGIN) * A[j * n + j]) || !isfinite(s)) return 0;
     d[j] = s;
     for (i = j + 1; i < n; ++i) {
-      double t = A[j * n + i];
+      rls_real t = A[j * n + i];
       for (k = 0; k < j; ++k) t -= L[k * n + i] * L[k * n + j] * d[k];
       L[j * n + i] = t / s;
     }
@@ -60,7 +86,7 @@ static int rls_positive_definite(const double *A, int n) {
 int slopesim_gravity_rls_init(struct slopesim_gravity_rls *rls, const slopesim_real beta0[SLOPESIM_NBASE_G],
                               const slopesim_real P0_diag[SLOPESIM_NBASE_G], slopesim_real lambda) {
   int i, st = SLOPESIM_OK;
-  double tr = 0.0;
+  rls_real tr = RC(0);
   if (!rls) return SLOPESIM_E_NULL;
   if (!P0_diag) st = SLOPESIM_E_NULL;
   else if ((beta0 && !ss_finite(beta0, NB)) || !ss_finite(P0_diag, NB) || !ss_finite(&lambda, 1))
@@ -76,9 +102,9 @@ int slopesim_gravity_rls_init(struct slopesim_gravity_rls *rls, const slopesim_r
     rls_invalidate(rls);
     return st;
   }
-  for (i = 0; i < NB * NB; ++i) rls->P[i] = 0.0;
+  for (i = 0; i < NB * NB; ++i) rls->P[i] = RC(0);
   for (i = 0; i < NB; ++i) {
-    rls->beta[i] = beta0 ? rls_in(beta0[i]) : 0.0;
+    rls->beta[i] = beta0 ? rls_in(beta0[i]) : RC(0);
     rls->P[i * NB + i] = rls_in(P0_diag[i]);
   }
   rls->lambda = rls_in(lambda);
@@ -91,8 +117,8 @@ int slopesim_gravity_rls_update(struct slopesim_gravity_rls *rls, const slopesim
                                 const slopesim_real g_s[3], const slopesim_real tau[SLOPESIM_NQ],
                                 const slopesim_real noise_sd[SLOPESIM_NQ]) {
   slopesim_real Yg[NM * NB];
-  double H[NM][NB], e[NM], PHt[NB][NM], S[NM][NM], L[NM][NM], K[NB][NM], A[NB][NB], M[NB][NB];
-  double Pn[NB * NB], bn[NB], w[NM], tr = 0.0, lam, inv_lam;
+  rls_real H[NM][NB], e[NM], PHt[NB][NM], S[NM][NM], L[NM][NM], K[NB][NM], A[NB][NB], M[NB][NB];
+  rls_real Pn[NB * NB], bn[NB], w[NM], tr = RC(0), lam, inv_lam;
   int i, j, a, b, st;
   if (!rls || !q || !g_s || !tau) return SLOPESIM_E_NULL;
   if (!ss_finite(q, NM) || !ss_finite(g_s, 3) || !ss_finite(tau, NM) || (noise_sd && !ss_finite(noise_sd, NM)))
@@ -101,7 +127,7 @@ int slopesim_gravity_rls_update(struct slopesim_gravity_rls *rls, const slopesim
   if (st) return st;
   for (i = 0; i < NM; ++i) {
     if (noise_sd && !(noise_sd[i] > 0)) return SLOPESIM_E_ARG;
-    w[i] = noise_sd ? 1.0 / rls_in(noise_sd[i]) : 1.0;
+    w[i] = noise_sd ? RC(1) / rls_in(noise_sd[i]) : RC(1);
     if (!isfinite(w[i])) return SLOPESIM_E_RESULT; /* a subnormal sd */
   }
   st = slopesim_gravity_regressor(q, g_s, Yg);
@@ -109,9 +135,9 @@ int slopesim_gravity_rls_update(struct slopesim_gravity_rls *rls, const slopesim
 
   /* whitened measurement rows H = W Y_G and the a-priori residual e = W (tau - Y_G beta) */
   for (i = 0; i < NM; ++i) {
-    double r = rls_in(tau[i]);
+    rls_real r = rls_in(tau[i]);
     for (j = 0; j < NB; ++j) {
-      const double y = rls_in(Yg[j * NM + i]);
+      const rls_real y = rls_in(Yg[j * NM + i]);
       H[i][j] = w[i] * y;
       r -= y * rls->beta[j];
     }
@@ -121,69 +147,69 @@ int slopesim_gravity_rls_update(struct slopesim_gravity_rls *rls, const slopesim
   for (a = 0; a < NB; ++a) tr += rls->P[a * NB + a];
   lam = rls->lambda;
   if (tr > lam * rls->trace_max) lam = tr / rls->trace_max;
-  if (!(lam < 1.0)) lam = 1.0;
-  inv_lam = 1.0 / lam;
+  if (!(lam < RC(1))) lam = RC(1);
+  inv_lam = RC(1) / lam;
   /* P- H' (P- = P / lambda_eff) and S = H P- H' + I */
   for (a = 0; a < NB; ++a)
     for (i = 0; i < NM; ++i) {
-      double s = 0.0;
+      rls_real s = RC(0);
       for (b = 0; b < NB; ++b) s += rls->P[b * NB + a] * H[i][b];
       PHt[a][i] = s * inv_lam;
     }
   for (i = 0; i < NM; ++i)
     for (j = 0; j <= i; ++j) {
-      double s = i == j ? 1.0 : 0.0;
+      rls_real s = i == j ? RC(1) : RC(0);
       for (a = 0; a < NB; ++a) s += H[i][a] * PHt[a][j];
       S[i][j] = S[j][i] = s;
     }
   /* S = L L' (S >= I in exact arithmetic; a failure means overflow or a corrupt P) */
   for (j = 0; j < NM; ++j) {
-    double s = S[j][j];
+    rls_real s = S[j][j];
     for (a = 0; a < j; ++a) s -= L[j][a] * L[j][a];
-    if (!(s > 0.0) || !isfinite(s)) return SLOPESIM_E_RESULT;
-    L[j][j] = sqrt(s);
+    if (!(s > RC(0)) || !isfinite(s)) return SLOPESIM_E_RESULT;
+    L[j][j] = rls_sqrt(s);
     for (i = j + 1; i < NM; ++i) {
-      double t = S[i][j];
+      rls_real t = S[i][j];
       for (a = 0; a < j; ++a) t -= L[i][a] * L[j][a];
       L[i][j] = t / L[j][j];
     }
   }
   /* K = P- H' S^-1: row a of K solves S k = (P- H')[a] */
   for (a = 0; a < NB; ++a) {
-    double y[NM];
+    rls_real y[NM];
     for (i = 0; i < NM; ++i) {
-      double t = PHt[a][i];
+      rls_real t = PHt[a][i];
       for (j = 0; j < i; ++j) t -= L[i][j] * y[j];
       y[i] = t / L[i][i];
     }
     for (i = NM - 1; i >= 0; --i) {
-      double t = y[i];
+      rls_real t = y[i];
       for (j = i + 1; j < NM; ++j) t -= L[j][i] * K[a][j];
       K[a][i] = t / L[i][i];
     }
   }
   /* beta + K e */
   for (a = 0; a < NB; ++a) {
-    double s = rls->beta[a];
+    rls_real s = rls->beta[a];
     for (i = 0; i < NM; ++i) s += K[a][i] * e[i];
     bn[a] = s;
   }
   /* Joseph form: P = A P- A' + K K', A = I - K H; the upper triangle, mirrored */
   for (a = 0; a < NB; ++a)
     for (b = 0; b < NB; ++b) {
-      double s = a == b ? 1.0 : 0.0;
+      rls_real s = a == b ? RC(1) : RC(0);
       for (i = 0; i < NM; ++i) s -= K[a][i] * H[i][b];
       A[a][b] = s;
     }
   for (a = 0; a < NB; ++a)
     for (b = 0; b < NB; ++b) {
-      double s = 0.0;
+      rls_real s = RC(0);
       for (j = 0; j < NB; ++j) s += A[a][j] * rls->P[b * NB + j];
       M[a][b] = s * inv_lam; /* (A P-)[a][b]; P symmetric */
     }
   for (a = 0; a < NB; ++a)
     for (b = a; b < NB; ++b) {
-      double s = 0.0;
+      rls_real s = RC(0);
       for (j = 0; j < NB; ++j) s += M[a][j] * A[b][j];
       for (i = 0; i < NM; ++i) s += K[a][i] * K[b][i];
       Pn[b * NB + a] = Pn[a * NB + b] = s;
@@ -206,16 +232,16 @@ int slopesim_gravity_rls_predict(const struct slopesim_gravity_rls *rls, const s
   if (!st) st = slopesim_gravity_regressor(q, g_s, Yg);
   if (!st) {
     for (i = 0; i < NM; ++i) {
-      double g = 0.0, v = 0.0;
+      rls_real g = RC(0), v = RC(0);
       for (a = 0; a < NB; ++a) {
-        const double ya = rls_in(Yg[a * NM + i]);
-        double s = 0.0;
+        const rls_real ya = rls_in(Yg[a * NM + i]);
+        rls_real s = RC(0);
         g += ya * rls->beta[a];
         for (b = 0; b < NB; ++b) s += rls->P[b * NB + a] * rls_in(Yg[b * NM + i]);
         v += ya * s;
       }
       G[i] = (slopesim_real)g;
-      if (G_sd) G_sd[i] = (slopesim_real)sqrt(v > 0.0 ? v : 0.0);
+      if (G_sd) G_sd[i] = (slopesim_real)rls_sqrt(v > RC(0) ? v : RC(0));
     }
     if (!ss_finite(G, NM) || (G_sd && !ss_finite(G_sd, NM))) st = SLOPESIM_E_RESULT;
   }
