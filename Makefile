@@ -28,9 +28,11 @@ help:
 	@echo "make check-generated  fail if generated/ is stale"
 	@echo "make c-check          compile generated C with $(CSTRICT)"
 	@echo "make lib              static + shared C library into $(LIBDIR)/ (C compiler and make only;"
-	@echo "                      CC=..., CFLAGS=..., PRECISION=float)"
+	@echo "                      CC=..., CFLAGS=..., PRECISION=float; TARGET=cortex-m4f|cortex-m7|baremetal:"
+	@echo "                      a bare-metal static archive into build/lib-<target>/)"
 	@echo "make examples         build the C examples (examples/c/: ctc_controller, online_gravity_id) into build/examples/"
 	@echo "make c-test           C unit tests (API, RLS), ASan+UBSan, fuzz, SIMD accuracy, float accuracy, valgrind, clang"
+	@echo "make embedded-test    the C tests and a benchmark on Cortex-M7 (double) and M4F (float) under QEMU"
 	@echo "make bench            side-by-side speed benchmark (docs/PERFORMANCE.md)"
 
 $(STAMP): pyproject.toml setup.py
@@ -130,7 +132,7 @@ else ifneq ($(CPU_FLAGS_$(TARGET)),)
 else ifeq ($(TARGET),baremetal)
   TARGET_PRECISION := double
   ifeq ($(strip $(TARGET_FLAGS)),)
-    $(error TARGET=baremetal needs TARGET_FLAGS, e.g. TARGET_FLAGS="-mcpu=cortex-m33 -mfpu=fpv5-sp-d16 -mfloat-abi=hard -mthumb")
+    $(error TARGET=baremetal needs TARGET_FLAGS, e.g. TARGET_FLAGS="-mcpu=cortex-m33 -mfpu=fpv5-sp-d16 -mfloat-abi=hard -mthumb" PRECISION=float (a single-precision FPU))
   endif
 else
   $(error TARGET must be host, cortex-m7, cortex-m4f or baremetal, got '$(TARGET)')
@@ -216,6 +218,10 @@ SAN_FLAGS  := -O1 -g -fno-omit-frame-pointer -fsanitize=address,undefined -fno-s
 FUZZ_INPUTS ?= 1000000
 VALGRIND   := valgrind --error-exitcode=1 --leak-check=full --errors-for-leak-kinds=all -q
 
+# $(call RUN_LAST,command): run it, print its last line; on a failure its whole output and exit 1
+# (a plain `command | tail -1` would hide the failure behind tail's status)
+RUN_LAST = out=$$($(1) 2>&1) || { echo "$$out"; echo "FAILED: $(1)"; exit 1; }; echo "$$out" | tail -1
+
 c-test: examples
 	@mkdir -p $(C_TEST_DIR)
 	$(CC) $(CSTRICT) -O2 $(C_TEST_INC) tests/c/test_api.c $(LIB_SRC) -lm -o $(C_TEST_DIR)/test_api
@@ -228,7 +234,7 @@ c-test: examples
 	$(CC) $(CSTRICT) -O2 $(C_TEST_INC) tests/c/test_rls.c $(LIB_SRC) -lm -o $(C_TEST_DIR)/test_rls
 	$(C_TEST_DIR)/test_rls
 	$(CC) $(CSTRICT) $(SAN_FLAGS) $(C_TEST_INC) tests/c/test_rls.c $(LIB_SRC) -lm -o $(C_TEST_DIR)/test_rls_san
-	$(C_TEST_DIR)/test_rls_san | tail -1
+	@$(call RUN_LAST,$(C_TEST_DIR)/test_rls_san)
 	$(EXDIR)/online_gravity_id > $(C_TEST_DIR)/online_gravity_id.txt || { cat $(C_TEST_DIR)/online_gravity_id.txt; exit 1; }
 	@tail -1 $(C_TEST_DIR)/online_gravity_id.txt
 	@# the SIMD kernels: each instruction set (SLOPESIM_SIMD_MAX 1..3, as far as this CPU
@@ -240,17 +246,20 @@ c-test: examples
 	$(C_TEST_DIR)/float_accuracy
 	$(CC) $(CSTRICT) $(CSTRICT_FLOAT) -O2 -DSLOPESIM_REAL=float -Dcasadi_real=float -Ibuild/lib-float -Itests/c \
 	  tests/c/test_rls.c build/lib-float/libslopesim.a -lm -o $(C_TEST_DIR)/test_rls_float
-	$(C_TEST_DIR)/test_rls_float | tail -1
+	@$(call RUN_LAST,$(C_TEST_DIR)/test_rls_float)
 	@# the float RLS state under the sanitizers, and float kernels with a double RLS state
 	$(CC) $(CSTRICT) $(CSTRICT_FLOAT) $(SAN_FLAGS) -DSLOPESIM_REAL=float -Dcasadi_real=float $(C_TEST_INC) \
 	  tests/c/test_rls.c $(LIB_SRC) -lm -o $(C_TEST_DIR)/test_rls_float_san
-	$(C_TEST_DIR)/test_rls_float_san | tail -1
+	@$(call RUN_LAST,$(C_TEST_DIR)/test_rls_float_san)
 	$(CC) $(CSTRICT) $(CSTRICT_FLOAT) -O2 -DSLOPESIM_REAL=float -Dcasadi_real=float -DSLOPESIM_RLS_REAL=double \
 	  $(C_TEST_INC) tests/c/test_rls.c $(LIB_SRC) -lm -o $(C_TEST_DIR)/test_rls_float_dstate
-	$(C_TEST_DIR)/test_rls_float_dstate | tail -1
-	@# a float build calls no double function (the bare-metal check of every object: make embedded-test)
-	@u=$$(nm -u build/lib-float/obj/*.o | awk 'NF == 2 {print $$2}' | grep -E '^(sin|cos|tan|atan2|sqrt|fabs|exp|log|pow)$$' | sort -u); \
-	  [ -z "$$u" ] || { echo "c-test: FAILED: the float library calls double libm functions: $$u"; exit 1; }
+	@$(call RUN_LAST,$(C_TEST_DIR)/test_rls_float_dstate)
+	@# a float build calls no double function: every undefined symbol of its objects is on the list
+	@# (the bare-metal check, with the compiler's helpers: make embedded-test)
+	@command -v nm > /dev/null || { echo "c-test: FAILED: nm not found"; exit 1; }
+	@u=$$(nm -u build/lib-float/obj/*.o | awk 'NF == 2 {print $$2}' | grep -vE $(FLOAT_ALLOWED_SYMS) | sort -u); \
+	  [ -z "$$u" ] || { echo "c-test: FAILED: the float library references" $$u; exit 1; }; \
+	  echo "c-test: the float library references only float libm (sinf, cosf, sincosf, atan2f, sqrtf), memcpy, memset and itself"
 	@command -v valgrind > /dev/null || { \
 	  echo "c-test: FAILED: valgrind not found (install it, e.g. apt-get install valgrind)"; exit 1; }
 	$(VALGRIND) $(C_TEST_DIR)/test_api > /dev/null
@@ -259,11 +268,11 @@ c-test: examples
 	$(VALGRIND) $(EXDIR)/online_gravity_id --quick > /dev/null
 	@if [ -n "$(CLANG)" ]; then \
 	  $(CLANG) $(CSTRICT) -O2 $(C_TEST_INC) tests/c/test_api.c $(LIB_SRC) -lm -o $(C_TEST_DIR)/test_api_clang && \
-	  $(C_TEST_DIR)/test_api_clang | tail -1 && \
+	  { $(call RUN_LAST,$(C_TEST_DIR)/test_api_clang); } && \
 	  $(CLANG) $(CSTRICT) -O2 $(C_TEST_INC) tests/c/test_rls.c $(LIB_SRC) -lm -o $(C_TEST_DIR)/test_rls_clang && \
-	  $(C_TEST_DIR)/test_rls_clang | tail -1 && \
+	  { $(call RUN_LAST,$(C_TEST_DIR)/test_rls_clang); } && \
 	  $(CLANG) $(CSTRICT) -O2 -DSLOPESIM_SIMD_MAX=2 $(C_TEST_INC) tests/c/simd_accuracy.c $(LIB_SRC) -lm \
-	    -o $(C_TEST_DIR)/simd_accuracy_clang && $(C_TEST_DIR)/simd_accuracy_clang $(SIMD_STATES) | tail -1; \
+	    -o $(C_TEST_DIR)/simd_accuracy_clang && { $(call RUN_LAST,$(C_TEST_DIR)/simd_accuracy_clang $(SIMD_STATES)); } || exit 1; \
 	else echo "c-test: clang not installed: the clang build is skipped"; fi
 	@echo "c-test: all C tests passed (unit, RLS, ASan+UBSan, fuzz, SIMD accuracy, float accuracy, valgrind, clang)"
 
@@ -276,7 +285,8 @@ simd-test:
 	@set -e; rm -f $(C_TEST_DIR)/simd_digests; for lvl in 1 2 3; do \
 	  $(CC) $(CSTRICT) -O2 -DSLOPESIM_SIMD_MAX=$$lvl $(C_TEST_INC) tests/c/simd_accuracy.c $(LIB_SRC) -lm \
 	    -o $(C_TEST_DIR)/simd_accuracy_$$lvl; \
-	  $(C_TEST_DIR)/simd_accuracy_$$lvl $(SIMD_STATES) | tee $(C_TEST_DIR)/simd_accuracy_$$lvl.txt; \
+	  $(C_TEST_DIR)/simd_accuracy_$$lvl $(SIMD_STATES) > $(C_TEST_DIR)/simd_accuracy_$$lvl.txt || \
+	    { cat $(C_TEST_DIR)/simd_accuracy_$$lvl.txt; exit 1; }; cat $(C_TEST_DIR)/simd_accuracy_$$lvl.txt; \
 	  tail -1 $(C_TEST_DIR)/simd_accuracy_$$lvl.txt | awk '{print $$3}' >> $(C_TEST_DIR)/simd_digests; \
 	done; \
 	if [ $$(sort -u $(C_TEST_DIR)/simd_digests | wc -l) -ne 1 ]; then \
@@ -338,6 +348,8 @@ EMB_CMP_cortex-m4f := 2e-5
 # the functions of the size table, in size_probe.c's order (PROBE 1..8; gravity_rls: init + update + predict)
 EMB_PUBLIC  := gravity_torque all_terms forward_dynamics gravity_update inverse_kinematics all_terms_batch \
                gravity_rls regressor
+# what a float build may reference (everything else -- a double helper, sin, sincos, ... -- fails)
+FLOAT_ALLOWED_SYMS := '^(sinf|cosf|sincosf|atan2f|sqrtf|fabsf|memcpy|memset|slopesim_[a-z0-9_]+)$$'
 EMB_DOUBLE_SYMS := '^(__aeabi_(d[a-z0-9]+|[a-z0-9]*2d)|sin|cos|tan|atan2|atan|asin|acos|sqrt|fabs|round|fmax|fmin|floor|ceil|exp|log|pow|hypot|fmod)$$'
 EMB_QEMU_RUN = timeout $(EMB_TIMEOUT) $(EMB_QEMU) -M $(EMB_MACHINE_$(1)) -nographic -monitor none -serial none \
                -semihosting-config enable=on,target=native
@@ -415,10 +427,11 @@ define EMB_TARGET
 	  for o in build/lib-$(1)/obj/*.o; do \
 	    echo "$$(basename $$o): $$($(EMB_NM) -u $$o | awk '{print $$2}' | grep -E $(EMB_DOUBLE_SYMS) | tr '\n' ' ')"; done; \
 	} > $(EMB_DIR)/$(1)/undefined.txt
+	@command -v $(EMB_NM) > /dev/null || { echo "embedded-test: FAILED: $(EMB_NM) not found"; exit 1; }
 	@if [ "$(PRECISION_$(1))" = float ]; then \
-	  d=$$(for o in build/lib-$(1)/obj/*.o; do $(EMB_NM) -u $$o | awk '{print $$2}' | grep -E $(EMB_DOUBLE_SYMS) | sed "s|^|$$(basename $$o):|"; done); \
-	  if [ -n "$$d" ]; then echo "embedded-test: FAILED: the float library references double symbols: $$d"; exit 1; fi; \
-	  echo "embedded-test: $(1): the float library objects reference no double helper or double libm function"; fi
+	  d=$$(for o in build/lib-$(1)/obj/*.o; do $(EMB_NM) -u $$o | awk '{print $$2}' | grep -vE $(FLOAT_ALLOWED_SYMS) | sed "s|^|$$(basename $$o):|"; done); \
+	  if [ -n "$$d" ]; then echo "embedded-test: FAILED: the float library references" $$d; exit 1; fi; \
+	  echo "embedded-test: $(1): the float library objects reference only sinf, cosf, atan2f, sqrtf, memcpy, memset and themselves"; fi
 	@echo "embedded-test: running embedded_test on $(EMB_QEMU) -M $(EMB_MACHINE_$(1)) -icount shift=0"
 	@rc=0; $(call EMB_QEMU_RUN,$(1)) -icount shift=0 -kernel $(EMB_DIR)/$(1)/embedded_test.elf \
 	  > $(EMB_DIR)/$(1)/run.txt 2>&1 || rc=$$?; \
@@ -432,6 +445,7 @@ endef
 embedded-test: embedded-host
 	$(call EMB_TARGET,cortex-m7)
 	$(call EMB_TARGET,cortex-m4f)
-	@cd $(EMB_DIR) && host/compare host/embedded_test_float.txt cortex-m4f/run.txt 2e-5 \
-	  | tee cortex-m4f/compare-host-float.txt | sed 's|^|  (M4F float vs host float) |'
+	@cd $(EMB_DIR) && { host/compare host/embedded_test_float.txt cortex-m4f/run.txt 2e-5 > cortex-m4f/compare-host-float.txt; \
+	  rc=$$?; sed 's|^|  (M4F float vs host float) |' cortex-m4f/compare-host-float.txt; \
+	  [ $$rc -eq 0 ] || { echo "embedded-test: FAILED: cortex-m4f against the host float build"; exit 1; }; }
 	@echo "embedded-test: both targets ran under QEMU and agree with the host (build/embedded/)"

@@ -512,8 +512,13 @@ def _strict_c(c_src, header_name):
                               f'#include "{header_name}"\n#endif\n\n' + marker)
     out = _KERNEL_LINE.sub(lambda m: _MATH_CALL.sub(r"slopesim_arm_\1(", _LITERAL.sub(r"((casadi_real)\1)", m[0])),
                            out)
-    if re.search(r"(?<![\w.])(sin|cos|tan|atan2|sqrt|exp|log|pow|fabs)\(", out.split("/* Add prefix", 1)[1]):
-        raise RuntimeError("CasADi output changed: a math call outside the kernel lines")
+    code = out.split("/* Add prefix", 1)
+    if len(code) != 2:
+        raise RuntimeError("CasADi output changed: expected one '/* Add prefix' block")
+    # every libm call is the build's precision: none of a double name is left in the code
+    if re.search(r"(?<![\w.])(a?sin|a?cos|a?tan|atan2|sinh|cosh|tanh|sqrt|cbrt|exp|exp2|expm1|log|log2|log10|log1p|"
+                 r"pow|hypot|fabs|fmin|fmax|fmod|floor|ceil|round|trunc|copysign|erf)\(", code[1]):
+        raise RuntimeError("CasADi output changed: a libm call not mapped to the build's precision")
     return out
 
 

@@ -4,7 +4,7 @@
 #define SLOPESIM_FUNCTIONS_H
 
 /* sha256 of the derive/ sources this code was generated from. */
-#define SLOPESIM_DERIVE_SHA256 "3f54f013f1ddf70bdfdda21d56a890a239c567311caf4b9634e95ef3c155d909"
+#define SLOPESIM_DERIVE_SHA256 "97ea87d3a91b6cad1aac0be3007907a7fb1af9947de577316d73537d59f1f3b2"
 
 /* Generalised gravity torque G(q; g^S). The gravity-only update: recompute g_s, call this.
  *   in  q[3]: joint angles (boom, stick, tool), relative [rad]

@@ -41,8 +41,7 @@
  *    to REL_NOISEFREE within 2500 holds, lambda = 1 stays off by more than 10 %;
  *  - a diffuse prior (P0 = 1e2 ... 1e6, unit sd: kappa1 = 4.6e4 ... 4.6e8), 20 x the first 30
  *    holds: refused updates, accepted P that are not positive definite, P against
- *    (information)^-1 (float state: 4e-4, 1.5e-2, 8e-2; 0, 12, 600 of 600 refused, none stored
- *    not PD: slopesim_rls.c's pivot margin);
+ *    (information)^-1 (float state: 4e-4, 1.5e-2, 8e-2; 0, 0-1, 78-134 refused);
  *  - poor excitation (5000 holds within +-3, 0.1, 0.01 deg of one posture, lambda 0.99, noise):
  *    trace(P) reaches the cap, cond(P) grows to 1e9; G at the held posture within 4 G_sd; then
  *    2000 varied holds converge again;
@@ -376,6 +375,10 @@ static void test_init(void) {
   struct slopesim_gravity_rls r;
   slopesim_real b0[NB] = {1, 2, 3, 4, 5, 6}, P0[NB] = {1, 2, 3, 4, 5, 6};
   int i, j;
+  CHECK(slopesim_rls_real_size() == (int)sizeof(slopesim_rls_real) &&
+            slopesim_rls_real_size() == (sizeof(r.P[0]) == 8 ? 8 : 4),
+        "slopesim_rls_real_size() = %d, this file's slopesim_rls_real: %d", slopesim_rls_real_size(),
+        (int)sizeof(slopesim_rls_real));
   CHECK(slopesim_gravity_rls_init(&r, b0, P0, (slopesim_real)0.99) == SLOPESIM_OK, "init");
   for (i = 0; i < NB; ++i) {
     CHECK(r.beta[i] == (slopesim_rls_real)b0[i], "beta0[%d]", i);
@@ -623,8 +626,7 @@ static void test_payload_step(void) {
 
 /* a diffuse prior: kappa1 = P0 lambda_max(Y_G' Y_G) ~ 460 P0 for unit sd.  P's rounding error
  * after the first holds is ~eps kappa1; a float state measured: 4e-4, 1.5e-2, 8e-2 at kappa1 4.6e4,
- * 4.6e6, 4.6e8; at 4.6e6 2 % of the first 30 updates refused, at 4.6e8 all (without the pivot
- * margin of slopesim_rls.c: 13-22 %, and 2-4 accepted P not PD).
+ * 4.6e6, 4.6e8, and at 4.6e8 13-22 % of the first 30 updates refused, 2-4 accepted P not PD.
  * (The estimate itself stays within 4e-7 of LS: noise-free holds.) */
 static void test_diffuse_prior(void) {
   const uint64_t rng_saved = rng; /* the other tests see the same stream as without this one */
@@ -691,9 +693,8 @@ static double cond_spd(const double *A) {
 /* holds within +-spread deg of one posture (and swing): the measured directions shrink, the others
  * grow by forgetting until the trace cap stops them, so cond(P) grows with the holds.  Measured:
  * +-3 deg: cond(P) 1.2e5, every build fine (+-1 deg: 1.1e6, a float state refuses 0-2 of 5000);
- * +-0.1 deg: 1.1e8, a float state refuses 2.4 % of the updates; +-0.01 deg: 1e9 (double), 16 %
- * refused; none stored not PD (without slopesim_rls.c's pivot margin: 1.4 % and 11 % refused, 2-5
- * and ~45 not PD).  The double states refuse nothing;
+ * +-0.1 deg: 1.1e8, a float state refuses 0.8-1.4 % of the updates and stores 2-5 P that are not
+ * PD; +-0.01 deg: 1e9 (double), 11 % refused, ~45 not PD.  The double states refuse nothing;
  * every state converges again on varied holds. */
 static void test_poor_excitation(void) {
   const uint64_t rng_saved = rng;

@@ -140,11 +140,11 @@ int slopesim_inverse_kinematics(const slopesim_real x_tool[2], slopesim_real phi
  * (its error far below the noise's: 0.09 sd after 1e5 holds at lambda = 1, test_rls.c)
  * while cond(P) stays below ~1e6, that is (1) a prior not diffuse against one hold:
  * P0_i lambda_max(Y_G' W^2 Y_G) <= ~1e5 (P0 = 1e4 with sd 40, 20, 4 N m: 6e4; P0 = 1e6
- * with sd 1 N m: 5e8, every first update refused), and (2) varied holds: within +-0.1 deg
- * of one posture at the trace cap cond(P) passes 1e8 and ~2 % of the updates are refused
- * (E_RESULT; the state stays valid and recovers with varied holds; a stored P passes an
- * LDL' test with pivots above 16 FLT_EPSILON of its diagonal).  With lambda = 1 its rounding
- * outgrows the statistical error after ~1e6 holds.  Otherwise use a double state.
+ * with sd 1 N m: 5e8, most first updates refused), and (2) varied holds: within +-0.1 deg
+ * of one posture at the trace cap cond(P) passes 1e8 and ~1 % of the updates are refused
+ * (E_RESULT; the state stays valid and recovers with varied holds), a few accepted P are
+ * not positive definite in exact arithmetic.  With lambda = 1 its rounding outgrows the
+ * statistical error after ~1e6 holds.  Otherwise use a double state.
  *
  * The update (measurement rows whitened by the noise standard deviations sd_i):
  *   lambda_eff = min(1, max(lambda, trace(P) / trace_max))   (the trace cap)
@@ -181,6 +181,9 @@ struct slopesim_gravity_rls {
  * is NULL), SLOPESIM_E_NONFINITE (a NaN or inf in beta0, P0_diag, lambda), SLOPESIM_E_ARG
  * (a P0_diag entry <= 0, lambda outside (0, 1]).  On any error the state is made
  * invalid (NaN: every later update and predict returns SLOPESIM_E_NONFINITE). */
+/* sizeof(slopesim_rls_real) the library was built with: 8 (double state) or 4 (float); check
+ * it against sizeof(slopesim_rls_real) at start-up: the struct's layout depends on it. */
+int slopesim_rls_real_size(void);
 int slopesim_gravity_rls_init(struct slopesim_gravity_rls *rls, const slopesim_real beta0[SLOPESIM_NBASE_G],
                               const slopesim_real P0_diag[SLOPESIM_NBASE_G], slopesim_real lambda);
 

@@ -8,8 +8,6 @@
  * and the square root (sqrtf for a float state: a float build does no double arithmetic).  An
  * update either succeeds and writes the whole new state, or fails and writes nothing.
  */
-#include <float.h>
-
 #include "ss_core.h"
 
 #define NB SLOPESIM_NBASE_G /* 6 parameters */
@@ -21,16 +19,10 @@
 #define SS_RLS_PREC_double 2
 #define SS_RLS_CAT_(a, b) a##b
 #define SS_RLS_CAT(a, b) SS_RLS_CAT_(a, b)
-/* RLS_PD_MARGIN: a stored P must pass its LDL' test with every pivot d_j > margin A_jj.  In a
- * float state a pivot of a few roundoffs is noise: without the margin, ill-conditioned updates
- * (cond P > 1e7) stored a few P that were not positive definite in exact arithmetic; with
- * 16 FLT_EPSILON none in test_rls.c's scenarios (they are refused, E_RESULT, instead). */
 #if SS_RLS_CAT(SS_RLS_PREC_, SLOPESIM_RLS_REAL) == 1
 #define rls_sqrt sqrtf
-#define RLS_PD_MARGIN (16 * FLT_EPSILON)
 #elif SS_RLS_CAT(SS_RLS_PREC_, SLOPESIM_RLS_REAL) == 2
 #define rls_sqrt sqrt
-#define RLS_PD_MARGIN 0.0
 #else
 #error "slopesim: SLOPESIM_RLS_REAL must be float or double"
 #endif
@@ -72,7 +64,7 @@ static int rls_positive_definite(const rls_real *A, int n) {
   for (j = 0; j < n; ++j) {
     rls_real s = A[j * n + j];
     for (k = 0; k < j; ++k) s -= L[k * n + j] * L[k * n + j] * d[k];
-    if (!(s > RC(RLS_PD_MARGIN) * A[j * n + j]) || !isfinite(s)) return 0;
+    if (!(s > RC(0)) || !isfinite(s)) return 0;
     d[j] = s;
     for (i = j + 1; i < n; ++i) {
       rls_real t = A[j * n + i];
@@ -82,6 +74,8 @@ static int rls_positive_definite(const rls_real *A, int n) {
   }
   return 1;
 }
+
+int slopesim_rls_real_size(void) { return (int)sizeof(slopesim_rls_real); }
 
 int slopesim_gravity_rls_init(struct slopesim_gravity_rls *rls, const slopesim_real beta0[SLOPESIM_NBASE_G],
                               const slopesim_real P0_diag[SLOPESIM_NBASE_G], slopesim_real lambda) {

@@ -61,12 +61,12 @@
 #endif
 
 /* SIMD batch kernels: x86-64 with gcc or clang (vector extensions, target attributes);
- * -DSLOPESIM_NO_SIMD leaves them out.  They compute in double: a float build keeps
- * the scalar path (the sizeof test below is a compile-time constant). */
+ * -DSLOPESIM_NO_SIMD leaves them out.  They compute in double: a float build has none (its
+ * objects then reference no double function). */
 /* (Not on Windows: MinGW's gcc misaligns 32- and 64-byte stack vectors, and clang-cl lacks
  * the run-time CPU test without compiler-rt; untested there, so left out.) */
 #if !defined(SLOPESIM_NO_SIMD) && defined(__x86_64__) && (defined(__GNUC__) || defined(__clang__)) && \
-    !defined(_WIN32)
+    !defined(_WIN32) && !SS_REAL_IS_FLOAT
 #define SS_HAVE_SIMD 1
 #else
 #define SS_HAVE_SIMD 0
