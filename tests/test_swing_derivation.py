@@ -13,9 +13,15 @@ import reference as ref
 import reference_spatial as rs
 
 sp = pytest.importorskip("sympy")   # derive/ needs SymPy (not a run-time dependency)
-sys.path.insert(0, str(Path(__file__).resolve().parent.parent))
-from derive import geometry as geo  # noqa: E402
-from derive import swing as sw  # noqa: E402
+# derive/ from this checkout, on the path only for the import: left there, it would put the
+# checkout's slopesim ahead of the installed one for every process started later (Dask workers)
+_ROOT = str(Path(__file__).resolve().parent.parent)
+sys.path.insert(0, _ROOT)
+try:
+    from derive import geometry as geo
+    from derive import swing as sw
+finally:
+    sys.path.remove(_ROOT)
 
 ARGS = (list(sw.q4) + list(sw.qd4) + list(sw.qdd4) + list(geo.p) + list(sw.ps) + list(sw.g_b)
         + list(sw.omega_b) + list(sw.alpha_b) + list(sw.a_b))
