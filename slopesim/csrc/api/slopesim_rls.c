@@ -13,15 +13,12 @@
 #define NB SLOPESIM_NBASE_G /* 6 parameters */
 #define NM SLOPESIM_NQ      /* 3 torques per hold */
 
-/* the square root in the state's precision, chosen by the preprocessor (pasted after expansion:
- * SLOPESIM_RLS_REAL may be a chain of macros, SLOPESIM_REAL -> casadi_real -> float) */
-#define SS_RLS_PREC_float 1
-#define SS_RLS_PREC_double 2
-#define SS_RLS_CAT_(a, b) a##b
-#define SS_RLS_CAT(a, b) SS_RLS_CAT_(a, b)
-#if SS_RLS_CAT(SS_RLS_PREC_, SLOPESIM_RLS_REAL) == 1
+/* the square root in the state's precision, chosen by the preprocessor with ss_core.h's
+ * precision test (pasted after expansion: SLOPESIM_RLS_REAL may be a chain of macros,
+ * SLOPESIM_REAL -> casadi_real -> float) */
+#if SS_CAT(SS_PRECISION_, SLOPESIM_RLS_REAL) == 1
 #define rls_sqrt sqrtf
-#elif SS_RLS_CAT(SS_RLS_PREC_, SLOPESIM_RLS_REAL) == 2
+#elif SS_CAT(SS_PRECISION_, SLOPESIM_RLS_REAL) == 2
 #define rls_sqrt sqrt
 #else
 #error "slopesim: SLOPESIM_RLS_REAL must be float or double"
