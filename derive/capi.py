@@ -18,6 +18,7 @@ table per function and the entry points as one-line calls over it).
 """
 
 from . import geometry as geo
+from .swing import SWING_PARAM_NAMES
 
 __all__ = ["functions_sources", "api_name", "API_PREFIX", "CG_PREFIX"]
 
@@ -30,10 +31,15 @@ _SIZE_NAME = {("q", 3): "SLOPESIM_NQ", ("qd", 3): "SLOPESIM_NQ", ("tau", 3): "SL
               ("p", geo.NP): "SLOPESIM_NP", ("pi", 12): "SLOPESIM_NPI", ("beta", 9): "SLOPESIM_NBASE",
               ("Y_T", 12): "SLOPESIM_NPI", ("Y_V", 12): "SLOPESIM_NPI",
               ("Y", 36): "SLOPESIM_NQ * SLOPESIM_NPI", ("Y_b", 27): "SLOPESIM_NQ * SLOPESIM_NBASE",
-              ("Y_G", 18): "SLOPESIM_NQ * SLOPESIM_NBASE_G"}
+              ("Y_G", 18): "SLOPESIM_NQ * SLOPESIM_NBASE_G", ("ps", 10): "SLOPESIM_NPS",
+              ("tau_base", 3): "SLOPESIM_NQ"}
+# The swing model's joint-space sizes (functions named swing_*).
+_SWING_SIZE_NAME = {("q", 4): "SLOPESIM_NQ4", ("qd", 4): "SLOPESIM_NQ4", ("tau", 4): "SLOPESIM_NQ4",
+                    ("G", 4): "SLOPESIM_NQ4", ("h", 4): "SLOPESIM_NQ4", ("qdd", 4): "SLOPESIM_NQ4",
+                    ("tau_base", 4): "SLOPESIM_NQ4", ("D", 16): "SLOPESIM_NQ4 * SLOPESIM_NQ4"}
 
 # ss_core.h sizes its argument arrays for these.
-MAX_IN, MAX_OUT = 5, 4
+MAX_IN, MAX_OUT = 8, 4
 
 
 def api_name(cg_name):
@@ -48,7 +54,7 @@ def _short(f):
 
 
 def _size(name, nnz):
-    return _SIZE_NAME.get((name, nnz), str(nnz))
+    return _SWING_SIZE_NAME.get((name, nnz)) or _SIZE_NAME.get((name, nnz), str(nnz))
 
 
 def _io(f):
@@ -65,6 +71,8 @@ def _check_shapes(f):
     ins, _ = _io(f)
     if [k for n, k in ins if n == "p"] not in ([], [geo.NP]):
         raise ValueError(f"{f.name()}: an input named p that is not the parameter vector")
+    if [k for n, k in ins if n == "ps"] not in ([], [len(SWING_PARAM_NAMES)]):
+        raise ValueError(f"{f.name()}: an input named ps that is not the swing parameter vector")
 
 
 def _one_signature(f):
@@ -112,6 +120,7 @@ def _header(specs, derive_hash):
 def _table(f, simd_id):
     ins, outs = _io(f)
     p_index = next((i for i, (n, _) in enumerate(ins) if n == "p"), -1)
+    ps_index = next((i for i, (n, _) in enumerate(ins) if n == "ps"), -1)
     width = max(k for _, k in ins + outs)
     # ss_core.h calls the kernels without work arrays: the generated code must need none
     n = f.name()
@@ -119,7 +128,7 @@ def _table(f, simd_id):
             f"{n}_SZ_ARG == {len(ins)} && {n}_SZ_RES == {len(outs)}) ? 1 : -1];\n"
             f"static const struct ss_fn ss_{_short(f)} = {{{f.name()}, {simd_id}, {len(ins)}, {len(outs)}, "
             f"{{{', '.join(str(k) for _, k in ins)}}}, {{{', '.join(str(k) for _, k in outs)}}}, "
-            f"{p_index}, {width}}};")
+            f"{p_index}, {ps_index}, {width}}};")
 
 
 def _entry_points(f):

@@ -25,7 +25,7 @@ from pathlib import Path
 import casadi as ca
 import sympy as sp
 
-from . import attitude, geometry as geo
+from . import attitude, geometry as geo, swing as sw
 from .kinematics import com_jacobians, com_positions, tool_jacobian, tool_point, w as w_sym
 from .capi import CG_PREFIX, api_name, functions_sources
 from .regressor import BASE_NAMES, GRAVITY_BASE_NAMES, STANDARD_NAMES, base_expressions, base_parameters, \
@@ -337,11 +337,7 @@ def build_functions():
     BETA_G = f"gravity base parameters, order {', '.join(GRAVITY_BASE_NAMES)}"
     npi, nb = len(STANDARD_NAMES), len(BASE_NAMES)
 
-    def F(name, ins, outs, doc, simd=True):
-        f = ca.Function(PREFIX + name, [v for _, v, _ in ins], [v for _, v, _ in outs],
-                        [n for n, _, _ in ins], [n for n, _, _ in outs])
-        return FunctionSpec(f, doc, {n: d for n, _, d in ins}, {n: d for n, _, d in outs}, simd)
-
+    F = _spec
     return [
         F("gravity_torque", [("q", q, Q), ("p", p, PD), ("g_s", g_s, GS)],
           [("G", G, "generalised gravity torque dV/dq [N m] (eq. 4)")],
@@ -406,6 +402,111 @@ def build_functions():
         F("inertial_parameters", [("p", p, PD)],
           [("pi", pi_p, f"standard parameters [{npi}]: {PI}"), ("beta", beta_p, f"base parameters [{nb}]: {BETA}")],
           "Standard and base inertial parameters of a runtime parameter vector.", simd=False),
+    ] + _swing_specs(p)
+
+
+def _spec(name, ins, outs, doc, simd=True):
+    """A FunctionSpec from (name, SX, doc) triples of the inputs and outputs."""
+    f = ca.Function(PREFIX + name, [v for _, v, _ in ins], [v for _, v, _ in outs],
+                    [n for n, _, _ in ins], [n for n, _, _ in outs])
+    return FunctionSpec(f, doc, {n: d for n, _, d in ins}, {n: d for n, _, d in outs}, simd)
+
+
+def _swing_specs(p):
+    """The 4-DOF swing model and the moving-chassis terms (derive/swing.py), as FunctionSpecs.
+
+    Evaluated from the unexpanded projected Newton-Euler sums of :mod:`derive.swing`, CSE'd:
+    the expanded polynomials are ~30x larger.  Scalar batches (no SIMD twins).  The parked
+    functions take no base motion, so they stay the cheap ones; the base-motion terms are
+    functions of their own (``swing_base_terms``, and ``base_terms`` for the planar model
+    at a locked swing angle).
+    """
+    t = sw.derive_swing_terms(simplify=False)
+    nq4, nps = sw.NQ4, len(sw.SWING_PARAM_NAMES)
+    q = ca.SX.sym("q", nq4)
+    qd = ca.SX.sym("qd", nq4)
+    tau = ca.SX.sym("tau", nq4)
+    ps = ca.SX.sym("ps", nps)
+    g_b = ca.SX.sym("g_b", 3)
+    omega_b, alpha_b, a_b = ca.SX.sym("omega_b", 3), ca.SX.sym("alpha_b", 3), ca.SX.sym("a_b", 3)
+    bind = {sw.q4[i]: q[i] for i in range(nq4)}
+    bind.update({sw.qd4[i]: qd[i] for i in range(nq4)})
+    bind.update({geo.p[i]: p[i] for i in range(geo.NP)})
+    bind.update({sw.ps[i]: ps[i] for i in range(nps)})
+    for sym, val in ((sw.g_b, g_b), (sw.omega_b, omega_b), (sw.alpha_b, alpha_b), (sw.a_b, a_b)):
+        bind.update({sym[i]: val[i] for i in range(3)})
+
+    def sx(*exprs):
+        return _to_sx(list(exprs), bind)
+
+    D, = sx(t["D"])
+    h, = sx(t["h"])
+    G, = sx(t["G"])
+    D_all, h_all, G_all = sx(t["D"], t["h"], t["G"])
+    qdd = _ldlt_solve(D_all, tau - h_all - G_all)
+    base, = sx(t["tau_base"])
+    bodies = sw.bodies()
+    pc, Jc = sx(sp.Matrix.hstack(*[b[1] for b in bodies]), sp.Matrix.hstack(*[b[2] for b in bodies]))
+    tip, Jtip = sx(sw.tool_point(), sw.tool_point().jacobian(sw.q4))
+
+    # the planar model at a locked swing angle: rows boom..tool, psid = 0, psi an input
+    q3, qd3 = ca.SX.sym("q", geo.NQ), ca.SX.sym("qd", geo.NQ)
+    swing = ca.SX.sym("swing")
+    pbind = dict(bind)
+    pbind.update({sw.q4[0]: swing})
+    pbind.update({sw.q4[i + 1]: q3[i] for i in range(geo.NQ)})
+    pbind.update({sw.qd4[i + 1]: qd3[i] for i in range(geo.NQ)})
+    pbind.update({sw.qd4[0]: ca.SX(0)})
+    planar_base, = _to_sx([sw.planar_base_terms(t)], pbind)
+
+    Q4 = "joint angles (swing psi about z_B, boom, stick, tool), relative [rad]"
+    QD4 = "joint rates [rad/s]"
+    PD = f"parameter vector, order {', '.join(geo.PARAM_NAMES)}"
+    PS = f"swing-model parameters, order {', '.join(sw.SWING_PARAM_NAMES)}"
+    GB = "gravity vector in the chassis frame B (x fwd, y left, z up) [m/s^2]"
+    BASE_IN = [("omega_b", omega_b, "angular velocity of B relative to the world, in B [rad/s]"),
+               ("alpha_b", alpha_b, "angular acceleration of B, in B [rad/s^2]"),
+               ("a_b", a_b, "linear acceleration of B's origin (on the swing axis), in B, gravity excluded [m/s^2]")]
+    F = _spec
+    return [
+        F("swing_gravity_torque", [("q", q, Q4), ("p", p, PD), ("ps", ps, PS), ("g_b", g_b, GB)],
+          [("G", G, "generalised gravity torque dV/dq [N m]; G[0]: the swing drive's gravity torque")],
+          "Swing model: generalised gravity torque G(q; g_B), incl. the swing gravity torque on a slope.",
+          simd=False),
+        F("swing_inertia_matrix", [("q", q, Q4), ("p", p, PD), ("ps", ps, PS)],
+          [("D", D, "joint-space inertia matrix, 4x4 column-major, symmetric [kg m^2]")],
+          "Swing model: inertia matrix D(q); independent of attitude (Lemma 1, parked chassis).", simd=False),
+        F("swing_coriolis_vector", [("q", q, Q4), ("qd", qd, QD4), ("p", p, PD), ("ps", ps, PS)],
+          [("h", h, "Coriolis/centrifugal torque [N m], no gravity")],
+          "Swing model: Coriolis/centrifugal torque h(q, qd) (parked chassis, gravity excluded).", simd=False),
+        F("swing_all_terms", [("q", q, Q4), ("qd", qd, QD4), ("p", p, PD), ("ps", ps, PS), ("g_b", g_b, GB)],
+          [("D", D_all, "inertia matrix, 4x4 column-major"), ("h", h_all, "Coriolis/centrifugal torque"),
+           ("G", G_all, "gravity torque")],
+          "Swing model: D, h and G together, sharing subexpressions (parked chassis).", simd=False),
+        F("swing_forward_dynamics", [("q", q, Q4), ("qd", qd, QD4), ("tau", tau, "joint torques [N m]"),
+                                     ("p", p, PD), ("ps", ps, PS), ("g_b", g_b, GB)],
+          [("qdd", qdd, "joint accelerations [rad/s^2]")],
+          "Swing model: qdd = D^-1 (tau - h - G) on a parked chassis, by an LDL^T factorisation of D "
+          "(a moving chassis: subtract swing_base_terms from tau).", simd=False),
+        F("swing_base_terms", [("q", q, Q4), ("qd", qd, QD4), ("p", p, PD), ("ps", ps, PS)] + BASE_IN,
+          [("tau_base", base, "every base-motion torque [N m]: tau = D qdd + h + G + tau_base")],
+          "Swing model on a moving chassis: the base-motion torques tau_base(q, qd; omega_B, alpha_B, a_B); "
+          "zero when the chassis is parked, and a_B enters as the gravity change g_B -> g_B - a_B.", simd=False),
+        F("swing_com_kinematics", [("q", q, Q4), ("p", p, PD), ("ps", ps, PS)],
+          [("p_c", pc, "CoM positions in B, 3x4 column-major: column 0 the swing body, 1..3 the links [m]"),
+           ("J_c", Jc, "CoM Jacobians dp_ck/dq, 3x16 column-major: columns 4k..4k+3 body k [m/rad]")],
+          "Swing model: centre-of-mass positions and translational Jacobians in the chassis frame.", simd=False),
+        F("swing_tool_kinematics", [("q", q, Q4), ("p", p, PD)],
+          [("x_tool", tip, "tool point in the chassis frame B [m]"),
+           ("J_tool", Jtip, "dx_tool/dq, 3x4 column-major [m/rad]")],
+          "Swing model: tool-point position in the chassis frame and its Jacobian.", simd=False),
+        F("base_terms", [("q", q3, "joint angles (boom, stick, tool), relative [rad]"),
+                         ("qd", qd3, "joint rates [rad/s]"), ("p", p, PD), ("ps", ps, PS),
+                         ("swing", swing, "locked swing angle about z_B [rad]")] + BASE_IN,
+          [("tau_base", planar_base, "base-motion torques on boom, stick, tool [N m]: "
+                                     "tau = D qdd + h + G + tau_base")],
+          "Planar model at a locked swing angle on a moving chassis: the base-motion torques "
+          "tau_base(q, qd; swing, omega_B, alpha_B, a_B); zero when the chassis is parked.", simd=False),
     ]
 
 
@@ -566,11 +667,19 @@ def _layout_header(specs):
         f"#define SLOPESIM_NBASE {len(BASE_NAMES)}  /* base parameters beta (slopesim_base_regressor) */",
         f"#define SLOPESIM_NBASE_G {len(GRAVITY_BASE_NAMES)}  /* gravity base parameters (slopesim_gravity_regressor) */",
         "",
+        f"#define SLOPESIM_NQ4 {sw.NQ4}  /* joints of the swing model (slopesim_swing_*): swing, boom, stick, tool */",
+        f"#define SLOPESIM_NPS {len(sw.SWING_PARAM_NAMES)}  /* swing-model parameters ps (slopesim_swing_*, "
+        "slopesim_base_terms) */",
+        "",
         "/* Index of each parameter in p[SLOPESIM_NP]. */",
         "enum slopesim_param_index {",
     ]
     for i, n in enumerate(geo.PARAM_NAMES):
         lines.append(f"  SLOPESIM_P_{n.upper()} = {i},  /* {geo.PARAM_DOC[n]} */")
+    lines += ["};", "", "/* Index of each swing-model parameter in ps[SLOPESIM_NPS]. */",
+              "enum slopesim_swing_param_index {"]
+    for i, n in enumerate(sw.SWING_PARAM_NAMES):
+        lines.append(f"  SLOPESIM_PS_{n.upper()} = {i},  /* {sw.SWING_PARAM_DOC[n]} */")
     lines += ["};", "", "/* Generated functions (CasADi calling convention, see slopesim_arm.h):"]
     for s in specs:
         f = s.function
@@ -641,6 +750,8 @@ def emit(outdir):
         "versions": {"sympy": sp.__version__, "casadi": ca.__version__},
         "param_names": list(geo.PARAM_NAMES),
         "nq": geo.NQ,
+        "nq_swing": sw.NQ4,
+        "swing_param_names": list(sw.SWING_PARAM_NAMES),
         "standard_parameter_names": list(STANDARD_NAMES),
         "base_parameter_names": list(BASE_NAMES),
         "gravity_base_parameter_names": list(GRAVITY_BASE_NAMES),

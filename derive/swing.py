@@ -53,6 +53,7 @@ __all__ = [
     "a_b",
     "rotation_swing",
     "bodies",
+    "tool_point",
     "derive_swing_terms",
     "planar_base_terms",
 ]
@@ -131,6 +132,17 @@ def bodies():
     return out
 
 
+def tool_point():
+    """The tool point (the distal end of link 3) in B: R_z(psi) (joint 1 + sum L_k d_k)."""
+    P = geo.P
+    x = sp.Matrix([P["bx"], 0, P["bz"]])
+    phi = sp.Integer(0)
+    for k in range(geo.NQ):
+        phi = phi + geo.q[k]
+        x = x + P[f"L{k + 1}"] * sp.Matrix([sp.cos(phi), 0, sp.sin(phi)])
+    return rotation_swing(psi) * x
+
+
 def _time_derivative(x):
     """d/dt of an expression in q4 (along qd4), in the rotating frame B."""
     return x.jacobian(q4) * qd4
@@ -159,8 +171,10 @@ def derive_swing_terms(simplify=True):
         G += -m * J_v.T * g_b
         # base motion: the CoM's extra acceleration and the body's extra moment
         a_extra = (a_b + _cross(alpha_b, r) + _cross(omega_b, _cross(omega_b, r)) + 2 * _cross(omega_b, v))
-        w_tot = omega_b + w
-        m_extra = (inertia * (alpha_b + _cross(omega_b, w)) + _cross(w_tot, inertia * w_tot) - _cross(w, inertia * w))
+        # (w_tot x I w_tot - w x I w with w_tot = omega_b + w, written so that every term carries a
+        # base-motion factor: the emitted terms are then exactly 0 for a parked chassis, not 0 to rounding)
+        m_extra = (inertia * (alpha_b + _cross(omega_b, w)) + _cross(omega_b, inertia * omega_b)
+                   + _cross(omega_b, inertia * w) + _cross(w, inertia * omega_b))
         base += m * J_v.T * a_extra + J_w.T * m_extra
         base_a += m * J_v.T * a_b
         T += (m * v.dot(v) + w.dot(inertia * w)) / 2

@@ -330,6 +330,168 @@ int slopesim_cg_inertial_parameters_work_bytes(casadi_int *sz_arg, casadi_int* s
 #define slopesim_cg_inertial_parameters_SZ_RES 2
 #define slopesim_cg_inertial_parameters_SZ_IW 0
 #define slopesim_cg_inertial_parameters_SZ_W 0
+int slopesim_cg_swing_gravity_torque(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem);
+int slopesim_cg_swing_gravity_torque_checkout(void);
+void slopesim_cg_swing_gravity_torque_release(int mem);
+void slopesim_cg_swing_gravity_torque_incref(void);
+void slopesim_cg_swing_gravity_torque_decref(void);
+casadi_int slopesim_cg_swing_gravity_torque_n_in(void);
+casadi_int slopesim_cg_swing_gravity_torque_n_out(void);
+casadi_real slopesim_cg_swing_gravity_torque_default_in(casadi_int i);
+const char* slopesim_cg_swing_gravity_torque_name_in(casadi_int i);
+const char* slopesim_cg_swing_gravity_torque_name_out(casadi_int i);
+const casadi_int* slopesim_cg_swing_gravity_torque_sparsity_in(casadi_int i);
+const casadi_int* slopesim_cg_swing_gravity_torque_sparsity_out(casadi_int i);
+int slopesim_cg_swing_gravity_torque_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w);
+int slopesim_cg_swing_gravity_torque_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w);
+#define slopesim_cg_swing_gravity_torque_SZ_ARG 4
+#define slopesim_cg_swing_gravity_torque_SZ_RES 1
+#define slopesim_cg_swing_gravity_torque_SZ_IW 0
+#define slopesim_cg_swing_gravity_torque_SZ_W 0
+int slopesim_cg_swing_inertia_matrix(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem);
+int slopesim_cg_swing_inertia_matrix_checkout(void);
+void slopesim_cg_swing_inertia_matrix_release(int mem);
+void slopesim_cg_swing_inertia_matrix_incref(void);
+void slopesim_cg_swing_inertia_matrix_decref(void);
+casadi_int slopesim_cg_swing_inertia_matrix_n_in(void);
+casadi_int slopesim_cg_swing_inertia_matrix_n_out(void);
+casadi_real slopesim_cg_swing_inertia_matrix_default_in(casadi_int i);
+const char* slopesim_cg_swing_inertia_matrix_name_in(casadi_int i);
+const char* slopesim_cg_swing_inertia_matrix_name_out(casadi_int i);
+const casadi_int* slopesim_cg_swing_inertia_matrix_sparsity_in(casadi_int i);
+const casadi_int* slopesim_cg_swing_inertia_matrix_sparsity_out(casadi_int i);
+int slopesim_cg_swing_inertia_matrix_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w);
+int slopesim_cg_swing_inertia_matrix_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w);
+#define slopesim_cg_swing_inertia_matrix_SZ_ARG 3
+#define slopesim_cg_swing_inertia_matrix_SZ_RES 1
+#define slopesim_cg_swing_inertia_matrix_SZ_IW 0
+#define slopesim_cg_swing_inertia_matrix_SZ_W 0
+int slopesim_cg_swing_coriolis_vector(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem);
+int slopesim_cg_swing_coriolis_vector_checkout(void);
+void slopesim_cg_swing_coriolis_vector_release(int mem);
+void slopesim_cg_swing_coriolis_vector_incref(void);
+void slopesim_cg_swing_coriolis_vector_decref(void);
+casadi_int slopesim_cg_swing_coriolis_vector_n_in(void);
+casadi_int slopesim_cg_swing_coriolis_vector_n_out(void);
+casadi_real slopesim_cg_swing_coriolis_vector_default_in(casadi_int i);
+const char* slopesim_cg_swing_coriolis_vector_name_in(casadi_int i);
+const char* slopesim_cg_swing_coriolis_vector_name_out(casadi_int i);
+const casadi_int* slopesim_cg_swing_coriolis_vector_sparsity_in(casadi_int i);
+const casadi_int* slopesim_cg_swing_coriolis_vector_sparsity_out(casadi_int i);
+int slopesim_cg_swing_coriolis_vector_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w);
+int slopesim_cg_swing_coriolis_vector_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w);
+#define slopesim_cg_swing_coriolis_vector_SZ_ARG 4
+#define slopesim_cg_swing_coriolis_vector_SZ_RES 1
+#define slopesim_cg_swing_coriolis_vector_SZ_IW 0
+#define slopesim_cg_swing_coriolis_vector_SZ_W 0
+int slopesim_cg_swing_all_terms(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem);
+int slopesim_cg_swing_all_terms_checkout(void);
+void slopesim_cg_swing_all_terms_release(int mem);
+void slopesim_cg_swing_all_terms_incref(void);
+void slopesim_cg_swing_all_terms_decref(void);
+casadi_int slopesim_cg_swing_all_terms_n_in(void);
+casadi_int slopesim_cg_swing_all_terms_n_out(void);
+casadi_real slopesim_cg_swing_all_terms_default_in(casadi_int i);
+const char* slopesim_cg_swing_all_terms_name_in(casadi_int i);
+const char* slopesim_cg_swing_all_terms_name_out(casadi_int i);
+const casadi_int* slopesim_cg_swing_all_terms_sparsity_in(casadi_int i);
+const casadi_int* slopesim_cg_swing_all_terms_sparsity_out(casadi_int i);
+int slopesim_cg_swing_all_terms_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w);
+int slopesim_cg_swing_all_terms_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w);
+#define slopesim_cg_swing_all_terms_SZ_ARG 5
+#define slopesim_cg_swing_all_terms_SZ_RES 3
+#define slopesim_cg_swing_all_terms_SZ_IW 0
+#define slopesim_cg_swing_all_terms_SZ_W 0
+int slopesim_cg_swing_forward_dynamics(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem);
+int slopesim_cg_swing_forward_dynamics_checkout(void);
+void slopesim_cg_swing_forward_dynamics_release(int mem);
+void slopesim_cg_swing_forward_dynamics_incref(void);
+void slopesim_cg_swing_forward_dynamics_decref(void);
+casadi_int slopesim_cg_swing_forward_dynamics_n_in(void);
+casadi_int slopesim_cg_swing_forward_dynamics_n_out(void);
+casadi_real slopesim_cg_swing_forward_dynamics_default_in(casadi_int i);
+const char* slopesim_cg_swing_forward_dynamics_name_in(casadi_int i);
+const char* slopesim_cg_swing_forward_dynamics_name_out(casadi_int i);
+const casadi_int* slopesim_cg_swing_forward_dynamics_sparsity_in(casadi_int i);
+const casadi_int* slopesim_cg_swing_forward_dynamics_sparsity_out(casadi_int i);
+int slopesim_cg_swing_forward_dynamics_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w);
+int slopesim_cg_swing_forward_dynamics_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w);
+#define slopesim_cg_swing_forward_dynamics_SZ_ARG 6
+#define slopesim_cg_swing_forward_dynamics_SZ_RES 1
+#define slopesim_cg_swing_forward_dynamics_SZ_IW 0
+#define slopesim_cg_swing_forward_dynamics_SZ_W 0
+int slopesim_cg_swing_base_terms(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem);
+int slopesim_cg_swing_base_terms_checkout(void);
+void slopesim_cg_swing_base_terms_release(int mem);
+void slopesim_cg_swing_base_terms_incref(void);
+void slopesim_cg_swing_base_terms_decref(void);
+casadi_int slopesim_cg_swing_base_terms_n_in(void);
+casadi_int slopesim_cg_swing_base_terms_n_out(void);
+casadi_real slopesim_cg_swing_base_terms_default_in(casadi_int i);
+const char* slopesim_cg_swing_base_terms_name_in(casadi_int i);
+const char* slopesim_cg_swing_base_terms_name_out(casadi_int i);
+const casadi_int* slopesim_cg_swing_base_terms_sparsity_in(casadi_int i);
+const casadi_int* slopesim_cg_swing_base_terms_sparsity_out(casadi_int i);
+int slopesim_cg_swing_base_terms_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w);
+int slopesim_cg_swing_base_terms_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w);
+#define slopesim_cg_swing_base_terms_SZ_ARG 7
+#define slopesim_cg_swing_base_terms_SZ_RES 1
+#define slopesim_cg_swing_base_terms_SZ_IW 0
+#define slopesim_cg_swing_base_terms_SZ_W 0
+int slopesim_cg_swing_com_kinematics(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem);
+int slopesim_cg_swing_com_kinematics_checkout(void);
+void slopesim_cg_swing_com_kinematics_release(int mem);
+void slopesim_cg_swing_com_kinematics_incref(void);
+void slopesim_cg_swing_com_kinematics_decref(void);
+casadi_int slopesim_cg_swing_com_kinematics_n_in(void);
+casadi_int slopesim_cg_swing_com_kinematics_n_out(void);
+casadi_real slopesim_cg_swing_com_kinematics_default_in(casadi_int i);
+const char* slopesim_cg_swing_com_kinematics_name_in(casadi_int i);
+const char* slopesim_cg_swing_com_kinematics_name_out(casadi_int i);
+const casadi_int* slopesim_cg_swing_com_kinematics_sparsity_in(casadi_int i);
+const casadi_int* slopesim_cg_swing_com_kinematics_sparsity_out(casadi_int i);
+int slopesim_cg_swing_com_kinematics_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w);
+int slopesim_cg_swing_com_kinematics_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w);
+#define slopesim_cg_swing_com_kinematics_SZ_ARG 3
+#define slopesim_cg_swing_com_kinematics_SZ_RES 2
+#define slopesim_cg_swing_com_kinematics_SZ_IW 0
+#define slopesim_cg_swing_com_kinematics_SZ_W 0
+int slopesim_cg_swing_tool_kinematics(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem);
+int slopesim_cg_swing_tool_kinematics_checkout(void);
+void slopesim_cg_swing_tool_kinematics_release(int mem);
+void slopesim_cg_swing_tool_kinematics_incref(void);
+void slopesim_cg_swing_tool_kinematics_decref(void);
+casadi_int slopesim_cg_swing_tool_kinematics_n_in(void);
+casadi_int slopesim_cg_swing_tool_kinematics_n_out(void);
+casadi_real slopesim_cg_swing_tool_kinematics_default_in(casadi_int i);
+const char* slopesim_cg_swing_tool_kinematics_name_in(casadi_int i);
+const char* slopesim_cg_swing_tool_kinematics_name_out(casadi_int i);
+const casadi_int* slopesim_cg_swing_tool_kinematics_sparsity_in(casadi_int i);
+const casadi_int* slopesim_cg_swing_tool_kinematics_sparsity_out(casadi_int i);
+int slopesim_cg_swing_tool_kinematics_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w);
+int slopesim_cg_swing_tool_kinematics_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w);
+#define slopesim_cg_swing_tool_kinematics_SZ_ARG 2
+#define slopesim_cg_swing_tool_kinematics_SZ_RES 2
+#define slopesim_cg_swing_tool_kinematics_SZ_IW 0
+#define slopesim_cg_swing_tool_kinematics_SZ_W 0
+int slopesim_cg_base_terms(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem);
+int slopesim_cg_base_terms_checkout(void);
+void slopesim_cg_base_terms_release(int mem);
+void slopesim_cg_base_terms_incref(void);
+void slopesim_cg_base_terms_decref(void);
+casadi_int slopesim_cg_base_terms_n_in(void);
+casadi_int slopesim_cg_base_terms_n_out(void);
+casadi_real slopesim_cg_base_terms_default_in(casadi_int i);
+const char* slopesim_cg_base_terms_name_in(casadi_int i);
+const char* slopesim_cg_base_terms_name_out(casadi_int i);
+const casadi_int* slopesim_cg_base_terms_sparsity_in(casadi_int i);
+const casadi_int* slopesim_cg_base_terms_sparsity_out(casadi_int i);
+int slopesim_cg_base_terms_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w);
+int slopesim_cg_base_terms_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w);
+#define slopesim_cg_base_terms_SZ_ARG 8
+#define slopesim_cg_base_terms_SZ_RES 1
+#define slopesim_cg_base_terms_SZ_IW 0
+#define slopesim_cg_base_terms_SZ_W 0
 void slopesim_arm__casadi_version(int* major, int* minor, int* patch);
 int slopesim_arm__casadi_int_size(void);
 int slopesim_arm__casadi_real_size(void);

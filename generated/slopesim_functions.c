@@ -3,39 +3,57 @@
 #include "ss_core.h"
 
 typedef char ss_gravity_torque_needs_no_work[(slopesim_cg_gravity_torque_SZ_IW == 0 && slopesim_cg_gravity_torque_SZ_W == 0 && slopesim_cg_gravity_torque_SZ_ARG == 3 && slopesim_cg_gravity_torque_SZ_RES == 1) ? 1 : -1];
-static const struct ss_fn ss_gravity_torque = {slopesim_cg_gravity_torque, 0, 3, 1, {3, 17, 3}, {3}, 1, 17};
+static const struct ss_fn ss_gravity_torque = {slopesim_cg_gravity_torque, 0, 3, 1, {3, 17, 3}, {3}, 1, -1, 17};
 typedef char ss_inertia_matrix_needs_no_work[(slopesim_cg_inertia_matrix_SZ_IW == 0 && slopesim_cg_inertia_matrix_SZ_W == 0 && slopesim_cg_inertia_matrix_SZ_ARG == 2 && slopesim_cg_inertia_matrix_SZ_RES == 1) ? 1 : -1];
-static const struct ss_fn ss_inertia_matrix = {slopesim_cg_inertia_matrix, 1, 2, 1, {3, 17}, {9}, 1, 17};
+static const struct ss_fn ss_inertia_matrix = {slopesim_cg_inertia_matrix, 1, 2, 1, {3, 17}, {9}, 1, -1, 17};
 typedef char ss_coriolis_vector_needs_no_work[(slopesim_cg_coriolis_vector_SZ_IW == 0 && slopesim_cg_coriolis_vector_SZ_W == 0 && slopesim_cg_coriolis_vector_SZ_ARG == 3 && slopesim_cg_coriolis_vector_SZ_RES == 1) ? 1 : -1];
-static const struct ss_fn ss_coriolis_vector = {slopesim_cg_coriolis_vector, 2, 3, 1, {3, 3, 17}, {3}, 2, 17};
+static const struct ss_fn ss_coriolis_vector = {slopesim_cg_coriolis_vector, 2, 3, 1, {3, 3, 17}, {3}, 2, -1, 17};
 typedef char ss_coriolis_matrix_needs_no_work[(slopesim_cg_coriolis_matrix_SZ_IW == 0 && slopesim_cg_coriolis_matrix_SZ_W == 0 && slopesim_cg_coriolis_matrix_SZ_ARG == 3 && slopesim_cg_coriolis_matrix_SZ_RES == 1) ? 1 : -1];
-static const struct ss_fn ss_coriolis_matrix = {slopesim_cg_coriolis_matrix, 3, 3, 1, {3, 3, 17}, {9}, 2, 17};
+static const struct ss_fn ss_coriolis_matrix = {slopesim_cg_coriolis_matrix, 3, 3, 1, {3, 3, 17}, {9}, 2, -1, 17};
 typedef char ss_all_terms_needs_no_work[(slopesim_cg_all_terms_SZ_IW == 0 && slopesim_cg_all_terms_SZ_W == 0 && slopesim_cg_all_terms_SZ_ARG == 4 && slopesim_cg_all_terms_SZ_RES == 3) ? 1 : -1];
-static const struct ss_fn ss_all_terms = {slopesim_cg_all_terms, 4, 4, 3, {3, 3, 17, 3}, {9, 3, 3}, 2, 17};
+static const struct ss_fn ss_all_terms = {slopesim_cg_all_terms, 4, 4, 3, {3, 3, 17, 3}, {9, 3, 3}, 2, -1, 17};
 typedef char ss_forward_dynamics_needs_no_work[(slopesim_cg_forward_dynamics_SZ_IW == 0 && slopesim_cg_forward_dynamics_SZ_W == 0 && slopesim_cg_forward_dynamics_SZ_ARG == 5 && slopesim_cg_forward_dynamics_SZ_RES == 1) ? 1 : -1];
-static const struct ss_fn ss_forward_dynamics = {slopesim_cg_forward_dynamics, 5, 5, 1, {3, 3, 3, 17, 3}, {3}, 3, 17};
+static const struct ss_fn ss_forward_dynamics = {slopesim_cg_forward_dynamics, 5, 5, 1, {3, 3, 3, 17, 3}, {3}, 3, -1, 17};
 typedef char ss_com_kinematics_needs_no_work[(slopesim_cg_com_kinematics_SZ_IW == 0 && slopesim_cg_com_kinematics_SZ_W == 0 && slopesim_cg_com_kinematics_SZ_ARG == 2 && slopesim_cg_com_kinematics_SZ_RES == 4) ? 1 : -1];
-static const struct ss_fn ss_com_kinematics = {slopesim_cg_com_kinematics, 6, 2, 4, {3, 17}, {9, 9, 9, 9}, 1, 17};
+static const struct ss_fn ss_com_kinematics = {slopesim_cg_com_kinematics, 6, 2, 4, {3, 17}, {9, 9, 9, 9}, 1, -1, 17};
 typedef char ss_tool_kinematics_needs_no_work[(slopesim_cg_tool_kinematics_SZ_IW == 0 && slopesim_cg_tool_kinematics_SZ_W == 0 && slopesim_cg_tool_kinematics_SZ_ARG == 2 && slopesim_cg_tool_kinematics_SZ_RES == 3) ? 1 : -1];
-static const struct ss_fn ss_tool_kinematics = {slopesim_cg_tool_kinematics, 7, 2, 3, {3, 17}, {2, 6, 1}, 1, 17};
+static const struct ss_fn ss_tool_kinematics = {slopesim_cg_tool_kinematics, 7, 2, 3, {3, 17}, {2, 6, 1}, 1, -1, 17};
 typedef char ss_kinetic_energy_needs_no_work[(slopesim_cg_kinetic_energy_SZ_IW == 0 && slopesim_cg_kinetic_energy_SZ_W == 0 && slopesim_cg_kinetic_energy_SZ_ARG == 3 && slopesim_cg_kinetic_energy_SZ_RES == 1) ? 1 : -1];
-static const struct ss_fn ss_kinetic_energy = {slopesim_cg_kinetic_energy, 8, 3, 1, {3, 3, 17}, {1}, 2, 17};
+static const struct ss_fn ss_kinetic_energy = {slopesim_cg_kinetic_energy, 8, 3, 1, {3, 3, 17}, {1}, 2, -1, 17};
 typedef char ss_potential_energy_needs_no_work[(slopesim_cg_potential_energy_SZ_IW == 0 && slopesim_cg_potential_energy_SZ_W == 0 && slopesim_cg_potential_energy_SZ_ARG == 3 && slopesim_cg_potential_energy_SZ_RES == 1) ? 1 : -1];
-static const struct ss_fn ss_potential_energy = {slopesim_cg_potential_energy, 9, 3, 1, {3, 17, 3}, {1}, 1, 17};
+static const struct ss_fn ss_potential_energy = {slopesim_cg_potential_energy, 9, 3, 1, {3, 17, 3}, {1}, 1, -1, 17};
 typedef char ss_gravity_swing_from_rotation_needs_no_work[(slopesim_cg_gravity_swing_from_rotation_SZ_IW == 0 && slopesim_cg_gravity_swing_from_rotation_SZ_W == 0 && slopesim_cg_gravity_swing_from_rotation_SZ_ARG == 3 && slopesim_cg_gravity_swing_from_rotation_SZ_RES == 1) ? 1 : -1];
-static const struct ss_fn ss_gravity_swing_from_rotation = {slopesim_cg_gravity_swing_from_rotation, 10, 3, 1, {9, 1, 1}, {3}, -1, 9};
+static const struct ss_fn ss_gravity_swing_from_rotation = {slopesim_cg_gravity_swing_from_rotation, 10, 3, 1, {9, 1, 1}, {3}, -1, -1, 9};
 typedef char ss_gravity_swing_from_pitch_roll_needs_no_work[(slopesim_cg_gravity_swing_from_pitch_roll_SZ_IW == 0 && slopesim_cg_gravity_swing_from_pitch_roll_SZ_W == 0 && slopesim_cg_gravity_swing_from_pitch_roll_SZ_ARG == 4 && slopesim_cg_gravity_swing_from_pitch_roll_SZ_RES == 1) ? 1 : -1];
-static const struct ss_fn ss_gravity_swing_from_pitch_roll = {slopesim_cg_gravity_swing_from_pitch_roll, 11, 4, 1, {1, 1, 1, 1}, {3}, -1, 3};
+static const struct ss_fn ss_gravity_swing_from_pitch_roll = {slopesim_cg_gravity_swing_from_pitch_roll, 11, 4, 1, {1, 1, 1, 1}, {3}, -1, -1, 3};
 typedef char ss_regressor_needs_no_work[(slopesim_cg_regressor_SZ_IW == 0 && slopesim_cg_regressor_SZ_W == 0 && slopesim_cg_regressor_SZ_ARG == 5 && slopesim_cg_regressor_SZ_RES == 1) ? 1 : -1];
-static const struct ss_fn ss_regressor = {slopesim_cg_regressor, -1, 5, 1, {3, 3, 3, 17, 3}, {36}, 3, 36};
+static const struct ss_fn ss_regressor = {slopesim_cg_regressor, -1, 5, 1, {3, 3, 3, 17, 3}, {36}, 3, -1, 36};
 typedef char ss_base_regressor_needs_no_work[(slopesim_cg_base_regressor_SZ_IW == 0 && slopesim_cg_base_regressor_SZ_W == 0 && slopesim_cg_base_regressor_SZ_ARG == 5 && slopesim_cg_base_regressor_SZ_RES == 1) ? 1 : -1];
-static const struct ss_fn ss_base_regressor = {slopesim_cg_base_regressor, -1, 5, 1, {3, 3, 3, 17, 3}, {27}, 3, 27};
+static const struct ss_fn ss_base_regressor = {slopesim_cg_base_regressor, -1, 5, 1, {3, 3, 3, 17, 3}, {27}, 3, -1, 27};
 typedef char ss_gravity_regressor_needs_no_work[(slopesim_cg_gravity_regressor_SZ_IW == 0 && slopesim_cg_gravity_regressor_SZ_W == 0 && slopesim_cg_gravity_regressor_SZ_ARG == 2 && slopesim_cg_gravity_regressor_SZ_RES == 1) ? 1 : -1];
-static const struct ss_fn ss_gravity_regressor = {slopesim_cg_gravity_regressor, -1, 2, 1, {3, 3}, {18}, -1, 18};
+static const struct ss_fn ss_gravity_regressor = {slopesim_cg_gravity_regressor, -1, 2, 1, {3, 3}, {18}, -1, -1, 18};
 typedef char ss_energy_regressor_needs_no_work[(slopesim_cg_energy_regressor_SZ_IW == 0 && slopesim_cg_energy_regressor_SZ_W == 0 && slopesim_cg_energy_regressor_SZ_ARG == 4 && slopesim_cg_energy_regressor_SZ_RES == 2) ? 1 : -1];
-static const struct ss_fn ss_energy_regressor = {slopesim_cg_energy_regressor, -1, 4, 2, {3, 3, 17, 3}, {12, 12}, 2, 17};
+static const struct ss_fn ss_energy_regressor = {slopesim_cg_energy_regressor, -1, 4, 2, {3, 3, 17, 3}, {12, 12}, 2, -1, 17};
 typedef char ss_inertial_parameters_needs_no_work[(slopesim_cg_inertial_parameters_SZ_IW == 0 && slopesim_cg_inertial_parameters_SZ_W == 0 && slopesim_cg_inertial_parameters_SZ_ARG == 1 && slopesim_cg_inertial_parameters_SZ_RES == 2) ? 1 : -1];
-static const struct ss_fn ss_inertial_parameters = {slopesim_cg_inertial_parameters, -1, 1, 2, {17}, {12, 9}, 0, 17};
+static const struct ss_fn ss_inertial_parameters = {slopesim_cg_inertial_parameters, -1, 1, 2, {17}, {12, 9}, 0, -1, 17};
+typedef char ss_swing_gravity_torque_needs_no_work[(slopesim_cg_swing_gravity_torque_SZ_IW == 0 && slopesim_cg_swing_gravity_torque_SZ_W == 0 && slopesim_cg_swing_gravity_torque_SZ_ARG == 4 && slopesim_cg_swing_gravity_torque_SZ_RES == 1) ? 1 : -1];
+static const struct ss_fn ss_swing_gravity_torque = {slopesim_cg_swing_gravity_torque, -1, 4, 1, {4, 17, 10, 3}, {4}, 1, 2, 17};
+typedef char ss_swing_inertia_matrix_needs_no_work[(slopesim_cg_swing_inertia_matrix_SZ_IW == 0 && slopesim_cg_swing_inertia_matrix_SZ_W == 0 && slopesim_cg_swing_inertia_matrix_SZ_ARG == 3 && slopesim_cg_swing_inertia_matrix_SZ_RES == 1) ? 1 : -1];
+static const struct ss_fn ss_swing_inertia_matrix = {slopesim_cg_swing_inertia_matrix, -1, 3, 1, {4, 17, 10}, {16}, 1, 2, 17};
+typedef char ss_swing_coriolis_vector_needs_no_work[(slopesim_cg_swing_coriolis_vector_SZ_IW == 0 && slopesim_cg_swing_coriolis_vector_SZ_W == 0 && slopesim_cg_swing_coriolis_vector_SZ_ARG == 4 && slopesim_cg_swing_coriolis_vector_SZ_RES == 1) ? 1 : -1];
+static const struct ss_fn ss_swing_coriolis_vector = {slopesim_cg_swing_coriolis_vector, -1, 4, 1, {4, 4, 17, 10}, {4}, 2, 3, 17};
+typedef char ss_swing_all_terms_needs_no_work[(slopesim_cg_swing_all_terms_SZ_IW == 0 && slopesim_cg_swing_all_terms_SZ_W == 0 && slopesim_cg_swing_all_terms_SZ_ARG == 5 && slopesim_cg_swing_all_terms_SZ_RES == 3) ? 1 : -1];
+static const struct ss_fn ss_swing_all_terms = {slopesim_cg_swing_all_terms, -1, 5, 3, {4, 4, 17, 10, 3}, {16, 4, 4}, 2, 3, 17};
+typedef char ss_swing_forward_dynamics_needs_no_work[(slopesim_cg_swing_forward_dynamics_SZ_IW == 0 && slopesim_cg_swing_forward_dynamics_SZ_W == 0 && slopesim_cg_swing_forward_dynamics_SZ_ARG == 6 && slopesim_cg_swing_forward_dynamics_SZ_RES == 1) ? 1 : -1];
+static const struct ss_fn ss_swing_forward_dynamics = {slopesim_cg_swing_forward_dynamics, -1, 6, 1, {4, 4, 4, 17, 10, 3}, {4}, 3, 4, 17};
+typedef char ss_swing_base_terms_needs_no_work[(slopesim_cg_swing_base_terms_SZ_IW == 0 && slopesim_cg_swing_base_terms_SZ_W == 0 && slopesim_cg_swing_base_terms_SZ_ARG == 7 && slopesim_cg_swing_base_terms_SZ_RES == 1) ? 1 : -1];
+static const struct ss_fn ss_swing_base_terms = {slopesim_cg_swing_base_terms, -1, 7, 1, {4, 4, 17, 10, 3, 3, 3}, {4}, 2, 3, 17};
+typedef char ss_swing_com_kinematics_needs_no_work[(slopesim_cg_swing_com_kinematics_SZ_IW == 0 && slopesim_cg_swing_com_kinematics_SZ_W == 0 && slopesim_cg_swing_com_kinematics_SZ_ARG == 3 && slopesim_cg_swing_com_kinematics_SZ_RES == 2) ? 1 : -1];
+static const struct ss_fn ss_swing_com_kinematics = {slopesim_cg_swing_com_kinematics, -1, 3, 2, {4, 17, 10}, {12, 48}, 1, 2, 48};
+typedef char ss_swing_tool_kinematics_needs_no_work[(slopesim_cg_swing_tool_kinematics_SZ_IW == 0 && slopesim_cg_swing_tool_kinematics_SZ_W == 0 && slopesim_cg_swing_tool_kinematics_SZ_ARG == 2 && slopesim_cg_swing_tool_kinematics_SZ_RES == 2) ? 1 : -1];
+static const struct ss_fn ss_swing_tool_kinematics = {slopesim_cg_swing_tool_kinematics, -1, 2, 2, {4, 17}, {3, 12}, 1, -1, 17};
+typedef char ss_base_terms_needs_no_work[(slopesim_cg_base_terms_SZ_IW == 0 && slopesim_cg_base_terms_SZ_W == 0 && slopesim_cg_base_terms_SZ_ARG == 8 && slopesim_cg_base_terms_SZ_RES == 1) ? 1 : -1];
+static const struct ss_fn ss_base_terms = {slopesim_cg_base_terms, -1, 8, 1, {3, 3, 17, 10, 1, 3, 3, 3}, {3}, 2, 3, 17};
 
 int slopesim_gravity_torque(const slopesim_real q[SLOPESIM_NQ], const slopesim_real p[SLOPESIM_NP], const slopesim_real g_s[3], slopesim_real G[SLOPESIM_NQ]) {
   const slopesim_real *in[3] = {q, p, g_s};
@@ -239,4 +257,112 @@ int slopesim_inertial_parameters_batch(long n, const slopesim_real *p, long p_st
   const long stride[1] = {p_stride};
   slopesim_real *out[2] = {pi, beta};
   return ss_batch(&ss_inertial_parameters, n, in, stride, out);
+}
+
+int slopesim_swing_gravity_torque(const slopesim_real q[SLOPESIM_NQ4], const slopesim_real p[SLOPESIM_NP], const slopesim_real ps[SLOPESIM_NPS], const slopesim_real g_b[3], slopesim_real G[SLOPESIM_NQ4]) {
+  const slopesim_real *in[4] = {q, p, ps, g_b};
+  slopesim_real *out[1] = {G};
+  return ss_eval(&ss_swing_gravity_torque, in, out);
+}
+int slopesim_swing_gravity_torque_batch(long n, const slopesim_real *q, long q_stride, const slopesim_real *p, long p_stride, const slopesim_real *ps, long ps_stride, const slopesim_real *g_b, long g_b_stride, slopesim_real *G) {
+  const slopesim_real *in[4] = {q, p, ps, g_b};
+  const long stride[4] = {q_stride, p_stride, ps_stride, g_b_stride};
+  slopesim_real *out[1] = {G};
+  return ss_batch(&ss_swing_gravity_torque, n, in, stride, out);
+}
+
+int slopesim_swing_inertia_matrix(const slopesim_real q[SLOPESIM_NQ4], const slopesim_real p[SLOPESIM_NP], const slopesim_real ps[SLOPESIM_NPS], slopesim_real D[SLOPESIM_NQ4 * SLOPESIM_NQ4]) {
+  const slopesim_real *in[3] = {q, p, ps};
+  slopesim_real *out[1] = {D};
+  return ss_eval(&ss_swing_inertia_matrix, in, out);
+}
+int slopesim_swing_inertia_matrix_batch(long n, const slopesim_real *q, long q_stride, const slopesim_real *p, long p_stride, const slopesim_real *ps, long ps_stride, slopesim_real *D) {
+  const slopesim_real *in[3] = {q, p, ps};
+  const long stride[3] = {q_stride, p_stride, ps_stride};
+  slopesim_real *out[1] = {D};
+  return ss_batch(&ss_swing_inertia_matrix, n, in, stride, out);
+}
+
+int slopesim_swing_coriolis_vector(const slopesim_real q[SLOPESIM_NQ4], const slopesim_real qd[SLOPESIM_NQ4], const slopesim_real p[SLOPESIM_NP], const slopesim_real ps[SLOPESIM_NPS], slopesim_real h[SLOPESIM_NQ4]) {
+  const slopesim_real *in[4] = {q, qd, p, ps};
+  slopesim_real *out[1] = {h};
+  return ss_eval(&ss_swing_coriolis_vector, in, out);
+}
+int slopesim_swing_coriolis_vector_batch(long n, const slopesim_real *q, long q_stride, const slopesim_real *qd, long qd_stride, const slopesim_real *p, long p_stride, const slopesim_real *ps, long ps_stride, slopesim_real *h) {
+  const slopesim_real *in[4] = {q, qd, p, ps};
+  const long stride[4] = {q_stride, qd_stride, p_stride, ps_stride};
+  slopesim_real *out[1] = {h};
+  return ss_batch(&ss_swing_coriolis_vector, n, in, stride, out);
+}
+
+int slopesim_swing_all_terms(const slopesim_real q[SLOPESIM_NQ4], const slopesim_real qd[SLOPESIM_NQ4], const slopesim_real p[SLOPESIM_NP], const slopesim_real ps[SLOPESIM_NPS], const slopesim_real g_b[3], slopesim_real D[SLOPESIM_NQ4 * SLOPESIM_NQ4], slopesim_real h[SLOPESIM_NQ4], slopesim_real G[SLOPESIM_NQ4]) {
+  const slopesim_real *in[5] = {q, qd, p, ps, g_b};
+  slopesim_real *out[3] = {D, h, G};
+  return ss_eval(&ss_swing_all_terms, in, out);
+}
+int slopesim_swing_all_terms_batch(long n, const slopesim_real *q, long q_stride, const slopesim_real *qd, long qd_stride, const slopesim_real *p, long p_stride, const slopesim_real *ps, long ps_stride, const slopesim_real *g_b, long g_b_stride, slopesim_real *D, slopesim_real *h, slopesim_real *G) {
+  const slopesim_real *in[5] = {q, qd, p, ps, g_b};
+  const long stride[5] = {q_stride, qd_stride, p_stride, ps_stride, g_b_stride};
+  slopesim_real *out[3] = {D, h, G};
+  return ss_batch(&ss_swing_all_terms, n, in, stride, out);
+}
+
+int slopesim_swing_forward_dynamics(const slopesim_real q[SLOPESIM_NQ4], const slopesim_real qd[SLOPESIM_NQ4], const slopesim_real tau[SLOPESIM_NQ4], const slopesim_real p[SLOPESIM_NP], const slopesim_real ps[SLOPESIM_NPS], const slopesim_real g_b[3], slopesim_real qdd[SLOPESIM_NQ4]) {
+  const slopesim_real *in[6] = {q, qd, tau, p, ps, g_b};
+  slopesim_real *out[1] = {qdd};
+  return ss_eval(&ss_swing_forward_dynamics, in, out);
+}
+int slopesim_swing_forward_dynamics_batch(long n, const slopesim_real *q, long q_stride, const slopesim_real *qd, long qd_stride, const slopesim_real *tau, long tau_stride, const slopesim_real *p, long p_stride, const slopesim_real *ps, long ps_stride, const slopesim_real *g_b, long g_b_stride, slopesim_real *qdd) {
+  const slopesim_real *in[6] = {q, qd, tau, p, ps, g_b};
+  const long stride[6] = {q_stride, qd_stride, tau_stride, p_stride, ps_stride, g_b_stride};
+  slopesim_real *out[1] = {qdd};
+  return ss_batch(&ss_swing_forward_dynamics, n, in, stride, out);
+}
+
+int slopesim_swing_base_terms(const slopesim_real q[SLOPESIM_NQ4], const slopesim_real qd[SLOPESIM_NQ4], const slopesim_real p[SLOPESIM_NP], const slopesim_real ps[SLOPESIM_NPS], const slopesim_real omega_b[3], const slopesim_real alpha_b[3], const slopesim_real a_b[3], slopesim_real tau_base[SLOPESIM_NQ4]) {
+  const slopesim_real *in[7] = {q, qd, p, ps, omega_b, alpha_b, a_b};
+  slopesim_real *out[1] = {tau_base};
+  return ss_eval(&ss_swing_base_terms, in, out);
+}
+int slopesim_swing_base_terms_batch(long n, const slopesim_real *q, long q_stride, const slopesim_real *qd, long qd_stride, const slopesim_real *p, long p_stride, const slopesim_real *ps, long ps_stride, const slopesim_real *omega_b, long omega_b_stride, const slopesim_real *alpha_b, long alpha_b_stride, const slopesim_real *a_b, long a_b_stride, slopesim_real *tau_base) {
+  const slopesim_real *in[7] = {q, qd, p, ps, omega_b, alpha_b, a_b};
+  const long stride[7] = {q_stride, qd_stride, p_stride, ps_stride, omega_b_stride, alpha_b_stride, a_b_stride};
+  slopesim_real *out[1] = {tau_base};
+  return ss_batch(&ss_swing_base_terms, n, in, stride, out);
+}
+
+int slopesim_swing_com_kinematics(const slopesim_real q[SLOPESIM_NQ4], const slopesim_real p[SLOPESIM_NP], const slopesim_real ps[SLOPESIM_NPS], slopesim_real p_c[12], slopesim_real J_c[48]) {
+  const slopesim_real *in[3] = {q, p, ps};
+  slopesim_real *out[2] = {p_c, J_c};
+  return ss_eval(&ss_swing_com_kinematics, in, out);
+}
+int slopesim_swing_com_kinematics_batch(long n, const slopesim_real *q, long q_stride, const slopesim_real *p, long p_stride, const slopesim_real *ps, long ps_stride, slopesim_real *p_c, slopesim_real *J_c) {
+  const slopesim_real *in[3] = {q, p, ps};
+  const long stride[3] = {q_stride, p_stride, ps_stride};
+  slopesim_real *out[2] = {p_c, J_c};
+  return ss_batch(&ss_swing_com_kinematics, n, in, stride, out);
+}
+
+int slopesim_swing_tool_kinematics(const slopesim_real q[SLOPESIM_NQ4], const slopesim_real p[SLOPESIM_NP], slopesim_real x_tool[3], slopesim_real J_tool[12]) {
+  const slopesim_real *in[2] = {q, p};
+  slopesim_real *out[2] = {x_tool, J_tool};
+  return ss_eval(&ss_swing_tool_kinematics, in, out);
+}
+int slopesim_swing_tool_kinematics_batch(long n, const slopesim_real *q, long q_stride, const slopesim_real *p, long p_stride, slopesim_real *x_tool, slopesim_real *J_tool) {
+  const slopesim_real *in[2] = {q, p};
+  const long stride[2] = {q_stride, p_stride};
+  slopesim_real *out[2] = {x_tool, J_tool};
+  return ss_batch(&ss_swing_tool_kinematics, n, in, stride, out);
+}
+
+int slopesim_base_terms(const slopesim_real q[SLOPESIM_NQ], const slopesim_real qd[SLOPESIM_NQ], const slopesim_real p[SLOPESIM_NP], const slopesim_real ps[SLOPESIM_NPS], slopesim_real swing, const slopesim_real omega_b[3], const slopesim_real alpha_b[3], const slopesim_real a_b[3], slopesim_real tau_base[SLOPESIM_NQ]) {
+  const slopesim_real *in[8] = {q, qd, p, ps, &swing, omega_b, alpha_b, a_b};
+  slopesim_real *out[1] = {tau_base};
+  return ss_eval(&ss_base_terms, in, out);
+}
+int slopesim_base_terms_batch(long n, const slopesim_real *q, long q_stride, const slopesim_real *qd, long qd_stride, const slopesim_real *p, long p_stride, const slopesim_real *ps, long ps_stride, const slopesim_real *swing, long swing_stride, const slopesim_real *omega_b, long omega_b_stride, const slopesim_real *alpha_b, long alpha_b_stride, const slopesim_real *a_b, long a_b_stride, slopesim_real *tau_base) {
+  const slopesim_real *in[8] = {q, qd, p, ps, swing, omega_b, alpha_b, a_b};
+  const long stride[8] = {q_stride, qd_stride, p_stride, ps_stride, swing_stride, omega_b_stride, alpha_b_stride, a_b_stride};
+  slopesim_real *out[1] = {tau_base};
+  return ss_batch(&ss_base_terms, n, in, stride, out);
 }

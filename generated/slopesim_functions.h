@@ -4,7 +4,7 @@
 #define SLOPESIM_FUNCTIONS_H
 
 /* sha256 of the derive/ sources this code was generated from. */
-#define SLOPESIM_DERIVE_SHA256 "97ea87d3a91b6cad1aac0be3007907a7fb1af9947de577316d73537d59f1f3b2"
+#define SLOPESIM_DERIVE_SHA256 "512f09ee1e5b51e96b112a0ced0a5a5baf4a7826d07ab19f2e78da767dba3c6d"
 
 /* Generalised gravity torque G(q; g^S). The gravity-only update: recompute g_s, call this.
  *   in  q[3]: joint angles (boom, stick, tool), relative [rad]
@@ -170,5 +170,105 @@ int slopesim_energy_regressor_batch(long n, const slopesim_real *q, long q_strid
  * Returns SLOPESIM_OK, or an error code with every output set to NaN. */
 int slopesim_inertial_parameters(const slopesim_real p[SLOPESIM_NP], slopesim_real pi[SLOPESIM_NPI], slopesim_real beta[SLOPESIM_NBASE]);
 int slopesim_inertial_parameters_batch(long n, const slopesim_real *p, long p_stride, slopesim_real *pi, slopesim_real *beta);
+
+/* Swing model: generalised gravity torque G(q; g_B), incl. the swing gravity torque on a slope.
+ *   in  q[4]: joint angles (swing psi about z_B, boom, stick, tool), relative [rad]
+ *   in  p[17]: parameter vector, order m1, m2, m3, c1, c2, c3, L1, L2, L3, I1, I2, I3, bx, bz, cn1, cn2, cn3
+ *   in  ps[10]: swing-model parameters, order ia1, ia2, ia3, it1, it2, it3, m0, x0, z0, I0
+ *   in  g_b[3]: gravity vector in the chassis frame B (x fwd, y left, z up) [m/s^2]
+ *   out G[4]: generalised gravity torque dV/dq [N m]; G[0]: the swing drive's gravity torque
+ * Returns SLOPESIM_OK, or an error code with every output set to NaN. */
+int slopesim_swing_gravity_torque(const slopesim_real q[SLOPESIM_NQ4], const slopesim_real p[SLOPESIM_NP], const slopesim_real ps[SLOPESIM_NPS], const slopesim_real g_b[3], slopesim_real G[SLOPESIM_NQ4]);
+int slopesim_swing_gravity_torque_batch(long n, const slopesim_real *q, long q_stride, const slopesim_real *p, long p_stride, const slopesim_real *ps, long ps_stride, const slopesim_real *g_b, long g_b_stride, slopesim_real *G);
+
+/* Swing model: inertia matrix D(q); independent of attitude (Lemma 1, parked chassis).
+ *   in  q[4]: joint angles (swing psi about z_B, boom, stick, tool), relative [rad]
+ *   in  p[17]: parameter vector, order m1, m2, m3, c1, c2, c3, L1, L2, L3, I1, I2, I3, bx, bz, cn1, cn2, cn3
+ *   in  ps[10]: swing-model parameters, order ia1, ia2, ia3, it1, it2, it3, m0, x0, z0, I0
+ *   out D[16]: joint-space inertia matrix, 4x4 column-major, symmetric [kg m^2]
+ * Returns SLOPESIM_OK, or an error code with every output set to NaN. */
+int slopesim_swing_inertia_matrix(const slopesim_real q[SLOPESIM_NQ4], const slopesim_real p[SLOPESIM_NP], const slopesim_real ps[SLOPESIM_NPS], slopesim_real D[SLOPESIM_NQ4 * SLOPESIM_NQ4]);
+int slopesim_swing_inertia_matrix_batch(long n, const slopesim_real *q, long q_stride, const slopesim_real *p, long p_stride, const slopesim_real *ps, long ps_stride, slopesim_real *D);
+
+/* Swing model: Coriolis/centrifugal torque h(q, qd) (parked chassis, gravity excluded).
+ *   in  q[4]: joint angles (swing psi about z_B, boom, stick, tool), relative [rad]
+ *   in  qd[4]: joint rates [rad/s]
+ *   in  p[17]: parameter vector, order m1, m2, m3, c1, c2, c3, L1, L2, L3, I1, I2, I3, bx, bz, cn1, cn2, cn3
+ *   in  ps[10]: swing-model parameters, order ia1, ia2, ia3, it1, it2, it3, m0, x0, z0, I0
+ *   out h[4]: Coriolis/centrifugal torque [N m], no gravity
+ * Returns SLOPESIM_OK, or an error code with every output set to NaN. */
+int slopesim_swing_coriolis_vector(const slopesim_real q[SLOPESIM_NQ4], const slopesim_real qd[SLOPESIM_NQ4], const slopesim_real p[SLOPESIM_NP], const slopesim_real ps[SLOPESIM_NPS], slopesim_real h[SLOPESIM_NQ4]);
+int slopesim_swing_coriolis_vector_batch(long n, const slopesim_real *q, long q_stride, const slopesim_real *qd, long qd_stride, const slopesim_real *p, long p_stride, const slopesim_real *ps, long ps_stride, slopesim_real *h);
+
+/* Swing model: D, h and G together, sharing subexpressions (parked chassis).
+ *   in  q[4]: joint angles (swing psi about z_B, boom, stick, tool), relative [rad]
+ *   in  qd[4]: joint rates [rad/s]
+ *   in  p[17]: parameter vector, order m1, m2, m3, c1, c2, c3, L1, L2, L3, I1, I2, I3, bx, bz, cn1, cn2, cn3
+ *   in  ps[10]: swing-model parameters, order ia1, ia2, ia3, it1, it2, it3, m0, x0, z0, I0
+ *   in  g_b[3]: gravity vector in the chassis frame B (x fwd, y left, z up) [m/s^2]
+ *   out D[16]: inertia matrix, 4x4 column-major
+ *   out h[4]: Coriolis/centrifugal torque
+ *   out G[4]: gravity torque
+ * Returns SLOPESIM_OK, or an error code with every output set to NaN. */
+int slopesim_swing_all_terms(const slopesim_real q[SLOPESIM_NQ4], const slopesim_real qd[SLOPESIM_NQ4], const slopesim_real p[SLOPESIM_NP], const slopesim_real ps[SLOPESIM_NPS], const slopesim_real g_b[3], slopesim_real D[SLOPESIM_NQ4 * SLOPESIM_NQ4], slopesim_real h[SLOPESIM_NQ4], slopesim_real G[SLOPESIM_NQ4]);
+int slopesim_swing_all_terms_batch(long n, const slopesim_real *q, long q_stride, const slopesim_real *qd, long qd_stride, const slopesim_real *p, long p_stride, const slopesim_real *ps, long ps_stride, const slopesim_real *g_b, long g_b_stride, slopesim_real *D, slopesim_real *h, slopesim_real *G);
+
+/* Swing model: qdd = D^-1 (tau - h - G) on a parked chassis, by an LDL^T factorisation of D (a moving chassis: subtract swing_base_terms from tau).
+ *   in  q[4]: joint angles (swing psi about z_B, boom, stick, tool), relative [rad]
+ *   in  qd[4]: joint rates [rad/s]
+ *   in  tau[4]: joint torques [N m]
+ *   in  p[17]: parameter vector, order m1, m2, m3, c1, c2, c3, L1, L2, L3, I1, I2, I3, bx, bz, cn1, cn2, cn3
+ *   in  ps[10]: swing-model parameters, order ia1, ia2, ia3, it1, it2, it3, m0, x0, z0, I0
+ *   in  g_b[3]: gravity vector in the chassis frame B (x fwd, y left, z up) [m/s^2]
+ *   out qdd[4]: joint accelerations [rad/s^2]
+ * Returns SLOPESIM_OK, or an error code with every output set to NaN. */
+int slopesim_swing_forward_dynamics(const slopesim_real q[SLOPESIM_NQ4], const slopesim_real qd[SLOPESIM_NQ4], const slopesim_real tau[SLOPESIM_NQ4], const slopesim_real p[SLOPESIM_NP], const slopesim_real ps[SLOPESIM_NPS], const slopesim_real g_b[3], slopesim_real qdd[SLOPESIM_NQ4]);
+int slopesim_swing_forward_dynamics_batch(long n, const slopesim_real *q, long q_stride, const slopesim_real *qd, long qd_stride, const slopesim_real *tau, long tau_stride, const slopesim_real *p, long p_stride, const slopesim_real *ps, long ps_stride, const slopesim_real *g_b, long g_b_stride, slopesim_real *qdd);
+
+/* Swing model on a moving chassis: the base-motion torques tau_base(q, qd; omega_B, alpha_B, a_B); zero when the chassis is parked, and a_B enters as the gravity change g_B -> g_B - a_B.
+ *   in  q[4]: joint angles (swing psi about z_B, boom, stick, tool), relative [rad]
+ *   in  qd[4]: joint rates [rad/s]
+ *   in  p[17]: parameter vector, order m1, m2, m3, c1, c2, c3, L1, L2, L3, I1, I2, I3, bx, bz, cn1, cn2, cn3
+ *   in  ps[10]: swing-model parameters, order ia1, ia2, ia3, it1, it2, it3, m0, x0, z0, I0
+ *   in  omega_b[3]: angular velocity of B relative to the world, in B [rad/s]
+ *   in  alpha_b[3]: angular acceleration of B, in B [rad/s^2]
+ *   in  a_b[3]: linear acceleration of B's origin (on the swing axis), in B, gravity excluded [m/s^2]
+ *   out tau_base[4]: every base-motion torque [N m]: tau = D qdd + h + G + tau_base
+ * Returns SLOPESIM_OK, or an error code with every output set to NaN. */
+int slopesim_swing_base_terms(const slopesim_real q[SLOPESIM_NQ4], const slopesim_real qd[SLOPESIM_NQ4], const slopesim_real p[SLOPESIM_NP], const slopesim_real ps[SLOPESIM_NPS], const slopesim_real omega_b[3], const slopesim_real alpha_b[3], const slopesim_real a_b[3], slopesim_real tau_base[SLOPESIM_NQ4]);
+int slopesim_swing_base_terms_batch(long n, const slopesim_real *q, long q_stride, const slopesim_real *qd, long qd_stride, const slopesim_real *p, long p_stride, const slopesim_real *ps, long ps_stride, const slopesim_real *omega_b, long omega_b_stride, const slopesim_real *alpha_b, long alpha_b_stride, const slopesim_real *a_b, long a_b_stride, slopesim_real *tau_base);
+
+/* Swing model: centre-of-mass positions and translational Jacobians in the chassis frame.
+ *   in  q[4]: joint angles (swing psi about z_B, boom, stick, tool), relative [rad]
+ *   in  p[17]: parameter vector, order m1, m2, m3, c1, c2, c3, L1, L2, L3, I1, I2, I3, bx, bz, cn1, cn2, cn3
+ *   in  ps[10]: swing-model parameters, order ia1, ia2, ia3, it1, it2, it3, m0, x0, z0, I0
+ *   out p_c[12]: CoM positions in B, 3x4 column-major: column 0 the swing body, 1..3 the links [m]
+ *   out J_c[48]: CoM Jacobians dp_ck/dq, 3x16 column-major: columns 4k..4k+3 body k [m/rad]
+ * Returns SLOPESIM_OK, or an error code with every output set to NaN. */
+int slopesim_swing_com_kinematics(const slopesim_real q[SLOPESIM_NQ4], const slopesim_real p[SLOPESIM_NP], const slopesim_real ps[SLOPESIM_NPS], slopesim_real p_c[12], slopesim_real J_c[48]);
+int slopesim_swing_com_kinematics_batch(long n, const slopesim_real *q, long q_stride, const slopesim_real *p, long p_stride, const slopesim_real *ps, long ps_stride, slopesim_real *p_c, slopesim_real *J_c);
+
+/* Swing model: tool-point position in the chassis frame and its Jacobian.
+ *   in  q[4]: joint angles (swing psi about z_B, boom, stick, tool), relative [rad]
+ *   in  p[17]: parameter vector, order m1, m2, m3, c1, c2, c3, L1, L2, L3, I1, I2, I3, bx, bz, cn1, cn2, cn3
+ *   out x_tool[3]: tool point in the chassis frame B [m]
+ *   out J_tool[12]: dx_tool/dq, 3x4 column-major [m/rad]
+ * Returns SLOPESIM_OK, or an error code with every output set to NaN. */
+int slopesim_swing_tool_kinematics(const slopesim_real q[SLOPESIM_NQ4], const slopesim_real p[SLOPESIM_NP], slopesim_real x_tool[3], slopesim_real J_tool[12]);
+int slopesim_swing_tool_kinematics_batch(long n, const slopesim_real *q, long q_stride, const slopesim_real *p, long p_stride, slopesim_real *x_tool, slopesim_real *J_tool);
+
+/* Planar model at a locked swing angle on a moving chassis: the base-motion torques tau_base(q, qd; swing, omega_B, alpha_B, a_B); zero when the chassis is parked.
+ *   in  q[3]: joint angles (boom, stick, tool), relative [rad]
+ *   in  qd[3]: joint rates [rad/s]
+ *   in  p[17]: parameter vector, order m1, m2, m3, c1, c2, c3, L1, L2, L3, I1, I2, I3, bx, bz, cn1, cn2, cn3
+ *   in  ps[10]: swing-model parameters, order ia1, ia2, ia3, it1, it2, it3, m0, x0, z0, I0
+ *   in  swing[1]: locked swing angle about z_B [rad]
+ *   in  omega_b[3]: angular velocity of B relative to the world, in B [rad/s]
+ *   in  alpha_b[3]: angular acceleration of B, in B [rad/s^2]
+ *   in  a_b[3]: linear acceleration of B's origin (on the swing axis), in B, gravity excluded [m/s^2]
+ *   out tau_base[3]: base-motion torques on boom, stick, tool [N m]: tau = D qdd + h + G + tau_base
+ * Returns SLOPESIM_OK, or an error code with every output set to NaN. */
+int slopesim_base_terms(const slopesim_real q[SLOPESIM_NQ], const slopesim_real qd[SLOPESIM_NQ], const slopesim_real p[SLOPESIM_NP], const slopesim_real ps[SLOPESIM_NPS], slopesim_real swing, const slopesim_real omega_b[3], const slopesim_real alpha_b[3], const slopesim_real a_b[3], slopesim_real tau_base[SLOPESIM_NQ]);
+int slopesim_base_terms_batch(long n, const slopesim_real *q, long q_stride, const slopesim_real *qd, long qd_stride, const slopesim_real *p, long p_stride, const slopesim_real *ps, long ps_stride, const slopesim_real *swing, long swing_stride, const slopesim_real *omega_b, long omega_b_stride, const slopesim_real *alpha_b, long alpha_b_stride, const slopesim_real *a_b, long a_b_stride, slopesim_real *tau_base);
 
 #endif /* SLOPESIM_FUNCTIONS_H */

@@ -19,6 +19,9 @@
 #define SLOPESIM_NBASE 9  /* base parameters beta (slopesim_base_regressor) */
 #define SLOPESIM_NBASE_G 6  /* gravity base parameters (slopesim_gravity_regressor) */
 
+#define SLOPESIM_NQ4 4  /* joints of the swing model (slopesim_swing_*): swing, boom, stick, tool */
+#define SLOPESIM_NPS 10  /* swing-model parameters ps (slopesim_swing_*, slopesim_base_terms) */
+
 /* Index of each parameter in p[SLOPESIM_NP]. */
 enum slopesim_param_index {
   SLOPESIM_P_M1 = 0,  /* boom effective mass [kg] */
@@ -38,6 +41,20 @@ enum slopesim_param_index {
   SLOPESIM_P_CN1 = 14,  /* boom CoM offset normal to the pivot line, toward +z at zero angle [m] */
   SLOPESIM_P_CN2 = 15,  /* stick CoM offset normal to the pivot line [m] */
   SLOPESIM_P_CN3 = 16,  /* tool CoM offset normal to the pivot line [m] */
+};
+
+/* Index of each swing-model parameter in ps[SLOPESIM_NPS]. */
+enum slopesim_swing_param_index {
+  SLOPESIM_PS_IA1 = 0,  /* boom inertia about its pivot line (axial) [kg m^2] */
+  SLOPESIM_PS_IA2 = 1,  /* stick inertia about its pivot line (axial) [kg m^2] */
+  SLOPESIM_PS_IA3 = 2,  /* tool inertia about its pivot line (axial) [kg m^2] */
+  SLOPESIM_PS_IT1 = 3,  /* boom inertia about its in-plane normal (transverse) [kg m^2] */
+  SLOPESIM_PS_IT2 = 4,  /* stick inertia about its in-plane normal (transverse) [kg m^2] */
+  SLOPESIM_PS_IT3 = 5,  /* tool inertia about its in-plane normal (transverse) [kg m^2] */
+  SLOPESIM_PS_M0 = 6,  /* swing body (house, cab, counterweight) mass [kg] */
+  SLOPESIM_PS_X0 = 7,  /* swing body CoM x in the swing frame [m] */
+  SLOPESIM_PS_Z0 = 8,  /* swing body CoM z in the swing frame [m] */
+  SLOPESIM_PS_I0 = 9,  /* swing body inertia about the swing-parallel axis through its CoM [kg m^2] */
 };
 
 /* Generated functions (CasADi calling convention, see slopesim_arm.h):
@@ -155,6 +172,79 @@ enum slopesim_param_index {
  *   in  p[17]: parameter vector, order m1, m2, m3, c1, c2, c3, L1, L2, L3, I1, I2, I3, bx, bz, cn1, cn2, cn3
  *   out pi[12]: standard parameters [12]: standard inertial parameters pi, order m1, mx1, mz1, jyy1, m2, mx2, mz2, jyy2, m3, mx3, mz3, jyy3 (docs/IDENTIFICATION.md)
  *   out beta[9]: base parameters [9]: base parameters beta, order MXR1, MZR1, YYR1, MXR2, MZR2, YYR2, MXR3, MZR3, YYR3
+ *
+ * slopesim_cg_swing_gravity_torque: Swing model: generalised gravity torque G(q; g_B), incl. the swing gravity torque on a slope.
+ *   in  q[4]: joint angles (swing psi about z_B, boom, stick, tool), relative [rad]
+ *   in  p[17]: parameter vector, order m1, m2, m3, c1, c2, c3, L1, L2, L3, I1, I2, I3, bx, bz, cn1, cn2, cn3
+ *   in  ps[10]: swing-model parameters, order ia1, ia2, ia3, it1, it2, it3, m0, x0, z0, I0
+ *   in  g_b[3]: gravity vector in the chassis frame B (x fwd, y left, z up) [m/s^2]
+ *   out G[4]: generalised gravity torque dV/dq [N m]; G[0]: the swing drive's gravity torque
+ *
+ * slopesim_cg_swing_inertia_matrix: Swing model: inertia matrix D(q); independent of attitude (Lemma 1, parked chassis).
+ *   in  q[4]: joint angles (swing psi about z_B, boom, stick, tool), relative [rad]
+ *   in  p[17]: parameter vector, order m1, m2, m3, c1, c2, c3, L1, L2, L3, I1, I2, I3, bx, bz, cn1, cn2, cn3
+ *   in  ps[10]: swing-model parameters, order ia1, ia2, ia3, it1, it2, it3, m0, x0, z0, I0
+ *   out D[16]: joint-space inertia matrix, 4x4 column-major, symmetric [kg m^2]
+ *
+ * slopesim_cg_swing_coriolis_vector: Swing model: Coriolis/centrifugal torque h(q, qd) (parked chassis, gravity excluded).
+ *   in  q[4]: joint angles (swing psi about z_B, boom, stick, tool), relative [rad]
+ *   in  qd[4]: joint rates [rad/s]
+ *   in  p[17]: parameter vector, order m1, m2, m3, c1, c2, c3, L1, L2, L3, I1, I2, I3, bx, bz, cn1, cn2, cn3
+ *   in  ps[10]: swing-model parameters, order ia1, ia2, ia3, it1, it2, it3, m0, x0, z0, I0
+ *   out h[4]: Coriolis/centrifugal torque [N m], no gravity
+ *
+ * slopesim_cg_swing_all_terms: Swing model: D, h and G together, sharing subexpressions (parked chassis).
+ *   in  q[4]: joint angles (swing psi about z_B, boom, stick, tool), relative [rad]
+ *   in  qd[4]: joint rates [rad/s]
+ *   in  p[17]: parameter vector, order m1, m2, m3, c1, c2, c3, L1, L2, L3, I1, I2, I3, bx, bz, cn1, cn2, cn3
+ *   in  ps[10]: swing-model parameters, order ia1, ia2, ia3, it1, it2, it3, m0, x0, z0, I0
+ *   in  g_b[3]: gravity vector in the chassis frame B (x fwd, y left, z up) [m/s^2]
+ *   out D[16]: inertia matrix, 4x4 column-major
+ *   out h[4]: Coriolis/centrifugal torque
+ *   out G[4]: gravity torque
+ *
+ * slopesim_cg_swing_forward_dynamics: Swing model: qdd = D^-1 (tau - h - G) on a parked chassis, by an LDL^T factorisation of D (a moving chassis: subtract swing_base_terms from tau).
+ *   in  q[4]: joint angles (swing psi about z_B, boom, stick, tool), relative [rad]
+ *   in  qd[4]: joint rates [rad/s]
+ *   in  tau[4]: joint torques [N m]
+ *   in  p[17]: parameter vector, order m1, m2, m3, c1, c2, c3, L1, L2, L3, I1, I2, I3, bx, bz, cn1, cn2, cn3
+ *   in  ps[10]: swing-model parameters, order ia1, ia2, ia3, it1, it2, it3, m0, x0, z0, I0
+ *   in  g_b[3]: gravity vector in the chassis frame B (x fwd, y left, z up) [m/s^2]
+ *   out qdd[4]: joint accelerations [rad/s^2]
+ *
+ * slopesim_cg_swing_base_terms: Swing model on a moving chassis: the base-motion torques tau_base(q, qd; omega_B, alpha_B, a_B); zero when the chassis is parked, and a_B enters as the gravity change g_B -> g_B - a_B.
+ *   in  q[4]: joint angles (swing psi about z_B, boom, stick, tool), relative [rad]
+ *   in  qd[4]: joint rates [rad/s]
+ *   in  p[17]: parameter vector, order m1, m2, m3, c1, c2, c3, L1, L2, L3, I1, I2, I3, bx, bz, cn1, cn2, cn3
+ *   in  ps[10]: swing-model parameters, order ia1, ia2, ia3, it1, it2, it3, m0, x0, z0, I0
+ *   in  omega_b[3]: angular velocity of B relative to the world, in B [rad/s]
+ *   in  alpha_b[3]: angular acceleration of B, in B [rad/s^2]
+ *   in  a_b[3]: linear acceleration of B's origin (on the swing axis), in B, gravity excluded [m/s^2]
+ *   out tau_base[4]: every base-motion torque [N m]: tau = D qdd + h + G + tau_base
+ *
+ * slopesim_cg_swing_com_kinematics: Swing model: centre-of-mass positions and translational Jacobians in the chassis frame.
+ *   in  q[4]: joint angles (swing psi about z_B, boom, stick, tool), relative [rad]
+ *   in  p[17]: parameter vector, order m1, m2, m3, c1, c2, c3, L1, L2, L3, I1, I2, I3, bx, bz, cn1, cn2, cn3
+ *   in  ps[10]: swing-model parameters, order ia1, ia2, ia3, it1, it2, it3, m0, x0, z0, I0
+ *   out p_c[12]: CoM positions in B, 3x4 column-major: column 0 the swing body, 1..3 the links [m]
+ *   out J_c[48]: CoM Jacobians dp_ck/dq, 3x16 column-major: columns 4k..4k+3 body k [m/rad]
+ *
+ * slopesim_cg_swing_tool_kinematics: Swing model: tool-point position in the chassis frame and its Jacobian.
+ *   in  q[4]: joint angles (swing psi about z_B, boom, stick, tool), relative [rad]
+ *   in  p[17]: parameter vector, order m1, m2, m3, c1, c2, c3, L1, L2, L3, I1, I2, I3, bx, bz, cn1, cn2, cn3
+ *   out x_tool[3]: tool point in the chassis frame B [m]
+ *   out J_tool[12]: dx_tool/dq, 3x4 column-major [m/rad]
+ *
+ * slopesim_cg_base_terms: Planar model at a locked swing angle on a moving chassis: the base-motion torques tau_base(q, qd; swing, omega_B, alpha_B, a_B); zero when the chassis is parked.
+ *   in  q[3]: joint angles (boom, stick, tool), relative [rad]
+ *   in  qd[3]: joint rates [rad/s]
+ *   in  p[17]: parameter vector, order m1, m2, m3, c1, c2, c3, L1, L2, L3, I1, I2, I3, bx, bz, cn1, cn2, cn3
+ *   in  ps[10]: swing-model parameters, order ia1, ia2, ia3, it1, it2, it3, m0, x0, z0, I0
+ *   in  swing[1]: locked swing angle about z_B [rad]
+ *   in  omega_b[3]: angular velocity of B relative to the world, in B [rad/s]
+ *   in  alpha_b[3]: angular acceleration of B, in B [rad/s^2]
+ *   in  a_b[3]: linear acceleration of B's origin (on the swing axis), in B, gravity excluded [m/s^2]
+ *   out tau_base[3]: base-motion torques on boom, stick, tool [N m]: tau = D qdd + h + G + tau_base
  */
 
 #endif /* SLOPESIM_LAYOUT_H */
