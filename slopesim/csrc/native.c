@@ -151,7 +151,45 @@ typedef int (*batch_call)(long n, const double *const *x, const long *s, double 
     return slopesim_##f##_batch(n, x[0], s[0], x[1], s[1], x[2], s[2], x[3], s[3], y[0], y[1]);  \
   }
 
+#define CALL_2_2(f)                                                                              \
+  static int call_##f(long n, const double *const *x, const long *s, double *const *y) {        \
+    return slopesim_##f##_batch(n, x[0], s[0], x[1], s[1], y[0], y[1]);                          \
+  }
+#define CALL_3_2(f)                                                                              \
+  static int call_##f(long n, const double *const *x, const long *s, double *const *y) {        \
+    return slopesim_##f##_batch(n, x[0], s[0], x[1], s[1], x[2], s[2], y[0], y[1]);              \
+  }
+#define CALL_5_3(f)                                                                              \
+  static int call_##f(long n, const double *const *x, const long *s, double *const *y) {        \
+    return slopesim_##f##_batch(n, x[0], s[0], x[1], s[1], x[2], s[2], x[3], s[3], x[4], s[4],  \
+                                y[0], y[1], y[2]);                                               \
+  }
+#define CALL_6_1(f)                                                                              \
+  static int call_##f(long n, const double *const *x, const long *s, double *const *y) {        \
+    return slopesim_##f##_batch(n, x[0], s[0], x[1], s[1], x[2], s[2], x[3], s[3], x[4], s[4],  \
+                                x[5], s[5], y[0]);                                               \
+  }
+#define CALL_7_1(f)                                                                              \
+  static int call_##f(long n, const double *const *x, const long *s, double *const *y) {        \
+    return slopesim_##f##_batch(n, x[0], s[0], x[1], s[1], x[2], s[2], x[3], s[3], x[4], s[4],  \
+                                x[5], s[5], x[6], s[6], y[0]);                                   \
+  }
+#define CALL_8_1(f)                                                                              \
+  static int call_##f(long n, const double *const *x, const long *s, double *const *y) {        \
+    return slopesim_##f##_batch(n, x[0], s[0], x[1], s[1], x[2], s[2], x[3], s[3], x[4], s[4],  \
+                                x[5], s[5], x[6], s[6], x[7], s[7], y[0]);                       \
+  }
+
 CALL_4_3(all_terms)
+CALL_8_1(base_terms)
+CALL_5_3(swing_all_terms)
+CALL_7_1(swing_base_terms)
+CALL_3_2(swing_com_kinematics)
+CALL_4_1(swing_coriolis_vector)
+CALL_6_1(swing_forward_dynamics)
+CALL_4_1(swing_gravity_torque)
+CALL_3_1(swing_inertia_matrix)
+CALL_2_2(swing_tool_kinematics)
 CALL_5_1(base_regressor)
 CALL_4_2(energy_regressor)
 CALL_2_1(gravity_regressor)
@@ -169,7 +207,7 @@ CALL_3_1(kinetic_energy)
 CALL_3_1(potential_energy)
 CALL_2_3(tool_kinematics)
 
-#define MAX_IN 5
+#define MAX_IN 8
 #define MAX_OUT 4
 /* One row per *_batch function of slopesim.h: inputs and outputs with their
  * widths (values per sample).  tests/test_native.py checks it against
@@ -216,6 +254,25 @@ static const struct batch_entry {
      {"V"}, {1}},
     {"tool_kinematics", call_tool_kinematics, 2, 3, {"q", "p"}, {3, SLOPESIM_NP},
      {"x_tool", "J_tool", "phi_tool"}, {2, 6, 1}},
+    /* the swing model and the moving-chassis terms */
+    {"base_terms", call_base_terms, 8, 1, {"q", "qd", "p", "ps", "swing", "omega_b", "alpha_b", "a_b"},
+     {3, 3, SLOPESIM_NP, SLOPESIM_NPS, 1, 3, 3, 3}, {"tau_base"}, {3}},
+    {"swing_all_terms", call_swing_all_terms, 5, 3, {"q", "qd", "p", "ps", "g_b"},
+     {4, 4, SLOPESIM_NP, SLOPESIM_NPS, 3}, {"D", "h", "G"}, {16, 4, 4}},
+    {"swing_base_terms", call_swing_base_terms, 7, 1, {"q", "qd", "p", "ps", "omega_b", "alpha_b", "a_b"},
+     {4, 4, SLOPESIM_NP, SLOPESIM_NPS, 3, 3, 3}, {"tau_base"}, {4}},
+    {"swing_com_kinematics", call_swing_com_kinematics, 3, 2, {"q", "p", "ps"}, {4, SLOPESIM_NP, SLOPESIM_NPS},
+     {"p_c", "J_c"}, {12, 48}},
+    {"swing_coriolis_vector", call_swing_coriolis_vector, 4, 1, {"q", "qd", "p", "ps"},
+     {4, 4, SLOPESIM_NP, SLOPESIM_NPS}, {"h"}, {4}},
+    {"swing_forward_dynamics", call_swing_forward_dynamics, 6, 1, {"q", "qd", "tau", "p", "ps", "g_b"},
+     {4, 4, 4, SLOPESIM_NP, SLOPESIM_NPS, 3}, {"qdd"}, {4}},
+    {"swing_gravity_torque", call_swing_gravity_torque, 4, 1, {"q", "p", "ps", "g_b"},
+     {4, SLOPESIM_NP, SLOPESIM_NPS, 3}, {"G"}, {4}},
+    {"swing_inertia_matrix", call_swing_inertia_matrix, 3, 1, {"q", "p", "ps"}, {4, SLOPESIM_NP, SLOPESIM_NPS},
+     {"D"}, {16}},
+    {"swing_tool_kinematics", call_swing_tool_kinematics, 2, 2, {"q", "p"}, {4, SLOPESIM_NP},
+     {"x_tool", "J_tool"}, {3, 12}},
 };
 #define N_BATCH ((int)(sizeof batch_table / sizeof batch_table[0]))
 
@@ -617,16 +674,21 @@ fail:
 
 /* ------------------------------------------------------------------ Arm: one state per call */
 
-#define NOUT 7 /* G, Gt, D, h, Ga, qdd, qik */
-static const Py_ssize_t out_len[NOUT] = {3, 3, 9, 3, 3, 3, 3};
+/* G, Gt, D, h, Ga, qdd, qik; the swing model's D, h, G, qdd, its base terms, the planar base terms */
+#define NOUT 13
+static const Py_ssize_t out_len[NOUT] = {3, 3, 9, 3, 3, 3, 3, 16, 4, 4, 4, 4, 3};
+#define NRET 9
 
 typedef struct {
   PyObject_HEAD
   double p[SLOPESIM_NP];
+  double ps[SLOPESIM_NPS];
   double swing, g;
   Py_buffer buf[NOUT];
   int nbuf;
-  PyObject *ret[5]; /* returned by gravity_update, gravity_torque, all_terms, forward_dynamics, ik */
+  /* returned by gravity_update, gravity_torque, all_terms, forward_dynamics, ik, swing_all_terms,
+   * swing_forward_dynamics, swing_base_terms, base_terms */
+  PyObject *ret[NRET];
   PyObject *on_error;
   unsigned long owner; /* the thread that made it: the result buffers are per object */
 } Arm;
@@ -856,9 +918,66 @@ static PyObject *arm_inverse_kinematics(Arm *self, PyObject *const *args, Py_ssi
   return st ? fail(self, "slopesim_inverse_kinematics", st) : ret(self, 4);
 }
 
-/* Arm(p: 14 float64, swing, g, buffers: 7 writeable float64 arrays, returns: 5 objects, on_error) */
+static PyObject *arm_swing_all_terms(Arm *self, PyObject *const *args, Py_ssize_t nargs,
+                                     PyObject *kwnames) {
+  static const char *const names[] = {"q", "qd", "g_b"};
+  PyObject *a[3];
+  double q[4], qd[4], gb[3];
+  int st;
+  if (!ready(self) || !bind_args("swing_all_terms", args, nargs, kwnames, names, 3, 3, a) ||
+      vec(a[0], q, 4, "q") || vec(a[1], qd, 4, "qd") || vec(a[2], gb, 3, "g_b"))
+    return NULL;
+  st = slopesim_swing_all_terms(q, qd, self->p, self->ps, gb, out(self, 7), out(self, 8), out(self, 9));
+  return st ? fail(self, "slopesim_swing_all_terms", st) : ret(self, 5);
+}
+
+static PyObject *arm_swing_forward_dynamics(Arm *self, PyObject *const *args, Py_ssize_t nargs,
+                                            PyObject *kwnames) {
+  static const char *const names[] = {"q", "qd", "tau", "g_b"};
+  PyObject *a[4];
+  double q[4], qd[4], tau[4], gb[3];
+  int st;
+  if (!ready(self) || !bind_args("swing_forward_dynamics", args, nargs, kwnames, names, 4, 4, a) ||
+      vec(a[0], q, 4, "q") || vec(a[1], qd, 4, "qd") || vec(a[2], tau, 4, "tau") || vec(a[3], gb, 3, "g_b"))
+    return NULL;
+  st = slopesim_swing_forward_dynamics(q, qd, tau, self->p, self->ps, gb, out(self, 10));
+  return st ? fail(self, "slopesim_swing_forward_dynamics", st) : ret(self, 6);
+}
+
+/* The chassis motion of the base-term methods: omega_b, alpha_b, a_b from a[2..4]. */
+static int base_motion(PyObject *const *a, double w[3], double al[3], double lb[3]) {
+  return vec(a[2], w, 3, "omega_b") || vec(a[3], al, 3, "alpha_b") || vec(a[4], lb, 3, "a_b");
+}
+
+static PyObject *arm_swing_base_terms(Arm *self, PyObject *const *args, Py_ssize_t nargs,
+                                      PyObject *kwnames) {
+  static const char *const names[] = {"q", "qd", "omega_b", "alpha_b", "a_b"};
+  PyObject *a[5];
+  double q[4], qd[4], w[3], al[3], lb[3];
+  int st;
+  if (!ready(self) || !bind_args("swing_base_terms", args, nargs, kwnames, names, 5, 5, a) ||
+      vec(a[0], q, 4, "q") || vec(a[1], qd, 4, "qd") || base_motion(a, w, al, lb))
+    return NULL;
+  st = slopesim_swing_base_terms(q, qd, self->p, self->ps, w, al, lb, out(self, 11));
+  return st ? fail(self, "slopesim_swing_base_terms", st) : ret(self, 7);
+}
+
+static PyObject *arm_base_terms(Arm *self, PyObject *const *args, Py_ssize_t nargs, PyObject *kwnames) {
+  static const char *const names[] = {"q", "qd", "omega_b", "alpha_b", "a_b"};
+  PyObject *a[5];
+  double q[3], qd[3], w[3], al[3], lb[3];
+  int st;
+  if (!ready(self) || !bind_args("base_terms", args, nargs, kwnames, names, 5, 5, a) ||
+      vec(a[0], q, 3, "q") || vec(a[1], qd, 3, "qd") || base_motion(a, w, al, lb))
+    return NULL;
+  st = slopesim_base_terms(q, qd, self->p, self->ps, self->swing, w, al, lb, out(self, 12));
+  return st ? fail(self, "slopesim_base_terms", st) : ret(self, 8);
+}
+
+/* Arm(p: NP float64, ps: NPS float64, swing, g, buffers: NOUT writeable float64 arrays,
+ *     returns: NRET objects, on_error) */
 static int arm_init(Arm *self, PyObject *args, PyObject *kwds) {
-  PyObject *po, *bufs, *rets, *on_error;
+  PyObject *po, *pso, *bufs, *rets, *on_error;
   Py_buffer pb;
   int k;
   (void)kwds;
@@ -866,22 +985,25 @@ static int arm_init(Arm *self, PyObject *args, PyObject *kwds) {
     PyErr_SetString(PyExc_RuntimeError, "Arm: already initialised");
     return -1;
   }
-  if (!PyArg_ParseTuple(args, "OddO!O!O", &po, &self->swing, &self->g, &PyTuple_Type, &bufs,
+  if (!PyArg_ParseTuple(args, "OOddO!O!O", &po, &pso, &self->swing, &self->g, &PyTuple_Type, &bufs,
                         &PyTuple_Type, &rets, &on_error))
     return -1;
-  if (PyTuple_GET_SIZE(bufs) != NOUT || PyTuple_GET_SIZE(rets) != 5 || !PyCallable_Check(on_error)) {
+  if (PyTuple_GET_SIZE(bufs) != NOUT || PyTuple_GET_SIZE(rets) != NRET || !PyCallable_Check(on_error)) {
     PyErr_SetString(PyExc_ValueError, "Arm: bad construction arguments");
     return -1;
   }
   if (get_buf(po, &pb, 0, 'd', SLOPESIM_NP, "Arm", "p")) return -1;
   memcpy(self->p, pb.buf, sizeof self->p);
   PyBuffer_Release(&pb);
+  if (get_buf(pso, &pb, 0, 'd', SLOPESIM_NPS, "Arm", "ps")) return -1;
+  memcpy(self->ps, pb.buf, sizeof self->ps);
+  PyBuffer_Release(&pb);
   for (k = 0; k < NOUT; ++k) {
     if (get_buf(PyTuple_GET_ITEM(bufs, k), &self->buf[k], 1, 'd', out_len[k], "Arm", "buffer"))
       return -1;
     self->nbuf = k + 1;
   }
-  for (k = 0; k < 5; ++k) {
+  for (k = 0; k < NRET; ++k) {
     self->ret[k] = PyTuple_GET_ITEM(rets, k);
     Py_INCREF(self->ret[k]);
   }
@@ -895,7 +1017,7 @@ static void arm_dealloc(Arm *self) {
   int k;
   PyTypeObject *tp = Py_TYPE(self);
   for (k = 0; k < self->nbuf; ++k) PyBuffer_Release(&self->buf[k]);
-  for (k = 0; k < 5; ++k) Py_XDECREF(self->ret[k]);
+  for (k = 0; k < NRET; ++k) Py_XDECREF(self->ret[k]);
   Py_XDECREF(self->on_error);
   tp->tp_free((PyObject *)self);
   Py_DECREF(tp);
@@ -905,7 +1027,9 @@ static void arm_dealloc(Arm *self) {
   {#name, (PyCFunction)(void (*)(void))arm_##name, METH_FASTCALL | METH_KEYWORDS, NULL}
 static PyMethodDef arm_methods[] = {FAST(gravity_update),   FAST(gravity_torque),
                                     FAST(all_terms),        FAST(forward_dynamics),
-                                    FAST(inverse_kinematics), {NULL, NULL, 0, NULL}};
+                                    FAST(inverse_kinematics), FAST(swing_all_terms),
+                                    FAST(swing_forward_dynamics), FAST(swing_base_terms),
+                                    FAST(base_terms),       {NULL, NULL, 0, NULL}};
 
 static PyType_Slot arm_slots[] = {{Py_tp_init, (void *)arm_init},
                                   {Py_tp_dealloc, (void *)arm_dealloc},

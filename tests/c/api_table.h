@@ -7,10 +7,15 @@
  * a batch thunk also takes one stride per input.  `aux` is the IK branch (the
  * only int argument of the API); other thunks ignore it.
  *
+ * Input names are those of slopesim.h, except the swing model's (slopesim_swing_*) q, qd and tau
+ * of width 4, named q4, qd4 and tau4 here: the reference vectors and the input draws of the
+ * tests look inputs up by name.  The swing parameter vector ps has its own kind (ARG_SWING), so
+ * the fuzzer draws valid and invalid ones and the contract model checks its range.
+ *
  * Status precedence, read from slopesim/csrc/api/ss_core.h and slopesim_api.c:
  *   generated wrappers (slopesim_<name>):
- *       E_NULL (any pointer) > E_NONFINITE (any input, p included) > E_PARAM
- *       > {OK, E_RESULT}
+ *       E_NULL (any pointer) > E_NONFINITE (any input, p and ps included) > E_PARAM
+ *       (p: m, L > 0, I >= 0; ps: ia, it, m0, I0 >= 0, ss_swing_ranges_ok) > {OK, E_RESULT}
  *   slopesim_gravity_update: as the generated wrappers (g_s may be NULL)
  *   slopesim_inverse_kinematics:
  *       E_NULL (q: nothing written; x_tool, p: q NaN) > E_ARG (branch)
@@ -33,15 +38,18 @@
 
 #include "slopesim.h"
 
-#define API_MAX_IN 6
+#define API_MAX_IN 8
 #define API_MAX_OUT 4
 #define API_MAX_WIDTH SLOPESIM_NP                       /* the widest input: p */
-#define API_MAX_OUT_WIDTH (SLOPESIM_NQ * SLOPESIM_NPI)  /* the widest output: the regressor Y, 3x12 */
+#define API_MAX_OUT_WIDTH (3 * 4 * SLOPESIM_NQ4)        /* the widest output: the swing CoM Jacobians J_c, 3x16 */
+typedef char api_max_out_width_ok[(API_MAX_OUT_WIDTH >= SLOPESIM_NQ * SLOPESIM_NPI) ? 1 : -1];
+typedef char api_max_width_ok[(API_MAX_WIDTH >= SLOPESIM_NPS) ? 1 : -1];
 
 enum api_arg_kind {
   ARG_ARRAY = 0,   /* const slopesim_real x[width] */
   ARG_PARAMS = 1,  /* the parameter vector p[SLOPESIM_NP] */
-  ARG_SCALAR = 2   /* slopesim_real passed by value (a pointer in the batch form) */
+  ARG_SCALAR = 2,  /* slopesim_real passed by value (a pointer in the batch form) */
+  ARG_SWING = 3    /* the swing parameter vector ps[SLOPESIM_NPS] */
 };
 
 enum api_kind {
@@ -195,6 +203,74 @@ static int t_inertial_parameters(const slopesim_real *const *i, slopesim_real *c
 static int b_inertial_parameters(long n, const slopesim_real *const *i, const long *s, slopesim_real *const *o) {
   return slopesim_inertial_parameters_batch(n, i[0], s[0], o[0], o[1]);
 }
+/* the swing model and the moving chassis (issue 13): scalar batches (no SIMD twins) */
+static int t_swing_gravity_torque(const slopesim_real *const *i, slopesim_real *const *o, int aux) {
+  API_UNUSED(aux);
+  return slopesim_swing_gravity_torque(i[0], i[1], i[2], i[3], o[0]);
+}
+static int b_swing_gravity_torque(long n, const slopesim_real *const *i, const long *s, slopesim_real *const *o) {
+  return slopesim_swing_gravity_torque_batch(n, i[0], s[0], i[1], s[1], i[2], s[2], i[3], s[3], o[0]);
+}
+static int t_swing_inertia_matrix(const slopesim_real *const *i, slopesim_real *const *o, int aux) {
+  API_UNUSED(aux);
+  return slopesim_swing_inertia_matrix(i[0], i[1], i[2], o[0]);
+}
+static int b_swing_inertia_matrix(long n, const slopesim_real *const *i, const long *s, slopesim_real *const *o) {
+  return slopesim_swing_inertia_matrix_batch(n, i[0], s[0], i[1], s[1], i[2], s[2], o[0]);
+}
+static int t_swing_coriolis_vector(const slopesim_real *const *i, slopesim_real *const *o, int aux) {
+  API_UNUSED(aux);
+  return slopesim_swing_coriolis_vector(i[0], i[1], i[2], i[3], o[0]);
+}
+static int b_swing_coriolis_vector(long n, const slopesim_real *const *i, const long *s, slopesim_real *const *o) {
+  return slopesim_swing_coriolis_vector_batch(n, i[0], s[0], i[1], s[1], i[2], s[2], i[3], s[3], o[0]);
+}
+static int t_swing_all_terms(const slopesim_real *const *i, slopesim_real *const *o, int aux) {
+  API_UNUSED(aux);
+  return slopesim_swing_all_terms(i[0], i[1], i[2], i[3], i[4], o[0], o[1], o[2]);
+}
+static int b_swing_all_terms(long n, const slopesim_real *const *i, const long *s, slopesim_real *const *o) {
+  return slopesim_swing_all_terms_batch(n, i[0], s[0], i[1], s[1], i[2], s[2], i[3], s[3], i[4], s[4], o[0], o[1],
+                                        o[2]);
+}
+static int t_swing_forward_dynamics(const slopesim_real *const *i, slopesim_real *const *o, int aux) {
+  API_UNUSED(aux);
+  return slopesim_swing_forward_dynamics(i[0], i[1], i[2], i[3], i[4], i[5], o[0]);
+}
+static int b_swing_forward_dynamics(long n, const slopesim_real *const *i, const long *s, slopesim_real *const *o) {
+  return slopesim_swing_forward_dynamics_batch(n, i[0], s[0], i[1], s[1], i[2], s[2], i[3], s[3], i[4], s[4], i[5],
+                                               s[5], o[0]);
+}
+static int t_swing_base_terms(const slopesim_real *const *i, slopesim_real *const *o, int aux) {
+  API_UNUSED(aux);
+  return slopesim_swing_base_terms(i[0], i[1], i[2], i[3], i[4], i[5], i[6], o[0]);
+}
+static int b_swing_base_terms(long n, const slopesim_real *const *i, const long *s, slopesim_real *const *o) {
+  return slopesim_swing_base_terms_batch(n, i[0], s[0], i[1], s[1], i[2], s[2], i[3], s[3], i[4], s[4], i[5], s[5],
+                                         i[6], s[6], o[0]);
+}
+static int t_swing_com_kinematics(const slopesim_real *const *i, slopesim_real *const *o, int aux) {
+  API_UNUSED(aux);
+  return slopesim_swing_com_kinematics(i[0], i[1], i[2], o[0], o[1]);
+}
+static int b_swing_com_kinematics(long n, const slopesim_real *const *i, const long *s, slopesim_real *const *o) {
+  return slopesim_swing_com_kinematics_batch(n, i[0], s[0], i[1], s[1], i[2], s[2], o[0], o[1]);
+}
+static int t_swing_tool_kinematics(const slopesim_real *const *i, slopesim_real *const *o, int aux) {
+  API_UNUSED(aux);
+  return slopesim_swing_tool_kinematics(i[0], i[1], o[0], o[1]);
+}
+static int b_swing_tool_kinematics(long n, const slopesim_real *const *i, const long *s, slopesim_real *const *o) {
+  return slopesim_swing_tool_kinematics_batch(n, i[0], s[0], i[1], s[1], o[0], o[1]);
+}
+static int t_base_terms(const slopesim_real *const *i, slopesim_real *const *o, int aux) {
+  API_UNUSED(aux);
+  return slopesim_base_terms(i[0], i[1], i[2], i[3], *i[4], i[5], i[6], i[7], o[0]);
+}
+static int b_base_terms(long n, const slopesim_real *const *i, const long *s, slopesim_real *const *o) {
+  return slopesim_base_terms_batch(n, i[0], s[0], i[1], s[1], i[2], s[2], i[3], s[3], i[4], s[4], i[5], s[5], i[6],
+                                   s[6], i[7], s[7], o[0]);
+}
 static int t_gravity_update(const slopesim_real *const *i, slopesim_real *const *o, int aux) {
   API_UNUSED(aux);
   return slopesim_gravity_update(i[0], i[1], *i[2], *i[3], *i[4], *i[5], o[0], o[1]);
@@ -207,7 +283,10 @@ static int t_inverse_kinematics(const slopesim_real *const *i, slopesim_real *co
 #define A ARG_ARRAY
 #define P ARG_PARAMS
 #define S ARG_SCALAR
+#define W ARG_SWING
 #define NQ SLOPESIM_NQ
+#define NQ4 SLOPESIM_NQ4
+#define NPS SLOPESIM_NPS
 #define NP SLOPESIM_NP
 #define NPI SLOPESIM_NPI
 #define NBASE SLOPESIM_NBASE
@@ -248,6 +327,27 @@ static const api_fn api_table[] = {
    2, {"Y_T", "Y_V"}, {NPI, NPI}, {0, 0}, t_energy_regressor, b_energy_regressor, 0},
   {"inertial_parameters", API_GENERATED, 1, {"p"}, {NP}, {P},
    2, {"pi", "beta"}, {NPI, NBASE}, {0, 0}, t_inertial_parameters, b_inertial_parameters, 0},
+  /* the swing model and the moving chassis: scalar batches (no SIMD twins) */
+  {"swing_gravity_torque", API_GENERATED, 4, {"q4", "p", "ps", "g_b"}, {NQ4, NP, NPS, 3}, {A, P, W, A},
+   1, {"G"}, {NQ4}, {0}, t_swing_gravity_torque, b_swing_gravity_torque, 0},
+  {"swing_inertia_matrix", API_GENERATED, 3, {"q4", "p", "ps"}, {NQ4, NP, NPS}, {A, P, W},
+   1, {"D"}, {NQ4 * NQ4}, {0}, t_swing_inertia_matrix, b_swing_inertia_matrix, 0},
+  {"swing_coriolis_vector", API_GENERATED, 4, {"q4", "qd4", "p", "ps"}, {NQ4, NQ4, NP, NPS}, {A, A, P, W},
+   1, {"h"}, {NQ4}, {0}, t_swing_coriolis_vector, b_swing_coriolis_vector, 0},
+  {"swing_all_terms", API_GENERATED, 5, {"q4", "qd4", "p", "ps", "g_b"}, {NQ4, NQ4, NP, NPS, 3}, {A, A, P, W, A},
+   3, {"D", "h", "G"}, {NQ4 * NQ4, NQ4, NQ4}, {0, 0, 0}, t_swing_all_terms, b_swing_all_terms, 0},
+  {"swing_forward_dynamics", API_GENERATED, 6, {"q4", "qd4", "tau4", "p", "ps", "g_b"}, {NQ4, NQ4, NQ4, NP, NPS, 3},
+   {A, A, A, P, W, A}, 1, {"qdd"}, {NQ4}, {0}, t_swing_forward_dynamics, b_swing_forward_dynamics, 0},
+  {"swing_base_terms", API_GENERATED, 7, {"q4", "qd4", "p", "ps", "omega_b", "alpha_b", "a_b"},
+   {NQ4, NQ4, NP, NPS, 3, 3, 3}, {A, A, P, W, A, A, A},
+   1, {"tau_base"}, {NQ4}, {0}, t_swing_base_terms, b_swing_base_terms, 0},
+  {"swing_com_kinematics", API_GENERATED, 3, {"q4", "p", "ps"}, {NQ4, NP, NPS}, {A, P, W},
+   2, {"p_c", "J_c"}, {3 * NQ4, 3 * 4 * NQ4}, {0, 0}, t_swing_com_kinematics, b_swing_com_kinematics, 0},
+  {"swing_tool_kinematics", API_GENERATED, 2, {"q4", "p"}, {NQ4, NP}, {A, P},
+   2, {"x_tool", "J_tool"}, {3, 3 * NQ4}, {0, 0}, t_swing_tool_kinematics, b_swing_tool_kinematics, 0},
+  {"base_terms", API_GENERATED, 8, {"q", "qd", "p", "ps", "swing", "omega_b", "alpha_b", "a_b"},
+   {NQ, NQ, NP, NPS, 1, 3, 3, 3}, {A, A, P, W, S, A, A, A},
+   1, {"tau_base"}, {NQ}, {0}, t_base_terms, b_base_terms, 0},
   {"gravity_update", API_GRAVITY_UPDATE, 6, {"q", "p", "pitch", "roll", "swing", "g"}, {3, NP, 1, 1, 1, 1},
    {A, P, S, S, S, S}, 2, {"G", "g_s"}, {3, 3}, {0, 1}, t_gravity_update, NULL, 0},
   {"inverse_kinematics", API_IK, 3, {"x_tool", "phi_tool", "p"}, {2, 1, NP}, {A, S, P},
@@ -256,7 +356,10 @@ static const api_fn api_table[] = {
 #undef A
 #undef P
 #undef S
+#undef W
 #undef NQ
+#undef NQ4
+#undef NPS
 #undef NP
 #undef NPI
 #undef NBASE
@@ -298,14 +401,26 @@ API_MAYBE_UNUSED static int api_param_status(const slopesim_real *p) {
   return SLOPESIM_OK;
 }
 
+/* The range check of a finite swing parameter vector ps (ss_core.h ss_swing_ranges_ok):
+ * SLOPESIM_OK or SLOPESIM_E_PARAM; x0 and z0 (the swing body's CoM) are any finite value. */
+API_MAYBE_UNUSED static int api_swing_param_status(const slopesim_real *ps) {
+  static const int nonneg[] = {SLOPESIM_PS_IA1, SLOPESIM_PS_IA2, SLOPESIM_PS_IA3, SLOPESIM_PS_IT1,
+                               SLOPESIM_PS_IT2, SLOPESIM_PS_IT3, SLOPESIM_PS_M0, SLOPESIM_PS_I0};
+  size_t k;
+  for (k = 0; k < sizeof nonneg / sizeof nonneg[0]; ++k)
+    if (!(ps[nonneg[k]] >= 0)) return SLOPESIM_E_PARAM;
+  return SLOPESIM_OK;
+}
+
 /* Bit mask of the statuses the contract allows for one call of f. */
 API_MAYBE_UNUSED static unsigned api_allowed(const api_fn *f, const slopesim_real *const *in, slopesim_real *const *out, int aux) {
   int i, null_ptr = 0, nonfinite = 0, pst = SLOPESIM_OK;
-  const slopesim_real *p = NULL;
+  const slopesim_real *p = NULL, *ps = NULL;
   for (i = 0; i < f->n_out; ++i)
     if (!out[i] && !f->out_optional[i]) null_ptr = 1;
   for (i = 0; i < f->n_in; ++i) {
     if (f->in_kind[i] == ARG_PARAMS) p = in[i];
+    if (f->in_kind[i] == ARG_SWING) ps = in[i];
     if (!in[i]) {
       null_ptr = 1;
       continue;
@@ -321,6 +436,7 @@ API_MAYBE_UNUSED static unsigned api_allowed(const api_fn *f, const slopesim_rea
     pst = api_param_status(p);
     if (pst) return API_BIT(pst);
   }
+  if (ps && api_swing_param_status(ps)) return API_BIT(SLOPESIM_E_PARAM);   /* (finite: checked above) */
   if (f->kind == API_IK)
     return API_BIT(SLOPESIM_OK) | API_BIT(SLOPESIM_E_UNREACHABLE) | API_BIT(SLOPESIM_E_RESULT);
   return API_BIT(SLOPESIM_OK) | API_BIT(SLOPESIM_E_RESULT);

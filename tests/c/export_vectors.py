@@ -40,6 +40,27 @@ Cases (seeded, so both outputs are byte-for-byte deterministic; %.17g):
 Attitudes: pitch and roll uniform in [-35, 35] deg, swing in [-pi, pi],
 g in [9.7, 9.9] m/s^2.  Every array is flat, sample after sample, matrices
 column-major per sample: the layout of the C API's *_batch outputs.
+
+The swing model (issue 13: slopesim_swing_* and slopesim_base_terms) on the same REF_N cases, its
+inputs drawn from a generator of its own (SEED + 13), so the planar inputs above are unchanged:
+  q4 = (psi, q) with psi = the case's swing angle (the last two cases: + 16 and - 10 turns),
+  qd4 = (psi_dot, qd), qdd4 = (psi_ddot, qdd), tau4 = (tau_psi, tau); psi_dot in [-1, 1] rad/s
+  ([-3, 3] for the wide cases), psi_ddot in [-2, 2] rad/s^2, tau_psi in [-2e4, 2e4] N m;
+  ps: the default swing vector ArmParams().swing_vector() for the E20 cases, else
+  tests/reference_spatial.py random_swing_params (zero link inertias where p has them);
+  g_b = g^B of (pitch, roll) (slopesim.attitude, swing 0); the wide cases: g^B of the random
+  rotation R_bw (any attitude, upside down included);
+  omega_b, alpha_b, a_b (chassis motion, in B): uniform in [-0.5, 0.5] rad/s, [-3, 3] rad/s^2,
+  [-3, 3] m/s^2 (wide: [-2, 2], [-10, 10], [-10, 10]).
+Their references: reference_vectors.h ref_swing_* / ref_base_terms_* from the CasADi backend (the
+raw interface, checked bitwise against the ArmModel methods swing_* and base_terms), and
+rnea_vectors.h rnea_swing_* from tests/reference_spatial.py, a spatial recursive Newton-Euler
+formulation with a moving base (no code shared with derive/): D column by column, h, G, the base
+terms (rnea_swing with the base motion minus without), the full inverse dynamics tau(q4, qd4,
+qdd4; g_b, omega_b, alpha_b, a_b), qdd of the parked chassis (Gaussian elimination, as for the
+planar model; it must reproduce tau4 through rnea_swing to 1e-12 and agree with
+forward_dynamics_swing), the planar base terms at the locked swing angle (rnea_planar_locked with
+minus without the base motion), the CoM positions and the tool point in B.
 """
 
 import argparse
@@ -64,6 +85,7 @@ from slopesim.ik import inverse_kinematics  # noqa: E402
 
 sys.path.insert(0, str(Path(__file__).resolve().parent.parent))   # tests/: the independent reference
 import reference as rnea_reference  # noqa: E402
+import reference_spatial as spatial  # noqa: E402
 
 SEED = 20260505
 N_E20 = 8
@@ -123,9 +145,46 @@ def build_cases():
     # the g^S used by the dynamics: the pitch/roll attitude, from slopesim.attitude
     g_s = np.array([gravity_swing_from_pitch_roll(float(pitch[k]), float(roll[k]), float(swing[k]),
                                                   float(g[k])) for k in range(N)])
-    return {"q": q, "qd": qd, "qdd": qdd, "tau": tau, "p": p, "g_s": g_s,
-            "pitch": pitch[:, None], "roll": roll[:, None], "swing": swing[:, None],
-            "g": g[:, None], "R_bw": R_bw}
+    cases = {"q": q, "qd": qd, "qdd": qdd, "tau": tau, "p": p, "g_s": g_s,
+             "pitch": pitch[:, None], "roll": roll[:, None], "swing": swing[:, None],
+             "g": g[:, None], "R_bw": R_bw}
+    cases.update(_swing_cases(cases))
+    return cases
+
+
+def _swing_cases(cases):
+    """The swing model's inputs of every case (their own generator: the planar ones stay as they were)."""
+    rng = np.random.default_rng(SEED + 13)
+    ps_e20 = ArmModel(backend="reference").ps.copy()
+    ps = np.empty((N, ps_e20.size))
+    for k in range(N):
+        ps[k] = ps_e20 if k < N_E20 else spatial.random_swing_params(rng, cases["p"][k])
+    lim = N_E20 + N_RAND
+    psi = cases["swing"][:, 0].copy()
+    psi[N - 2] += 16.0 * np.pi * 2.0
+    psi[N - 1] -= 10.0 * np.pi * 2.0
+    wide = (np.arange(N) >= lim)[:, None]
+    psid = np.where(wide[:, 0], rng.uniform(-3.0, 3.0, N), rng.uniform(-1.0, 1.0, N))
+    psidd = rng.uniform(-2.0, 2.0, N)
+    tau_psi = rng.uniform(-2e4, 2e4, N)
+    omega = np.where(wide, rng.uniform(-2.0, 2.0, (N, 3)), rng.uniform(-0.5, 0.5, (N, 3)))
+    alpha = np.where(wide, rng.uniform(-10.0, 10.0, (N, 3)), rng.uniform(-3.0, 3.0, (N, 3)))
+    a_b = np.where(wide, rng.uniform(-10.0, 10.0, (N, 3)), rng.uniform(-3.0, 3.0, (N, 3)))
+    g_b = np.empty((N, 3))
+    for k in range(N):
+        if k < lim:
+            g_b[k] = gravity_swing_from_pitch_roll(float(cases["pitch"][k, 0]), float(cases["roll"][k, 0]), 0.0,
+                                                   float(cases["g"][k, 0]))
+        else:
+            g_b[k] = gravity_swing_frame(cases["R_bw"][k].reshape(3, 3, order="F"), 0.0, float(cases["g"][k, 0]))
+    return {"q4": np.column_stack([psi, cases["q"]]), "qd4": np.column_stack([psid, cases["qd"]]),
+            "qdd4": np.column_stack([psidd, cases["qdd"]]), "tau4": np.column_stack([tau_psi, cases["tau"]]),
+            "ps": ps, "g_b": g_b, "omega_b": omega, "alpha_b": alpha, "a_b": a_b}
+
+
+def _case_input(api, name):
+    """The case array of a generated function's input: the swing model's q, qd, tau are q4, qd4, tau4."""
+    return name + "4" if api.startswith("swing_") and name in ("q", "qd", "tau") else name
 
 
 def compute(cases):
@@ -139,7 +198,7 @@ def compute(cases):
     out = {}
     for fname, info in sorted(manifest()["functions"].items()):
         api = info["c_api"][len("slopesim_"):]
-        rows = [np.ascontiguousarray(cases[name]) for name, _ in info["inputs"]]
+        rows = [np.ascontiguousarray(cases[_case_input(api, name)]) for name, _ in info["inputs"]]
         res = backend.evaluate(fname, rows, N)          # (N, nnz) each, column-major per sample
         if api.startswith("gravity_swing_from_"):
             continue  # reference from slopesim.attitude below (checked against CasADi there)
@@ -147,6 +206,8 @@ def compute(cases):
             out[f"{api}_{oname}"] = y
         if api == "gravity_torque":
             cg_gravity = res[0]
+
+    _check_swing_methods(cases, out)
 
     # g^S: slopesim.attitude is the reference; the CasADi Functions must agree
     gs_pr = cases["g_s"]
@@ -178,6 +239,34 @@ def compute(cases):
                                        branch=branch, check_limits=False)
         out[f"inverse_kinematics_{branch}_q"] = qs
     return out
+
+
+def _check_swing_methods(cases, out):
+    """The raw interface of the swing functions is what the ArmModel methods give (bitwise)."""
+    arm = ArmModel(backend="reference")
+    c = cases
+    cm = lambda a: np.ascontiguousarray(np.swapaxes(a, -1, -2)).reshape(N, -1)  # noqa: E731
+    D, h, G = arm.swing_all_terms(c["q4"], c["qd4"], c["g_b"], p=c["p"], ps=c["ps"])
+    pc, J = arm.swing_com_kinematics(c["q4"], p=c["p"], ps=c["ps"])
+    xt, Jt = arm.swing_tool_kinematics(c["q4"], p=c["p"])
+    pairs = [
+        ("swing_gravity_torque_G", arm.swing_gravity_torque(c["q4"], c["g_b"], p=c["p"], ps=c["ps"])),
+        ("swing_inertia_matrix_D", cm(arm.swing_inertia_matrix(c["q4"], p=c["p"], ps=c["ps"]))),
+        ("swing_coriolis_vector_h", arm.swing_coriolis_vector(c["q4"], c["qd4"], p=c["p"], ps=c["ps"])),
+        ("swing_all_terms_D", cm(D)), ("swing_all_terms_h", h), ("swing_all_terms_G", G),
+        ("swing_forward_dynamics_qdd", arm.swing_forward_dynamics(c["q4"], c["qd4"], c["tau4"], c["g_b"], p=c["p"],
+                                                                  ps=c["ps"])),
+        ("swing_base_terms_tau_base", arm.swing_base_terms(c["q4"], c["qd4"], c["omega_b"], c["alpha_b"], c["a_b"],
+                                                           p=c["p"], ps=c["ps"])),
+        ("swing_com_kinematics_p_c", pc.reshape(N, -1)),
+        ("swing_com_kinematics_J_c", np.concatenate([cm(J[:, k]) for k in range(4)], axis=1)),
+        ("swing_tool_kinematics_x_tool", xt), ("swing_tool_kinematics_J_tool", cm(Jt)),
+        ("base_terms_tau_base", arm.base_terms(c["q"], c["qd"], c["swing"][:, 0], c["omega_b"], c["alpha_b"], c["a_b"],
+                                               p=c["p"], ps=c["ps"])),
+    ]
+    for name, y in pairs:
+        if not np.array_equal(np.asarray(y).reshape(N, -1), out[name]):
+            sys.exit(f"export_vectors: {name}: the ArmModel method differs from the raw CasADi interface")
 
 
 def _fmt(x):
@@ -229,7 +318,16 @@ def render():
                           ("g_s", "g^S of (pitch, roll, swing, g) [m/s^2]"),
                           ("pitch", "chassis pitch [rad]"), ("roll", "chassis roll [rad]"),
                           ("swing", "swing angle [rad]"), ("g", "gravity magnitude [m/s^2]"),
-                          ("R_bw", "a random rotation R_B^W, column-major")):
+                          ("R_bw", "a random rotation R_B^W, column-major"),
+                          ("q4", "swing model joint angles (psi, boom, stick, tool) [rad]"),
+                          ("qd4", "swing model joint rates [rad/s]"),
+                          ("qdd4", "swing model joint accelerations [rad/s^2] (the spatial inverse dynamics)"),
+                          ("tau4", "swing model joint torques [N m]"),
+                          ("ps", "swing parameter vector (slopesim_layout.h)"),
+                          ("g_b", "gravity in the chassis frame B [m/s^2]"),
+                          ("omega_b", "chassis angular velocity, in B [rad/s]"),
+                          ("alpha_b", "chassis angular acceleration, in B [rad/s^2]"),
+                          ("a_b", "acceleration of B's origin, gravity excluded, in B [m/s^2]")):
         text += [_array(f"ref_in_{name}", cases[name], comment), ""]
     text.append("/* ---- outputs: ref_<function>_<output> ---- */")
     for name in sorted(out):
@@ -252,21 +350,25 @@ def render():
     return "\n".join(text)
 
 
-def _solve3(A, b):
-    """x with A x = b for a 3x3 A: Gaussian elimination with partial pivoting in Python floats
-    (no LAPACK, whose kernels differ between builds and CPUs: the output stays byte-stable)."""
-    M = [[float(A[i][j]) for j in range(3)] + [float(b[i])] for i in range(3)]
-    for c in range(3):
-        r = max(range(c, 3), key=lambda i: abs(M[i][c]))
+def _solve(A, b):
+    """x with A x = b for a small square A: Gaussian elimination with partial pivoting in Python
+    floats (no LAPACK, whose kernels differ between builds and CPUs: the output stays byte-stable)."""
+    n = len(b)
+    M = [[float(A[i][j]) for j in range(n)] + [float(b[i])] for i in range(n)]
+    for c in range(n):
+        r = max(range(c, n), key=lambda i: abs(M[i][c]))
         M[c], M[r] = M[r], M[c]
-        for i in range(c + 1, 3):
+        for i in range(c + 1, n):
             f = M[i][c] / M[c][c]
-            for j in range(c, 4):
+            for j in range(c, n + 1):
                 M[i][j] -= f * M[c][j]
-    x = [0.0, 0.0, 0.0]
-    for i in (2, 1, 0):
-        x[i] = (M[i][3] - sum(M[i][j] * x[j] for j in range(i + 1, 3))) / M[i][i]
+    x = [0.0] * n
+    for i in reversed(range(n)):
+        x[i] = (M[i][n] - sum(M[i][j] * x[j] for j in range(i + 1, n))) / M[i][i]
     return x
+
+
+_solve3 = _solve
 
 
 def compute_rnea(cases):
@@ -295,6 +397,42 @@ def compute_rnea(cases):
     out["pi"] = rnea_reference.standard_parameters(p)
     out["beta"] = rnea_reference.base_parameters(p)
     out["beta_G"] = rnea_reference.gravity_base_parameters(p)
+    out.update(compute_swing_spatial(cases))
+    return out
+
+
+def compute_swing_spatial(cases):
+    """The swing model's references from tests/reference_spatial.py (spatial Newton-Euler, moving base)."""
+    c = cases
+    out = {name: np.empty((N, w)) for name, w in (("swing_D", 16), ("swing_h", 4), ("swing_G", 4),
+                                                  ("swing_qdd", 4), ("swing_tau_base", 4), ("swing_tau", 4),
+                                                  ("base_terms", 3), ("swing_p_c", 12), ("swing_x_tool", 3))}
+    zero3 = np.zeros(3)
+    for k in range(N):
+        q4, qd4, qdd4, tau4 = c["q4"][k], c["qd4"][k], c["qdd4"][k], c["tau4"][k]
+        p, ps, g_b = c["p"][k], c["ps"][k], c["g_b"][k]
+        w, al, a = c["omega_b"][k], c["alpha_b"][k], c["a_b"][k]
+        D = spatial.mass_matrix_swing(q4, p, ps)
+        h = spatial.coriolis_swing(q4, qd4, p, ps)
+        G = spatial.gravity_swing(q4, p, ps, g_b)
+        qdd = np.array(_solve(D, tau4 - h - G))
+        res = spatial.rnea_swing(q4, qd4, qdd, p, ps, g_b) - tau4
+        scale = np.max(np.abs(tau4)) + np.max(np.abs(h)) + np.max(np.abs(G))
+        if np.max(np.abs(res)) > 1e-12 * scale:
+            sys.exit(f"export_vectors: swing case {k}: rnea_swing(q, qd, qdd) misses tau by {np.max(np.abs(res)):.3g}")
+        fd = spatial.forward_dynamics_swing(q4, qd4, tau4, p, ps, g_b)
+        if np.max(np.abs(fd - qdd)) > 1e-10 * np.max(np.abs(qdd)):
+            sys.exit(f"export_vectors: swing case {k}: forward_dynamics_swing and the elimination differ")
+        psi = float(c["swing"][k, 0])
+        bt = (spatial.rnea_planar_locked(c["q"][k], c["qd"][k], zero3, psi, p, ps, zero3, w, al, a)
+              - spatial.rnea_planar_locked(c["q"][k], c["qd"][k], zero3, psi, p, ps, zero3))
+        out["swing_D"][k] = D.ravel(order="F")
+        out["swing_h"][k], out["swing_G"][k], out["swing_qdd"][k] = h, G, qdd
+        out["swing_tau_base"][k] = spatial.base_terms_swing(q4, qd4, p, ps, w, al, a)
+        out["swing_tau"][k] = spatial.rnea_swing(q4, qd4, qdd4, p, ps, g_b, w, al, a)
+        out["base_terms"][k] = bt
+        out["swing_p_c"][k] = spatial.com_positions_swing(q4, p, ps).ravel()   # (body, xyz): 3x4 column-major
+        out["swing_x_tool"][k] = spatial.tool_point_swing(q4, p)
     return out
 
 
@@ -313,6 +451,9 @@ def render_rnea():
         " * recursion to 1e-12.  The regressors: each column a Newton-Euler pass with a",
         " * unit inertial parameter (tests/reference.py regressor), at the qdd INPUT of",
         " * reference_vectors.h.  Flat arrays, sample after sample, matrices column-major.",
+        " * rnea_swing_*, rnea_base_terms: the swing model and the moving chassis from",
+        " * tests/reference_spatial.py, a spatial recursive Newton-Euler formulation with a moving",
+        " * base, at the swing inputs of reference_vectors.h (ref_in_q4, ..., ref_in_a_b).",
         " */",
         "#ifndef SLOPESIM_RNEA_VECTORS_H",
         "#define SLOPESIM_RNEA_VECTORS_H",
@@ -334,7 +475,19 @@ def render_rnea():
                           ("Y_V", "potential-energy regressor at (q, p, g_s), 1x12"),
                           ("pi", "standard inertial parameters of p"),
                           ("beta", "base parameters of p"),
-                          ("beta_G", "gravity base parameters of p (beta at MXR_k, MZR_k)")):
+                          ("beta_G", "gravity base parameters of p (beta at MXR_k, MZR_k)"),
+                          ("swing_D", "swing model D(q4) = [rnea_swing(q4, 0, e_i, p, ps, 0)]_i, 4x4 column-major"),
+                          ("swing_h", "swing model h(q4, qd4) = rnea_swing(q4, qd4, 0, p, ps, 0)"),
+                          ("swing_G", "swing model G(q4; g_b) = rnea_swing(q4, 0, 0, p, ps, g_b)"),
+                          ("swing_qdd", "swing model qdd with rnea_swing(q4, qd4, qdd, p, ps, g_b) = tau4 (parked)"),
+                          ("swing_tau_base", "swing model base terms: rnea_swing with minus without omega_b, "
+                                             "alpha_b, a_b (qdd = 0, g = 0)"),
+                          ("swing_tau", "full inverse dynamics rnea_swing(q4, qd4, qdd4, p, ps, g_b, omega_b, "
+                                        "alpha_b, a_b)"),
+                          ("base_terms", "planar base terms at the locked swing angle ref_in_swing: "
+                                         "rnea_planar_locked with minus without the base motion"),
+                          ("swing_p_c", "CoM positions in B (swing body, boom, stick, tool), 3x4 column-major"),
+                          ("swing_x_tool", "tool point in B")):
         text += [_array(f"rnea_{name}", out[name], comment), ""]
     text += ["#endif /* SLOPESIM_RNEA_VECTORS_H */", ""]
     return "\n".join(text)

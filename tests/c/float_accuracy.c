@@ -40,7 +40,11 @@
  * 64 FLT_EPSILON in float), which is accepted and counted for 1 - |cos q2| <= 1e-5 only.
  *
  * Bounds (table `bounds`): per output and column, about 2.5x (2.5-3x) the maximum measured with
- * gcc 12 on x86-64 at -O2 (all still hold with -O3 -march=native -ffp-contract=fast).
+ * gcc 12 on x86-64 at -O2 (all still hold with -O3 -march=native -ffp-contract=fast).  The swing
+ * model's (issue 13; inputs q4 = (swing, q), the swing vector ps, g^B of (pitch, roll), the chassis
+ * motion, drawn from a stream branched off each state's, so the planar states are unchanged): about
+ * 3x the larger maximum of two sweep streams (their tails are heavy: the base terms cancel between
+ * the a_B, alpha_B and omega_B parts, qdd has the conditioning of the 4x4 D).
  * forward_dynamics amplifies the float rounding by the condition number of D: with a zero-inertia
  * link whose CoM is near its joint D is nearly singular, which is where the random-p maximum of
  * qdd (1.2e-3) comes from; embedded users with very light tool links should expect that much.
@@ -104,6 +108,19 @@ static const struct { const char *fn, *out; double e20, rand, wide; } bounds[] =
   {"energy_regressor",               "Y_V",      1.1e-6,  1.4e-6,  6.2e-6},    /* 4.0e-7 / 5.3e-7 / 2.5e-6 */
   {"inertial_parameters",            "pi",       7.7e-8,  6.6e-7,  2.5e-7},    /* 3.1e-8 / 2.6e-7 / 9.6e-8 */
   {"inertial_parameters",            "beta",     1.8e-7,  6.1e-7,  3.1e-7},    /* 7.1e-8 / 2.4e-7 / 1.2e-7 */
+  {"swing_gravity_torque",           "G",        1.7e-5,  1.8e-5,  8.6e-6},    /* 5.6e-6 / 6.0e-6 / 2.9e-6 */
+  {"swing_inertia_matrix",           "D",        1.2e-6,  1.4e-6,  1.3e-6},    /* 3.7e-7 / 4.4e-7 / 4.3e-7 */
+  {"swing_coriolis_vector",          "h",        5.5e-5,  0.00014, 1.5e-5},    /* 1.5e-5 / 4.4e-5 / 4.9e-6 */
+  {"swing_all_terms",                "D",        1.2e-6,  1.2e-6,  1.8e-6},    /* 4.1e-7 / 3.6e-7 / 6.1e-7 */
+  {"swing_all_terms",                "h",        3.7e-5,  8.3e-5,  1.5e-5},    /* 1.2e-5 / 2.8e-5 / 4.9e-6 */
+  {"swing_all_terms",                "G",        2e-5,    1.8e-5,  8.6e-6},    /* 6.5e-6 / 6.1e-6 / 2.9e-6 */
+  {"swing_forward_dynamics",         "qdd",      1.3e-5,  0.00013, 1e-6},      /* 3.6e-6 / 4.2e-5 / 3.3e-7 */
+  {"swing_base_terms",               "tau_base", 4.6e-5,  0.0001,  1.2e-5},    /* 7.5e-6 / 3.4e-5 / 3.8e-6 */
+  {"swing_com_kinematics",           "p_c",      8.1e-7,  1.5e-6,  9.6e-6},    /* 2.7e-7 / 5.1e-7 / 3.2e-6 */
+  {"swing_com_kinematics",           "J_c",      8e-7,    1.1e-6,  9.5e-6},    /* 2.7e-7 / 3.7e-7 / 3.2e-6 */
+  {"swing_tool_kinematics",          "x_tool",   1.1e-6,  1.1e-5,  1.2e-5},    /* 3.3e-7 / 2.9e-6 / 4.1e-6 */
+  {"swing_tool_kinematics",          "J_tool",   1e-6,    1.1e-6,  1.2e-5},    /* 3.3e-7 / 3.3e-7 / 4.0e-6 */
+  {"base_terms",                     "tau_base", 0.0001,  0.00021, 6.3e-6},    /* 2.8e-5 / 6.5e-5 / 2.1e-6 */
   {"inverse_kinematics (up)",        "q",        7e-5,    2.5e-5,  1.1e-5},    /* 2.9e-5 / 9.7e-6 / 1.8e-6, x |sin q2| */
   {"inverse_kinematics (down)",      "q",        6e-5,    2.5e-5,  1.3e-5},    /* 2.4e-5 / 9.7e-6 / 5.2e-6, x |sin q2| */
 };
@@ -179,6 +196,7 @@ static double uniform(uint64_t *s, double lo, double hi) {
 /* One state: every input any function takes, by name (as in reference_lookup.h), in double. */
 typedef struct {
   double q[3], qd[3], qdd[3], tau[3], p[SLOPESIM_NP], g_s[3], pitch, roll, swing, g, R_bw[9], x_tool[2], phi_tool;
+  double q4[4], qd4[4], qdd4[4], tau4[4], ps[SLOPESIM_NPS], g_b[3], omega_b[3], alpha_b[3], a_b[3];  /* swing model */
 } state;
 
 static const double *state_input(const state *st, const char *name) {
@@ -187,6 +205,9 @@ static const double *state_input(const state *st, const char *name) {
     {"p", offsetof(state, p)}, {"g_s", offsetof(state, g_s)}, {"pitch", offsetof(state, pitch)},
     {"roll", offsetof(state, roll)}, {"swing", offsetof(state, swing)}, {"g", offsetof(state, g)},
     {"R_bw", offsetof(state, R_bw)}, {"x_tool", offsetof(state, x_tool)}, {"phi_tool", offsetof(state, phi_tool)},
+    {"q4", offsetof(state, q4)}, {"qd4", offsetof(state, qd4)}, {"qdd4", offsetof(state, qdd4)},
+    {"tau4", offsetof(state, tau4)}, {"ps", offsetof(state, ps)}, {"g_b", offsetof(state, g_b)},
+    {"omega_b", offsetof(state, omega_b)}, {"alpha_b", offsetof(state, alpha_b)}, {"a_b", offsetof(state, a_b)},
   };
   size_t i;
   for (i = 0; i < sizeof t / sizeof t[0]; ++i)
@@ -240,7 +261,40 @@ static int draw_state(uint64_t *s, long k, int e20_only, state *st) {
   for (i = 0; i < 3; ++i) st->qdd[i] = uniform(s, -5.0, 5.0);
   if (!e20_only)
     for (i = 0; i < 3; ++i) st->p[SLOPESIM_P_CN1 + i] = st->p[SLOPESIM_P_L1 + i] * uniform(s, -0.3, 0.3);
-  /* g^S and the IK targets from the double build */
+  /* the swing model (drawn after everything above, which stays as it was): q4 = (swing, q), the
+   * default swing vector (case 0 of reference_vectors.h) or a random valid one (as
+   * tests/reference_spatial.py random_swing_params), chassis motion as in export_vectors.py; from a
+   * stream of its own, branched off the state's, so the planar states are those of the sweeps before */
+  uint64_t sw = *s ^ UINT64_C(0x9E3779B97F4A7C15);
+  st->q4[0] = st->swing;
+  st->qd4[0] = uniform(&sw, -1.0, 1.0);
+  st->qdd4[0] = uniform(&sw, -2.0, 2.0);
+  st->tau4[0] = uniform(&sw, -2e4, 2e4);
+  for (i = 0; i < 3; ++i) {
+    st->q4[i + 1] = st->q[i], st->qd4[i + 1] = st->qd[i], st->qdd4[i + 1] = st->qdd[i], st->tau4[i + 1] = st->tau[i];
+    st->omega_b[i] = uniform(&sw, -0.5, 0.5);
+    st->alpha_b[i] = uniform(&sw, -3.0, 3.0);
+    st->a_b[i] = uniform(&sw, -3.0, 3.0);
+  }
+  memcpy(st->ps, ref_in_ps, sizeof st->ps);
+  if (!e20_only) {
+    for (i = 0; i < 3; ++i) {
+      double I = st->p[SLOPESIM_P_I1 + i], ia = I * uniform(&sw, 0.01, 1.0);
+      st->ps[SLOPESIM_PS_IA1 + i] = ia;
+      st->ps[SLOPESIM_PS_IT1 + i] = I + ia * uniform(&sw, -1.0, 1.0);
+    }
+    st->ps[SLOPESIM_PS_M0] = uniform(&sw, 200.0, 3000.0);
+    st->ps[SLOPESIM_PS_X0] = uniform(&sw, -1.5, 0.5);
+    st->ps[SLOPESIM_PS_Z0] = uniform(&sw, 0.0, 1.5);
+    st->ps[SLOPESIM_PS_I0] = pow(10.0, uniform(&sw, 1.0, log10(3000.0)));
+  }
+  /* g^S, g^B and the IK targets from the double build */
+  {
+    double zero = 0.0;
+    in[0] = &st->pitch, in[1] = &st->roll, in[2] = &zero, in[3] = &st->g;
+    out[0] = st->g_b;
+    if (dbl_call(fn_by_name("gravity_swing_from_pitch_roll"), in, out, 0) != SLOPESIM_OK) return 0;
+  }
   in[0] = &st->pitch, in[1] = &st->roll, in[2] = &st->swing, in[3] = &st->g;
   out[0] = st->g_s;
   if (dbl_call(fn_by_name("gravity_swing_from_pitch_roll"), in, out, 0) != SLOPESIM_OK) return 0;
@@ -523,6 +577,17 @@ static int dbl_call(const api_fn *f, const double *const *i, double *const *o, i
   if (!strcmp(n, "inertial_parameters")) return slopesim_inertial_parameters(i[0], o[0], o[1]);
   if (!strcmp(n, "gravity_update")) return slopesim_gravity_update(i[0], i[1], *i[2], *i[3], *i[4], *i[5], o[0], o[1]);
   if (!strcmp(n, "inverse_kinematics")) return slopesim_inverse_kinematics(i[0], *i[1], i[2], aux, o[0]);
+  if (!strcmp(n, "swing_gravity_torque")) return slopesim_swing_gravity_torque(i[0], i[1], i[2], i[3], o[0]);
+  if (!strcmp(n, "swing_inertia_matrix")) return slopesim_swing_inertia_matrix(i[0], i[1], i[2], o[0]);
+  if (!strcmp(n, "swing_coriolis_vector")) return slopesim_swing_coriolis_vector(i[0], i[1], i[2], i[3], o[0]);
+  if (!strcmp(n, "swing_all_terms")) return slopesim_swing_all_terms(i[0], i[1], i[2], i[3], i[4], o[0], o[1], o[2]);
+  if (!strcmp(n, "swing_forward_dynamics"))
+    return slopesim_swing_forward_dynamics(i[0], i[1], i[2], i[3], i[4], i[5], o[0]);
+  if (!strcmp(n, "swing_base_terms"))
+    return slopesim_swing_base_terms(i[0], i[1], i[2], i[3], i[4], i[5], i[6], o[0]);
+  if (!strcmp(n, "swing_com_kinematics")) return slopesim_swing_com_kinematics(i[0], i[1], i[2], o[0], o[1]);
+  if (!strcmp(n, "swing_tool_kinematics")) return slopesim_swing_tool_kinematics(i[0], i[1], o[0], o[1]);
+  if (!strcmp(n, "base_terms")) return slopesim_base_terms(i[0], i[1], i[2], i[3], *i[4], i[5], i[6], i[7], o[0]);
   printf("FAIL: no double dispatch for %s (add it to dbl_call)\n", n);
   exit(1);
 }

@@ -7,7 +7,9 @@
  * values, or ordinary values with elements replaced by extremes (NaN, +-inf,
  * -0.0, subnormals, +-DBL_MAX, +-1e300, +-1e6 rad, random exponents, random bit
  * patterns), whole inputs scaled to huge or tiny magnitudes, invalid parameter
- * vectors (negative, zero, huge, tiny, subnormal entries), NULL pointers, bad IK
+ * vectors (negative, zero, huge, tiny, subnormal entries; the swing parameters ps
+ * likewise: valid ones with zero inertias now and then, or a negative, huge or tiny
+ * entry), NULL pointers, bad IK
  * branches, and for the batch forms random n (negative, 0, mostly 1..6, one in
  * ten up to 150, i.e. across the library's 64-sample blocks) and strides
  * (natural, 0, padded, negative).  Every call is checked against the contract
@@ -108,9 +110,29 @@ static void valid_params(slopesim_real *p) {
   p[SLOPESIM_P_BZ] = (slopesim_real)uni(-2, 2);
 }
 
+/* a valid swing parameter vector (the links' axial and transverse inertias from the in-plane ones of
+ * E20-like magnitudes, a house of 200..3000 kg) */
+static void valid_swing_params(slopesim_real *ps) {
+  int k;
+  for (k = 0; k < 3; ++k) {
+    double I = e20[SLOPESIM_P_I1 + k] * uni(0.1, 5.0), ia = chance(0.1) ? 0.0 : I * uni(0.01, 1.0);
+    ps[SLOPESIM_PS_IA1 + k] = (slopesim_real)ia;
+    ps[SLOPESIM_PS_IT1 + k] = (slopesim_real)(chance(0.05) ? 0.0 : I + ia * uni(-1, 1));
+  }
+  ps[SLOPESIM_PS_M0] = (slopesim_real)(chance(0.05) ? 0.0 : uni(200, 3000));
+  ps[SLOPESIM_PS_X0] = (slopesim_real)uni(-1.5, 0.5);
+  ps[SLOPESIM_PS_Z0] = (slopesim_real)uni(-0.5, 1.5);
+  ps[SLOPESIM_PS_I0] = (slopesim_real)(chance(0.05) ? 0.0 : uni(10, 3000));
+}
+
 /* an ordinary value for element e of input `name` */
 static slopesim_real ordinary(const char *name, int e) {
-  if (!strcmp(name, "q") || !strcmp(name, "phi_tool")) return (slopesim_real)uni(-4, 4);
+  if (!strcmp(name, "q") || !strcmp(name, "q4") || !strcmp(name, "phi_tool")) return (slopesim_real)uni(-4, 4);
+  if (!strcmp(name, "qd4")) return (slopesim_real)uni(-10, 10);
+  if (!strcmp(name, "tau4")) return (slopesim_real)uni(-2e4, 2e4);
+  if (!strcmp(name, "g_b")) return (slopesim_real)uni(-15, 15);
+  if (!strcmp(name, "omega_b")) return (slopesim_real)uni(-3, 3);
+  if (!strcmp(name, "alpha_b") || !strcmp(name, "a_b")) return (slopesim_real)uni(-15, 15);
   if (!strcmp(name, "pitch") || !strcmp(name, "roll") || !strcmp(name, "swing")) return (slopesim_real)uni(-4, 4);
   if (!strcmp(name, "qd")) return (slopesim_real)uni(-10, 10);
   if (!strcmp(name, "qdd")) return (slopesim_real)uni(-20, 20);
@@ -128,6 +150,7 @@ enum mode { M_ORDINARY, M_EXTREME, M_SCALED, M_NULL };
 static int fill_sample(const api_fn *f, int i, slopesim_real *x, int mode) {
   int e, w = f->in_width[i], clean = 1;
   if (f->in_kind[i] == ARG_PARAMS) valid_params(x);
+  else if (f->in_kind[i] == ARG_SWING) valid_swing_params(x);
   else
     for (e = 0; e < w; ++e) x[e] = ordinary(f->in_name[i], e);
   if (mode == M_EXTREME) {
@@ -141,9 +164,14 @@ static int fill_sample(const api_fn *f, int i, slopesim_real *x, int mode) {
       x[rnd_int(SLOPESIM_NP)] = (slopesim_real)badv[rnd_int((int)(sizeof badv / sizeof badv[0]))];
       clean = 0;
     }
+    if (f->in_kind[i] == ARG_SWING && chance(0.3)) {   /* out of range (< 0) or extreme but valid */
+      static const double badv[] = {-1.0, -1e-300, -4.9406564584124654e-324, -1e300, -0.0, 0.0, 1e300, 1e-300};
+      x[rnd_int(SLOPESIM_NPS)] = (slopesim_real)badv[rnd_int((int)(sizeof badv / sizeof badv[0]))];
+      clean = 0;
+    }
   } else if (mode == M_SCALED) {
     double s = chance(0.5) ? ldexp(1.0, rnd_int(1000)) : ldexp(1.0, -rnd_int(1070));
-    if (chance(0.5) || f->in_kind[i] == ARG_PARAMS)
+    if (chance(0.5) || f->in_kind[i] == ARG_PARAMS || f->in_kind[i] == ARG_SWING)
       for (e = 0; e < w; ++e) x[e] = (slopesim_real)(x[e] * s);
     clean = 0;
   }

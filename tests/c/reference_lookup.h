@@ -16,6 +16,8 @@ static const double *ref_input(const char *name) {
     {"q", ref_in_q}, {"qd", ref_in_qd}, {"qdd", ref_in_qdd}, {"tau", ref_in_tau}, {"p", ref_in_p}, {"g_s", ref_in_g_s},
     {"pitch", ref_in_pitch}, {"roll", ref_in_roll}, {"swing", ref_in_swing}, {"g", ref_in_g},
     {"R_bw", ref_in_R_bw}, {"x_tool", ref_tool_kinematics_x_tool}, {"phi_tool", ref_tool_kinematics_phi_tool},
+    {"q4", ref_in_q4}, {"qd4", ref_in_qd4}, {"qdd4", ref_in_qdd4}, {"tau4", ref_in_tau4}, {"ps", ref_in_ps},
+    {"g_b", ref_in_g_b}, {"omega_b", ref_in_omega_b}, {"alpha_b", ref_in_alpha_b}, {"a_b", ref_in_a_b},
   };
   size_t i;
   for (i = 0; i < sizeof t / sizeof t[0]; ++i)
@@ -53,6 +55,19 @@ static const double *ref_output(const api_fn *f, int j, int aux) {
     {"energy_regressor", "Y_V", ref_energy_regressor_Y_V},
     {"inertial_parameters", "pi", ref_inertial_parameters_pi},
     {"inertial_parameters", "beta", ref_inertial_parameters_beta},
+    {"swing_gravity_torque", "G", ref_swing_gravity_torque_G},
+    {"swing_inertia_matrix", "D", ref_swing_inertia_matrix_D},
+    {"swing_coriolis_vector", "h", ref_swing_coriolis_vector_h},
+    {"swing_all_terms", "D", ref_swing_all_terms_D},
+    {"swing_all_terms", "h", ref_swing_all_terms_h},
+    {"swing_all_terms", "G", ref_swing_all_terms_G},
+    {"swing_forward_dynamics", "qdd", ref_swing_forward_dynamics_qdd},
+    {"swing_base_terms", "tau_base", ref_swing_base_terms_tau_base},
+    {"swing_com_kinematics", "p_c", ref_swing_com_kinematics_p_c},
+    {"swing_com_kinematics", "J_c", ref_swing_com_kinematics_J_c},
+    {"swing_tool_kinematics", "x_tool", ref_swing_tool_kinematics_x_tool},
+    {"swing_tool_kinematics", "J_tool", ref_swing_tool_kinematics_J_tool},
+    {"base_terms", "tau_base", ref_base_terms_tau_base},
     {"gravity_update", "G", ref_gravity_update_G},
     {"gravity_update", "g_s", ref_gravity_update_g_s},
   };

@@ -56,18 +56,24 @@ static void draw(const char *name, int kind, int width, double *x) {
     x[SLOPESIM_P_BX] = uni(-1, 1);
     x[SLOPESIM_P_BZ] = uni(-1, 1);
     for (j = 0; j < 3; ++j) x[SLOPESIM_P_CN1 + j] = uni(-0.3, 0.3) * x[SLOPESIM_P_L1 + j];
-  } else if (!strcmp(name, "q") || !strcmp(name, "pitch") || !strcmp(name, "roll") || !strcmp(name, "swing")) {
+  } else if (kind == ARG_SWING) { /* a valid swing parameter vector (the swing functions: scalar batches) */
+    for (j = 0; j < 6; ++j) x[j] = uni(0, 30);
+    x[SLOPESIM_PS_M0] = uni(200, 3000);
+    x[SLOPESIM_PS_X0] = uni(-1.5, 0.5);
+    x[SLOPESIM_PS_Z0] = uni(0, 1.5);
+    x[SLOPESIM_PS_I0] = uni(10, 3000);
+  } else if (!strcmp(name, "q") || !strcmp(name, "q4") || !strcmp(name, "pitch") || !strcmp(name, "roll") || !strcmp(name, "swing")) {
     const double r = (rnd64() % 10 == 0) ? 100.0 : 3.141592653589793;
     for (j = 0; j < width; ++j) x[j] = uni(-r, r);
-  } else if (!strcmp(name, "qd")) {
+  } else if (!strcmp(name, "qd") || !strcmp(name, "qd4")) {
     for (j = 0; j < width; ++j) x[j] = uni(-3, 3);
   } else if (!strcmp(name, "qdd")) {
     for (j = 0; j < width; ++j) x[j] = uni(-10, 10);
-  } else if (!strcmp(name, "tau")) {
+  } else if (!strcmp(name, "tau") || !strcmp(name, "tau4")) {
     for (j = 0; j < width; ++j) x[j] = uni(-5e3, 5e3);
   } else if (!strcmp(name, "g")) {
     x[0] = uni(1, 20);
-  } else { /* g_s, R_bw */
+  } else { /* g_s, R_bw, g_b, omega_b, alpha_b, a_b */
     for (j = 0; j < width; ++j) x[j] = uni(-10, 10);
   }
 }

@@ -31,7 +31,18 @@
  *    T = qd'D qd / 2, D qdd + h + G = tau, all_terms == the separate terms,
  *    G = dV/dq and J_tool = dx_tool/dq (central differences), G linear in g^S,
  *    gravity_update == gravity_swing_from_pitch_roll + gravity_torque,
- *    g^S(R(pitch, roll)) == g^S(pitch, roll), |g^S| = g, IK(FK(q)) == q.
+ *    g^S(R(pitch, roll)) == g^S(pitch, roll), |g^S| = g, IK(FK(q)) == q;
+ *  - the swing model and the moving chassis (slopesim_swing_*, slopesim_base_terms; in the table,
+ *    so in every test above, with the swing parameters ps out of range -> E_PARAM like p, and a
+ *    bad ps in a batch sample) against the INDEPENDENT spatial Newton-Euler references of
+ *    rnea_vectors.h (tests/reference_spatial.py, moving base; tolerances at
+ *    test_swing_newton_euler), incl. the full inverse dynamics D qdd + h + G + tau_base; and their
+ *    identities (test_swing_identities): D symmetric positive definite, D and h independent of psi,
+ *    h(q, 0) = 0, G linear in g_b, the base terms zero for a parked chassis, their a_b part
+ *    G(q; -a_b), base_terms = rows 1..3 of swing_base_terms at psi_dot = 0, the swing model at
+ *    psi_dot = psi_ddot = 0 on a parked chassis = the planar model with g_s = R_z(psi)^T g_b, the
+ *    swing torque = the moment of gravity about the tilted swing axis, the CoMs and the tool point
+ *    = the planar ones turned by R_z(psi), J_c and J_tool their derivatives; E_RESULT.
  *
  * Tolerance against the references: RTOL = 1e-12 relative to the largest
  * magnitude of the output array (norm-wise, per output and sample):
@@ -236,6 +247,9 @@ static void test_meta(void) {
   CHECK(SLOPESIM_P_M1 == 0 && SLOPESIM_P_C1 == 3 && SLOPESIM_P_L1 == 6 && SLOPESIM_P_I1 == 9 &&
         SLOPESIM_P_BX == 12 && SLOPESIM_P_BZ == 13 && SLOPESIM_P_CN1 == 14 && SLOPESIM_P_CN2 == 15 &&
         SLOPESIM_P_CN3 == 16, "parameter layout");
+  CHECK(SLOPESIM_NQ4 == 4 && SLOPESIM_NPS == 10, "swing sizes NQ4 %d NPS %d", SLOPESIM_NQ4, SLOPESIM_NPS);
+  CHECK(SLOPESIM_PS_IA1 == 0 && SLOPESIM_PS_IA3 == 2 && SLOPESIM_PS_IT1 == 3 && SLOPESIM_PS_IT3 == 5 &&
+        SLOPESIM_PS_M0 == 6 && SLOPESIM_PS_X0 == 7 && SLOPESIM_PS_Z0 == 8 && SLOPESIM_PS_I0 == 9, "swing parameter layout");
   CHECK(SLOPESIM_OK == 0, "SLOPESIM_OK is 0 (if (status) ... idiom)");
   CHECK(strlen(SLOPESIM_DERIVE_SHA256) == 64, "SLOPESIM_DERIVE_SHA256 is a sha256");
   for (i = 0; i < sizeof codes / sizeof codes[0]; ++i) {
@@ -386,11 +400,12 @@ static void test_reference_batch(void) {
       CHECK_STATUS(f->batch(5, in, stride, out), SLOPESIM_OK, "%s_batch stride 0", f->name);
       for (i = 0; i < 5; ++i) check_batch_sample(f, out, i, k, "batch (all strides 0)");
     }
-    /* one parameter vector (E20) broadcast over the E20 cases, the other inputs per sample */
+    /* one parameter vector (E20; and the default swing vector ps) broadcast over the E20 cases, the
+     * other inputs per sample */
     if (p_arg >= 0) {
       for (i = 0; i < f->n_in; ++i) {
         in[i] = ref_input(f->in_name[i]);
-        stride[i] = i == p_arg ? 0 : f->in_width[i];
+        stride[i] = i == p_arg || f->in_kind[i] == ARG_SWING ? 0 : f->in_width[i];
       }
       batch_outputs_reset(f);
       CHECK_STATUS(f->batch(REF_N_E20, in, stride, out), SLOPESIM_OK, "%s_batch p stride 0", f->name);
@@ -492,9 +507,10 @@ static void test_batch_failing_sample(void) {
     const slopesim_real *in[API_MAX_IN];
     slopesim_real *out[API_MAX_OUT];
     long stride[API_MAX_IN];
-    int p_arg = -1, x_arg = -1;
+    int p_arg = -1, x_arg = -1, ps_arg = -1;
     if (!f->batch) continue;
-    for (order = 0; order < 2; ++order) {
+    /* order 2, 3: as 0, 1 with the bad parameter in the swing vector ps (m0 < 0) */
+    for (order = 0; order < 4; ++order) {
       int bad_first, bad_second, want;
       for (i = 0; i < f->n_in; ++i) {
         int w = f->in_width[i];
@@ -502,20 +518,25 @@ static void test_batch_failing_sample(void) {
         in[i] = b_in[i];
         stride[i] = w;
         if (f->in_kind[i] == ARG_PARAMS) p_arg = i;
+        else if (f->in_kind[i] == ARG_SWING) ps_arg = i;
         else if (x_arg < 0) x_arg = i;
       }
+      if (order >= 2 && ps_arg < 0) break;
       for (i = 0; i < f->n_out; ++i) out[i] = b_out[i];
       /* sample 1 and sample 4 fail; with a parameter vector one of them by E_PARAM */
       bad_first = 1;
       bad_second = 4;
       if (p_arg >= 0) {
-        int s_par = order ? bad_first : bad_second, s_nf = order ? bad_second : bad_first;
-        b_in[p_arg][s_par * SLOPESIM_NP + SLOPESIM_P_M2] = -1.0;
+        int o1 = order & 1, s_par = o1 ? bad_first : bad_second, s_nf = o1 ? bad_second : bad_first;
+        if (order >= 2)
+          b_in[ps_arg][s_par * SLOPESIM_NPS + SLOPESIM_PS_M0] = -1.0;
+        else
+          b_in[p_arg][s_par * SLOPESIM_NP + SLOPESIM_P_M2] = -1.0;
         if (x_arg >= 0)
-          b_in[x_arg][s_nf * f->in_width[x_arg] + f->in_width[x_arg] - 1] = order ? -inf_v() : nan_v();
+          b_in[x_arg][s_nf * f->in_width[x_arg] + f->in_width[x_arg] - 1] = o1 ? -inf_v() : nan_v();
         else /* p is the only input (inertial_parameters): the non-finite value goes into p */
-          b_in[p_arg][s_nf * SLOPESIM_NP + SLOPESIM_P_CN3] = order ? -inf_v() : nan_v();
-        want = order ? SLOPESIM_E_PARAM : SLOPESIM_E_NONFINITE;
+          b_in[p_arg][s_nf * SLOPESIM_NP + SLOPESIM_P_CN3] = o1 ? -inf_v() : nan_v();
+        want = o1 ? SLOPESIM_E_PARAM : SLOPESIM_E_NONFINITE;
       } else {
         b_in[x_arg][bad_first * f->in_width[x_arg]] = order ? inf_v() : nan_v();
         b_in[f->n_in - 1][bad_second * f->in_width[f->n_in - 1]] = nan_v();
@@ -546,10 +567,12 @@ static void test_error_contract(void) {
   bad[2] = -inf_v();
   for (f_i = 0; f_i < API_N_FN; ++f_i) {
     const api_fn *f = &api_table[f_i];
-    int p_arg = -1, aux;
+    int p_arg = -1, ps_arg = -1, aux;
     call_args a;
-    for (i = 0; i < f->n_in; ++i)
+    for (i = 0; i < f->n_in; ++i) {
       if (f->in_kind[i] == ARG_PARAMS) p_arg = i;
+      if (f->in_kind[i] == ARG_SWING) ps_arg = i;
+    }
     for (aux = 0; aux < (f->kind == API_IK ? 2 : 1); ++aux) {
       /* NULL inputs (by-value scalars cannot be NULL) */
       for (i = 0; i < f->n_in; ++i) {
@@ -597,6 +620,11 @@ static void test_error_contract(void) {
               CHECK_STATUS(call_checked(f, &a, aux), SLOPESIM_E_NONFINITE, "%s(%s[%d] = %g, L2 < 0)", f->name,
                            f->in_name[i], e, (double)bad[v]);
             }
+            if (ps_arg >= 0 && i != ps_arg) {  /* ... and over a bad swing parameter */
+              a.in_buf[ps_arg][SLOPESIM_PS_I0] = -1;
+              CHECK_STATUS(call_checked(f, &a, aux), SLOPESIM_E_NONFINITE, "%s(%s[%d] = %g, I0 < 0)", f->name,
+                           f->in_name[i], e, (double)bad[v]);
+            }
           }
         }
       }
@@ -619,6 +647,55 @@ static void test_error_contract(void) {
         args_from_case(f, 2, &a);
         a.in_buf[p_arg][SLOPESIM_P_I1] = a.in_buf[p_arg][SLOPESIM_P_I2] = a.in_buf[p_arg][SLOPESIM_P_I3] = 0;
         CHECK_STATUS(call_checked(f, &a, aux), SLOPESIM_OK, "%s(I = 0)", f->name);
+      }
+      /* out-of-range swing parameters: E_PARAM, exactly as a bad p (and with the same precedence) */
+      if (ps_arg >= 0) {
+        static const struct { int idx; double val; } badps[] = {
+          {SLOPESIM_PS_IA1, -1.0}, {SLOPESIM_PS_IA2, -1e-300}, {SLOPESIM_PS_IA3, -5e-324}, {SLOPESIM_PS_IT1, -2.0},
+          {SLOPESIM_PS_IT2, -1e-300}, {SLOPESIM_PS_IT3, -5e-324}, {SLOPESIM_PS_M0, -1.0}, {SLOPESIM_PS_M0, -5e-324},
+          {SLOPESIM_PS_I0, -1e-300}, {SLOPESIM_PS_I0, -1e300},
+        };
+        size_t b;
+        for (b = 0; b < sizeof badps / sizeof badps[0]; ++b) {
+          args_from_case(f, 2, &a);
+          a.in_buf[ps_arg][badps[b].idx] = (slopesim_real)badps[b].val;
+          CHECK_STATUS(call_checked(f, &a, aux), SLOPESIM_E_PARAM, "%s(ps[%d] = %g)", f->name, badps[b].idx,
+                       badps[b].val);
+          CHECK(outputs_all_nan(f, &a), "%s(ps[%d] = %g): outputs not NaN", f->name, badps[b].idx, badps[b].val);
+          a.in_buf[p_arg][SLOPESIM_P_M1] = 0;  /* and a bad p as well: still E_PARAM */
+          CHECK_STATUS(call_checked(f, &a, aux), SLOPESIM_E_PARAM, "%s(ps[%d] = %g, m1 = 0)", f->name, badps[b].idx,
+                       badps[b].val);
+          a.in_buf[p_arg][SLOPESIM_P_M1] = nan_v();  /* a non-finite p wins over a bad ps */
+          CHECK_STATUS(call_checked(f, &a, aux), SLOPESIM_E_NONFINITE, "%s(ps[%d] = %g, m1 NaN)", f->name,
+                       badps[b].idx, badps[b].val);
+          CHECK(outputs_all_nan(f, &a), "%s(ps[%d] = %g, m1 NaN): outputs not NaN", f->name, badps[b].idx,
+                badps[b].val);
+          for (i = 0; i < f->n_in; ++i) {  /* a NULL input wins over both */
+            if (f->in_kind[i] == ARG_SCALAR) continue;
+            args_from_case(f, 2, &a);
+            a.in_buf[ps_arg][badps[b].idx] = (slopesim_real)badps[b].val;
+            a.in[i] = NULL;
+            CHECK_STATUS(call_checked(f, &a, aux), SLOPESIM_E_NULL, "%s(ps[%d] = %g, %s = NULL)", f->name,
+                         badps[b].idx, badps[b].val, f->in_name[i]);
+          }
+        }
+        /* a bad p with a valid ps: E_PARAM (above); NaN in ps with a bad p: E_NONFINITE */
+        args_from_case(f, 2, &a);
+        a.in_buf[ps_arg][SLOPESIM_PS_X0] = inf_v();
+        a.in_buf[p_arg][SLOPESIM_P_L1] = -1;
+        CHECK_STATUS(call_checked(f, &a, aux), SLOPESIM_E_NONFINITE, "%s(x0 = inf, L1 < 0)", f->name);
+        /* the boundary values are valid: zero (and -0.0) inertias and mass; the swing body's CoM anywhere */
+        args_from_case(f, 2, &a);
+        for (e = 0; e < 6; ++e) a.in_buf[ps_arg][e] = e % 2 ? 0.0 : -0.0;
+        a.in_buf[ps_arg][SLOPESIM_PS_M0] = -0.0;
+        a.in_buf[ps_arg][SLOPESIM_PS_I0] = 0.0;
+        a.in_buf[ps_arg][SLOPESIM_PS_X0] = -40;
+        a.in_buf[ps_arg][SLOPESIM_PS_Z0] = 25;
+        CHECK_STATUS(call_checked(f, &a, aux), SLOPESIM_OK, "%s(ia = it = m0 = I0 = 0, x0 = -40, z0 = 25)", f->name);
+        a.in_buf[ps_arg][SLOPESIM_PS_M0] = 4.9406564584124654e-324;  /* a subnormal mass is >= 0 */
+        a.in_buf[ps_arg][SLOPESIM_PS_X0] = -0.0;
+        a.in_buf[ps_arg][SLOPESIM_PS_Z0] = -3;
+        CHECK_STATUS(call_checked(f, &a, aux), SLOPESIM_OK, "%s(m0 subnormal, x0 = -0, z0 < 0)", f->name);
       }
     }
   }
@@ -1251,6 +1328,356 @@ static void test_regressor_newton_euler(void) {
            "Y(qdd_NE) pi - tau %.3g\n", worst[0], worst[1], worst[2], worst[3], worst[4], worst[5]);
 }
 
+/* ---------------------------------------------------------------- the swing model (issue 13) */
+/* y = M x for a column-major n x n M */
+static void matvec_sq(const slopesim_real *M, int n, const slopesim_real *x, double *y) {
+  int i, j;
+  for (i = 0; i < n; ++i) {
+    y[i] = 0;
+    for (j = 0; j < n; ++j) y[i] += (double)M[n * j + i] * (double)x[j];
+  }
+}
+
+/* v_out = R_z(psi) v (transpose: R_z(psi)^T v) */
+static void rot_z(double psi, const slopesim_real *v, int transpose, slopesim_real *out) {
+  double c = cos(psi), s = transpose ? -sin(psi) : sin(psi);
+  out[0] = c * v[0] - s * v[1];
+  out[1] = s * v[0] + c * v[1];
+  out[2] = v[2];
+}
+
+/* The swing model against the INDEPENDENT references of rnea_vectors.h (tests/reference_spatial.py:
+ * a spatial recursive Newton-Euler formulation with a moving base), every case, the one-state
+ * functions and the batch forms; and the full inverse dynamics D qdd + h + G + tau_base against
+ * rnea_swing(q4, qd4, qdd4; g_b, omega_b, alpha_b, a_b). */
+enum { SW_D, SW_H, SW_G, SW_QDD, SW_TB, SW_BT, SW_PC, SW_XT, SW_TAU, SW_NREF };
+static const char *const sw_names[SW_NREF] = {"D", "h", "G", "qdd", "tau_base (4-DOF)", "tau_base (planar)",
+                                              "p_c", "x_tool", "D qdd + h + G + tau_base"};
+/* Tolerances relative to the largest entry of the reference: about 10x the maximum measured (gcc 12
+ * x86-64 -O2, printed with -v): D 3.9e-16, h 4.8e-15, G 2.1e-15, qdd 4.3e-15, tau_base 8.2e-16 and
+ * 1.4e-15 (planar), p_c 3.4e-16, x_tool 3.5e-16, the full inverse dynamics 1.9e-15: the rounding of two
+ * formulations. */
+static const double sw_rtol[SW_NREF] = {5e-15, 5e-14, 2e-14, 5e-14, 1e-14, 2e-14, 5e-15, 5e-15, 2e-14};
+static double sw_worst[SW_NREF];
+
+static void check_sw(int which, const slopesim_real *got, int k, const char *what) {
+  static const int width[SW_NREF] = {16, 4, 4, 4, 4, 3, 12, 3, 4};
+  static const double *const ref[SW_NREF] = {rnea_swing_D, rnea_swing_h, rnea_swing_G, rnea_swing_qdd,
+                                              rnea_swing_tau_base, rnea_base_terms, rnea_swing_p_c,
+                                              rnea_swing_x_tool, rnea_swing_tau};
+  double e = rel_err(got, ref[which] + (long)k * width[which], width[which]);
+  if (e > sw_worst[which]) sw_worst[which] = e;
+  CHECK(e <= sw_rtol[which], "%s case %d: %s differs from the spatial Newton-Euler reference by %.3g > %g", what, k,
+        sw_names[which], e, sw_rtol[which]);
+}
+
+static void test_swing_newton_euler(void) {
+  static slopesim_real D[REF_N * 16], h[REF_N * 4], G[REF_N * 4], qdd[REF_N * 4], tb[REF_N * 4], bt[REF_N * 3];
+  static slopesim_real pc[REF_N * 12], Jc[REF_N * 48], xt[REF_N * 3], Jt[REF_N * 12];
+  int k, i;
+  for (k = 0; k < REF_N; ++k) {
+    const slopesim_real *q4 = ref_in_q4 + 4 * k, *qd4 = ref_in_qd4 + 4 * k, *qdd4 = ref_in_qdd4 + 4 * k;
+    const slopesim_real *tau4 = ref_in_tau4 + 4 * k, *p = ref_in_p + SLOPESIM_NP * k, *ps = ref_in_ps + 10 * k;
+    const slopesim_real *gb = ref_in_g_b + 3 * k, *w = ref_in_omega_b + 3 * k, *al = ref_in_alpha_b + 3 * k;
+    const slopesim_real *a = ref_in_a_b + 3 * k;
+    slopesim_real D1[16], h1[4], G1[4], qdd1[4], tb1[4], bt1[3], pc1[12], Jc1[48], xt1[3], Jt1[12], tau[4];
+    double Dq[4], scale = 0;
+    CHECK_STATUS(slopesim_swing_inertia_matrix(q4, p, ps, D1), SLOPESIM_OK, "swing D case %d", k);
+    check_sw(SW_D, D1, k, "swing_inertia_matrix");
+    CHECK_STATUS(slopesim_swing_coriolis_vector(q4, qd4, p, ps, h1), SLOPESIM_OK, "swing h case %d", k);
+    check_sw(SW_H, h1, k, "swing_coriolis_vector");
+    CHECK_STATUS(slopesim_swing_gravity_torque(q4, p, ps, gb, G1), SLOPESIM_OK, "swing G case %d", k);
+    check_sw(SW_G, G1, k, "swing_gravity_torque");
+    CHECK_STATUS(slopesim_swing_forward_dynamics(q4, qd4, tau4, p, ps, gb, qdd1), SLOPESIM_OK, "swing qdd case %d", k);
+    check_sw(SW_QDD, qdd1, k, "swing_forward_dynamics");
+    CHECK_STATUS(slopesim_swing_base_terms(q4, qd4, p, ps, w, al, a, tb1), SLOPESIM_OK, "swing tau_base case %d", k);
+    check_sw(SW_TB, tb1, k, "swing_base_terms");
+    CHECK_STATUS(slopesim_base_terms(ref_in_q + 3 * k, ref_in_qd + 3 * k, p, ps, ref_in_swing[k], w, al, a, bt1),
+                 SLOPESIM_OK, "base_terms case %d", k);
+    check_sw(SW_BT, bt1, k, "base_terms");
+    CHECK_STATUS(slopesim_swing_com_kinematics(q4, p, ps, pc1, Jc1), SLOPESIM_OK, "swing com case %d", k);
+    check_sw(SW_PC, pc1, k, "swing_com_kinematics");
+    CHECK_STATUS(slopesim_swing_tool_kinematics(q4, p, xt1, Jt1), SLOPESIM_OK, "swing tool case %d", k);
+    check_sw(SW_XT, xt1, k, "swing_tool_kinematics");
+    CHECK_STATUS(slopesim_swing_all_terms(q4, qd4, p, ps, gb, D1, h1, G1), SLOPESIM_OK, "swing all_terms case %d", k);
+    check_sw(SW_D, D1, k, "swing_all_terms");
+    check_sw(SW_H, h1, k, "swing_all_terms");
+    check_sw(SW_G, G1, k, "swing_all_terms");
+    /* the full inverse dynamics on a moving chassis: tau = D qdd + h + G + tau_base */
+    matvec_sq(D1, 4, qdd4, Dq);
+    for (i = 0; i < 4; ++i) tau[i] = (slopesim_real)(Dq[i] + h1[i] + G1[i] + tb1[i]);
+    check_sw(SW_TAU, tau, k, "swing_all_terms + swing_base_terms");
+    for (i = 0; i < 4; ++i) scale = fmax(scale, fmax(fabs(Dq[i]), fmax(fabs(h1[i]), fmax(fabs(G1[i]), fabs(tb1[i])))));
+    CHECK(scale <= 50 * max_abs(rnea_swing_tau + 4 * k, 4) + 1e-300,
+          "case %d: the terms (%.3g) dwarf their sum (%.3g): the check above would be too weak", k, scale,
+          max_abs(rnea_swing_tau + 4 * k, 4));
+  }
+  CHECK_STATUS(slopesim_swing_all_terms_batch(REF_N, ref_in_q4, 4, ref_in_qd4, 4, ref_in_p, SLOPESIM_NP, ref_in_ps, 10,
+                                              ref_in_g_b, 3, D, h, G), SLOPESIM_OK, "swing_all_terms_batch");
+  CHECK_STATUS(slopesim_swing_forward_dynamics_batch(REF_N, ref_in_q4, 4, ref_in_qd4, 4, ref_in_tau4, 4, ref_in_p,
+                                                     SLOPESIM_NP, ref_in_ps, 10, ref_in_g_b, 3, qdd), SLOPESIM_OK,
+               "swing_forward_dynamics_batch");
+  CHECK_STATUS(slopesim_swing_base_terms_batch(REF_N, ref_in_q4, 4, ref_in_qd4, 4, ref_in_p, SLOPESIM_NP, ref_in_ps, 10,
+                                               ref_in_omega_b, 3, ref_in_alpha_b, 3, ref_in_a_b, 3, tb), SLOPESIM_OK,
+               "swing_base_terms_batch");
+  CHECK_STATUS(slopesim_base_terms_batch(REF_N, ref_in_q, 3, ref_in_qd, 3, ref_in_p, SLOPESIM_NP, ref_in_ps, 10,
+                                         ref_in_swing, 1, ref_in_omega_b, 3, ref_in_alpha_b, 3, ref_in_a_b, 3, bt),
+               SLOPESIM_OK, "base_terms_batch");
+  CHECK_STATUS(slopesim_swing_com_kinematics_batch(REF_N, ref_in_q4, 4, ref_in_p, SLOPESIM_NP, ref_in_ps, 10, pc, Jc),
+               SLOPESIM_OK, "swing_com_kinematics_batch");
+  CHECK_STATUS(slopesim_swing_tool_kinematics_batch(REF_N, ref_in_q4, 4, ref_in_p, SLOPESIM_NP, xt, Jt), SLOPESIM_OK,
+               "swing_tool_kinematics_batch");
+  for (k = 0; k < REF_N; ++k) {
+    check_sw(SW_D, D + 16 * k, k, "swing_all_terms_batch");
+    check_sw(SW_H, h + 4 * k, k, "swing_all_terms_batch");
+    check_sw(SW_G, G + 4 * k, k, "swing_all_terms_batch");
+    check_sw(SW_QDD, qdd + 4 * k, k, "swing_forward_dynamics_batch");
+    check_sw(SW_TB, tb + 4 * k, k, "swing_base_terms_batch");
+    check_sw(SW_BT, bt + 3 * k, k, "base_terms_batch");
+    check_sw(SW_PC, pc + 12 * k, k, "swing_com_kinematics_batch");
+    check_sw(SW_XT, xt + 3 * k, k, "swing_tool_kinematics_batch");
+  }
+}
+
+/* max_i |a_i - b_i| (b may be NULL: 0) and max_i max(|a_i|, |b_i|) */
+static double diff_n(const slopesim_real *a, const slopesim_real *b, int n, double *scale) {
+  double d = 0, s = 0;
+  int i;
+  for (i = 0; i < n; ++i) {
+    double bi = b ? (double)b[i] : 0.0;
+    d = fmax(d, fabs((double)a[i] - bi));
+    s = fmax(s, fmax(fabs((double)a[i]), fabs(bi)));
+  }
+  if (scale) *scale = s;
+  return d;
+}
+
+/* The swing model's identities on every reference case: D symmetric positive definite and
+ * independent of psi (as h), h(q, 0) = 0, all_terms == the separate terms, G linear in g_b,
+ * D qdd + h + G = tau; the base terms: zero for a parked chassis, the a_b part = G(q; -a_b), the
+ * planar base_terms = rows 1..3 of swing_base_terms at psi_dot = 0 (and its a_b part = the planar
+ * G(q; R_z(swing)^T (-a_b))); at psi_dot = psi_ddot = 0 with the chassis parked the swing model gives
+ * exactly the planar torques on boom, stick and tool (D's lower block, h, G with g_s = R_z(psi)^T g_b),
+ * and the swing torque G[0] = the moment of gravity about the (tilted) swing axis,
+ * -z_B . sum_k m_k p_ck x g_b; the kinematics: p_c and x_tool are the planar ones turned by R_z(psi)
+ * (the swing body at R_z(psi) (x0, 0, z0)), J_c and J_tool are their derivatives (central
+ * differences) and vanish for the joints a body does not move with. */
+static void test_swing_identities(void) {
+  int k, i, j;
+  for (k = 0; k < REF_N; ++k) {
+    const slopesim_real *q4 = ref_in_q4 + 4 * k, *qd4 = ref_in_qd4 + 4 * k, *tau4 = ref_in_tau4 + 4 * k;
+    const slopesim_real *p = ref_in_p + SLOPESIM_NP * k, *ps = ref_in_ps + 10 * k, *gb = ref_in_g_b + 3 * k;
+    const slopesim_real *w = ref_in_omega_b + 3 * k, *al = ref_in_alpha_b + 3 * k, *a = ref_in_a_b + 3 * k;
+    const slopesim_real *q = ref_in_q + 3 * k, *qd = ref_in_qd + 3 * k, *qdd = ref_in_qdd + 3 * k;
+    const double psi = q4[0];
+    slopesim_real zero[4] = {0, 0, 0, 0}, D[16], h[4], G[4], D2[16], h2[4], G2[4], h0[4], qdd4[4], Gx[4], gb2[3];
+    slopesim_real tb[4], tb0[4], tba[4], Gma[4], ma[3], bt[3], bt0[3], bta[3], Gp[3], gs[3], msa[3];
+    slopesim_real ql[4], qdl[4], Dl[16], hl[4], Gl[4], Dp[9], hp[3], Gp2[3], Dpsi[16], hpsi[4], qpsi[4];
+    slopesim_real pc[12], Jc[48], xt[3], Jt[12], xp[2], Jp[6], phi, pcp[9], J1[9], J2[9], J3[9], v[3], r[3];
+    double y[4], sc, d, m[4], mom, msum;
+    CHECK_STATUS(slopesim_swing_inertia_matrix(q4, p, ps, D), SLOPESIM_OK, "D case %d", k);
+    CHECK_STATUS(slopesim_swing_coriolis_vector(q4, qd4, p, ps, h), SLOPESIM_OK, "h case %d", k);
+    CHECK_STATUS(slopesim_swing_coriolis_vector(q4, zero, p, ps, h0), SLOPESIM_OK, "h(q, 0) case %d", k);
+    CHECK_STATUS(slopesim_swing_gravity_torque(q4, p, ps, gb, G), SLOPESIM_OK, "G case %d", k);
+    CHECK_STATUS(slopesim_swing_all_terms(q4, qd4, p, ps, gb, D2, h2, G2), SLOPESIM_OK, "all_terms case %d", k);
+    CHECK_STATUS(slopesim_swing_forward_dynamics(q4, qd4, tau4, p, ps, gb, qdd4), SLOPESIM_OK, "qdd case %d", k);
+    /* D symmetric positive definite (Cholesky) */
+    for (i = 0; i < 4; ++i)
+      for (j = 0; j < i; ++j)
+        CHECK(fabs(D[4 * j + i] - D[4 * i + j]) <= 1e-15 * max_abs(D, 16), "swing D symmetric case %d (%d,%d)", k, i, j);
+    {
+      double L[16], piv = 1;
+      int c, rr, t;
+      for (c = 0; c < 4 && piv > 0; ++c)
+        for (rr = c; rr < 4; ++rr) {
+          double s = D[4 * c + rr];
+          for (t = 0; t < c; ++t) s -= L[4 * t + rr] * L[4 * t + c];
+          if (rr == c) {
+            piv = s;
+            if (!(s > 0)) break;
+            L[4 * c + c] = sqrt(s);
+          } else {
+            L[4 * c + rr] = s / L[4 * c + c];
+          }
+        }
+      CHECK(piv > 0, "swing D positive definite case %d (pivot %g)", k, piv);
+    }
+    /* h(q, 0) = 0 exactly; all_terms == the separate terms */
+    CHECK(h0[0] == 0 && h0[1] == 0 && h0[2] == 0 && h0[3] == 0, "swing h(q, 0) = 0 case %d", k);
+    d = diff_n(D, D2, 16, &sc);
+    CHECK(d <= 1e-13 * sc, "swing_all_terms D == swing_inertia_matrix case %d: %.3g", k, d / sc);
+    d = diff_n(h, h2, 4, &sc);
+    CHECK(d <= 1e-13 * sc, "swing_all_terms h == swing_coriolis_vector case %d: %.3g", k, d / sc);
+    d = diff_n(G, G2, 4, &sc);
+    CHECK(d <= 1e-13 * sc, "swing_all_terms G == swing_gravity_torque case %d: %.3g", k, d / sc);
+    /* G linear in g_b (scaling by 2 is exact in the inputs); G(0) = 0 */
+    for (i = 0; i < 3; ++i) gb2[i] = 2 * gb[i];
+    CHECK_STATUS(slopesim_swing_gravity_torque(q4, p, ps, gb2, Gx), SLOPESIM_OK, "G(2 g_b) case %d", k);
+    for (i = 0; i < 4; ++i) CHECK(fabs(Gx[i] - 2 * G[i]) <= 1e-13 * max_abs(G, 4), "swing G linear in g_b case %d", k);
+    CHECK_STATUS(slopesim_swing_gravity_torque(q4, p, ps, zero, Gx), SLOPESIM_OK, "G(0) case %d", k);
+    CHECK(diff_n(Gx, NULL, 4, NULL) == 0, "swing G(g_b = 0) = 0 case %d", k);
+    /* D qdd + h + G = tau */
+    matvec_sq(D, 4, qdd4, y);
+    sc = max_abs(y, 4) + vmax3(h, G, tau4) + fmax(fabs(h[3]), fmax(fabs(G[3]), fabs(tau4[3])));
+    for (i = 0; i < 4; ++i)
+      CHECK(fabs(y[i] + h[i] + G[i] - tau4[i]) <= 1e-12 * sc, "swing D qdd + h + G = tau case %d [%d]", k, i);
+    /* D and h do not depend on psi (a cyclic coordinate): psi + 1.25 */
+    memcpy(qpsi, q4, sizeof qpsi);
+    qpsi[0] += 1.25;
+    CHECK_STATUS(slopesim_swing_inertia_matrix(qpsi, p, ps, Dpsi), SLOPESIM_OK, "D(psi + 1.25) case %d", k);
+    CHECK_STATUS(slopesim_swing_coriolis_vector(qpsi, qd4, p, ps, hpsi), SLOPESIM_OK, "h(psi + 1.25) case %d", k);
+    d = diff_n(D, Dpsi, 16, &sc);
+    CHECK(d <= 1e-14 * sc, "swing D independent of psi case %d: %.3g", k, d / sc);
+    d = diff_n(h, hpsi, 4, &sc);
+    /* (measured: 1.3e-14 at case 0, below 1e-15 elsewhere: sin/cos psi cancel in rounding) */
+    CHECK(d <= 1e-13 * sc, "swing h independent of psi case %d: %.3g", k, d / sc);
+    /* base terms: zero when parked; the a_b part is G(q; -a_b) */
+    for (i = 0; i < 3; ++i) ma[i] = -a[i];
+    CHECK_STATUS(slopesim_swing_base_terms(q4, qd4, p, ps, w, al, a, tb), SLOPESIM_OK, "tau_base case %d", k);
+    CHECK_STATUS(slopesim_swing_base_terms(q4, qd4, p, ps, zero, zero, zero, tb0), SLOPESIM_OK, "parked case %d", k);
+    CHECK(diff_n(tb0, NULL, 4, NULL) == 0, "swing_base_terms of a parked chassis = 0 case %d: %g %g %g %g", k, tb0[0],
+          tb0[1], tb0[2], tb0[3]);
+    CHECK_STATUS(slopesim_swing_base_terms(q4, qd4, p, ps, zero, zero, a, tba), SLOPESIM_OK, "a_b part case %d", k);
+    CHECK_STATUS(slopesim_swing_gravity_torque(q4, p, ps, ma, Gma), SLOPESIM_OK, "G(-a_b) case %d", k);
+    d = diff_n(tba, Gma, 4, &sc);
+    CHECK(d <= 1e-13 * sc, "swing_base_terms(0, 0, a_b) = G(q; -a_b) case %d: %.3g", k, d / sc);
+    /* the planar base terms: rows 1..3 of the swing model's at psi = swing, psi_dot = 0 */
+    ql[0] = ref_in_swing[k];
+    qdl[0] = 0;
+    for (i = 0; i < 3; ++i) ql[i + 1] = q[i], qdl[i + 1] = qd[i];
+    CHECK_STATUS(slopesim_base_terms(q, qd, p, ps, ref_in_swing[k], w, al, a, bt), SLOPESIM_OK, "base_terms case %d", k);
+    CHECK_STATUS(slopesim_swing_base_terms(ql, qdl, p, ps, w, al, a, tb), SLOPESIM_OK, "swing tau_base locked %d", k);
+    d = diff_n(bt, tb + 1, 3, &sc);
+    CHECK(d <= 1e-13 * sc, "base_terms = rows 1..3 of swing_base_terms at psi_dot = 0 case %d: %.3g", k, d / sc);
+    CHECK_STATUS(slopesim_base_terms(q, qd, p, ps, ref_in_swing[k], zero, zero, zero, bt0), SLOPESIM_OK, "parked %d", k);
+    CHECK(diff_n(bt0, NULL, 3, NULL) == 0, "base_terms of a parked chassis = 0 case %d", k);
+    CHECK_STATUS(slopesim_base_terms(q, qd, p, ps, ref_in_swing[k], zero, zero, a, bta), SLOPESIM_OK, "a_b %d", k);
+    rot_z(ref_in_swing[k], ma, 1, msa);
+    CHECK_STATUS(slopesim_gravity_torque(q, p, msa, Gp), SLOPESIM_OK, "planar G(-a_s) case %d", k);
+    d = diff_n(bta, Gp, 3, &sc);
+    CHECK(d <= 1e-13 * sc, "base_terms(0, 0, a_b) = planar G(q; R_z(swing)^T (-a_b)) case %d: %.3g", k, d / sc);
+    /* psi_dot = psi_ddot = 0, parked: the planar torques on boom, stick and tool, g_s = R_z(psi)^T g_b */
+    ql[0] = psi;
+    rot_z(psi, gb, 1, gs);
+    CHECK_STATUS(slopesim_swing_all_terms(ql, qdl, p, ps, gb, Dl, hl, Gl), SLOPESIM_OK, "swing locked case %d", k);
+    CHECK_STATUS(slopesim_all_terms(q, qd, p, gs, Dp, hp, Gp2), SLOPESIM_OK, "planar case %d", k);
+    {
+      double dD = 0, sD = 0, t4[3], t3[3], st = 0, dt = 0;
+      for (i = 0; i < 3; ++i)
+        for (j = 0; j < 3; ++j) {
+          dD = fmax(dD, fabs(Dl[4 * (j + 1) + i + 1] - Dp[3 * j + i]));
+          sD = fmax(sD, fabs(Dp[3 * j + i]));
+        }
+      CHECK(dD <= 1e-14 * sD, "swing D[1..3, 1..3] = planar D case %d: %.3g", k, dD / sD);
+      d = diff_n(hl + 1, hp, 3, &sc);
+      CHECK(d <= 1e-13 * sc, "swing h[1..3] at psi_dot = 0 = planar h case %d: %.3g", k, d / sc);
+      d = diff_n(Gl + 1, Gp2, 3, &sc);
+      CHECK(d <= 1e-13 * sc, "swing G[1..3] = planar G(g_s = R_z(psi)^T g_b) case %d: %.3g", k, d / sc);
+      for (i = 0; i < 3; ++i) {
+        t4[i] = hl[i + 1] + Gl[i + 1];
+        t3[i] = hp[i] + Gp2[i];
+        for (j = 0; j < 3; ++j) {
+          t4[i] += Dl[4 * (j + 1) + i + 1] * qdd[j];
+          t3[i] += Dp[3 * j + i] * qdd[j];
+        }
+        st = fmax(st, fabs(t3[i]));
+        dt = fmax(dt, fabs(t4[i] - t3[i]));
+      }
+      CHECK(dt <= 1e-13 * st, "swing torques on boom, stick, tool = planar torques case %d: %.3g", k, dt / st);
+    }
+    /* the kinematics */
+    CHECK_STATUS(slopesim_swing_com_kinematics(q4, p, ps, pc, Jc), SLOPESIM_OK, "swing com case %d", k);
+    CHECK_STATUS(slopesim_swing_tool_kinematics(q4, p, xt, Jt), SLOPESIM_OK, "swing tool case %d", k);
+    CHECK_STATUS(slopesim_com_kinematics(q, p, pcp, J1, J2, J3), SLOPESIM_OK, "planar com case %d", k);
+    CHECK_STATUS(slopesim_tool_kinematics(q, p, xp, Jp, &phi), SLOPESIM_OK, "planar tool case %d", k);
+    v[0] = xp[0], v[1] = 0, v[2] = xp[1];
+    rot_z(psi, v, 0, r);
+    d = diff_n(xt, r, 3, &sc);
+    CHECK(d <= 1e-14 * sc, "swing x_tool = R_z(psi) (x, 0, z) of the planar tool point case %d: %.3g", k, d / sc);
+    v[0] = ps[SLOPESIM_PS_X0], v[1] = 0, v[2] = ps[SLOPESIM_PS_Z0];
+    rot_z(psi, v, 0, r);
+    d = diff_n(pc, r, 3, &sc);
+    CHECK(d <= 1e-14 * sc + 1e-300, "swing body CoM = R_z(psi) (x0, 0, z0) case %d: %.3g", k, d / sc);
+    for (j = 0; j < 3; ++j) {
+      rot_z(psi, pcp + 3 * j, 0, r);
+      d = diff_n(pc + 3 * (j + 1), r, 3, &sc);
+      CHECK(d <= 1e-14 * sc, "swing CoM of link %d = R_z(psi) planar CoM case %d: %.3g", j + 1, k, d / sc);
+    }
+    /* body b moves with psi and joints 1..b only: J_c columns 4b + j, j > b, are zero */
+    for (j = 0; j < 4; ++j)
+      for (i = j + 1; i < 4; ++i)
+        CHECK(Jc[3 * (4 * j + i)] == 0 && Jc[3 * (4 * j + i) + 1] == 0 && Jc[3 * (4 * j + i) + 2] == 0,
+              "J_c: body %d does not move with joint %d case %d", j, i, k);
+    /* the swing torque: minus the moment of gravity about the swing axis, -z_B . sum_k m_k p_ck x g_b */
+    m[0] = ps[SLOPESIM_PS_M0];
+    for (j = 0; j < 3; ++j) m[j + 1] = p[SLOPESIM_P_M1 + j];
+    mom = 0, msum = 0;
+    for (j = 0; j < 4; ++j) {
+      const slopesim_real *rr = pc + 3 * j;
+      mom += m[j] * (rr[0] * gb[1] - rr[1] * gb[0]);
+      msum += m[j] * sqrt(rr[0] * rr[0] + rr[1] * rr[1] + rr[2] * rr[2]) * sqrt(gb[0] * gb[0] + gb[1] * gb[1] + gb[2] * gb[2]);
+    }
+    CHECK(fabs(G[0] + mom) <= 1e-13 * msum, "swing G[0] = -z_B . sum m_k p_ck x g_b case %d: %.17g vs %.17g", k, G[0],
+          -mom);
+    /* J_c = dp_c/dq and J_tool = dx_tool/dq: central differences */
+    for (j = 0; j < 4; ++j) {
+      const double hs = 1e-6;
+      slopesim_real qp[4], qm[4], pcp_[12], pcm[12], Jd[48], xtp[3], xtm[3], Jtd[12];
+      memcpy(qp, q4, sizeof qp);
+      memcpy(qm, q4, sizeof qm);
+      qp[j] += hs;
+      qm[j] -= hs;
+      CHECK_STATUS(slopesim_swing_com_kinematics(qp, p, ps, pcp_, Jd), SLOPESIM_OK, "com+ case %d", k);
+      CHECK_STATUS(slopesim_swing_com_kinematics(qm, p, ps, pcm, Jd), SLOPESIM_OK, "com- case %d", k);
+      CHECK_STATUS(slopesim_swing_tool_kinematics(qp, p, xtp, Jtd), SLOPESIM_OK, "tool+ case %d", k);
+      CHECK_STATUS(slopesim_swing_tool_kinematics(qm, p, xtm, Jtd), SLOPESIM_OK, "tool- case %d", k);
+      for (i = 0; i < 3; ++i) {
+        int b;
+        for (b = 0; b < 4; ++b)
+          CHECK(fabs((pcp_[3 * b + i] - pcm[3 * b + i]) / (2 * hs) - Jc[3 * (4 * b + j) + i]) <= 1e-7,
+                "J_c body %d = dp_c/dq case %d (%d,%d)", b, k, i, j);
+        CHECK(fabs((xtp[i] - xtm[i]) / (2 * hs) - Jt[3 * j + i]) <= 1e-7, "J_tool = dx_tool/dq case %d (%d,%d)", k, i, j);
+      }
+    }
+  }
+}
+
+/* E_RESULT of the swing functions: an overflowing gravity torque, inertia matrix and base terms, and a
+ * singular D in the forward dynamics. */
+static void test_swing_result_errors(void) {
+  slopesim_real p[SLOPESIM_NP], ps[SLOPESIM_NPS], q4[4] = {0.4, 0.3, -0.6, 0.2}, qd4[4] = {0.2, 0.1, 0.2, -0.3};
+  slopesim_real tau4[4] = {0, 0, 0, 0}, gb[3] = {1e300, -1e300, -1e300}, G[4], D[16], h[4], qdd[4], w[3] = {0, 0, 0};
+  memcpy(p, ref_in_p, sizeof p);
+  memcpy(ps, ref_in_ps, sizeof ps);
+  ps[SLOPESIM_PS_M0] = 1e300;
+  CHECK_STATUS(slopesim_swing_gravity_torque(q4, p, ps, gb, G), SLOPESIM_E_RESULT, "swing G overflow");
+  CHECK(api_all_nan(G, 4), "swing G overflow: NaN");
+  CHECK_STATUS(slopesim_swing_all_terms(q4, qd4, p, ps, gb, D, h, G), SLOPESIM_E_RESULT, "swing all_terms overflow");
+  CHECK(api_all_nan(D, 16) && api_all_nan(h, 4) && api_all_nan(G, 4), "swing all_terms overflow: NaN");
+  CHECK_STATUS(slopesim_swing_base_terms(q4, qd4, p, ps, w, w, gb, h), SLOPESIM_E_RESULT, "swing tau_base overflow");
+  CHECK(api_all_nan(h, 4), "swing tau_base overflow: NaN");
+  ps[SLOPESIM_PS_M0] = ref_in_ps[SLOPESIM_PS_M0];
+  ps[SLOPESIM_PS_I0] = 1e300;
+  ps[SLOPESIM_PS_X0] = 1e300;
+  CHECK_STATUS(slopesim_swing_inertia_matrix(q4, p, ps, D), SLOPESIM_E_RESULT, "swing D overflow");
+  CHECK(api_all_nan(D, 16), "swing D overflow: NaN");
+  /* the tool link with its CoM on its joint and no inertia about its joint axis (as in the planar
+   * test): D row/column 3 vanish in exact arithmetic (here: to rounding, 1e-19 against 1e3), so a
+   * tool torque of 1e300 N m gives an overflowing qdd */
+  memcpy(p, ref_in_p, sizeof p);
+  memcpy(ps, ref_in_ps, sizeof ps);
+  p[SLOPESIM_P_C3] = 0;
+  p[SLOPESIM_P_CN3] = 0;
+  p[SLOPESIM_P_I3] = 0;
+  gb[0] = 0, gb[1] = 0, gb[2] = -9.81;
+  CHECK_STATUS(slopesim_swing_inertia_matrix(q4, p, ps, D), SLOPESIM_OK, "singular swing D itself is finite");
+  CHECK(diff_n(D + 12, NULL, 4, NULL) <= 1e-15 * max_abs(D, 16), "c3 = cn3 = I3 = 0: swing D[:, 3] = 0 (%g %g %g %g)",
+        D[12], D[13], D[14], D[15]);
+  tau4[3] = 1e300;
+  CHECK_STATUS(slopesim_swing_forward_dynamics(q4, qd4, tau4, p, ps, gb, qdd), SLOPESIM_E_RESULT, "singular swing D");
+  CHECK(api_all_nan(qdd, 4), "singular swing D: qdd NaN");
+}
+
 /* No hidden state: interleaved calls give bitwise the same results. */
 static void test_stateless(void) {
   slopesim_real a1[3], a2[3], b[3];
@@ -1279,6 +1706,9 @@ static const struct { const char *name; void (*fn)(void); } tests[] = {
   {"regressor_newton_euler", test_regressor_newton_euler},
   {"batch_multiple_blocks", test_batch_multiple_blocks},
   {"batch_near_singular", test_batch_near_singular},
+  {"swing_newton_euler", test_swing_newton_euler},
+  {"swing_identities", test_swing_identities},
+  {"swing_result_errors", test_swing_result_errors},
   {"stateless", test_stateless},
 };
 
@@ -1307,6 +1737,9 @@ int main(int argc, char **argv) {
     printf("largest relative error against the Newton-Euler references:\n");
     for (f_i = 0; f_i < 4; ++f_i)
       printf("  %-30s %.3g (tolerance %g)\n", rnea_names[f_i], worst_rnea[f_i], rnea_rtol[f_i]);
+    printf("swing model: largest relative error against the spatial Newton-Euler references:\n");
+    for (f_i = 0; f_i < SW_NREF; ++f_i)
+      printf("  %-30s %.3g (tolerance %g)\n", sw_names[f_i], sw_worst[f_i], sw_rtol[f_i]);
   }
   printf("test_api: %d tests, %d checks, %d failed (%d tests), %d xfail (known deviations%s), %d xpass\n", n_run,
          n_checks, n_failed, n_tests_failed, n_xfail, verbose ? "" : "; -v lists them", n_xpass);

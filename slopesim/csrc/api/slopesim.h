@@ -5,7 +5,11 @@
  * joint angles; each turns +x toward +z about the swing-frame y axis.  g_s is
  * gravity expressed in the swing frame (x forward, y left, z up); on level
  * ground g_s = (0, 0, -g).  The parameter vector p[SLOPESIM_NP] is laid out
- * as enum slopesim_param_index (slopesim_layout.h).
+ * as enum slopesim_param_index (slopesim_layout.h).  The swing model
+ * (slopesim_swing_*: q = (swing, boom, stick, tool), gravity g_b and the
+ * chassis motion omega_b, alpha_b, a_b in the chassis frame B) and the planar
+ * base-motion terms (slopesim_base_terms) also take ps[SLOPESIM_NPS], laid out
+ * as enum slopesim_swing_param_index; its inertias and mass must be >= 0.
  *
  * Every function:
  *   - returns a status (enum slopesim_status); on any error every output is

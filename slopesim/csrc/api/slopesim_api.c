@@ -16,7 +16,9 @@ const char *slopesim_status_string(int status) {
     case SLOPESIM_OK: return "success";
     case SLOPESIM_E_NULL: return "a pointer argument is NULL";
     case SLOPESIM_E_NONFINITE: return "an input is NaN or infinite";
-    case SLOPESIM_E_PARAM: return "a parameter is out of range (mass and length must be > 0, inertia >= 0)";
+    case SLOPESIM_E_PARAM:
+      return "a parameter is out of range (p: mass and length must be > 0, inertia >= 0; "
+             "ps: inertias and the swing-body mass >= 0)";
     case SLOPESIM_E_RESULT: return "the result is not finite (overflow, or a singular inertia matrix or RLS covariance)";
     case SLOPESIM_E_UNREACHABLE: return "inverse kinematics: the target is out of reach";
     case SLOPESIM_E_ARG: return "an invalid argument (IK branch, negative batch size or stride, RLS setting)";

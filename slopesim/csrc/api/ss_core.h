@@ -82,7 +82,7 @@
 #define SS_UNROLL
 #endif
 
-#define SS_MAX_IN 5    /* inputs of the widest generated function */
+#define SS_MAX_IN 8    /* inputs of the widest generated function (base_terms) */
 #define SS_MAX_OUT 4   /* outputs */
 #define SS_BLOCK 64    /* samples per block of a batch call: its inputs stay in cache */
 
@@ -94,6 +94,7 @@ struct ss_fn {
   int in_size[SS_MAX_IN];       /* values per input; 1 = a scalar passed by value */
   int out_size[SS_MAX_OUT];
   int p_index;                  /* which input is the parameter vector p, -1: none */
+  int ps_index;                 /* which input is the swing parameter vector ps, -1: none */
   int max_width;                /* the largest in/out size: bounds n in a batch */
 };
 
@@ -150,6 +151,19 @@ SS_INLINE int ss_ranges_ok(const slopesim_real *p) {
          (p[SLOPESIM_P_I1] >= 0) & (p[SLOPESIM_P_I2] >= 0) & (p[SLOPESIM_P_I3] >= 0);
 }
 
+/* Physical ranges of a finite swing parameter vector ps (slopesim_layout.h): the link
+ * inertias about their axes and in-plane normals, the swing body's mass and inertia >= 0. */
+SS_INLINE int ss_swing_ranges_ok(const slopesim_real *ps) {
+  return (ps[SLOPESIM_PS_IA1] >= 0) & (ps[SLOPESIM_PS_IA2] >= 0) & (ps[SLOPESIM_PS_IA3] >= 0) &
+         (ps[SLOPESIM_PS_IT1] >= 0) & (ps[SLOPESIM_PS_IT2] >= 0) & (ps[SLOPESIM_PS_IT3] >= 0) &
+         (ps[SLOPESIM_PS_M0] >= 0) & (ps[SLOPESIM_PS_I0] >= 0);
+}
+
+/* The parameter ranges of a function's inputs: p and ps where it has them. */
+SS_INLINE int ss_fn_ranges_ok(const struct ss_fn *f, const slopesim_real *const *in) {
+  return (f->p_index < 0 || ss_ranges_ok(in[f->p_index])) && (f->ps_index < 0 || ss_swing_ranges_ok(in[f->ps_index]));
+}
+
 /* The magnitudes the SIMD kernels take (ss_simd.h SS_VORDINARY_ACC): 0 or 2^-64 <= |x| <= 2^64. */
 static inline int ss_ordinary(const slopesim_real *x, long n) {
   long i;
@@ -189,7 +203,7 @@ SS_INLINE int ss_eval(const struct ss_fn *f, const slopesim_real *const *in, slo
   SS_UNROLL
   for (i = 0; i < f->n_in; ++i) SS_FINITE_ACC(acc, in[i], f->in_size[i]);
   if (!SS_ACC_FINITE(acc)) st = SLOPESIM_E_NONFINITE;
-  else if (f->p_index >= 0 && !ss_ranges_ok(in[f->p_index])) st = SLOPESIM_E_PARAM;
+  else if (!ss_fn_ranges_ok(f, in)) st = SLOPESIM_E_PARAM;
   else {
     SS_UNROLL
     for (i = 0; i < f->n_in; ++i) arg[i] = in[i];
@@ -256,6 +270,8 @@ SS_INLINE int ss_batch(const struct ss_fn *f, long n, const slopesim_real *const
     if (stride[i] == 0) shared_ok &= ss_finite(in[i], f->in_size[i]);
   }
   if (f->p_index >= 0 && stride[f->p_index] == 0 && shared_ok) p_ranges_ok = ss_ranges_ok(in[f->p_index]);
+  if (f->ps_index >= 0 && stride[f->ps_index] == 0 && shared_ok)
+    p_ranges_ok &= ss_swing_ranges_ok(in[f->ps_index]);
 #if SS_HAVE_SIMD
   /* a broadcast input the SIMD kernels would refuse in every block: the scalar path at once */
   for (i = 0; simd && i < f->n_in; ++i)
@@ -281,6 +297,8 @@ SS_INLINE int ss_batch(const struct ss_fn *f, long n, const slopesim_real *const
       if (stride[i]) fast = ss_finite(in[i] + k0 * stride[i], m * stride[i]);
     if (fast && f->p_index >= 0 && stride[f->p_index])
       for (k = k0; fast && k < k0 + m; ++k) fast = ss_ranges_ok(in[f->p_index] + k * stride[f->p_index]);
+    if (fast && f->ps_index >= 0 && stride[f->ps_index])
+      for (k = k0; fast && k < k0 + m; ++k) fast = ss_swing_ranges_ok(in[f->ps_index] + k * stride[f->ps_index]);
     if (fast) {
       uint64_t acc = 0;
       for (k = k0; k < k0 + m; ++k) {
