@@ -20,7 +20,8 @@ from .generated import c_library_files, casadi_function, casadi_function_names
 from .ik import forward_kinematics, inverse_kinematics
 from .model import ArmModel
 from .native import SlopesimError, build_info as native_build_info
-from .params import ArmParams, PARAM_NAMES, default_params, default_params_text, load_params
+from .params import ArmParams, PARAM_NAMES, SWING_PARAM_NAMES, SwingBody, default_params, default_params_text, \
+    load_params
 
 try:
     __version__ = _version("slopesim")
@@ -33,7 +34,9 @@ __all__ = [
     "BACKENDS",
     "FastArm",
     "PARAM_NAMES",
+    "SWING_PARAM_NAMES",
     "SlopesimError",
+    "SwingBody",
     "c_library_files",
     "casadi_function",
     "casadi_function_names",

@@ -60,6 +60,9 @@ class _Backend:
 # lengths > 0, inertias >= 0, by index of the runtime parameter vector.
 _POSITIVE = [PARAM_NAMES.index(k) for k in ("m1", "m2", "m3", "L1", "L2", "L3")]
 _NONNEGATIVE = [PARAM_NAMES.index(k) for k in ("I1", "I2", "I3")]
+# ... and of the swing-model parameters ps (ss_swing_ranges_ok): every inertia and the swing body's
+# mass >= 0 (its CoM, ps[7:9], any finite value).
+_PS_NONNEGATIVE = [0, 1, 2, 3, 4, 5, 6, 9]
 _E_PARAM, _E_RESULT = 3, 4   # enum slopesim_status
 
 
@@ -80,6 +83,9 @@ class ReferenceBackend(_Backend):
         self._p_index = {fname: [n for n, _ in info["inputs"]].index("p")
                          for fname, info in manifest()["functions"].items()
                          if "p" in [n for n, _ in info["inputs"]]}
+        self._ps_index = {fname: [n for n, _ in info["inputs"]].index("ps")
+                          for fname, info in manifest()["functions"].items()
+                          if "ps" in [n for n, _ in info["inputs"]]}
 
     @functools.lru_cache(maxsize=None)
     def _function(self, fname):
@@ -97,6 +103,9 @@ class ReferenceBackend(_Backend):
             p = inputs[k]
             if not ((p[:, _POSITIVE] > 0).all() and (p[:, _NONNEGATIVE] >= 0).all()):
                 raise SlopesimError(self._c_api[fname], _E_PARAM)
+        k = self._ps_index.get(fname)
+        if k is not None and not (inputs[k][:, _PS_NONNEGATIVE] >= 0).all():
+            raise SlopesimError(self._c_api[fname], _E_PARAM)
         f = self._function(fname) if n == 1 else self._mapped(fname, n)
         args = []
         for x, (r, c) in zip(inputs, ins):

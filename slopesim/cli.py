@@ -96,24 +96,42 @@ def build_parser():
         p.add_argument("--backend", choices=BACKENDS, default="c",
                        help=f"{what}: the compiled C (default) or its reference twin")
 
-    ev = sub.add_parser("eval", help="evaluate D, h, G and tool kinematics at one state",
-                        description="Evaluate D(q), h(q, qd), G(q; g^S) and the tool point at one state. "
-                                    "Joint angles and attitude in DEGREES; joint rates in RAD/S.")
-    ev.add_argument("--q", required=True, type=_triple("--q"), metavar="B,S,T",
-                    help="joint angles boom,stick,tool [deg], e.g. 35,-50,10")
-    ev.add_argument("--qd", type=_triple("--qd"), default=[0.0, 0.0, 0.0], metavar="B,S,T",
-                    help="joint rates [rad/s] (default 0,0,0)")
+    ev = sub.add_parser("eval", help="evaluate the inverse dynamics (D, h, G, base-motion terms) at one state",
+                        description="Evaluate D(q), h(q, qd), G, the base-motion terms, tau = D qdd + h + G + "
+                                    "tau_base and the tool point at one state, for the planar 3-DOF model at a "
+                                    "locked swing angle (--model planar, default) or the 4-DOF swing model "
+                                    "(--model swing). Joint angles and attitude in DEGREES; joint rates in RAD/S, "
+                                    "accelerations in RAD/S^2; base motion in the chassis frame B, SI units.")
+    ev.add_argument("--model", choices=("planar", "swing"), default="planar",
+                    help="planar: boom, stick, tool at the swing angle --swing (default); swing: the 4-DOF model "
+                         "with the swing angle psi as the first joint")
+    # counts depend on --model: checked after parsing (_eval_vectors)
+    ev.add_argument("--q", required=True, metavar="[PSI,]B,S,T",
+                    help="joint angles [deg]: boom,stick,tool (e.g. 35,-50,10); with --model swing "
+                         "swing,boom,stick,tool (e.g. 30,35,-50,10)")
+    ev.add_argument("--qd", default=None, metavar="[PSI,]B,S,T",
+                    help="joint rates [rad/s], as many as --q (default 0)")
+    ev.add_argument("--qdd", default=None, metavar="[PSI,]B,S,T",
+                    help="joint accelerations [rad/s^2], as many as --q (default 0)")
     ev.add_argument("--pitch", type=_finite("--pitch"), default=0.0, metavar="DEG",
                     help="chassis pitch, nose-up positive [deg] (default 0)")
     ev.add_argument("--roll", type=_finite("--roll"), default=0.0, metavar="DEG",
                     help="chassis roll, right-hand about x_B [deg] (default 0)")
-    ev.add_argument("--swing", type=_finite("--swing"), default=0.0, metavar="DEG",
-                    help="swing angle about z_B [deg] (default 0)")
+    ev.add_argument("--swing", type=_finite("--swing"), default=None, metavar="DEG",
+                    help="locked swing angle about z_B [deg], --model planar only (default 0)")
+    ev.add_argument("--base-omega", type=_triple("--base-omega"), default=[0.0, 0.0, 0.0], metavar="WX,WY,WZ",
+                    help="chassis angular velocity omega_b, in B [rad/s] (default 0,0,0)")
+    ev.add_argument("--base-alpha", type=_triple("--base-alpha"), default=[0.0, 0.0, 0.0], metavar="AX,AY,AZ",
+                    help="chassis angular acceleration alpha_b, in B [rad/s^2] (default 0,0,0)")
+    ev.add_argument("--base-accel", type=_triple("--base-accel"), default=[0.0, 0.0, 0.0], metavar="AX,AY,AZ",
+                    help="acceleration of B's origin (on the swing axis), in B, gravity excluded [m/s^2] "
+                         "(default 0,0,0)")
     ev.add_argument("--params", metavar="FILE", help="parameter TOML (default: shipped E20 set)")
     backend_option(ev, "evaluator (reference: the shipped CasADi Functions)")
     ev.add_argument("--json", action="store_true", help="print one JSON object instead of text")
     ev.add_argument("--allow-outside-limits", action="store_true",
                     help="evaluate joint angles outside the joint limits of the parameters (an error otherwise)")
+    ev.set_defaults(eval_parser=ev)
 
     rp = sub.add_parser("reproduce", help="reproduce the paper's Tables 3-7 and Figures 3-5",
                         description="Compute the paper's Section 3 results on the given parameters and write "
@@ -185,8 +203,8 @@ def build_parser():
 
     # Commands whose parser lives beside their code: each add_parsers(sub) registers its
     # subcommands with set_defaults(run=callable(args)).
-    from . import experiment, identification, sweep, sweep_plot
-    for module in (identification, experiment, sweep, sweep_plot):
+    from . import experiment, identification, sweep, sweep_plot, traverse
+    for module in (identification, experiment, sweep, sweep_plot, traverse):
         module.add_parsers(sub)
     return ap
 
@@ -201,31 +219,103 @@ def _joint_angles(arm, q_deg, allow_outside):
     return q
 
 
+_COUNT_WORDS = {3: "three", 4: "four"}
+
+
+def _vector(name, text, n, hint=""):
+    """``n`` finite comma-separated numbers from ``text``; ArgumentTypeError naming ``name`` and ``n``."""
+    word = _COUNT_WORDS[n]
+    try:
+        vals = [float(v) for v in text.split(",")]
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"{name}: expected {word} comma-separated numbers{hint}, got {text!r}")
+    if len(vals) != n or not all(np.isfinite(vals)):
+        raise argparse.ArgumentTypeError(f"{name}: expected {word} finite comma-separated numbers{hint}, "
+                                         f"got {text!r}")
+    return vals
+
+
+def _eval_vectors(args):
+    """--q/--qd/--qdd with the count of --model (3 planar, 4 swing); --swing only with planar.
+
+    Errors are the eval parser's usage errors (exit status 2), as for any other bad option value.
+    """
+    ev = args.eval_parser
+    n = 4 if args.model == "swing" else 3
+    hint = " (PSI,B,S,T with --model swing)" if n == 4 else ""
+    if args.model == "swing" and args.swing is not None:
+        ev.error("argument --swing: not with --model swing (the swing angle is the first value of --q: PSI,B,S,T)")
+    out = {}
+    for option, attr in (("--q", "q"), ("--qd", "qd"), ("--qdd", "qdd")):
+        text = getattr(args, attr)
+        try:
+            out[attr] = [0.0] * n if text is None else _vector(option, text, n, hint)
+        except argparse.ArgumentTypeError as exc:
+            ev.error(f"argument {option}: {exc}")
+    return out["q"], out["qd"], out["qdd"]
+
+
 def _eval(args):
     from .model import ArmModel
+    from .params import LINKS
+    q_deg, qd, qdd = _eval_vectors(args)
     arm = ArmModel(args.params, backend=args.backend)
-    q = _joint_angles(arm, args.q, args.allow_outside_limits)
-    qd = np.asarray(args.qd, dtype=float)
-    g_s = arm.gravity_vector(np.radians(args.pitch), np.radians(args.roll), np.radians(args.swing))
-    D, h, G = arm.all_terms(q, qd, g_s)
-    tip, _, phi = arm.tool_kinematics(q)
+    qd, qdd = np.asarray(qd, dtype=float), np.asarray(qdd, dtype=float)
+    omega_b, alpha_b, a_b = (np.asarray(v, dtype=float) for v in (args.base_omega, args.base_alpha, args.base_accel))
+    pitch, roll = np.radians(args.pitch), np.radians(args.roll)
+    g_b = arm.chassis_gravity(pitch, roll)
+    base = {"base_omega_rad_s": omega_b.tolist(), "base_alpha_rad_s2": alpha_b.tolist(),
+            "base_accel_m_s2": a_b.tolist(), "g_chassis": g_b.tolist()}
+    if args.model == "swing":
+        q = np.radians(q_deg)
+        if not args.allow_outside_limits:
+            from ._validate import within_joint_limits
+            # the swing bearing turns freely: no limit on psi
+            limits = [(-np.inf, np.inf), *arm.params.limits]
+            within_joint_limits("--q", q, limits, ("swing", *LINKS),
+                                hint="angles in degrees; --allow-outside-limits to evaluate it anyway")
+        D, h, G = arm.swing_all_terms(q, qd, g_b)
+        tau_base = arm.swing_base_terms(q, qd, omega_b, alpha_b, a_b)
+        tau = arm.swing_inverse_dynamics(q, qd, qdd, g_b, omega_b, alpha_b, a_b)
+        tip, _ = arm.swing_tool_kinematics(q)
+        phi = float(np.sum(q[1:]))
+        extra = {}
+    else:
+        swing = np.radians(0.0 if args.swing is None else args.swing)
+        q = _joint_angles(arm, q_deg, args.allow_outside_limits)
+        g_s = arm.gravity_vector(pitch, roll, swing)
+        D, h, G = arm.all_terms(q, qd, g_s)
+        tau_base = arm.base_terms(q, qd, swing, omega_b, alpha_b, a_b)
+        tau = arm.moving_base_inverse_dynamics(q, qd, qdd, g_s, swing, omega_b, alpha_b, a_b)
+        tip, _, phi = arm.tool_kinematics(q)
+        extra = {"g_swing": g_s.tolist(), "swing_rad": float(swing)}
     out = {
-        "q_rad": q.tolist(), "qd_rad_s": qd.tolist(), "g_swing": g_s.tolist(),
-        "D": D.tolist(), "h": h.tolist(), "G": G.tolist(),
-        "tool_point": tip.tolist(), "tool_orientation_rad": float(phi),
+        "model": args.model, "q_rad": q.tolist(), "qd_rad_s": qd.tolist(), "qdd_rad_s2": qdd.tolist(), **extra,
+        **base, "D": D.tolist(), "h": h.tolist(), "G": G.tolist(), "tau_base": tau_base.tolist(),
+        "tau": tau.tolist(), "tool_point": tip.tolist(), "tool_orientation_rad": float(phi),
     }
     if args.json:
         _print_json(out)
         return
     np.set_printoptions(precision=6, suppress=True)
-    print(f"parameters : {arm.params.source}   backend: {arm.backend.name}")
-    print(f"q          : {np.array(args.q)} deg  qd: {qd} rad/s")
-    print(f"attitude   : pitch {args.pitch:g} deg, roll {args.roll:g} deg, swing {args.swing:g} deg")
-    print(f"g^S        : {g_s} m/s^2")
+    print(f"parameters : {arm.params.source}   backend: {arm.backend.name}   model: {args.model}")
+    print(f"q          : {np.array(q_deg)} deg  qd: {qd} rad/s  qdd: {qdd} rad/s^2")
+    if args.model == "swing":
+        print(f"attitude   : pitch {args.pitch:g} deg, roll {args.roll:g} deg")
+    else:
+        print(f"attitude   : pitch {args.pitch:g} deg, roll {args.roll:g} deg, swing {np.degrees(swing):g} deg")
+        print(f"g^S        : {np.array(extra['g_swing'])} m/s^2")
+    print(f"g^B        : {g_b} m/s^2")
+    print(f"base motion: omega_b {omega_b} rad/s, alpha_b {alpha_b} rad/s^2, a_b {a_b} m/s^2 (in B)")
     print(f"D [kg m^2] :\n{D}")
     print(f"h [N m]    : {h}")
     print(f"G [N m]    : {G}")
-    print(f"tool point : x = {tip[0]:.6f} m, z = {tip[1]:.6f} m, orientation {np.degrees(phi):.4f} deg")
+    print(f"tau_base   : {tau_base} N m")
+    print(f"tau [N m]  : {tau}   (D qdd + h + G + tau_base)")
+    if args.model == "swing":
+        print(f"tool point : {tip} m in B, orientation {np.degrees(phi):.4f} deg")
+    else:
+        print(f"tool point : x = {tip[0]:.6f} m, z = {tip[1]:.6f} m, orientation {np.degrees(phi):.4f} deg")
 
 
 class _ProgressLine:

@@ -88,6 +88,9 @@ class FastArm:
         native.raise_for_status("slopesim_check_params", native.check_params(p))
         p.flags.writeable = False
         self.p = p
+        ps = np.ascontiguousarray(params.swing_vector(), dtype=np.float64)
+        ps.flags.writeable = False
+        self.ps = ps   # the swing-model parameters (checked by every swing_* / base_terms call)
         try:
             self.swing = float(swing)
         except (TypeError, ValueError):
@@ -100,9 +103,15 @@ class FastArm:
         self._D9, self._h, self._Ga = np.zeros(9), np.zeros(3), np.zeros(3)
         # D is symmetric: its column-major buffer read row-major is the same matrix
         self._D = self._D9.reshape(3, 3)
-        bufs = (self._G, self._Gt, self._D9, self._h, self._Ga, self._qdd, self._qik)
-        self._arm = native.Arm(p, self.swing, float(params.g), bufs,
-                               (self._G, self._Gt, (self._D, self._h, self._Ga), self._qdd, self._qik),
+        # the swing model's: D 4x4 (symmetric, as D above), h, G, qdd; the two base-term vectors
+        self._sD16, self._sh, self._sG, self._sqdd = np.zeros(16), np.zeros(4), np.zeros(4), np.zeros(4)
+        self._sb, self._b = np.zeros(4), np.zeros(3)
+        self._sD = self._sD16.reshape(4, 4)
+        bufs = (self._G, self._Gt, self._D9, self._h, self._Ga, self._qdd, self._qik,
+                self._sD16, self._sh, self._sG, self._sqdd, self._sb, self._b)
+        self._arm = native.Arm(p, ps, self.swing, float(params.g), bufs,
+                               (self._G, self._Gt, (self._D, self._h, self._Ga), self._qdd, self._qik,
+                                (self._sD, self._sh, self._sG), self._sqdd, self._sb, self._b),
                                _raise_status)
         for b in bufs:
             b.flags.writeable = False   # written only by the C code
@@ -111,6 +120,10 @@ class FastArm:
         self.all_terms = self._arm.all_terms
         self.forward_dynamics = self._arm.forward_dynamics
         self.inverse_kinematics = self._arm.inverse_kinematics
+        self.swing_all_terms = self._arm.swing_all_terms
+        self.swing_forward_dynamics = self._arm.swing_forward_dynamics
+        self.swing_base_terms = self._arm.swing_base_terms
+        self.base_terms = self._arm.base_terms
 
     def __repr__(self):
         return f"FastArm(params={self.params.source!r}, swing={self.swing!r})"
@@ -197,13 +210,78 @@ class FastArm:
         """
         return self._arm.inverse_kinematics(x, z, phi, branch)
 
+    # ------------------------------------- the swing model and the moving chassis, one state
+    # Bound to the native methods in __init__ as the planar ones; the definitions document them.
+    # q = (swing psi, boom, stick, tool) [rad]; g_b the gravity in the chassis frame B [m/s^2]
+    # (:meth:`slopesim.ArmModel.chassis_gravity`); omega_b, alpha_b, a_b the chassis motion in B.
+    def swing_all_terms(self, q, qd, g_b):
+        """Swing model (D (4, 4), h (4,), G (4,)) at one state on a parked chassis.
+
+        Views overwritten by the next ``swing_all_terms`` call.
+        """
+        return self._arm.swing_all_terms(q, qd, g_b)
+
+    def swing_forward_dynamics(self, q, qd, tau, g_b):
+        """Swing model qdd (4,) = D^-1 (tau - h - G), parked chassis (a moving one: pass
+        ``tau - swing_base_terms(...)``).  A view overwritten by the next call."""
+        return self._arm.swing_forward_dynamics(q, qd, tau, g_b)
+
+    def swing_base_terms(self, q, qd, omega_b, alpha_b, a_b):
+        """Swing model base-motion torques (4,).  A view overwritten by the next call."""
+        return self._arm.swing_base_terms(q, qd, omega_b, alpha_b, a_b)
+
+    def base_terms(self, q, qd, omega_b, alpha_b, a_b):
+        """Planar base-motion torques (3,) at the constructor's (locked) swing angle.  A view
+        overwritten by the next call."""
+        return self._arm.base_terms(q, qd, omega_b, alpha_b, a_b)
+
     # ------------------------------------------------------------ batches
-    def _rows(self, name, x, n=None):
+    def _rows(self, name, x, n=None, width=3):
         a = _float_array(name, x)
-        if a.ndim != 2 or a.shape[1] != 3 or (n is not None and a.shape[0] != n):
-            want = f"({n}, 3)" if n is not None else "(N, 3)"
+        if a.ndim != 2 or a.shape[1] != width or (n is not None and a.shape[0] != n):
+            want = f"({n}, {width})" if n is not None else f"(N, {width})"
             raise ValueError(f"{name}: expected shape {want}, got {np.shape(x)}")
         return a
+
+    def _shared_or_rows(self, name, x, n, width=3):
+        """One (width,) vector for all samples (stride 0) or one per sample (N, width)."""
+        a = _float_array(name, x)
+        if a.ndim == 1 and a.shape == (width,):
+            return a, 0
+        return self._rows(name, a, n, width), width
+
+    def swing_all_terms_batch(self, q, qd, g_b):
+        """Swing model (D (N, 4, 4), h (N, 4), G (N, 4)) for N states in one C call."""
+        q = self._rows("q", q, width=4)
+        n = q.shape[0]
+        qd = self._rows("qd", qd, n, 4)
+        ga, gst = self._shared_or_rows("g_b", g_b, n)
+        D, h, G = np.empty((n, 4, 4)), np.empty((n, 4)), np.empty((n, 4))
+        self._call_batch("swing_all_terms", n, (q, qd, self.p, self.ps, ga), (4, 4, 0, 0, gst), (D, h, G))
+        return D, h, G
+
+    def swing_base_terms_batch(self, q, qd, omega_b, alpha_b, a_b):
+        """Swing model base-motion torques (N, 4); each base-motion input (3,) shared or (N, 3)."""
+        q = self._rows("q", q, width=4)
+        n = q.shape[0]
+        qd = self._rows("qd", qd, n, 4)
+        base = [self._shared_or_rows(k, x, n) for k, x in (("omega_b", omega_b), ("alpha_b", alpha_b), ("a_b", a_b))]
+        out = np.empty((n, 4))
+        self._call_batch("swing_base_terms", n, (q, qd, self.p, self.ps, *(a for a, _ in base)),
+                         (4, 4, 0, 0, *(st for _, st in base)), (out,))
+        return out
+
+    def base_terms_batch(self, q, qd, omega_b, alpha_b, a_b, swing=None):
+        """Planar base-motion torques (N, 3); ``swing`` a number or (N,) (default: the constructor's)."""
+        q = self._rows("q", q)
+        n = q.shape[0]
+        qd = self._rows("qd", qd, n)
+        sw, sst = self._per_sample("swing", self.swing if swing is None else swing, n)
+        base = [self._shared_or_rows(k, x, n) for k, x in (("omega_b", omega_b), ("alpha_b", alpha_b), ("a_b", a_b))]
+        out = np.empty((n, 3))
+        self._call_batch("base_terms", n, (q, qd, self.p, self.ps, sw, *(a for a, _ in base)),
+                         (3, 3, 0, 0, sst, *(st for _, st in base)), (out,))
+        return out
 
     def _per_sample(self, name, x, n):
         """A scalar (stride 0) or one value per sample (stride 1)."""
@@ -213,12 +291,6 @@ class FastArm:
         if a.shape != (n,):
             raise ValueError(f"{name}: expected a number or shape ({n},), got {np.shape(x)}")
         return a, 1
-
-    def _g_s_rows(self, g_s, n):
-        a = _float_array("g_s", g_s)
-        if a.ndim == 1 and a.shape == (3,):
-            return a, 0
-        return self._rows("g_s", a, n), 3
 
     def _call_batch(self, name, n, inputs, strides, outputs):
         status = native.batch(name, n, inputs, strides, outputs)
@@ -281,7 +353,7 @@ class FastArm:
         """G (N, 3) for N states; g_s one (3,) vector or one per sample (N, 3); ``out`` as above."""
         q = self._rows("q", q)
         n = q.shape[0]
-        ga, gst = self._g_s_rows(g_s, n)
+        ga, gst = self._shared_or_rows("g_s", g_s, n)
         G = self._out("out", out, (n, 3), (("q", q), ("g_s", ga)))
         self._call_batch("gravity_torque", n, (q, self.p, ga), (3, 0, gst), (G,))
         return G
@@ -294,7 +366,7 @@ class FastArm:
         q = self._rows("q", q)
         n = q.shape[0]
         qd = self._rows("qd", qd, n)
-        ga, gst = self._g_s_rows(g_s, n)
+        ga, gst = self._shared_or_rows("g_s", g_s, n)
         outs = (None, None, None) if out is None else tuple(out)
         if len(outs) != 3:
             raise ValueError(f"out: expected a tuple of three arrays (D, h, G), got {len(outs)}")
@@ -311,7 +383,7 @@ class FastArm:
         n = q.shape[0]
         qd = self._rows("qd", qd, n)
         tau = self._rows("tau", tau, n)
-        ga, gst = self._g_s_rows(g_s, n)
+        ga, gst = self._shared_or_rows("g_s", g_s, n)
         qdd = self._out("out", out, (n, 3), (("q", q), ("qd", qd), ("tau", tau), ("g_s", ga)))
         self._call_batch("forward_dynamics", n, (q, qd, tau, self.p, ga), (3, 3, 3, 0, gst), (qdd,))
         return qdd

@@ -794,6 +794,12 @@ def params_toml(prm, header_lines=()):
         out += ["", f"[{link}]", f"mass = {f(prm.mass[k])}", f"length = {f(prm.length[k])}",
                 f"com = {f(prm.com[k])}", f"com_normal = {f(prm.com_normal[k])}",
                 f"inertia = {f(prm.inertia[k])}", f"limits_deg = [{deg(lo)}, {deg(hi)}]"]
+        out.append(f"inertia_axial = {f(prm.inertia_axial[k])}")
+        if prm.inertia_transverse is not None:   # unset: equal to inertia, as it was
+            out.append(f"inertia_transverse = {f(prm.inertia_transverse[k])}")
+    b = prm.swing_body
+    out += ["", "[swing_body]", f"mass = {f(b.mass)}", f"com_x = {f(b.com_x)}", f"com_z = {f(b.com_z)}",
+            f"inertia_zz = {f(b.inertia_zz)}"]
     return "\n".join(out) + "\n"
 
 
@@ -1009,8 +1015,12 @@ def identify(datasets, prior=None, params=None, *, prior_rel_std=DEFAULT_PRIOR_R
         note += f"; inertias about the CoM from the {which} (not identifiable from static holds)"
     if adjusted:
         note += f"; {cnote}"
+    # the swing-model keys (out-of-plane inertias, the swing body) are not identified: kept from
+    # the set the masses come from (the planar torques do not see them)
     prm = ArmParams(prm.mass, prm.length, prm.com, prm.inertia, prm.base, prm.g, prm.limits,
-                    com_normal=prm.com_normal, source="identified by slopesim identify")
+                    com_normal=prm.com_normal, inertia_axial=mass_from.inertia_axial,
+                    inertia_transverse=mass_from.inertia_transverse, swing_body=mass_from.swing_body,
+                    source="identified by slopesim identify")
     beta_all = _check_reproduces(prm, names, beta)
 
     notes = []

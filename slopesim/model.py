@@ -19,15 +19,17 @@ Example
 
 import numpy as np
 
-from ._validate import as_rows
+from ._validate import as_finite_array, as_rows
 from .attitude import gravity_swing_frame, gravity_swing_from_pitch_roll
 from .backends import get_backend
 from .params import PARAM_NAMES, ArmParams, load_params
 
-__all__ = ["ArmModel", "NQ", "NP"]
+__all__ = ["ArmModel", "NQ", "NP", "NQ4", "NPS"]
 
 NQ = 3
 NP = len(PARAM_NAMES)
+NQ4 = 4    # joints of the swing model: swing, boom, stick, tool
+NPS = 10   # swing-model parameters ps (ArmParams.swing_vector)
 _PREFIX = "slopesim_cg_"  # names of the generated functions (manifest keys)
 
 
@@ -50,6 +52,7 @@ class ArmModel:
             params = load_params(params)
         self.params = params
         self.p = params.vector()
+        self.ps = params.swing_vector()
         self.backend = get_backend(backend)
 
     def __repr__(self):
@@ -60,6 +63,13 @@ class ArmModel:
         """Validate inputs, broadcast the batch, evaluate, reshape outputs."""
         rows, singles, ns = [], [], []
         for name, value, width in named_inputs:
+            if width == 0:   # a scalar input (e.g. the swing angle): one value, or one per sample
+                arr = as_finite_array(name, value)
+                if arr.ndim > 1 or arr.size == 0:
+                    raise ValueError(f"{name}: expected a number or shape (N,) with N >= 1, got {arr.shape}")
+                value, width = arr.reshape(-1, 1), 1
+                if arr.ndim == 0:
+                    value = value[0]
             r, single = as_rows(name, value, width)
             rows.append(r)
             singles.append(single)
@@ -81,6 +91,9 @@ class ArmModel:
 
     def _p(self, p):
         return self.p if p is None else p
+
+    def _ps(self, ps):
+        return self.ps if ps is None else ps
 
     # ------------------------------------------------------------------ gravity
     def gravity_vector(self, pitch=0.0, roll=0.0, swing=0.0, R_bw=None):
@@ -122,17 +135,8 @@ class ArmModel:
 
     def inverse_dynamics(self, q, qd, qdd, g_s, p=None):
         """tau = D qdd + h + G."""
-        qdd_rows, single = as_rows("qdd", qdd, NQ)
         D, h, G = self.all_terms(q, qd, g_s, p)
-        n = 1 if D.ndim == 2 else D.shape[0]
-        if not single and qdd_rows.shape[0] != n and n != 1:
-            raise ValueError(f"batch sizes do not match (qdd: {qdd_rows.shape[0]}, the other inputs: {n})")
-        with np.errstate(over="ignore", invalid="ignore"):
-            tau = np.einsum("...ij,...j->...i", D, qdd_rows[0] if single else qdd_rows) + h + G
-        if not np.isfinite(tau).all():   # as the generated functions: never pass inf on
-            from .native import SlopesimError
-            raise SlopesimError("ArmModel.inverse_dynamics", 4)
-        return tau
+        return _apply(D, qdd, [h, G], NQ, "ArmModel.inverse_dynamics")
 
     def kinetic_energy(self, q, qd, p=None):
         """T(q, qd) [J]."""
@@ -204,3 +208,112 @@ class ArmModel:
         """Closed-form IK for this model's geometry; see :func:`slopesim.ik.inverse_kinematics`."""
         from .ik import inverse_kinematics
         return inverse_kinematics(x, z, phi, self.params, branch=branch, check_limits=check_limits)
+
+    # ------------------------------------------------- the swing model (4-DOF), parked chassis
+    # q = (swing psi about z_B, boom, stick, tool); every vector in the chassis frame B
+    # (docs/MODEL.md, derive/swing.py).  Lemma 1 holds for these: D and h do not depend on the
+    # attitude, which enters only through g_b.
+    def chassis_gravity(self, pitch=0.0, roll=0.0, R_bw=None):
+        """g^B, the gravity vector in the chassis frame, for pitch/roll [rad] or R_B^W."""
+        return self.gravity_vector(pitch, roll, 0.0, R_bw)
+
+    def swing_gravity_torque(self, q, g_b, p=None, ps=None):
+        """Swing model G(q; g^B) [N m], shape (4,); G[0] is the swing drive's gravity torque."""
+        return self._call("swing_gravity_torque", [("q", q, NQ4), ("p", self._p(p), NP), ("ps", self._ps(ps), NPS),
+                                                   ("g_b", g_b, 3)], [(NQ4,)])[0]
+
+    def swing_inertia_matrix(self, q, p=None, ps=None):
+        """Swing model D(q) [kg m^2], shape (4, 4), symmetric positive definite."""
+        return self._call("swing_inertia_matrix", [("q", q, NQ4), ("p", self._p(p), NP), ("ps", self._ps(ps), NPS)],
+                          [(NQ4, NQ4)])[0]
+
+    def swing_coriolis_vector(self, q, qd, p=None, ps=None):
+        """Swing model h(q, qd) [N m]: Coriolis/centrifugal torque, no gravity."""
+        return self._call("swing_coriolis_vector", [("q", q, NQ4), ("qd", qd, NQ4), ("p", self._p(p), NP),
+                                                    ("ps", self._ps(ps), NPS)], [(NQ4,)])[0]
+
+    def swing_all_terms(self, q, qd, g_b, p=None, ps=None):
+        """Swing model (D, h, G) in one call (parked chassis)."""
+        return tuple(self._call("swing_all_terms", [("q", q, NQ4), ("qd", qd, NQ4), ("p", self._p(p), NP),
+                                                    ("ps", self._ps(ps), NPS), ("g_b", g_b, 3)],
+                                [(NQ4, NQ4), (NQ4,), (NQ4,)]))
+
+    def swing_forward_dynamics(self, q, qd, tau, g_b, p=None, ps=None):
+        """Swing model qdd = D^-1 (tau - h - G) on a parked chassis (a moving one: pass
+        ``tau - swing_base_terms(...)``)."""
+        return self._call("swing_forward_dynamics", [("q", q, NQ4), ("qd", qd, NQ4), ("tau", tau, NQ4),
+                                                     ("p", self._p(p), NP), ("ps", self._ps(ps), NPS),
+                                                     ("g_b", g_b, 3)], [(NQ4,)])[0]
+
+    def swing_base_terms(self, q, qd, omega_b, alpha_b, a_b, p=None, ps=None):
+        """Every base-motion torque of the swing model [N m], shape (4,).
+
+        ``omega_b``, ``alpha_b``: angular velocity [rad/s] and acceleration [rad/s^2] of the
+        chassis, in B; ``a_b``: acceleration of B's origin (on the swing axis), in B, gravity
+        excluded [m/s^2].  Zero for a parked chassis; ``a_b`` alone gives G(q; -a_b).
+        """
+        return self._call("swing_base_terms", [("q", q, NQ4), ("qd", qd, NQ4), ("p", self._p(p), NP),
+                                               ("ps", self._ps(ps), NPS), ("omega_b", omega_b, 3),
+                                               ("alpha_b", alpha_b, 3), ("a_b", a_b, 3)], [(NQ4,)])[0]
+
+    def swing_inverse_dynamics(self, q, qd, qdd, g_b, omega_b=None, alpha_b=None, a_b=None, p=None, ps=None):
+        """tau = D qdd + h + G(g^B) + tau_base(omega_b, alpha_b, a_b) of the swing model (None: 0)."""
+        D, h, G = self.swing_all_terms(q, qd, g_b, p, ps)
+        rest = [h, G]
+        if any(x is not None for x in (omega_b, alpha_b, a_b)):
+            zero = np.zeros(3)
+            rest += [self.swing_base_terms(q, qd, *(zero if x is None else x for x in (omega_b, alpha_b, a_b)),
+                                                p=p, ps=ps)]
+        return _apply(D, qdd, rest, NQ4, "ArmModel.swing_inverse_dynamics")
+
+    def swing_com_kinematics(self, q, p=None, ps=None):
+        """(CoM positions in B, shape (4 bodies, 3), Jacobians dp_ck/dq, shape (4 bodies, 3, 4)).
+
+        Body 0 is the swing body (house), 1..3 boom, stick, tool.
+        """
+        pc, J = self._call("swing_com_kinematics", [("q", q, NQ4), ("p", self._p(p), NP), ("ps", self._ps(ps), NPS)],
+                           [(3, 4), (3, 16)])
+        J = np.stack([J[..., :, 4 * k:4 * k + 4] for k in range(4)], axis=-3)
+        return np.swapaxes(pc, -1, -2), J
+
+    def swing_tool_kinematics(self, q, p=None):
+        """(tool point in B [m], shape (3,), its Jacobian d x_tool / dq, shape (3, 4))."""
+        return tuple(self._call("swing_tool_kinematics", [("q", q, NQ4), ("p", self._p(p), NP)],
+                                [(3,), (3, NQ4)]))
+
+    # ------------------------------------------ the planar model on a moving chassis
+    def base_terms(self, q, qd, swing, omega_b, alpha_b, a_b, p=None, ps=None):
+        """Base-motion torques on boom, stick, tool at a locked swing angle [N m], shape (3,).
+
+        The planar rows of :meth:`swing_base_terms` at psi = ``swing`` [rad], psi_dot = 0;
+        base motion in B as there.  They need the link inertias out of the arm plane (``ps``).
+        """
+        return self._call("base_terms", [("q", q, NQ), ("qd", qd, NQ), ("p", self._p(p), NP),
+                                         ("ps", self._ps(ps), NPS), ("swing", swing, 0), ("omega_b", omega_b, 3),
+                                         ("alpha_b", alpha_b, 3), ("a_b", a_b, 3)], [(NQ,)])[0]
+
+    def moving_base_inverse_dynamics(self, q, qd, qdd, g_s, swing=0.0, omega_b=None, alpha_b=None, a_b=None,
+                                     p=None, ps=None):
+        """tau = D qdd + h + G(g^S) + base_terms(...) of the planar model (base motion None: 0)."""
+        D, h, G = self.all_terms(q, qd, g_s, p)
+        rest = [h, G]
+        if any(x is not None for x in (omega_b, alpha_b, a_b)):
+            zero = np.zeros(3)
+            rest += [self.base_terms(q, qd, swing, *(zero if x is None else x for x in (omega_b, alpha_b, a_b)),
+                                          p=p, ps=ps)]
+        return _apply(D, qdd, rest, NQ, "ArmModel.moving_base_inverse_dynamics")
+
+
+def _apply(D, qdd, rest, n, where):
+    """D qdd + the sum of the terms ``rest`` for one state or a batch; never passes inf on (as the
+    generated functions): a sum that overflows is SLOPESIM_E_RESULT."""
+    qdd_rows, single = as_rows("qdd", qdd, n)
+    nb = 1 if D.ndim == 2 else D.shape[0]
+    if not single and qdd_rows.shape[0] != nb and nb != 1:
+        raise ValueError(f"batch sizes do not match (qdd: {qdd_rows.shape[0]}, the other inputs: {nb})")
+    with np.errstate(over="ignore", invalid="ignore"):
+        tau = np.einsum("...ij,...j->...i", D, qdd_rows[0] if single else qdd_rows) + sum(rest)
+    if not np.isfinite(tau).all():
+        from .native import SlopesimError
+        raise SlopesimError(where, 4)
+    return tau

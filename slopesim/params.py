@@ -1,10 +1,16 @@
 """Arm parameters: the E20 set of paper Table 2, loading and validation.
 
 A parameter file is TOML with sections ``[gravity]``, ``[base]`` and one per
-link (``[boom]``, ``[stick]``, ``[tool]``); the shipped default is
-``slopesim/data/e20.toml`` (print it with ``slopesim params``).  Every
+link (``[boom]``, ``[stick]``, ``[tool]``), and an optional ``[swing_body]``
+(house, cab and counterweight of the 4-DOF swing model); the shipped default
+is ``slopesim/data/e20.toml`` (print it with ``slopesim params``).  Every
 mistake in a file is reported as a ``ValueError`` that names the key and the
 valid range.
+
+Two parameter vectors feed the generated functions: ``p`` (17 values,
+:data:`PARAM_NAMES`, :meth:`ArmParams.vector`) for the planar model and every
+swing function, and ``ps`` (10 values, :data:`SWING_PARAM_NAMES`,
+:meth:`ArmParams.swing_vector`) for the swing model only (docs/MODEL.md).
 """
 
 import math
@@ -16,12 +22,14 @@ from pathlib import Path
 
 import numpy as np
 
-from ._validate import finite_number, positive_number
+from ._validate import finite_number, nonnegative_number, positive_number
 
 __all__ = [
     "ArmParams",
+    "SwingBody",
     "LINKS",
     "PARAM_NAMES",
+    "SWING_PARAM_NAMES",
     "DEFAULT_PARAMS_FILE",
     "default_params",
     "load_params",
@@ -37,14 +45,57 @@ LINKS = ("boom", "stick", "tool")
 PARAM_NAMES = ("m1", "m2", "m3", "c1", "c2", "c3", "L1", "L2", "L3",
                "I1", "I2", "I3", "bx", "bz", "cn1", "cn2", "cn3")
 
+# Order of the swing model's parameter vector ps (4-DOF functions only).
+# Must match derive/swing.py (tests/test_params.py checks it).
+SWING_PARAM_NAMES = ("ia1", "ia2", "ia3", "it1", "it2", "it3", "m0", "x0", "z0", "I0")
+
 DEFAULT_PARAMS_FILE = "e20.toml"
 
+_LINK_KEYS = {"mass", "length", "com", "com_normal", "inertia", "inertia_axial", "inertia_transverse", "limits_deg"}
+_SWING_BODY_KEYS = {"mass", "com_x", "com_z", "inertia_zz"}
 _SECTION_KEYS = {
     "gravity": {"g"},
     "base": {"x", "z"},
-    **{link: {"mass", "length", "com", "com_normal", "inertia", "limits_deg"} for link in LINKS},
+    **{link: _LINK_KEYS for link in LINKS},
+    "swing_body": _SWING_BODY_KEYS,
 }
-_OPTIONAL = {(link, key) for link in LINKS for key in ("inertia", "com_normal")}
+_OPTIONAL_SECTIONS = {"swing_body"}   # absent: the SwingBody defaults
+_OPTIONAL = ({(link, key) for link in LINKS for key in ("inertia", "com_normal", "inertia_axial", "inertia_transverse")}
+             | {("swing_body", key) for key in _SWING_BODY_KEYS})
+
+
+@dataclass(frozen=True)
+class SwingBody:
+    """The swing body of the 4-DOF model: house, cab, engine and counterweight.
+
+    It turns with the swing angle about z_B and carries the arm.  The defaults are engineering
+    estimates for a Bobcat E20-class machine, not paper values (Table 2 gives none); their
+    reasoning is in ``slopesim/data/e20.toml`` and docs/MODEL.md.  The planar model never uses
+    them.
+
+    Attributes
+    ----------
+    mass : float
+        Mass [kg], >= 0 (0 drops the house from the swing model).  Default 950: operating mass
+        about 1.9 t less undercarriage about 0.75 t less the arm (about 0.19 t).
+    com_x, com_z : float
+        CoM in the swing frame S [m] (x forward of the swing axis, z above the origin of S).
+        Defaults -0.25 (behind the axis, by the counterweight) and 0.45.
+    inertia_zz : float
+        Rotational inertia about the line through the CoM parallel to the swing axis [kg m^2],
+        >= 0; the other two principal moments are taken equal to it.  Default 190: a box of
+        1.0 m x 1.2 m in plan, m (a^2 + b^2) / 12 = 193, to two figures.
+    """
+
+    mass: float = 950.0
+    com_x: float = -0.25
+    com_z: float = 0.45
+    inertia_zz: float = 190.0
+
+    def as_dict(self):
+        """Plain-dict form (SI units in the keys)."""
+        return {"mass_kg": self.mass, "com_x_m": self.com_x, "com_z_m": self.com_z,
+                "inertia_zz_kg_m2": self.inertia_zz}
 
 
 @dataclass(frozen=True)
@@ -67,8 +118,26 @@ class ArmParams:
         Per link: CoM offset normal to the pivot-to-pivot line, in the arm
         plane [m], positive toward +z_S when the link points along +x_S (a
         bent boom); default 0.
+    inertia_axial : tuple of float
+        Per link: rotational inertia about the link axis d_k through the CoM
+        [kg m^2] (swing model only); default 0, a slender rod.
+    inertia_transverse : tuple of float or None
+        Per link: rotational inertia about the in-plane normal n_k through
+        the CoM [kg m^2] (swing model only).  ``None`` (the default) means
+        "equal to ``inertia``" and stays linked to it, so that
+        ``replace(inertia=...)`` (Monte Carlo, perturbed scenarios) moves
+        both; :attr:`transverse_inertia` gives the values.
+    swing_body : SwingBody
+        House, cab and counterweight (swing model only).
     source : str
         Where the parameters came from (file path or description).
+
+    Notes
+    -----
+    ``(inertia_axial, inertia, inertia_transverse)`` are the principal moments
+    of each link about its CoM, so each is at most the sum of the other two
+    (checked).  With the default ``inertia_axial = 0`` this forces
+    ``inertia_transverse = inertia``: a slender rod.
     """
 
     mass: tuple
@@ -79,11 +148,32 @@ class ArmParams:
     g: float
     limits: tuple
     com_normal: tuple = (0.0, 0.0, 0.0)
+    inertia_axial: tuple = (0.0, 0.0, 0.0)
+    inertia_transverse: tuple = None
+    swing_body: SwingBody = SwingBody()
     source: str = field(default="", compare=False)
 
     def vector(self):
         """Runtime parameter vector p in the generated functions' order (see PARAM_NAMES)."""
         return np.array([*self.mass, *self.com, *self.length, *self.inertia, *self.base, *self.com_normal],
+                        dtype=float)
+
+    @property
+    def transverse_inertia(self):
+        """``inertia_transverse`` with ``None`` resolved to ``inertia`` (tuple of 3 floats) [kg m^2]."""
+        return tuple(self.inertia if self.inertia_transverse is None else self.inertia_transverse)
+
+    def swing_vector(self):
+        """Swing parameter vector ps in the generated swing functions' order (see SWING_PARAM_NAMES).
+
+        Returns
+        -------
+        numpy.ndarray, shape (10,)
+            ``[ia1, ia2, ia3, it1, it2, it3, m0, x0, z0, I0]``: the links' axial and transverse
+            inertias [kg m^2], the swing body's mass [kg], CoM x, z in S [m] and inertia_zz [kg m^2].
+        """
+        b = self.swing_body
+        return np.array([*self.inertia_axial, *self.transverse_inertia, b.mass, b.com_x, b.com_z, b.inertia_zz],
                         dtype=float)
 
     @property
@@ -104,6 +194,9 @@ class ArmParams:
             "com_normal_m": list(self.com_normal),
             "inertia_kg_m2": list(self.inertia), "base_m": list(self.base), "g_m_s2": self.g,
             "limits_deg": [[math.degrees(a), math.degrees(b)] for a, b in self.limits],
+            "inertia_axial_kg_m2": list(self.inertia_axial),
+            "inertia_transverse_kg_m2": list(self.transverse_inertia),
+            "swing_body": self.swing_body.as_dict(),
             "source": self.source,
         }
 
@@ -148,6 +241,45 @@ def _pivot_inertia(inertia, mass, com, length, link, com_normal=0.0):
                          f"= {floor:.3g} kg m^2 (else the inertia matrix D(q) is singular)")
 
 
+def _nonnegative(value, key, unit):
+    """A number in [0, MAX_VALUE[unit]] (0 allowed: a slender rod, no house)."""
+    v = nonnegative_number(key, _number(value, key), unit)
+    hi = MAX_VALUE[unit]
+    if not v <= hi:
+        raise ValueError(f"{key}: must be in [0, {hi:g}] {unit}, got {v:g}")
+    return v
+
+
+#: Slack of the triangle-inequality check, relative to the largest moment: a tensor written with
+#: rounded decimals (e.g. inertia_transverse = inertia at ia = 0) must not fail by one ulp.
+TRIANGLE_RTOL = 1e-12
+
+
+def _principal_moments(axial, inertia, transverse, link):
+    """The triangle inequality of a rigid body's principal moments: each <= the sum of the others."""
+    moments = {"inertia_axial": axial, "inertia": inertia, "inertia_transverse": transverse}
+    slack = TRIANGLE_RTOL * max(moments.values())
+    for key, value in moments.items():
+        others = [k for k in moments if k != key]
+        rest = sum(moments[k] for k in others)
+        if value > rest + slack:
+            raise ValueError(
+                f"{link}.{key}: the principal moments of a rigid body satisfy the triangle inequality, but "
+                f"{link}.{key} = {value:g} > {link}.{others[0]} + {link}.{others[1]} = {rest:g} kg m^2 "
+                f"(need each of inertia_axial, inertia, inertia_transverse <= the sum of the other two; "
+                f"inertia_axial = 0, a slender rod, needs inertia_transverse = inertia)")
+
+
+def _swing_body(table):
+    """SwingBody from the [swing_body] table; absent keys take the SwingBody defaults."""
+    d = SwingBody()
+    return SwingBody(
+        mass=_nonnegative(table.get("mass", d.mass), "swing_body.mass", "kg"),
+        com_x=_offset(table.get("com_x", d.com_x), "swing_body.com_x"),
+        com_z=_offset(table.get("com_z", d.com_z), "swing_body.com_z"),
+        inertia_zz=_nonnegative(table.get("inertia_zz", d.inertia_zz), "swing_body.inertia_zz", "kg m^2"))
+
+
 def _offset(value, key):
     v = _number(value, key)
     if abs(v) > MAX_VALUE["m"]:
@@ -181,6 +313,8 @@ def params_from_toml(data, source="<dict>"):
                              f"(valid sections: {', '.join(_SECTION_KEYS)})")
     for section, keys in _SECTION_KEYS.items():
         if section not in data:
+            if section in _OPTIONAL_SECTIONS:
+                continue
             raise ValueError(f"missing section [{section}] in {source}")
         table = data[section]
         if not isinstance(table, dict):
@@ -195,7 +329,7 @@ def params_from_toml(data, source="<dict>"):
 
     g = _positive(data["gravity"]["g"], "gravity.g", "m/s^2")
     base = (_offset(data["base"]["x"], "base.x"), _offset(data["base"]["z"], "base.z"))
-    mass, length, com, inertia, limits, normal = [], [], [], [], [], []
+    mass, length, com, inertia, limits, normal, axial, transverse = [], [], [], [], [], [], [], []
     for link in LINKS:
         t = data[link]
         m = _positive(t["mass"], f"{link}.mass", "kg")
@@ -207,6 +341,10 @@ def params_from_toml(data, source="<dict>"):
         else:
             inertia_k = m * L * L / 12.0  # slender rod about its CoM (Table 2 gives none)
         _pivot_inertia(inertia_k, m, c, L, link, cn)
+        ia = _nonnegative(t.get("inertia_axial", 0.0), f"{link}.inertia_axial", "kg m^2")
+        it = (_nonnegative(t["inertia_transverse"], f"{link}.inertia_transverse", "kg m^2")
+              if "inertia_transverse" in t else None)
+        _principal_moments(ia, inertia_k, inertia_k if it is None else it, link)
         lim = t["limits_deg"]
         if not isinstance(lim, list) or len(lim) != 2:
             raise ValueError(f"{link}.limits_deg: expected [lower, upper] in degrees, got {lim!r}")
@@ -219,16 +357,32 @@ def params_from_toml(data, source="<dict>"):
         com.append(c)
         inertia.append(inertia_k)
         normal.append(cn)
+        axial.append(ia)
+        transverse.append(it)
         limits.append((math.radians(lo), math.radians(hi)))
+    # no inertia_transverse in any link: None, linked to inertia (see ArmParams); some: the others = inertia
+    if all(it is None for it in transverse):
+        transverse = None
+    else:
+        transverse = tuple(inertia[k] if it is None else it for k, it in enumerate(transverse))
+    swing_body = _swing_body(data.get("swing_body", {}))
     return ArmParams(tuple(mass), tuple(length), tuple(com), tuple(inertia), base, g,
-                     tuple(limits), com_normal=tuple(normal), source=source)
+                     tuple(limits), com_normal=tuple(normal), inertia_axial=tuple(axial),
+                     inertia_transverse=transverse, swing_body=swing_body, source=source)
 
 
 def _validate_values(prm):
     """Validate an ArmParams built in code (e.g. by Monte Carlo perturbation)."""
-    for name in ("mass", "length", "com", "com_normal", "inertia", "limits"):
-        if len(getattr(prm, name)) != 3:
-            raise ValueError(f"{name}: expected 3 values (boom, stick, tool), got {getattr(prm, name)!r}")
+    for name in ("mass", "length", "com", "com_normal", "inertia", "limits", "inertia_axial", "inertia_transverse"):
+        value = getattr(prm, name)
+        if name == "inertia_transverse" and value is None:
+            continue
+        if not isinstance(value, (tuple, list)) or len(value) != 3:
+            raise ValueError(f"{name}: expected 3 values (boom, stick, tool), got {value!r}")
+    if not isinstance(prm.swing_body, SwingBody):
+        raise ValueError(f"swing_body: expected a SwingBody, got {type(prm.swing_body).__name__} {prm.swing_body!r}")
+    b = prm.swing_body
+    _swing_body({"mass": b.mass, "com_x": b.com_x, "com_z": b.com_z, "inertia_zz": b.inertia_zz})
     for k, link in enumerate(LINKS):
         _positive(prm.mass[k], f"{link}.mass", "kg")
         L = _positive(prm.length[k], f"{link}.length", "m")
@@ -236,6 +390,9 @@ def _validate_values(prm):
         _com_normal(prm.com_normal[k], L, link)
         _positive(prm.inertia[k], f"{link}.inertia", "kg m^2")
         _pivot_inertia(prm.inertia[k], prm.mass[k], prm.com[k], L, link, prm.com_normal[k])
+        ia = _nonnegative(prm.inertia_axial[k], f"{link}.inertia_axial", "kg m^2")
+        it = _nonnegative(prm.transverse_inertia[k], f"{link}.inertia_transverse", "kg m^2")
+        _principal_moments(ia, prm.inertia[k], it, link)
         lo, hi = prm.limits[k]
         if not lo < hi:
             raise ValueError(f"{link}.limits: lower must be < upper, got [{lo:g}, {hi:g}] rad")

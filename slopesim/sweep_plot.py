@@ -186,8 +186,17 @@ def _recorded_parameters(attrs):
 
 
 def _params_from_record(p):
-    from .params import ArmParams
-    return ArmParams(mass=tuple(map(float, p["mass_kg"])), length=tuple(map(float, p["length_m"])),
+    from .params import ArmParams, SwingBody
+    swing = {}
+    if "inertia_axial_kg_m2" in p:   # recorded since the swing model (older sweeps: the defaults)
+        b = p["swing_body"]
+        transverse = tuple(map(float, p["inertia_transverse_kg_m2"]))
+        swing = dict(inertia_axial=tuple(map(float, p["inertia_axial_kg_m2"])),
+                     # recorded resolved; equal to the inertia it is the unset default
+                     inertia_transverse=None if transverse == tuple(map(float, p["inertia_kg_m2"])) else transverse,
+                     swing_body=SwingBody(float(b["mass_kg"]), float(b["com_x_m"]), float(b["com_z_m"]),
+                                          float(b["inertia_zz_kg_m2"])))
+    return ArmParams(**swing, mass=tuple(map(float, p["mass_kg"])), length=tuple(map(float, p["length_m"])),
                      com=tuple(map(float, p["com_m"])), inertia=tuple(map(float, p["inertia_kg_m2"])),
                      base=tuple(map(float, p["base_m"])), g=float(p["g_m_s2"]),
                      limits=tuple((math.radians(a), math.radians(b)) for a, b in p["limits_deg"]),

@@ -584,8 +584,11 @@ def perturbed_params(params, mass_scale=1.0, links=LINKS, payload_delta_kg=0.0,
         raise ValueError(f"links: expected a sequence of {', '.join(LINKS)}, got {links!r}")
     mass = [m * (mass_scale if link in links else 1.0) for m, link in zip(params.mass, LINKS)]
     mass[2] += payload_delta_kg
-    inertia = params.inertia
-    if scale_inertia:
-        inertia = tuple(i * m_new / m_old for i, m_new, m_old in zip(inertia, mass, params.mass))
-    return params.replace(mass=tuple(mass), inertia=tuple(inertia),
-                          source=f"{params.source} (perturbed)")
+    changes = {}
+    if scale_inertia:   # every principal moment with the mass, so the tensor stays a body's
+        ratio = [m_new / m_old for m_new, m_old in zip(mass, params.mass)]
+        changes["inertia"] = tuple(i * r for i, r in zip(params.inertia, ratio))
+        changes["inertia_axial"] = tuple(i * r for i, r in zip(params.inertia_axial, ratio))
+        if params.inertia_transverse is not None:
+            changes["inertia_transverse"] = tuple(i * r for i, r in zip(params.inertia_transverse, ratio))
+    return params.replace(mass=tuple(mass), source=f"{params.source} (perturbed)", **changes)
