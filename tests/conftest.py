@@ -12,6 +12,23 @@ import reference  # noqa: E402  (the independent RNEA formulation)
 
 from slopesim import ArmModel  # noqa: E402
 
+_ROOT = str(Path(__file__).resolve().parent.parent)
+
+
+def import_derive(*names):
+    """The modules ``derive.<name>`` of this checkout (skip without SymPy, a development dependency).
+
+    The checkout is on sys.path only for the import: left there, it would put the checkout's
+    slopesim ahead of the installed one in every process started later (Dask workers).
+    """
+    pytest.importorskip("sympy")
+    import importlib
+    sys.path.insert(0, _ROOT)
+    try:
+        return tuple(importlib.import_module(f"derive.{name}") for name in names)
+    finally:
+        sys.path.remove(_ROOT)
+
 
 @pytest.fixture
 def rng():
@@ -118,3 +135,18 @@ def rel_err(a, b):
     axes = tuple(range(1, b.ndim)) if b.ndim > 1 else None
     scale = np.max(np.abs(b), axis=axes, keepdims=axes is not None)
     return float(np.max(np.abs(a - b) / np.maximum(scale, 1e-300)))
+
+
+def interrupt_nth_write(monkeypatch, module, n):
+    """Make the n-th atomic_write_bytes/_text of ``module`` raise KeyboardInterrupt (Ctrl-C midway
+    through writing a result folder); ``monkeypatch.undo()`` restores them."""
+    calls = {"n": 0}
+    real = module.atomic_write_bytes
+
+    def dies_midway(path, data):
+        calls["n"] += 1
+        if calls["n"] == n:
+            raise KeyboardInterrupt
+        real(path, data)
+    monkeypatch.setattr(module, "atomic_write_bytes", dies_midway)
+    monkeypatch.setattr(module, "atomic_write_text", lambda path, text: dies_midway(path, text.encode()))

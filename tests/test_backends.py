@@ -4,6 +4,7 @@ import numpy as np
 import pytest
 
 from conftest import random_cases, rel_err
+from reference_spatial import random_swing_params
 from slopesim import rotation_from_pitch_roll
 from slopesim.backends import get_backend
 from slopesim.generated import manifest
@@ -20,8 +21,15 @@ def _random_inputs(rng, fname, n):
     pool = {"q": q, "qd": qd, "qdd": qdd, "tau": qdd * 100.0, "p": p, "g_s": g_s,
             "R_bw": np.swapaxes(R, 1, 2).reshape(n, 9),  # column-major per sample
             "swing": rng.uniform(-3, 3, (n, 1)), "g": rng.uniform(9.7, 9.9, (n, 1)),
-            "pitch": pitch[:, None], "roll": roll[:, None]}
-    return [np.ascontiguousarray(pool[name]) for name, _ in info["inputs"]]
+            "pitch": pitch[:, None], "roll": roll[:, None],
+            # the swing model: the swing angle psi before the planar joints, the swing parameters
+            "q4": np.column_stack([rng.uniform(-3, 3, n), q]), "qd4": np.column_stack([rng.uniform(-2, 2, n), qd]),
+            "tau4": np.column_stack([rng.uniform(-1e4, 1e4, n), qdd * 100.0]),
+            "ps": np.array([random_swing_params(rng, p[k]) for k in range(n)]), "g_b": g_s,
+            "omega_b": rng.normal(0, 0.5, (n, 3)), "alpha_b": rng.normal(0, 2, (n, 3)), "a_b": rng.normal(0, 3, (n, 3))}
+    four = {"q": "q4", "qd": "qd4", "tau": "tau4"}
+    return [np.ascontiguousarray(pool[four[name] if (name in four and shape == [4, 1]) else name])
+            for name, shape in info["inputs"]]
 
 
 @pytest.mark.parametrize("fname", sorted(manifest()["functions"]))

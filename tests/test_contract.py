@@ -16,6 +16,7 @@ import time
 import numpy as np
 import pytest
 
+from conftest import interrupt_nth_write
 from slopesim import ArmModel, FastArm, SlopesimError, default_params_text, load_params
 from slopesim.static import gravity_vs_pitch, identical_command_displacement, table3, torque_change
 
@@ -203,16 +204,7 @@ def test_interrupted_write_leaves_previous_results_whole(tmp_path, monkeypatch):
     out = tmp_path / "results"
     rp.reproduce(out, quick=True, progress=None)
     before = {f.name: f.read_bytes() for f in out.iterdir()}
-    calls = {"n": 0}
-    real = rp.atomic_write_bytes
-
-    def dies_midway(path, data):
-        calls["n"] += 1
-        if calls["n"] == 2:
-            raise KeyboardInterrupt
-        real(path, data)
-    monkeypatch.setattr(rp, "atomic_write_bytes", dies_midway)
-    monkeypatch.setattr(rp, "atomic_write_text", lambda p, t: dies_midway(p, t.encode()))
+    interrupt_nth_write(monkeypatch, rp, 2)
     with pytest.raises(KeyboardInterrupt):
         rp.reproduce(out, quick=True, progress=None)
     assert {f.name: f.read_bytes() for f in out.iterdir()} == before

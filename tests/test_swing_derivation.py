@@ -2,26 +2,17 @@
 Lagrangian, the planar model and the independent spatial Newton-Euler reference
 (tests/reference_spatial.py)."""
 
-import sys
-from pathlib import Path
 
 import numpy as np
 import pytest
 from scipy.integrate import solve_ivp
 
+from conftest import import_derive
 import reference as ref
 import reference_spatial as rs
 
-sp = pytest.importorskip("sympy")   # derive/ needs SymPy (not a run-time dependency)
-# derive/ from this checkout, on the path only for the import: left there, it would put the
-# checkout's slopesim ahead of the installed one for every process started later (Dask workers)
-_ROOT = str(Path(__file__).resolve().parent.parent)
-sys.path.insert(0, _ROOT)
-try:
-    from derive import geometry as geo
-    from derive import swing as sw
-finally:
-    sys.path.remove(_ROOT)
+geo, sw = import_derive("geometry", "swing")
+import sympy as sp  # noqa: E402
 
 ARGS = (list(sw.q4) + list(sw.qd4) + list(sw.qdd4) + list(geo.p) + list(sw.ps) + list(sw.g_b)
         + list(sw.omega_b) + list(sw.alpha_b) + list(sw.a_b))
