@@ -16,6 +16,12 @@ assert 'site-packages' in slopesim.__file__, slopesim.__file__
 G = FastArm().gravity_update(np.radians([35.0, -50.0, 10.0]), np.radians(10.0), 0.0)
 assert abs(G[0] - 1807.9358) < 1e-3, G
 print('check-wheel (user): FastArm.gravity_update:', G.round(3), 'from', slopesim.__file__)"
+slopesim eval --model swing --q=30,35,-50,10 --pitch 10 --roll 5 --base-omega=0,0.1,0 --json > eval_swing.json
+python -c "
+import json; d = json.load(open('eval_swing.json')); assert len(d['tau']) == 4 and len(d['D']) == 4, d
+print('check-wheel (user): slopesim eval --model swing: tau =', [round(v, 3) for v in d['tau']])"
+slopesim traverse --quick --out traverse > traverse.log
+grep -q "p95 > 0.5 cm" traverse/summary.md && test -s traverse/map.png && say "slopesim traverse --quick: ok"
 slopesim mc --n 1000 > mc.json
 grep -q '"tip_cm"' mc.json && say "slopesim mc --n 1000: ok"
 slopesim c-sources --copy csrc > /dev/null

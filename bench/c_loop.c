@@ -54,6 +54,11 @@ static double Q[NSTATE][3], QD[NSTATE][3], TAU[NSTATE][3], GS[NSTATE][3];
 static double PITCH[NSTATE], ROLL[NSTATE], XT[NSTATE][2], PHI[NSTATE];
 static int BRANCH[NSTATE];
 static double HOLD_TAU[NSTATE][3]; /* the torques of a static hold at Q[k]: G plus noise */
+/* the swing model: (psi, Q[k]), rates, torques, and a moving chassis (omega, alpha, a in B) */
+static double Q4[NSTATE][4], QD4[NSTATE][4], TAU4[NSTATE][4], WB[NSTATE][3], AB[NSTATE][3], LB[NSTATE][3];
+/* the E20 swing parameters of slopesim/data/e20.toml: link axial 0, transverse = the in-plane
+ * inertia (filled in make_inputs), the swing body 950 kg at (-0.25, 0.45) m, 190 kg m^2 */
+static double PS[SLOPESIM_NPS] = {0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 950.0, -0.25, 0.45, 190.0};
 static struct slopesim_gravity_rls RLS;
 static double P[SLOPESIM_NP] = {119.285, 51.290, 15.0, 0.729, 0.476, 0.319, 1.620, 1.190, 0.638,
                                 0.0, 0.0, 0.0, 0.746, 0.551};
@@ -81,6 +86,7 @@ static void make_inputs(void) {
   double J[6];
   int k, j;
   for (j = 0; j < 3; ++j) P[SLOPESIM_P_I1 + j] = P[j] * P[SLOPESIM_P_L1 + j] * P[SLOPESIM_P_L1 + j] / 12.0;
+  for (j = 0; j < 3; ++j) PS[SLOPESIM_PS_IT1 + j] = P[SLOPESIM_P_I1 + j];
   for (k = 0; k < NSTATE; ++k) {
     for (j = 0; j < 3; ++j) {
       Q[k][j] = uniform(lo[j], hi[j]);
@@ -94,6 +100,17 @@ static void make_inputs(void) {
     BRANCH[k] = Q[k][1] <= 0 ? SLOPESIM_BRANCH_UP : SLOPESIM_BRANCH_DOWN;
     if (slopesim_gravity_torque(Q[k], P, GS[k], HOLD_TAU[k])) fail("hold torque setup");
     for (j = 0; j < 3; ++j) HOLD_TAU[k][j] += uniform(-5.0, 5.0);
+    Q4[k][0] = uniform(-3.14159, 3.14159);
+    QD4[k][0] = uniform(-0.5, 0.5);
+    TAU4[k][0] = uniform(-2000.0, 2000.0);
+    for (j = 0; j < 3; ++j) {
+      Q4[k][j + 1] = Q[k][j];
+      QD4[k][j + 1] = QD[k][j];
+      TAU4[k][j + 1] = TAU[k][j];
+      WB[k][j] = uniform(-0.3, 0.3);
+      AB[k][j] = uniform(-1.0, 1.0);
+      LB[k][j] = uniform(-2.0, 2.0);
+    }
   }
   {
     const double P0[SLOPESIM_NBASE_G] = {1e4, 1e4, 1e4, 1e4, 1e4, 1e4};
@@ -430,6 +447,62 @@ static void t_ik_api(long m) {
   sink = acc;
 }
 
+/* the swing model (4-DOF) and the moving-chassis terms; GS[k] is also g^B (SWING = 0) */
+static void t_sw_gt_api(long m) {
+  double G[4], acc = 0;
+  long i;
+  for (i = 0; i < m; ++i) {
+    long k = i & MASK;
+    acc += slopesim_swing_gravity_torque(Q4[k], P, PS, GS[k], G);
+    acc += G[0] + G[1] + G[2] + G[3];
+  }
+  sink = acc;
+}
+
+static void t_sw_at_api(long m) {
+  double D[16], h[4], G[4], acc = 0;
+  long i;
+  for (i = 0; i < m; ++i) {
+    long k = i & MASK;
+    acc += slopesim_swing_all_terms(Q4[k], QD4[k], P, PS, GS[k], D, h, G);
+    acc += D[0] + D[5] + D[10] + D[15] + D[4] + h[0] + h[3] + G[0] + G[3];
+  }
+  sink = acc;
+}
+
+static void t_sw_fd_api(long m) {
+  double a[4], acc = 0;
+  long i;
+  for (i = 0; i < m; ++i) {
+    long k = i & MASK;
+    acc += slopesim_swing_forward_dynamics(Q4[k], QD4[k], TAU4[k], P, PS, GS[k], a);
+    acc += a[0] + a[1] + a[2] + a[3];
+  }
+  sink = acc;
+}
+
+static void t_sw_bt_api(long m) {
+  double b[4], acc = 0;
+  long i;
+  for (i = 0; i < m; ++i) {
+    long k = i & MASK;
+    acc += slopesim_swing_base_terms(Q4[k], QD4[k], P, PS, WB[k], AB[k], LB[k], b);
+    acc += b[0] + b[1] + b[2] + b[3];
+  }
+  sink = acc;
+}
+
+static void t_bt_api(long m) {
+  double b[3], acc = 0;
+  long i;
+  for (i = 0; i < m; ++i) {
+    long k = i & MASK;
+    acc += slopesim_base_terms(Q[k], QD[k], P, PS, Q4[k][0], WB[k], AB[k], LB[k], b);
+    acc += b[0] + b[1] + b[2];
+  }
+  sink = acc;
+}
+
 /* one RLS step per call: the state carries over from call to call, as in a controller */
 static void t_rls_update(long m) {
   static const double sd[3] = {5.0, 5.0, 5.0};
@@ -464,6 +537,11 @@ static struct row rows[] = {
     {"forward_dynamics", "c_handwritten", t_fd_hw, NULL},
     {"ik", "c_loop", t_ik_api, NULL},
     {"gravity_rls_update", "c_loop", t_rls_update, NULL},
+    {"swing_gravity_torque", "c_loop", t_sw_gt_api, NULL},
+    {"swing_full_terms", "c_loop", t_sw_at_api, NULL},
+    {"swing_forward_dynamics", "c_loop", t_sw_fd_api, NULL},
+    {"swing_base_terms", "c_loop", t_sw_bt_api, NULL},
+    {"base_terms", "c_loop", t_bt_api, NULL},
     {"empty_loop", "c_profile", t_empty, NULL},
     {"sincos_x3", "c_profile", t_sincos3, NULL},
     {"check_params", "c_profile", t_check_params, NULL},

@@ -59,7 +59,8 @@ __all__ = ["OPERATIONS", "PATHS", "EXPECTED", "run_bench", "format_table", "buil
            "pinocchio_arm", "main_bench"]
 
 OPERATIONS = ("gravity_update", "full_terms", "ik", "forward_dynamics", "gravity_torque",
-              "gravity_rls_update", "monte_carlo", "ctc_simulation", "identification")
+              "gravity_rls_update", "swing_gravity_torque", "swing_full_terms", "swing_forward_dynamics",
+              "swing_base_terms", "base_terms", "monte_carlo", "ctc_simulation", "identification")
 PATHS = ("python_baseline", "casadi", "armmodel_c", "c_from_python",
          "batched", "c_loop", "c_loop_raw", "c_handwritten", "c_batch", "c_simd_handwritten",
          "pinocchio", "c_engine", "python_reference", "python_api")
@@ -73,7 +74,11 @@ EXPECTED = {
     "c_from_python": ("gravity_update", "full_terms", "ik", "forward_dynamics"),
     "batched": ("gravity_update", "gravity_torque", "full_terms", "forward_dynamics"),
     # gravity_rls_update: one step of the online gravity identification (slopesim_gravity_rls_update)
-    "c_loop": ("gravity_update", "gravity_torque", "full_terms", "forward_dynamics", "ik", "gravity_rls_update"),
+    # swing_*: the 4-DOF swing model, parked chassis; swing_base_terms and base_terms (planar, locked
+    # swing): the moving-chassis torques
+    "c_loop": ("gravity_update", "gravity_torque", "full_terms", "forward_dynamics", "ik", "gravity_rls_update",
+               "swing_gravity_torque", "swing_full_terms", "swing_forward_dynamics", "swing_base_terms",
+               "base_terms"),
     "c_loop_raw": ("gravity_update", "gravity_torque", "full_terms", "forward_dynamics"),
     "c_handwritten": ("gravity_update", "gravity_torque", "full_terms", "forward_dynamics"),
     "c_batch": ("gravity_update", "gravity_torque", "full_terms", "forward_dynamics"),
@@ -534,6 +539,11 @@ RATIOS = (
      ("forward_dynamics", "c_loop_raw")),
     ("scalar kernel / hand-written: G", ("gravity_torque", "c_loop_raw"), ("gravity_torque", "c_handwritten")),
     ("scalar kernel / hand-written: D+h+G", ("full_terms", "c_loop_raw"), ("full_terms", "c_handwritten")),
+    ("swing model / planar: G", ("swing_gravity_torque", "c_loop"), ("gravity_torque", "c_loop")),
+    ("swing model / planar: D+h+G", ("swing_full_terms", "c_loop"), ("full_terms", "c_loop")),
+    ("swing model / planar: forward dynamics", ("swing_forward_dynamics", "c_loop"), ("forward_dynamics", "c_loop")),
+    ("swing base terms / swing D+h+G", ("swing_base_terms", "c_loop"), ("swing_full_terms", "c_loop")),
+    ("planar base terms / planar D+h+G", ("base_terms", "c_loop"), ("full_terms", "c_loop")),
 )
 
 
