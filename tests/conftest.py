@@ -1,5 +1,6 @@
 """Shared fixtures: seeded RNG, the E20 model on each backend, the independent reference."""
 
+import signal
 import sys
 from pathlib import Path
 
@@ -13,6 +14,13 @@ import reference  # noqa: E402  (the independent RNEA formulation)
 from slopesim import ArmModel  # noqa: E402
 
 _ROOT = str(Path(__file__).resolve().parent.parent)
+
+# The Ctrl-C tests send SIGINT to `slopesim` subprocesses, as a terminal would. A runner started in
+# the background by a shell without job control (`cmd &`, nohup) inherits SIGINT ignored, and an
+# ignored disposition survives exec: every subprocess would then ignore the test's Ctrl-C. Restore
+# Python's handler here so that the children start with the default disposition, as in a terminal.
+if signal.getsignal(signal.SIGINT) is signal.SIG_IGN:
+    signal.signal(signal.SIGINT, signal.default_int_handler)
 
 
 def import_derive(*names):
