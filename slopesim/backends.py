@@ -17,7 +17,7 @@ import functools
 import numpy as np
 
 from .generated import generated_dir, load_casadi_file, manifest
-from .params import PARAM_NAMES
+from .params import PARAM_NAMES, SWING_PARAM_NAMES
 
 __all__ = ["BACKENDS", "CBackend", "ReferenceBackend", "check_backend", "get_backend"]
 
@@ -62,7 +62,7 @@ _POSITIVE = [PARAM_NAMES.index(k) for k in ("m1", "m2", "m3", "L1", "L2", "L3")]
 _NONNEGATIVE = [PARAM_NAMES.index(k) for k in ("I1", "I2", "I3")]
 # ... and of the swing-model parameters ps (ss_swing_ranges_ok): every inertia and the swing body's
 # mass >= 0 (its CoM, ps[7:9], any finite value).
-_PS_NONNEGATIVE = [0, 1, 2, 3, 4, 5, 6, 9]
+_PS_NONNEGATIVE = [SWING_PARAM_NAMES.index(k) for k in ("ia1", "ia2", "ia3", "it1", "it2", "it3", "m0", "I0")]
 _E_PARAM, _E_RESULT = 3, 4   # enum slopesim_status
 
 

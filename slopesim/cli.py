@@ -15,16 +15,24 @@ import numpy as np
 __all__ = ["main", "build_parser"]
 
 
+_COUNT_WORDS = {3: "three", 4: "four"}
+
+
+def _vector(name, text, n, hint=""):
+    """``n`` finite comma-separated numbers from ``text``; ArgumentTypeError naming ``name`` and ``n``."""
+    word = _COUNT_WORDS[n]
+    try:
+        vals = [float(v) for v in text.split(",")]
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"{name}: expected {word} comma-separated numbers{hint}, got {text!r}")
+    if len(vals) != n or not all(np.isfinite(vals)):
+        raise argparse.ArgumentTypeError(f"{name}: expected {word} finite comma-separated numbers{hint}, "
+                                         f"got {text!r}")
+    return vals
+
+
 def _triple(name):
-    def parse(text):
-        try:
-            vals = [float(v) for v in text.split(",")]
-        except ValueError:
-            raise argparse.ArgumentTypeError(f"{name}: expected three comma-separated numbers, got {text!r}")
-        if len(vals) != 3 or not all(np.isfinite(vals)):
-            raise argparse.ArgumentTypeError(f"{name}: expected three finite comma-separated numbers, got {text!r}")
-        return vals
-    return parse
+    return lambda text: _vector(name, text, 3)
 
 
 def _finite(name, lo=None, hi=None):
@@ -209,30 +217,19 @@ def build_parser():
     return ap
 
 
-def _joint_angles(arm, q_deg, allow_outside):
+def _joint_angles(arm, q_deg, allow_outside, with_swing=False):
+    """--q [deg] -> [rad], within the joint limits unless allowed; ``with_swing``: q_deg starts with
+    the swing angle psi, which has no limit (the swing bearing turns freely)."""
     from ._validate import within_joint_limits
     from .params import LINKS
     q = np.radians(q_deg)
     if not allow_outside:
-        within_joint_limits("--q", q, arm.params.limits, LINKS,
+        limits, joints = arm.params.limits, LINKS
+        if with_swing:
+            limits, joints = [(-np.inf, np.inf), *limits], ("swing", *LINKS)
+        within_joint_limits("--q", q, limits, joints,
                             hint="angles in degrees; --allow-outside-limits to evaluate it anyway")
     return q
-
-
-_COUNT_WORDS = {3: "three", 4: "four"}
-
-
-def _vector(name, text, n, hint=""):
-    """``n`` finite comma-separated numbers from ``text``; ArgumentTypeError naming ``name`` and ``n``."""
-    word = _COUNT_WORDS[n]
-    try:
-        vals = [float(v) for v in text.split(",")]
-    except ValueError:
-        raise argparse.ArgumentTypeError(f"{name}: expected {word} comma-separated numbers{hint}, got {text!r}")
-    if len(vals) != n or not all(np.isfinite(vals)):
-        raise argparse.ArgumentTypeError(f"{name}: expected {word} finite comma-separated numbers{hint}, "
-                                         f"got {text!r}")
-    return vals
 
 
 def _eval_vectors(args):
@@ -257,7 +254,6 @@ def _eval_vectors(args):
 
 def _eval(args):
     from .model import ArmModel
-    from .params import LINKS
     q_deg, qd, qdd = _eval_vectors(args)
     arm = ArmModel(args.params, backend=args.backend)
     qd, qdd = np.asarray(qd, dtype=float), np.asarray(qdd, dtype=float)
@@ -267,13 +263,7 @@ def _eval(args):
     base = {"base_omega_rad_s": omega_b.tolist(), "base_alpha_rad_s2": alpha_b.tolist(),
             "base_accel_m_s2": a_b.tolist(), "g_chassis": g_b.tolist()}
     if args.model == "swing":
-        q = np.radians(q_deg)
-        if not args.allow_outside_limits:
-            from ._validate import within_joint_limits
-            # the swing bearing turns freely: no limit on psi
-            limits = [(-np.inf, np.inf), *arm.params.limits]
-            within_joint_limits("--q", q, limits, ("swing", *LINKS),
-                                hint="angles in degrees; --allow-outside-limits to evaluate it anyway")
+        q = _joint_angles(arm, q_deg, args.allow_outside_limits, with_swing=True)
         D, h, G = arm.swing_all_terms(q, qd, g_b)
         tau_base = arm.swing_base_terms(q, qd, omega_b, alpha_b, a_b)
         tau = arm.swing_inverse_dynamics(q, qd, qdd, g_b, omega_b, alpha_b, a_b)

@@ -250,6 +250,11 @@ class FastArm:
             return a, 0
         return self._rows(name, a, n, width), width
 
+    def _base_motion_rows(self, n, omega_b, alpha_b, a_b):
+        """The chassis motion of the base-term batches: (arrays, strides), each shared or per sample."""
+        rows = [self._shared_or_rows(k, x, n) for k, x in (("omega_b", omega_b), ("alpha_b", alpha_b), ("a_b", a_b))]
+        return tuple(a for a, _ in rows), tuple(st for _, st in rows)
+
     def swing_all_terms_batch(self, q, qd, g_b):
         """Swing model (D (N, 4, 4), h (N, 4), G (N, 4)) for N states in one C call."""
         q = self._rows("q", q, width=4)
@@ -265,10 +270,9 @@ class FastArm:
         q = self._rows("q", q, width=4)
         n = q.shape[0]
         qd = self._rows("qd", qd, n, 4)
-        base = [self._shared_or_rows(k, x, n) for k, x in (("omega_b", omega_b), ("alpha_b", alpha_b), ("a_b", a_b))]
+        base, bst = self._base_motion_rows(n, omega_b, alpha_b, a_b)
         out = np.empty((n, 4))
-        self._call_batch("swing_base_terms", n, (q, qd, self.p, self.ps, *(a for a, _ in base)),
-                         (4, 4, 0, 0, *(st for _, st in base)), (out,))
+        self._call_batch("swing_base_terms", n, (q, qd, self.p, self.ps, *base), (4, 4, 0, 0, *bst), (out,))
         return out
 
     def base_terms_batch(self, q, qd, omega_b, alpha_b, a_b, swing=None):
@@ -277,10 +281,9 @@ class FastArm:
         n = q.shape[0]
         qd = self._rows("qd", qd, n)
         sw, sst = self._per_sample("swing", self.swing if swing is None else swing, n)
-        base = [self._shared_or_rows(k, x, n) for k, x in (("omega_b", omega_b), ("alpha_b", alpha_b), ("a_b", a_b))]
+        base, bst = self._base_motion_rows(n, omega_b, alpha_b, a_b)
         out = np.empty((n, 3))
-        self._call_batch("base_terms", n, (q, qd, self.p, self.ps, sw, *(a for a, _ in base)),
-                         (3, 3, 0, 0, sst, *(st for _, st in base)), (out,))
+        self._call_batch("base_terms", n, (q, qd, self.p, self.ps, sw, *base), (3, 3, 0, 0, sst, *bst), (out,))
         return out
 
     def _per_sample(self, name, x, n):

@@ -22,14 +22,14 @@ import numpy as np
 from ._validate import as_finite_array, as_rows
 from .attitude import gravity_swing_frame, gravity_swing_from_pitch_roll
 from .backends import get_backend
-from .params import PARAM_NAMES, ArmParams, load_params
+from .params import PARAM_NAMES, SWING_PARAM_NAMES, ArmParams, load_params
 
 __all__ = ["ArmModel", "NQ", "NP", "NQ4", "NPS"]
 
 NQ = 3
 NP = len(PARAM_NAMES)
 NQ4 = 4    # joints of the swing model: swing, boom, stick, tool
-NPS = 10   # swing-model parameters ps (ArmParams.swing_vector)
+NPS = len(SWING_PARAM_NAMES)   # swing-model parameters ps (ArmParams.swing_vector)
 _PREFIX = "slopesim_cg_"  # names of the generated functions (manifest keys)
 
 
@@ -260,10 +260,9 @@ class ArmModel:
         """tau = D qdd + h + G(g^B) + tau_base(omega_b, alpha_b, a_b) of the swing model (None: 0)."""
         D, h, G = self.swing_all_terms(q, qd, g_b, p, ps)
         rest = [h, G]
-        if any(x is not None for x in (omega_b, alpha_b, a_b)):
-            zero = np.zeros(3)
-            rest += [self.swing_base_terms(q, qd, *(zero if x is None else x for x in (omega_b, alpha_b, a_b)),
-                                                p=p, ps=ps)]
+        motion = _base_motion(omega_b, alpha_b, a_b)
+        if motion:
+            rest.append(self.swing_base_terms(q, qd, *motion, p=p, ps=ps))
         return _apply(D, qdd, rest, NQ4, "ArmModel.swing_inverse_dynamics")
 
     def swing_com_kinematics(self, q, p=None, ps=None):
@@ -297,11 +296,18 @@ class ArmModel:
         """tau = D qdd + h + G(g^S) + base_terms(...) of the planar model (base motion None: 0)."""
         D, h, G = self.all_terms(q, qd, g_s, p)
         rest = [h, G]
-        if any(x is not None for x in (omega_b, alpha_b, a_b)):
-            zero = np.zeros(3)
-            rest += [self.base_terms(q, qd, swing, *(zero if x is None else x for x in (omega_b, alpha_b, a_b)),
-                                          p=p, ps=ps)]
+        motion = _base_motion(omega_b, alpha_b, a_b)
+        if motion:
+            rest.append(self.base_terms(q, qd, swing, *motion, p=p, ps=ps))
         return _apply(D, qdd, rest, NQ, "ArmModel.moving_base_inverse_dynamics")
+
+
+def _base_motion(omega_b, alpha_b, a_b):
+    """(omega_b, alpha_b, a_b) with None read as 0, or () for a parked chassis (all three None):
+    the inverse dynamics then skip the base terms, which are exactly 0 there."""
+    if omega_b is None and alpha_b is None and a_b is None:
+        return ()
+    return tuple(np.zeros(3) if x is None else x for x in (omega_b, alpha_b, a_b))
 
 
 def _apply(D, qdd, rest, n, where):
