@@ -6,7 +6,6 @@ with angles in radians (keys say so).
 
 import argparse
 import json
-import math
 import re
 import sys
 

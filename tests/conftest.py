@@ -1,7 +1,9 @@
 """Shared fixtures: seeded RNG, the E20 model on each backend, the independent reference."""
 
 import signal
+import subprocess
 import sys
+import time
 from pathlib import Path
 
 import numpy as np
@@ -158,3 +160,22 @@ def interrupt_nth_write(monkeypatch, module, n):
         real(path, data)
     monkeypatch.setattr(module, "atomic_write_bytes", dies_midway)
     monkeypatch.setattr(module, "atomic_write_text", lambda path, text: dies_midway(path, text.encode()))
+
+
+def interrupt_slopesim(args, ready, tmp_path, timeout=120):
+    """Start ``slopesim *args``, wait until its output shows ``ready``, send SIGINT; (exit code, stderr)."""
+    out, err = tmp_path / "stdout.txt", tmp_path / "stderr.txt"
+    with open(out, "w") as fo, open(err, "w") as fe:
+        proc = subprocess.Popen([sys.executable, "-u", "-m", "slopesim", *args], stdout=fo, stderr=fe)
+        t0 = time.monotonic()
+        while ready not in out.read_text() + err.read_text():
+            if proc.poll() is not None or time.monotonic() - t0 > timeout:
+                proc.kill()
+                pytest.fail(f"never got {ready!r}: {out.read_text()[-300:]} {err.read_text()[-300:]}")
+            time.sleep(0.05)
+        proc.send_signal(signal.SIGINT)
+        proc.wait(timeout=60)
+    text = err.read_text()
+    out.unlink()
+    err.unlink()
+    return proc.returncode, text

@@ -16,7 +16,7 @@ import time
 import numpy as np
 import pytest
 
-from conftest import interrupt_nth_write
+from conftest import interrupt_nth_write, interrupt_slopesim
 from slopesim import ArmModel, FastArm, SlopesimError, default_params_text, load_params
 from slopesim.static import gravity_vs_pitch, identical_command_displacement, table3, torque_change
 
@@ -216,30 +216,11 @@ def test_interrupted_write_leaves_previous_results_whole(tmp_path, monkeypatch):
     assert [p.name for p in tmp_path.iterdir()] == ["results"]
 
 
-def _interrupt(args, ready, tmp_path, timeout=120):
-    """Start ``slopesim *args``, wait until its output shows ``ready``, send SIGINT; (exit code, stderr)."""
-    out, err = tmp_path / "stdout.txt", tmp_path / "stderr.txt"
-    with open(out, "w") as fo, open(err, "w") as fe:
-        proc = subprocess.Popen([sys.executable, "-u", "-m", "slopesim", *args], stdout=fo, stderr=fe)
-        t0 = time.monotonic()
-        while ready not in out.read_text() + err.read_text():
-            if proc.poll() is not None or time.monotonic() - t0 > timeout:
-                proc.kill()
-                pytest.fail(f"never got {ready!r}: {out.read_text()[-300:]} {err.read_text()[-300:]}")
-            time.sleep(0.05)
-        proc.send_signal(signal.SIGINT)
-        proc.wait(timeout=60)
-    text = err.read_text()
-    out.unlink()
-    err.unlink()
-    return proc.returncode, text
-
-
 def test_sigint_during_reproduce_is_one_line_and_keeps_results(tmp_path):
     out = tmp_path / "results"
     assert run("reproduce", "--quick", "--out", str(out)).returncode == 0
     before = {f.name: f.read_bytes() for f in out.iterdir()}
-    code, err = _interrupt(["reproduce", "--quick", "--out", str(out)], "Monte Carlo", tmp_path)
+    code, err = interrupt_slopesim(["reproduce", "--quick", "--out", str(out)], "Monte Carlo", tmp_path)
     assert code == 130 and err.strip().splitlines()[-1] == f"slopesim: interrupted; results in {out} unchanged", err
     assert "Traceback" not in err
     assert {f.name: f.read_bytes() for f in out.iterdir()} == before
@@ -247,14 +228,14 @@ def test_sigint_during_reproduce_is_one_line_and_keeps_results(tmp_path):
 
 
 def test_sigint_during_ctc_is_one_line(tmp_path):
-    code, err = _interrupt(["ctc", "--backend", "reference"], "(2/5)", tmp_path)   # ~0.2 s per scenario
+    code, err = interrupt_slopesim(["ctc", "--backend", "reference"], "(2/5)", tmp_path)   # ~0.2 s per scenario
     assert code == 130 and err.strip().splitlines()[-1] == "slopesim: interrupted", err
     assert "Traceback" not in err
 
 
 @pytest.mark.skipif(os.name != "posix", reason="SIGINT delivery")
 def test_sigint_during_mc_is_one_line(tmp_path):
-    code, err = _interrupt(["mc", "--n", "30000000"], "mc:", tmp_path)
+    code, err = interrupt_slopesim(["mc", "--n", "30000000"], "mc:", tmp_path)
     assert code == 130 and err.strip().splitlines()[-1] == "slopesim: interrupted", err
     assert "Traceback" not in err
 

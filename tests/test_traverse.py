@@ -3,15 +3,11 @@
 import json
 import math
 import os
-import signal
-import subprocess
-import sys
-import time
 
 import numpy as np
 import pytest
 
-from conftest import interrupt_nth_write
+from conftest import interrupt_nth_write, interrupt_slopesim
 from reference_spatial import rnea_planar_locked
 from slopesim import ArmModel, terrain
 from slopesim import traverse as tv
@@ -527,20 +523,9 @@ def test_cli_refuses_foreign_folders_and_bad_options(tmp_path, capsys):
 def test_sigint_is_one_line_and_keeps_results(cli_run, tmp_path):
     out = cli_run
     before = {f.name: f.read_bytes() for f in out.iterdir()}
-    err_file = tmp_path / "stderr.txt"
-    with open(err_file, "w") as fe:
-        proc = subprocess.Popen([sys.executable, "-u", "-m", "slopesim", "traverse", "--speeds", "0.1",
-                                 "--latencies", "0", "--out", str(out)], stdout=subprocess.DEVNULL, stderr=fe)
-        t0 = time.monotonic()
-        while "traverse: step" not in err_file.read_text():
-            if proc.poll() is not None or time.monotonic() - t0 > 120:
-                proc.kill()
-                pytest.fail(f"no progress line: {err_file.read_text()[-300:]}")
-            time.sleep(0.05)
-        proc.send_signal(signal.SIGINT)
-        proc.wait(timeout=60)
-    err = err_file.read_text()
-    assert proc.returncode == 130 and err.strip().splitlines()[-1] == \
+    code, err = interrupt_slopesim(["traverse", "--speeds", "0.1", "--latencies", "0", "--out", str(out)],
+                                   "traverse: step", tmp_path)
+    assert code == 130 and err.strip().splitlines()[-1] == \
         f"slopesim: interrupted; results in {out} unchanged", err
     assert "Traceback" not in err
     assert {f.name: f.read_bytes() for f in out.iterdir()} == before
